@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.22)
+# VTK's CMake config needs the C language enabled.
+project(Tumorvis VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TUMORVIS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TUMORVIS_BUILD_TESTS "Build the test suite" ON)
+option(TUMORVIS_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+if(TUMORVIS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Logic must stay Qt-free: the build fails (target tv_check_logic_qt_free is part of ALL)
+# if any file under Logic/ includes a Qt header.
+add_custom_target(tv_check_logic_qt_free ALL
+  COMMAND ${CMAKE_COMMAND} -DLOGIC_DIR=${CMAKE_SOURCE_DIR}/Logic
+          -P ${CMAKE_SOURCE_DIR}/cmake/CheckLogicQtFree.cmake
+  COMMENT "Checking that Logic/ includes no Qt header")
+
+find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONIFTI ITKIOTransformBase
+  ITKIOTransformInsightLegacy ITKImageGrid ITKImageFunction ITKTransform ITKConnectedComponents
+  ITKSmoothing ITKImageFilterBase ITKIOTransformHDF5)
+find_package(DCMTK REQUIRED CONFIG)
+find_package(glm REQUIRED CONFIG)
+find_package(TBB REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+
+set(TUMORVIS_CH2_PATH "/usr/share/mricron/templates/ch2.nii.gz" CACHE FILEPATH
+  "Colin27 T1 brain shipped by Debian's mricron-data (source of the sample study)")
+
+add_subdirectory(Logic)
+add_subdirectory(SampleData)
+add_subdirectory(Widgets)
+add_subdirectory(Modules)
+
+if(TUMORVIS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(Testing)
+endif()

@@ -1,0 +1,22 @@
+# tv_logic: everything that computes. No Qt (checked by tv_check_logic_qt_free).
+add_library(tv_logic STATIC
+  Core/Geometry.cpp
+  Core/MemoryLimits.cpp
+  Core/PendingFile.cpp
+  Core/Resampling.cpp
+  Core/RigidTransform.cpp
+  IO/DicomAttributes.cpp
+  IO/DicomCodecs.cpp
+  IO/DicomSeriesScanner.cpp
+  IO/DicomSeriesWriter.cpp
+  IO/DicomUid.cpp
+  IO/DicomVolumeReader.cpp
+  IO/NiftiIO.cpp
+  IO/PetSuv.cpp
+  IO/VolumeSource.cpp
+)
+target_include_directories(tv_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(tv_logic SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
+target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls
+  DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json)
+add_dependencies(tv_logic tv_check_logic_qt_free)

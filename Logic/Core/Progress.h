@@ -1,0 +1,39 @@
+#pragma once
+/// One interface for long work to report progress and to learn that it should stop.
+/// Work calls step() now and then; step() throws tv::Cancelled once cancel was requested.
+#include "Core/Error.h"
+
+#include <atomic>
+#include <string>
+
+namespace tv {
+
+class ProgressReporter {
+public:
+  virtual ~ProgressReporter() = default;
+  /// fraction in [0, 1] of the stage named by `stage`.
+  virtual void report(double fraction, const std::string& stage) = 0;
+  virtual bool cancelRequested() const { return cancel_.load(); }
+  void requestCancel() { cancel_.store(true); }
+
+  void step(double fraction, const std::string& stage) {
+    if (cancelRequested()) throw Cancelled();
+    report(fraction, stage);
+  }
+
+private:
+  std::atomic<bool> cancel_{false};
+};
+
+/// Reports nowhere; used where the caller passes no reporter.
+class SilentProgress final : public ProgressReporter {
+public:
+  void report(double, const std::string&) override {}
+};
+
+inline ProgressReporter& silentProgress() {
+  static thread_local SilentProgress silent;
+  return silent;
+}
+
+} // namespace tv

@@ -1,0 +1,85 @@
+#include "IO/DicomAttributes.h"
+
+#include <dcmtk/dcmdata/dcsequen.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+
+namespace tv::dicom {
+
+std::string getString(DcmItem& item, const DcmTagKey& tag, const std::string& fallback) {
+  OFString value;
+  if (item.findAndGetOFStringArray(tag, value).good()) {
+    std::string s = value.c_str();
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\0')) s.pop_back();
+    return s;
+  }
+  return fallback;
+}
+
+std::optional<double> getDouble(DcmItem& item, const DcmTagKey& tag, unsigned long pos) {
+  Float64 value = 0;
+  if (item.findAndGetFloat64(tag, value, pos).good() && std::isfinite(value)) return value;
+  return std::nullopt;
+}
+
+std::optional<long> getInt(DcmItem& item, const DcmTagKey& tag) {
+  Sint32 s = 0;
+  if (item.findAndGetSint32(tag, s).good()) return s;
+  Uint16 u16 = 0;
+  if (item.findAndGetUint16(tag, u16).good()) return u16;
+  Sint16 s16 = 0;
+  if (item.findAndGetSint16(tag, s16).good()) return s16;
+  Uint32 u32 = 0;
+  if (item.findAndGetUint32(tag, u32).good()) return long(u32);
+  // IS attributes (e.g. NumberOfFrames, EchoNumbers) are strings.
+  OFString text;
+  if (item.findAndGetOFString(tag, text).good() && !text.empty()) {
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (end != text.c_str()) return v;
+  }
+  return std::nullopt;
+}
+
+std::vector<double> getDoubles(DcmItem& item, const DcmTagKey& tag) {
+  std::vector<double> out;
+  DcmElement* element = nullptr;
+  if (item.findAndGetElement(tag, element).bad() || !element) return out;
+  const unsigned long n = element->getVM();
+  for (unsigned long i = 0; i < n; ++i) {
+    Float64 v = 0;
+    if (element->getFloat64(v, i).bad()) return {};
+    out.push_back(v);
+  }
+  return out;
+}
+
+DcmItem* itemAt(DcmItem& item, const DcmTagKey& sequence, unsigned long index) {
+  DcmItem* out = nullptr;
+  if (item.findAndGetSequenceItem(sequence, out, long(index)).good()) return out;
+  return nullptr;
+}
+
+DcmItem* firstItem(DcmItem& item, const DcmTagKey& sequence) { return itemAt(item, sequence, 0); }
+
+std::optional<double> secondsOf(const std::string& date, const std::string& time) {
+  if (time.size() < 4) return std::nullopt;
+  auto digits = [](const std::string& s, size_t pos, size_t n) -> int {
+    if (pos + n > s.size()) return 0;
+    return std::atoi(s.substr(pos, n).c_str());
+  };
+  double seconds = digits(time, 0, 2) * 3600.0 + digits(time, 2, 2) * 60.0;
+  if (time.size() >= 6) seconds += std::atof(time.substr(4).c_str());
+  if (date.size() >= 8) {
+    std::tm tm{};
+    tm.tm_year = digits(date, 0, 4) - 1900;
+    tm.tm_mon = digits(date, 4, 2) - 1;
+    tm.tm_mday = digits(date, 6, 2);
+    seconds += double(timegm(&tm));
+  }
+  return seconds;
+}
+
+} // namespace tv::dicom

@@ -1,0 +1,24 @@
+#pragma once
+/// Small typed accessors over DCMTK items, so callers read attributes in one line each.
+#include <dcmtk/dcmdata/dcitem.h>
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tv::dicom {
+
+std::string getString(DcmItem& item, const DcmTagKey& tag, const std::string& fallback = "");
+std::optional<double> getDouble(DcmItem& item, const DcmTagKey& tag, unsigned long pos = 0);
+std::optional<long> getInt(DcmItem& item, const DcmTagKey& tag);
+/// All values of a multi-valued decimal attribute (DS/FD), empty if absent.
+std::vector<double> getDoubles(DcmItem& item, const DcmTagKey& tag);
+/// First item of a sequence nested in `item`, or nullptr.
+DcmItem* firstItem(DcmItem& item, const DcmTagKey& sequence);
+DcmItem* itemAt(DcmItem& item, const DcmTagKey& sequence, unsigned long index);
+
+/// Seconds since an arbitrary epoch from DICOM DA (YYYYMMDD) and TM (HHMMSS.FFFFFF).
+std::optional<double> secondsOf(const std::string& date, const std::string& time);
+
+} // namespace tv::dicom

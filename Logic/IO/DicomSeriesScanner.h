@@ -1,0 +1,29 @@
+#pragma once
+/// Finds the image series in a DICOM file or folder from headers only (no pixel data).
+/// Files are grouped by SeriesInstanceUID and split further where orientation, size, echo
+/// or image type differ. Slices are sorted by position along the slice normal, never by
+/// file name or InstanceNumber; spacing comes from the positions; gaps, uneven spacing and
+/// duplicate positions are reported as warnings, never interpolated away.
+#include "Core/Progress.h"
+#include "IO/DicomSeries.h"
+
+#include <string>
+#include <vector>
+
+namespace tv {
+
+struct DicomScanResult {
+  std::vector<DicomSeries> series;
+  std::vector<std::string> skipped; ///< "FILE: reason" for files that are not DICOM images
+};
+
+/// Throws InputError when `path` does not exist, cannot be read, is an empty folder, or
+/// holds no DICOM image; a single non-DICOM file is an error naming that file.
+DicomScanResult scanDicom(const std::string& path, ProgressReporter& progress = silentProgress());
+
+/// Sorts slices along the normal and derives geometry and warnings (exposed for tests).
+void finalizeSeriesGeometry(DicomSeries& series, const glm::dvec3& rowDirection,
+                            const glm::dvec3& columnDirection, const glm::dvec2& pixelSpacing,
+                            double fallbackSliceSpacing);
+
+} // namespace tv

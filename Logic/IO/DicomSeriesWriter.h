@@ -1,0 +1,49 @@
+#pragma once
+/// Writes a float volume as a DICOM series (one file per slice, or one multi-frame file),
+/// with patient/study/series identity, full geometry, and integer pixels with a rescale
+/// chosen per series or per slice. Used by the sample-study generator and by test fixtures.
+#include "Core/Image.h"
+#include "Core/Progress.h"
+
+#include <functional>
+#include <string>
+
+class DcmItem;
+
+namespace tv {
+
+struct DicomWriteOptions {
+  enum class Rescale { Identity, PerSeries, PerSlice };
+  enum class Encoding { LittleEndianExplicit, BigEndianExplicit, LittleEndianImplicit, RleLossless, JpegLossless };
+
+  std::string sopClassUid = "1.2.840.10008.5.1.4.1.1.4"; ///< MR Image Storage
+  std::string modality = "MR";
+  std::string patientName = "Tumorvis^Sample";
+  std::string patientId = "TV0001";
+  std::string patientBirthDate = "19700101";
+  std::string patientSex = "O";
+  std::string studyInstanceUid;  ///< empty: derived from uidSeed
+  std::string seriesInstanceUid; ///< empty: derived from uidSeed
+  std::string frameOfReferenceUid;
+  std::string studyDate = "20260101", studyTime = "090000";
+  std::string seriesDate = "20260101", seriesTime = "091000";
+  std::string studyDescription = "Tumorvis sample";
+  std::string seriesDescription = "T1";
+  std::string studyId = "1";
+  int seriesNumber = 1;
+  std::string uidSeed = "tumorvis"; ///< seed of all generated UIDs
+  bool signedPixels = true;         ///< int16 (true) or uint16
+  int bitsAllocated = 16;           ///< 8 or 16
+  Rescale rescale = Rescale::Identity;
+  Encoding encoding = Encoding::LittleEndianExplicit;
+  bool multiFrame = false;          ///< one file with per-frame functional groups
+  std::string fileNamePrefix = "IM";
+  /// Called for every slice's dataset (single-frame) or once (multi-frame, slice -1).
+  std::function<void(DcmItem& dataset, int slice)> extraAttributes;
+};
+
+/// Writes into `folder` (created). Throws InputError when the folder cannot be written.
+void writeDicomSeries(const ImageF& image, const std::string& folder, const DicomWriteOptions& options,
+                      ProgressReporter& progress = silentProgress());
+
+} // namespace tv

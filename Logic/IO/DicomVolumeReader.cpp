@@ -1,0 +1,120 @@
+#include "IO/DicomVolumeReader.h"
+
+#include "Core/Error.h"
+#include "Core/MemoryLimits.h"
+#include "IO/DicomCodecs.h"
+
+#include <dcmtk/dcmdata/dcdeftag.h>
+#include <dcmtk/dcmdata/dcfilefo.h>
+#include <dcmtk/dcmdata/dcpixel.h>
+#include <dcmtk/dcmdata/dcxfer.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <filesystem>
+#include <map>
+
+namespace tv {
+
+namespace {
+
+template <typename Raw>
+void convertFrame(const Raw* raw, std::size_t count, const DicomSeries& s, const DicomSlice& slice, float* out) {
+  const int bits = s.bitsStored > 0 && s.bitsStored <= int(sizeof(Raw) * 8) ? s.bitsStored : int(sizeof(Raw) * 8);
+  using Wide = std::uint64_t;
+  const Wide mask = bits >= 64 ? ~Wide(0) : ((Wide(1) << bits) - 1);
+  const Wide signBit = Wide(1) << (bits - 1);
+  const bool isSigned = s.pixelRepresentation == 1;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Wide bitsValue = Wide(raw[i]) & mask;
+    double value;
+    if (isSigned && (bitsValue & signBit)) value = double(std::int64_t(bitsValue) - std::int64_t(mask) - 1);
+    else value = double(bitsValue);
+    out[i] = float(value * slice.rescaleSlope + slice.rescaleIntercept);
+  }
+}
+
+/// Decodes the listed frames of one file into their slice planes of `volume`.
+void readFile(const std::string& path, const std::vector<std::pair<std::size_t, const DicomSlice*>>& planes,
+              const DicomSeries& s, ImageF& volume) {
+  DcmFileFormat file;
+  OFCondition status = file.loadFile(path.c_str());
+  if (status.bad()) throw InputError(path, std::string("cannot read DICOM file (") + status.text() + ")");
+  DcmDataset* ds = file.getDataset();
+  const E_TransferSyntax xfer = ds->getOriginalXfer();
+  if (DcmXfer(xfer).isEncapsulated()) {
+    status = ds->chooseRepresentation(EXS_LittleEndianExplicit, nullptr);
+    if (status.bad() || !ds->canWriteXfer(EXS_LittleEndianExplicit))
+      throw InputError(path, std::string("codec unavailable for transfer syntax ") + DcmXfer(xfer).getXferName() +
+                                 " (" + DcmXfer(xfer).getXferID() + ")");
+  }
+  DcmElement* pixels = nullptr;
+  if (ds->findAndGetElement(DCM_PixelData, pixels).bad() || !pixels)
+    throw InputError(path, "no PixelData (7FE0,0010) element: file truncated or not an image");
+  const std::size_t framePixels = std::size_t(s.rows) * std::size_t(s.columns);
+  const std::size_t bytesPerPixel = std::size_t(s.bitsAllocated / 8);
+  const std::size_t available = pixels->getLength();
+  std::size_t lastFrame = 0;
+  for (const auto& plane : planes) lastFrame = std::max(lastFrame, std::size_t(plane.second->frame));
+  const std::size_t needed = (lastFrame + 1) * framePixels * bytesPerPixel;
+  if (available < needed)
+    throw InputError(path, "pixel data truncated: " + std::to_string(available) + " bytes, " +
+                               std::to_string(needed) + " expected");
+  for (const auto& [planeIndex, slice] : planes) {
+    float* out = volume.voxels.data() + planeIndex * framePixels;
+    const std::size_t offset = std::size_t(slice->frame) * framePixels;
+    bool ok = false;
+    if (s.bitsAllocated == 8) {
+      Uint8* raw = nullptr;
+      ok = pixels->getUint8Array(raw).good() && raw;
+      if (ok) convertFrame(raw + offset, framePixels, s, *slice, out);
+    } else if (s.bitsAllocated == 16) {
+      Uint16* raw = nullptr;
+      ok = pixels->getUint16Array(raw).good() && raw;
+      if (ok) convertFrame(raw + offset, framePixels, s, *slice, out);
+    } else {
+      Uint32* raw = nullptr;
+      ok = pixels->getUint32Array(raw).good() && raw;
+      if (!ok) { // 32-bit pixel data is often stored as OW; reinterpret the bytes.
+        Uint16* words = nullptr;
+        ok = pixels->getUint16Array(words).good() && words;
+        raw = reinterpret_cast<Uint32*>(words);
+      }
+      if (ok) convertFrame(raw + offset, framePixels, s, *slice, out);
+    }
+    if (!ok) throw InputError(path, "cannot access pixel data as " + std::to_string(s.bitsAllocated) + "-bit values");
+  }
+}
+
+} // namespace
+
+ImageF readDicomVolume(const DicomSeries& series, ProgressReporter& progress) {
+  const std::string subject = series.slices.empty()
+                                  ? series.uid
+                                  : std::filesystem::path(series.slices.front().path).parent_path().string();
+  if (series.slices.empty()) throw InputError(subject, "series has no slices");
+  checkAllocation(subject, series.geometry.size, sizeof(float));
+  registerDicomCodecs();
+
+  ImageF volume;
+  volume.geometry = series.geometry;
+  volume.voxels.resize(series.geometry.voxelCount());
+
+  // One task per file, so a multi-frame file is decoded once.
+  std::map<std::string, std::vector<std::pair<std::size_t, const DicomSlice*>>> byFile;
+  for (std::size_t k = 0; k < series.slices.size(); ++k) byFile[series.slices[k].path].push_back({k, &series.slices[k]});
+  std::vector<const decltype(byFile)::value_type*> tasks;
+  for (const auto& entry : byFile) tasks.push_back(&entry);
+
+  std::atomic<std::size_t> done{0};
+  tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t t) {
+    if (progress.cancelRequested()) return;
+    readFile(tasks[t]->first, tasks[t]->second, series, volume);
+    ++done;
+  });
+  progress.step(1.0, "reading DICOM pixels");
+  (void)done;
+  return volume;
+}
+
+} // namespace tv

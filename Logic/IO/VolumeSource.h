@@ -1,0 +1,42 @@
+#pragma once
+/// One entry point for "a path the user gave": a NIfTI file, a DICOM file, or a folder of
+/// DICOM files. describeVolumes() reads headers only; loadVolume() reads one volume.
+#include "Core/Image.h"
+#include "Core/Progress.h"
+#include "IO/DicomSeries.h"
+#include "IO/PetSuv.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tv {
+
+struct VolumeDescription {
+  std::string uid;          ///< series UID (DICOM) or the file name (NIfTI)
+  std::string modality;
+  std::string description;
+  std::string pixelType;
+  std::string source;       ///< the file or folder it came from
+  Geometry geometry;
+  std::vector<std::string> warnings;
+  std::optional<SuvConversion> suv; ///< PT series
+  std::optional<DicomSeries> dicom; ///< present for DICOM series
+};
+
+struct VolumeListing {
+  std::vector<VolumeDescription> volumes;
+  std::vector<std::string> skipped; ///< files in a folder that were not DICOM images
+};
+
+VolumeListing describeVolumes(const std::string& path, ProgressReporter& progress = silentProgress());
+
+/// Loads the volume with `uid` (empty: the only one; an error if there are several).
+ImageF loadVolume(const VolumeListing& listing, const std::string& uid, ProgressReporter& progress = silentProgress());
+
+struct ValueRange {
+  float min = 0, max = 0;
+};
+ValueRange valueRange(const ImageF& image);
+
+} // namespace tv

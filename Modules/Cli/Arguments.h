@@ -1,0 +1,33 @@
+#pragma once
+/// A small parser for "subcommand POSITIONAL... --option VALUE --flag" command lines.
+/// Written by hand: Qt's QCommandLineParser would pull Qt into the CLI, and the options
+/// here are few and simple.
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace tv::cli {
+
+class Arguments {
+public:
+  /// `valued` lists options that take a value (e.g. "-o", "--series"); every other
+  /// "-x"/"--x" is a flag. Unknown options are errors (UsageError).
+  Arguments(int argc, char** argv, int first, const std::set<std::string>& valued, const std::set<std::string>& flags);
+  const std::vector<std::string>& positional() const { return positional_; }
+  bool flag(const std::string& name) const { return flags_.count(name) != 0; }
+  std::optional<std::string> value(const std::string& name) const;
+
+private:
+  std::vector<std::string> positional_;
+  std::set<std::string> flags_;
+  std::map<std::string, std::string> values_;
+};
+
+/// Bad command line: printed as one line with a hint to --help, exit 2.
+struct UsageError {
+  std::string message;
+};
+
+} // namespace tv::cli

@@ -1,0 +1,10 @@
+add_executable(tumorvis
+  main.cpp
+  Arguments.cpp
+  TerminalProgress.cpp
+  CommandInfo.cpp
+  CommandConvert.cpp
+  CommandSampleData.cpp
+)
+target_link_libraries(tumorvis PRIVATE tv_logic tv_sampledata)
+target_compile_definitions(tumorvis PRIVATE TUMORVIS_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,38 @@
+// tumorvis convert PATH [--series UID] [--suv] -o OUT.nii.gz
+#include "Arguments.h"
+#include "Commands.h"
+#include "TerminalProgress.h"
+
+#include "Core/Error.h"
+#include "IO/NiftiIO.h"
+#include "IO/VolumeSource.h"
+
+#include <cstdio>
+
+namespace tv::cli {
+
+int runConvert(int argc, char** argv) {
+  Arguments args(argc, argv, 2, {"-o", "--series"}, {"--suv"});
+  if (args.positional().size() != 1) throw UsageError{"convert takes one PATH (a DICOM file or folder, or NIfTI)"};
+  const auto output = args.value("-o");
+  if (!output) throw UsageError{"convert needs -o OUT.nii.gz"};
+  if (!isNiftiPath(*output)) throw InputError(*output, "output must end in .nii or .nii.gz");
+  TerminalProgress progress;
+  const VolumeListing listing = describeVolumes(args.positional()[0], progress);
+  const std::string uid = args.value("--series").value_or("");
+  ImageF image = loadVolume(listing, uid, progress);
+  if (args.flag("--suv")) {
+    const VolumeDescription* chosen = &listing.volumes.front();
+    for (const auto& v : listing.volumes)
+      if (v.uid == uid) chosen = &v;
+    if (!chosen->suv) throw InputError(chosen->source, "--suv: not a PET series");
+    if (!chosen->suv->available) throw InputError(chosen->source, "--suv: SUV not available: " + chosen->suv->reason);
+    for (float& v : image.voxels) v = float(double(v) * chosen->suv->factor);
+  }
+  writeNifti(image, *output);
+  for (const auto& v : listing.volumes)
+    for (const auto& w : v.warnings) std::fprintf(stderr, "warning: %s: %s\n", v.source.c_str(), w.c_str());
+  return 0;
+}
+
+} // namespace tv::cli

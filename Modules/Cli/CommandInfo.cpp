@@ -1,0 +1,78 @@
+// tumorvis info PATH [--json]: every series found, with geometry, pixel type, value range
+// and warnings.
+#include "Arguments.h"
+#include "Commands.h"
+#include "TerminalProgress.h"
+
+#include "IO/VolumeSource.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+namespace tv::cli {
+
+namespace {
+
+nlohmann::json vec3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+
+nlohmann::json describeJson(const VolumeDescription& v, const ValueRange& range) {
+  nlohmann::json direction = nlohmann::json::array();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) direction.push_back(v.geometry.direction[c][r]); // row-major, columns = axes
+  nlohmann::json j = {{"uid", v.uid},
+                      {"modality", v.modality},
+                      {"description", v.description},
+                      {"source", v.source},
+                      {"dimensions", {v.geometry.size[0], v.geometry.size[1], v.geometry.size[2]}},
+                      {"spacing", vec3(v.geometry.spacing)},
+                      {"origin", vec3(v.geometry.origin)},
+                      {"direction", direction},
+                      {"pixel_type", v.pixelType},
+                      {"value_range", {range.min, range.max}},
+                      {"warnings", v.warnings}};
+  if (v.suv) j["suv"] = {{"available", v.suv->available}, {"factor", v.suv->factor}, {"units", v.suv->units}, {"reason", v.suv->reason}};
+  return j;
+}
+
+void printText(const VolumeDescription& v, const ValueRange& range) {
+  const Geometry& g = v.geometry;
+  std::printf("Series %s\n", v.uid.c_str());
+  std::printf("  modality     %s\n  description  %s\n  source       %s\n", v.modality.c_str(), v.description.c_str(),
+              v.source.c_str());
+  std::printf("  dimensions   %zu x %zu x %zu\n", g.size[0], g.size[1], g.size[2]);
+  std::printf("  spacing      %.6g %.6g %.6g mm\n", g.spacing.x, g.spacing.y, g.spacing.z);
+  std::printf("  origin       %.6g %.6g %.6g mm (LPS)\n", g.origin.x, g.origin.y, g.origin.z);
+  for (int c = 0; c < 3; ++c)
+    std::printf("  axis %c       %.6f %.6f %.6f\n", "ijk"[c], g.direction[c].x, g.direction[c].y, g.direction[c].z);
+  std::printf("  pixel type   %s\n  value range  %g .. %g\n", v.pixelType.c_str(), range.min, range.max);
+  if (v.suv) std::printf("  SUV          %s (%s)\n", v.suv->available ? "available" : "not available", v.suv->reason.c_str());
+  for (const auto& w : v.warnings) std::printf("  warning: %s\n", w.c_str());
+}
+
+} // namespace
+
+int runInfo(int argc, char** argv) {
+  Arguments args(argc, argv, 2, {}, {"--json"});
+  if (args.positional().size() != 1) throw UsageError{"info takes one PATH (a file or a folder)"};
+  TerminalProgress progress;
+  const VolumeListing listing = describeVolumes(args.positional()[0], progress);
+  nlohmann::json out;
+  out["series"] = nlohmann::json::array();
+  for (const VolumeDescription& v : listing.volumes) {
+    const ImageF image = loadVolume(listing, v.uid, progress);
+    const ValueRange range = valueRange(image);
+    if (args.flag("--json")) out["series"].push_back(describeJson(v, range));
+    else printText(v, range);
+  }
+  if (args.flag("--json")) {
+    out["skipped"] = listing.skipped;
+    std::cout << out.dump(2) << std::endl;
+  } else {
+    for (const auto& s : listing.skipped) std::printf("skipped %s\n", s.c_str());
+  }
+  return 0;
+}
+
+} // namespace tv::cli

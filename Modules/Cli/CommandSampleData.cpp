@@ -1,0 +1,23 @@
+// tumorvis sample-data OUTDIR [--t1 CH2.nii.gz]
+#include "Arguments.h"
+#include "Commands.h"
+#include "TerminalProgress.h"
+
+#include "SampleStudyGenerator.h"
+
+#include <cstdio>
+
+namespace tv::cli {
+
+int runSampleData(int argc, char** argv) {
+  Arguments args(argc, argv, 2, {"--t1"}, {});
+  if (args.positional().size() != 1) throw UsageError{"sample-data takes one OUTDIR"};
+  sample::SampleStudyOptions options;
+  options.t1Path = args.value("--t1").value_or(TUMORVIS_CH2_PATH);
+  TerminalProgress progress;
+  sample::generateSampleStudy(args.positional()[0], options, progress);
+  std::printf("sample study written to %s\n", args.positional()[0].c_str());
+  return 0;
+}
+
+} // namespace tv::cli

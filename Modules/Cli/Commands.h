@@ -1,0 +1,8 @@
+#pragma once
+/// One function per subcommand; each returns the process exit code and throws
+/// tv::InputError / UsageError for bad input (exit 2).
+namespace tv::cli {
+int runInfo(int argc, char** argv);
+int runConvert(int argc, char** argv);
+int runSampleData(int argc, char** argv);
+} // namespace tv::cli

@@ -1,0 +1,70 @@
+// tumorvis: the command-line face of Tumorvis. One subcommand per file (Command*.cpp).
+#include "Arguments.h"
+#include "Commands.h"
+
+#include "Core/Error.h"
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+namespace {
+
+const char* kUsage =
+    "usage: tumorvis COMMAND [ARGS]\n"
+    "\n"
+    "Compare brain-tumor segmentations of T1, T2 and PET at two time points.\n"
+    "\n"
+    "commands:\n"
+    "  info PATH [--json]                         series in a DICOM file/folder or NIfTI file:\n"
+    "                                             modality, geometry (LPS), pixel type, range, warnings\n"
+    "  convert PATH [--series UID] [--suv] -o OUT.nii.gz\n"
+    "                                             one series to NIfTI (--suv: PET in SUVbw)\n"
+    "  sample-data OUTDIR [--t1 CH2.nii.gz]       write the two-time-point sample study\n"
+    "\n"
+    "options:\n"
+    "  --help, -h      this text\n"
+    "  --version       the version\n"
+    "\n"
+    "exit status: 0 success, 2 bad input or usage, 1 internal error, 130 cancelled\n";
+
+} // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::printf("tumorvis %s\n", TUMORVIS_VERSION);
+    return 0;
+  }
+  const std::string command = argv[1];
+  for (int i = 2; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  try {
+    if (command == "info") return tv::cli::runInfo(argc, argv);
+    if (command == "convert") return tv::cli::runConvert(argc, argv);
+    if (command == "sample-data") return tv::cli::runSampleData(argc, argv);
+    throw tv::cli::UsageError{"unknown command '" + command + "'"};
+  } catch (const tv::cli::UsageError& e) {
+    std::fprintf(stderr, "tumorvis: %s (see tumorvis --help)\n", e.message.c_str());
+    return 2;
+  } catch (const tv::InputError& e) {
+    std::fprintf(stderr, "tumorvis: error: %s\n", e.what());
+    return 2;
+  } catch (const tv::Cancelled&) {
+    std::fprintf(stderr, "\ntumorvis: cancelled; no output written\n");
+    return 130;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "tumorvis: error: out of memory\n");
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tumorvis: internal error: %s\n", e.what());
+    return 1;
+  }
+}

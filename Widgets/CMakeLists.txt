@@ -1,0 +1,1 @@
+# tv_widgets (Qt5 + VTK views) arrives with the workstation issue.

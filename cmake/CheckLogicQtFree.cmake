@@ -1,0 +1,12 @@
+# Fails when a file under LOGIC_DIR includes a Qt header (#include <Q...> or "Q...").
+file(GLOB_RECURSE logic_files "${LOGIC_DIR}/*.h" "${LOGIC_DIR}/*.hpp" "${LOGIC_DIR}/*.cpp" "${LOGIC_DIR}/*.cxx")
+set(offenders "")
+foreach(f IN LISTS logic_files)
+  file(STRINGS "${f}" hits REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]Q[A-Za-z]")
+  if(hits)
+    list(APPEND offenders "${f}")
+  endif()
+endforeach()
+if(offenders)
+  message(FATAL_ERROR "Logic/ must not include Qt headers; found in: ${offenders}")
+endif()
