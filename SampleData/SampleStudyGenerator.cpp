@@ -173,7 +173,7 @@ void generateSampleStudy(const std::string& outputFolder, const SampleStudyOptio
       progress.step((tp * 3 + s) / 7.0, "generating " + t.name + " " + series.name);
       SeriesContent content = makeSeries(t1, design, tp, s, 1000 + std::uint64_t(tp * 10 + s));
       const DicomWriteOptions o = writeOptions(design, tp, s);
-      writeDicomSeries(content.image, (root / relative(tp, series.name)).string(), o);
+      writeDicomSeries(content.image, (root / relative(tp, series.name)).string(), o, progress);
       const std::string maskFile = "masks/" + t.name + "_" + series.name + ".nii.gz";
       writeNifti(content.mask, (root / maskFile).string());
       masks[std::size_t(tp)][std::size_t(s)] = std::move(content.mask);

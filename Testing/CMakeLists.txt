@@ -1,1 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_library(tv_test_fixtures STATIC Fixtures/TestFixtures.cpp)
+target_include_directories(tv_test_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tv_test_fixtures PUBLIC tv_logic GTest::gtest GTest::gtest_main)
+
+# Tests are Release builds with assertions on.
+function(tv_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE tv_test_fixtures ${ARG_LIBS})
+  target_compile_options(${name} PRIVATE -UNDEBUG)
+  target_compile_definitions(${name} PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+tv_add_test(tv_core_tests SOURCES Unit/Core/CoreTest.cpp)
+tv_add_test(tv_io_tests SOURCES Unit/IO/DicomLoadingTest.cpp Unit/IO/BadInputTest.cpp Unit/IO/NiftiTest.cpp
+  Unit/IO/PetSuvTest.cpp)
+tv_add_test(tv_sampledata_tests SOURCES Unit/SampleData/SampleStudyTest.cpp LIBS tv_sampledata)
+tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp)
+target_compile_definitions(tv_cli_tests PRIVATE TUMORVIS_EXECUTABLE="$<TARGET_FILE:tumorvis>")
+add_dependencies(tv_cli_tests tumorvis)
+
+# CI fails if a Logic file includes Qt (also checked at build time by tv_check_logic_qt_free).
+add_test(NAME Logic_includes_no_Qt_header
+  COMMAND ${CMAKE_COMMAND} -DLOGIC_DIR=${CMAKE_SOURCE_DIR}/Logic -P ${CMAKE_SOURCE_DIR}/cmake/CheckLogicQtFree.cmake)
+
+if(TUMORVIS_BUILD_BENCHMARKS)
+  add_subdirectory(Benchmarks)
+endif()

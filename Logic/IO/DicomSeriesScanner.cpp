@@ -321,6 +321,7 @@ DicomScanResult scanDicom(const std::string& path, ProgressReporter& progress) {
 
   DicomScanResult result;
   std::map<std::string, std::vector<FileHeader>> groups;
+  std::vector<std::string> encounterOrder; // parts are numbered in the order files were met
   for (std::size_t i = 0; i < files.size(); ++i) {
     if (i % 16 == 0) progress.step(double(i) / double(files.size()), "scanning DICOM headers");
     FileHeader header;
@@ -330,7 +331,9 @@ DicomScanResult scanDicom(const std::string& path, ProgressReporter& progress) {
       result.skipped.push_back(files[i] + ": " + reason);
       continue;
     }
-    groups[groupKey(header)].push_back(std::move(header));
+    const std::string key = groupKey(header);
+    if (!groups.count(key)) encounterOrder.push_back(key);
+    groups[key].push_back(std::move(header));
   }
   if (groups.empty())
     throw InputError(path, "no DICOM image among " + std::to_string(files.size()) + " files (first: " +
@@ -340,7 +343,8 @@ DicomScanResult scanDicom(const std::string& path, ProgressReporter& progress) {
   for (const auto& [key, headers] : groups) partsPerUid[headers.front().common.seriesInstanceUid]++;
   std::map<std::string, int> partIndex;
 
-  for (auto& [key, headers] : groups) {
+  for (const std::string& key : encounterOrder) {
+    std::vector<FileHeader>& headers = groups[key];
     DicomSeries series = headers.front().common;
     series.slices.clear();
     const FileHeader& first = headers.front();

@@ -39,7 +39,7 @@ void readFile(const std::string& path, const std::vector<std::pair<std::size_t, 
               const DicomSeries& s, ImageF& volume) {
   DcmFileFormat file;
   OFCondition status = file.loadFile(path.c_str());
-  if (status.bad()) throw InputError(path, std::string("cannot read DICOM file (") + status.text() + ")");
+  if (status.bad()) throw InputError(path, std::string("truncated or corrupt DICOM file (") + status.text() + ")");
   DcmDataset* ds = file.getDataset();
   const E_TransferSyntax xfer = ds->getOriginalXfer();
   if (DcmXfer(xfer).isEncapsulated()) {

@@ -1,0 +1,107 @@
+// The tumorvis command as a user runs it: exit codes, one-line errors, JSON on stdout.
+#include "Fixtures/TestFixtures.h"
+
+#include "IO/NiftiIO.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+using namespace tv;
+
+namespace {
+
+const std::string kTumorvis = TUMORVIS_EXECUTABLE;
+
+class Cli : public ::testing::Test {
+protected:
+  static void SetUpTestSuite() {
+    folder_ = new test::TempFolder();
+    const auto r = test::runCommand(kTumorvis + " sample-data " + *folder_ / "study");
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  static void TearDownTestSuite() {
+    delete folder_;
+    folder_ = nullptr;
+  }
+  static std::string study() { return *folder_ / "study"; }
+  static test::TempFolder* folder_;
+};
+test::TempFolder* Cli::folder_ = nullptr;
+
+} // namespace
+
+TEST(CliErrors, Info_on_a_text_file_exits_2_with_one_line) {
+  test::TempFolder folder;
+  std::ofstream(folder / "notes.txt") << "not an image\nat all\n";
+  const auto r = test::runCommand(kTumorvis + " info " + folder / "notes.txt");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(test::lineCount(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find(folder / "notes.txt"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(CliErrors, Unknown_commands_and_options_exit_2_and_help_and_version_exit_0) {
+  EXPECT_EQ(test::runCommand(kTumorvis + " frobnicate").status, 2);
+  EXPECT_EQ(test::runCommand(kTumorvis + " info --bogus x").status, 2);
+  EXPECT_EQ(test::runCommand(kTumorvis).status, 2);
+  const auto help = test::runCommand(kTumorvis + " --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("sample-data"), std::string::npos);
+  const auto version = test::runCommand(kTumorvis + " --version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_EQ(version.out.rfind("tumorvis ", 0), 0u);
+}
+
+TEST_F(Cli, Info_json_describes_the_PET_series_with_LPS_geometry_and_SUV) {
+  const auto r = test::runCommand(kTumorvis + " info " + study() + "/tp1/PET --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["series"].size(), 1u);
+  const auto& s = j["series"][0];
+  EXPECT_EQ(s["modality"], "PT");
+  EXPECT_EQ(s["dimensions"], nlohmann::json({91, 109, 91}));
+  EXPECT_EQ(s["spacing"], nlohmann::json({2.0, 2.0, 2.0}));
+  ASSERT_EQ(s["direction"].size(), 9u);
+  EXPECT_NEAR(s["direction"][0].get<double>(), -1.0, 1e-9); // LPS: i runs toward the patient's right
+  EXPECT_TRUE(s["warnings"].empty());
+  EXPECT_TRUE(s["suv"]["available"].get<bool>());
+  EXPECT_GT(s["value_range"][1].get<double>(), s["value_range"][0].get<double>());
+}
+
+TEST_F(Cli, Info_on_a_time_point_folder_lists_its_three_series) {
+  const auto r = test::runCommand(kTumorvis + " info " + study() + "/tp2 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["series"].size(), 3u);
+}
+
+TEST_F(Cli, Convert_writes_the_T1_series_as_NIfTI_equal_to_ch2) {
+  test::TempFolder out;
+  const auto r = test::runCommand(kTumorvis + " convert " + study() + "/tp1/T1 -o " + out / "t1.nii.gz");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const ImageF written = readNiftiFloat(out / "t1.nii.gz");
+  const ImageF ch2 = readNiftiFloat(TUMORVIS_CH2_PATH);
+  EXPECT_TRUE(written.geometry.sameGrid(ch2.geometry, 1e-4));
+  EXPECT_EQ(written.voxels, ch2.voxels);
+}
+
+TEST_F(Cli, Convert_with_suv_scales_PET_by_the_SUV_factor) {
+  test::TempFolder out;
+  ASSERT_EQ(test::runCommand(kTumorvis + " convert " + study() + "/tp1/PET -o " + out / "bq.nii").status, 0);
+  ASSERT_EQ(test::runCommand(kTumorvis + " convert " + study() + "/tp1/PET --suv -o " + out / "suv.nii").status, 0);
+  const ImageF bq = readNiftiFloat(out / "bq.nii"), suv = readNiftiFloat(out / "suv.nii");
+  const double factor = 75000.0 / (185e6 * std::pow(2.0, -1800.0 / 6586.2));
+  for (std::size_t n = 0; n < bq.voxels.size(); n += 997) EXPECT_NEAR(suv.voxels[n], bq.voxels[n] * factor, 1e-4);
+  const auto mr = test::runCommand(kTumorvis + " convert " + study() + "/tp1/T1 --suv -o " + out / "x.nii");
+  EXPECT_EQ(mr.status, 2);
+  EXPECT_FALSE(fs::exists(out / "x.nii"));
+}
+
+TEST_F(Cli, Convert_into_a_missing_folder_exits_2_and_writes_nothing) {
+  const auto r = test::runCommand(kTumorvis + " convert " + study() + "/tp1/T1 -o /nonexistent/out.nii.gz");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(test::lineCount(r.err), 1u) << r.err;
+}
