@@ -4,6 +4,7 @@
 #include "Core/Image.h"
 
 #include <itkImage.h>
+#include <itkImportImageFilter.h>
 
 #include <algorithm>
 
@@ -29,6 +30,32 @@ typename itk::Image<T, 3>::Pointer toItk(const Image<T>& image) {
   out->SetDirection(direction);
   out->Allocate();
   std::copy(image.voxels.begin(), image.voxels.end(), out->GetBufferPointer());
+  return out;
+}
+
+/// An itk::Image that borrows `voxels` (no copy): valid while `voxels` lives unchanged.
+template <typename T>
+typename itk::Image<T, 3>::Pointer viewAsItk(const Geometry& g, const T* voxels) {
+  using Import = itk::ImportImageFilter<T, 3>;
+  auto import = Import::New();
+  typename Import::RegionType region;
+  typename Import::SpacingType spacing;
+  typename Import::OriginType origin;
+  typename Import::DirectionType direction;
+  for (unsigned a = 0; a < 3; ++a) {
+    region.SetSize(a, g.size[a]);
+    spacing[a] = g.spacing[a];
+    origin[a] = g.origin[a];
+    for (unsigned b = 0; b < 3; ++b) direction(a, b) = g.direction[b][a];
+  }
+  import->SetRegion(region);
+  import->SetSpacing(spacing);
+  import->SetOrigin(origin);
+  import->SetDirection(direction);
+  import->SetImportPointer(const_cast<T*>(voxels), g.voxelCount(), false);
+  import->Update();
+  typename itk::Image<T, 3>::Pointer out = import->GetOutput();
+  out->DisconnectPipeline();
   return out;
 }
 

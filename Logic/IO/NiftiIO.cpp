@@ -9,6 +9,8 @@
 #include <itkImageFileWriter.h>
 #include <itkNiftiImageIO.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 namespace tv {
@@ -63,12 +65,12 @@ Image<T> readAs(const std::string& path) {
 }
 
 template <typename T>
-void writeAs(const Image<T>& image, const std::string& path) {
+void writeAs(const Geometry& geometry, const T* voxels, const std::string& path) {
   if (!isNiftiPath(path)) throw InputError(path, "output must end in .nii or .nii.gz");
   PendingFile pending(path);
   auto writer = itk::ImageFileWriter<itk::Image<T, 3>>::New();
   writer->SetImageIO(itk::NiftiImageIO::New());
-  writer->SetInput(toItk(image));
+  writer->SetInput(viewAsItk(geometry, voxels));
   writer->SetFileName(pending.temporaryPath());
   writer->SetUseCompression(path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0);
   try {
@@ -98,7 +100,19 @@ Geometry readNiftiGeometry(const std::string& path, std::string* pixelType) {
 
 ImageF readNiftiFloat(const std::string& path) { return readAs<float>(path); }
 ImageU8 readNiftiMask(const std::string& path) { return readAs<std::uint8_t>(path); }
-void writeNifti(const ImageF& image, const std::string& path) { writeAs(image, path); }
-void writeNifti(const ImageU8& image, const std::string& path) { writeAs(image, path); }
+void writeNifti(const ImageF& image, const std::string& path, const NiftiWriteOptions& options) {
+  if (options.compactIntegers) {
+    const bool integral = std::all_of(image.voxels.begin(), image.voxels.end(), [](float v) {
+      return v >= -32768.0f && v <= 32767.0f && v == std::floor(v);
+    });
+    if (integral) {
+      const std::vector<std::int16_t> compact(image.voxels.begin(), image.voxels.end());
+      writeAs(image.geometry, compact.data(), path);
+      return;
+    }
+  }
+  writeAs(image.geometry, image.voxels.data(), path);
+}
+void writeNifti(const ImageU8& image, const std::string& path) { writeAs(image.geometry, image.voxels.data(), path); }
 
 } // namespace tv

@@ -15,8 +15,14 @@ ImageF readNiftiFloat(const std::string& path);
 /// Mask voxels as stored (cast to uint8); use for label and mask images.
 ImageU8 readNiftiMask(const std::string& path);
 
+struct NiftiWriteOptions {
+  /// Store as int16 when every voxel is an integer in its range (lossless, half the size,
+  /// the stored type of most MR and CT series); otherwise float.
+  bool compactIntegers = false;
+};
+
 /// Writes atomically: a partial file is never left at `path`.
-void writeNifti(const ImageF& image, const std::string& path);
+void writeNifti(const ImageF& image, const std::string& path, const NiftiWriteOptions& options = {});
 void writeNifti(const ImageU8& image, const std::string& path);
 
 } // namespace tv

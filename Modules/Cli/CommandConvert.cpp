@@ -29,7 +29,9 @@ int runConvert(int argc, char** argv) {
     if (!chosen->suv->available) throw InputError(chosen->source, "--suv: SUV not available: " + chosen->suv->reason);
     for (float& v : image.voxels) v = float(double(v) * chosen->suv->factor);
   }
-  writeNifti(image, *output);
+  NiftiWriteOptions options;
+  options.compactIntegers = !args.flag("--suv"); // SUV values are fractional: keep float
+  writeNifti(image, *output, options);
   for (const auto& v : listing.volumes)
     for (const auto& w : v.warnings) std::fprintf(stderr, "warning: %s: %s\n", v.source.c_str(), w.c_str());
   return 0;

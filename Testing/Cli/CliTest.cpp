@@ -82,6 +82,9 @@ TEST_F(Cli, Convert_writes_the_T1_series_as_NIfTI_equal_to_ch2) {
   test::TempFolder out;
   const auto r = test::runCommand(kTumorvis + " convert " + study() + "/tp1/T1 -o " + out / "t1.nii.gz");
   ASSERT_EQ(r.status, 0) << r.err;
+  std::string storedType;
+  readNiftiGeometry(out / "t1.nii.gz", &storedType);
+  EXPECT_EQ(storedType, "short"); // integer MR values stay int16, losslessly
   const ImageF written = readNiftiFloat(out / "t1.nii.gz");
   const ImageF ch2 = readNiftiFloat(TUMORVIS_CH2_PATH);
   EXPECT_TRUE(written.geometry.sameGrid(ch2.geometry, 1e-4));

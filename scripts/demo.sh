@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Command 1 of the README: install, build, and run the main job on the sample study.
+# Until the workstation exists this is what the CLI can do with the study: generate it,
+# describe every series, and convert the baseline series to NIfTI under out/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+bash scripts/build.sh
+tumorvis=build/Modules/Cli/tumorvis
+mkdir -p out
+"$tumorvis" sample-data out/sample-study
+for tp in tp1 tp2; do "$tumorvis" info "out/sample-study/$tp"; done
+for s in T1 T2 PET; do "$tumorvis" convert "out/sample-study/tp1/$s" -o "out/tp1_$s.nii.gz"; done
+"$tumorvis" convert out/sample-study/tp1/PET --suv -o out/tp1_PET_suv.nii.gz
+echo "demo: sample study in out/sample-study, NIfTI conversions in out/"
