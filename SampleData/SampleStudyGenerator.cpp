@@ -33,7 +33,7 @@ const char* kStudyManifest = "study.json";
 ImageF gaussianSmooth(const ImageF& image, double sigmaMm) {
   using ItkImage = itk::Image<float, 3>;
   auto filter = itk::SmoothingRecursiveGaussianImageFilter<ItkImage, ItkImage>::New();
-  filter->SetInput(toItk(image));
+  filter->SetInput(viewAsItk(image.geometry, image.voxels.data()));
   filter->SetSigma(sigmaMm);
   filter->Update();
   return fromItk<float>(filter->GetOutput());

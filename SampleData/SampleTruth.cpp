@@ -53,7 +53,7 @@ int countComponents(const ImageU8& mask) {
   using In = itk::Image<std::uint8_t, 3>;
   using Out = itk::Image<std::uint32_t, 3>;
   auto filter = itk::ConnectedComponentImageFilter<In, Out>::New();
-  filter->SetInput(toItk(mask));
+  filter->SetInput(viewAsItk(mask.geometry, mask.voxels.data()));
   filter->SetFullyConnected(true); // 26-connectivity
   filter->Update();
   return int(filter->GetObjectCount());

@@ -10,24 +10,33 @@
 
 namespace tv {
 
+/// Geometry in ITK's types (ITK's direction(row, column) = component row of axis column).
+struct ItkGeometry {
+  itk::Size<3> size;
+  itk::Vector<double, 3> spacing;
+  itk::Point<double, 3> origin;
+  itk::Matrix<double, 3, 3> direction;
+};
+
+inline ItkGeometry toItkGeometry(const Geometry& g) {
+  ItkGeometry out;
+  for (unsigned a = 0; a < 3; ++a) {
+    out.size[a] = g.size[a];
+    out.spacing[a] = g.spacing[a];
+    out.origin[a] = g.origin[a];
+    for (unsigned b = 0; b < 3; ++b) out.direction(a, b) = g.direction[b][a];
+  }
+  return out;
+}
+
 template <typename T>
 typename itk::Image<T, 3>::Pointer toItk(const Image<T>& image) {
-  using ItkImage = itk::Image<T, 3>;
-  auto out = ItkImage::New();
-  typename ItkImage::RegionType region;
-  typename ItkImage::SpacingType spacing;
-  typename ItkImage::PointType origin;
-  typename ItkImage::DirectionType direction;
-  for (unsigned a = 0; a < 3; ++a) {
-    region.SetSize(a, image.geometry.size[a]);
-    spacing[a] = image.geometry.spacing[a];
-    origin[a] = image.geometry.origin[a];
-    for (unsigned b = 0; b < 3; ++b) direction(a, b) = image.geometry.direction[b][a];
-  }
-  out->SetRegions(region);
-  out->SetSpacing(spacing);
-  out->SetOrigin(origin);
-  out->SetDirection(direction);
+  const ItkGeometry g = toItkGeometry(image.geometry);
+  auto out = itk::Image<T, 3>::New();
+  out->SetRegions(typename itk::Image<T, 3>::RegionType(g.size));
+  out->SetSpacing(g.spacing);
+  out->SetOrigin(g.origin);
+  out->SetDirection(g.direction);
   out->Allocate();
   std::copy(image.voxels.begin(), image.voxels.end(), out->GetBufferPointer());
   return out;
@@ -35,24 +44,14 @@ typename itk::Image<T, 3>::Pointer toItk(const Image<T>& image) {
 
 /// An itk::Image that borrows `voxels` (no copy): valid while `voxels` lives unchanged.
 template <typename T>
-typename itk::Image<T, 3>::Pointer viewAsItk(const Geometry& g, const T* voxels) {
-  using Import = itk::ImportImageFilter<T, 3>;
-  auto import = Import::New();
-  typename Import::RegionType region;
-  typename Import::SpacingType spacing;
-  typename Import::OriginType origin;
-  typename Import::DirectionType direction;
-  for (unsigned a = 0; a < 3; ++a) {
-    region.SetSize(a, g.size[a]);
-    spacing[a] = g.spacing[a];
-    origin[a] = g.origin[a];
-    for (unsigned b = 0; b < 3; ++b) direction(a, b) = g.direction[b][a];
-  }
-  import->SetRegion(region);
-  import->SetSpacing(spacing);
-  import->SetOrigin(origin);
-  import->SetDirection(direction);
-  import->SetImportPointer(const_cast<T*>(voxels), g.voxelCount(), false);
+typename itk::Image<T, 3>::Pointer viewAsItk(const Geometry& geometry, const T* voxels) {
+  const ItkGeometry g = toItkGeometry(geometry);
+  auto import = itk::ImportImageFilter<T, 3>::New();
+  import->SetRegion(typename itk::ImportImageFilter<T, 3>::RegionType(g.size));
+  import->SetSpacing(g.spacing);
+  import->SetOrigin(g.origin);
+  import->SetDirection(g.direction);
+  import->SetImportPointer(const_cast<T*>(voxels), geometry.voxelCount(), false);
   import->Update();
   typename itk::Image<T, 3>::Pointer out = import->GetOutput();
   out->DisconnectPipeline();

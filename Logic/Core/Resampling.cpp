@@ -30,24 +30,15 @@ Image<T> resample(const Image<T>& input, const Geometry& grid, const RigidTransf
   checkAllocation("resampling output", grid.size, sizeof(T));
   using ItkImage = itk::Image<T, 3>;
   auto filter = itk::ResampleImageFilter<ItkImage, ItkImage>::New();
-  filter->SetInput(toItk(input));
+  filter->SetInput(viewAsItk(input.geometry, input.voxels.data()));
   filter->SetTransform(toItkTransform(outputToInput));
   filter->SetInterpolator(Interpolator::New());
   filter->SetDefaultPixelValue(outside);
-  typename ItkImage::SizeType size;
-  typename ItkImage::SpacingType spacing;
-  typename ItkImage::PointType origin;
-  typename ItkImage::DirectionType direction;
-  for (unsigned a = 0; a < 3; ++a) {
-    size[a] = grid.size[a];
-    spacing[a] = grid.spacing[a];
-    origin[a] = grid.origin[a];
-    for (unsigned b = 0; b < 3; ++b) direction(a, b) = grid.direction[b][a];
-  }
-  filter->SetSize(size);
-  filter->SetOutputSpacing(spacing);
-  filter->SetOutputOrigin(origin);
-  filter->SetOutputDirection(direction);
+  const ItkGeometry g = toItkGeometry(grid);
+  filter->SetSize(g.size);
+  filter->SetOutputSpacing(g.spacing);
+  filter->SetOutputOrigin(g.origin);
+  filter->SetOutputDirection(g.direction);
   filter->Update();
   return fromItk<T>(filter->GetOutput());
 }
