@@ -30,7 +30,8 @@ add_custom_target(tv_check_logic_qt_free ALL
 
 find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONIFTI ITKIOTransformBase
   ITKIOTransformInsightLegacy ITKImageGrid ITKImageFunction ITKTransform ITKConnectedComponents
-  ITKSmoothing ITKImageFilterBase ITKIOTransformHDF5)
+  ITKSmoothing ITKImageFilterBase ITKIOTransformHDF5 ITKRegistrationMethodsv4 ITKOptimizersv4
+  ITKMetricsv4 ITKSpatialObjects ITKLabelMap)
 find_package(DCMTK REQUIRED CONFIG)
 find_package(glm REQUIRED CONFIG)
 find_package(TBB REQUIRED CONFIG)
@@ -38,6 +39,8 @@ find_package(nlohmann_json 3 REQUIRED CONFIG)
 
 set(TUMORVIS_CH2_PATH "/usr/share/mricron/templates/ch2.nii.gz" CACHE FILEPATH
   "Colin27 T1 brain shipped by Debian's mricron-data (source of the sample study)")
+set(TUMORVIS_CH2BET_PATH "/usr/share/mricron/templates/ch2bet.nii.gz" CACHE FILEPATH
+  "Brain-extracted Colin27 (brain voxels for registration errors)")
 
 add_subdirectory(Logic)
 add_subdirectory(SampleData)

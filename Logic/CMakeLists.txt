@@ -13,7 +13,10 @@ add_library(tv_logic STATIC
   IO/DicomVolumeReader.cpp
   IO/NiftiIO.cpp
   IO/PetSuv.cpp
+  IO/StudyManifest.cpp
   IO/VolumeSource.cpp
+  Registration/RigidRegistration.cpp
+  Bench/RegistrationBench.cpp
 )
 target_include_directories(tv_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tv_logic SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})

@@ -9,4 +9,5 @@ add_library(tv_sampledata STATIC
 )
 target_include_directories(tv_sampledata PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tv_sampledata PUBLIC tv_logic)
-target_compile_definitions(tv_sampledata PUBLIC TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")
+target_compile_definitions(tv_sampledata PUBLIC TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}"
+  TUMORVIS_CH2BET_PATH="${TUMORVIS_CH2BET_PATH}")

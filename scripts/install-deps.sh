@@ -12,7 +12,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth                               # GUI and GL tests under Xvfb + Mesa
   mricron-data                             # the Colin27 T1 the sample study is built from
-  dcm2niix time                            # the loader benchmark's peer, and /usr/bin/time
+  libqhull-dev                             # convex hulls for minimum-volume ellipsoids
+  dcm2niix elastix time bc                 # benchmark peers (loader, registration), timing
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -5,6 +5,8 @@ add_executable(tumorvis
   CommandInfo.cpp
   CommandConvert.cpp
   CommandSampleData.cpp
+  CommandRegister.cpp
+  CommandBench.cpp
 )
 target_link_libraries(tumorvis PRIVATE tv_logic tv_sampledata)
 target_compile_definitions(tumorvis PRIVATE TUMORVIS_VERSION="${PROJECT_VERSION}")

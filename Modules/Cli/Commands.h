@@ -5,4 +5,6 @@ namespace tv::cli {
 int runInfo(int argc, char** argv);
 int runConvert(int argc, char** argv);
 int runSampleData(int argc, char** argv);
+int runRegister(int argc, char** argv);
+int runBench(int argc, char** argv);
 } // namespace tv::cli

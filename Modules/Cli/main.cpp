@@ -22,6 +22,10 @@ const char* kUsage =
     "  convert PATH [--series UID] [--suv] -o OUT.nii.gz\n"
     "                                             one series to NIfTI (--suv: PET in SUVbw)\n"
     "  sample-data OUTDIR [--t1 CH2.nii.gz]       write the two-time-point sample study\n"
+    "  register --fixed F --moving M -o T.tfm [--resampled OUT.nii.gz] [--samples N] [--json]\n"
+    "                                             rigid Mattes-MI registration; T maps fixed to moving points\n"
+    "  bench registration --study DIR [--elastix] [--json]\n"
+    "                                             TRE and time of every series against truth.json\n"
     "\n"
     "options:\n"
     "  --help, -h      this text\n"
@@ -50,6 +54,8 @@ int main(int argc, char** argv) {
     if (command == "info") return tv::cli::runInfo(argc, argv);
     if (command == "convert") return tv::cli::runConvert(argc, argv);
     if (command == "sample-data") return tv::cli::runSampleData(argc, argv);
+    if (command == "register") return tv::cli::runRegister(argc, argv);
+    if (command == "bench") return tv::cli::runBench(argc, argv);
     throw tv::cli::UsageError{"unknown command '" + command + "'"};
   } catch (const tv::cli::UsageError& e) {
     std::fprintf(stderr, "tumorvis: %s (see tumorvis --help)\n", e.message.c_str());

@@ -1,0 +1,36 @@
+#pragma once
+/// A study folder as `tumorvis sample-data` writes it (study.json): two time points, each
+/// with T1, T2 and PET series folders and their tumor masks; the reference is the T1 of
+/// the first time point.
+#include <array>
+#include <string>
+
+namespace tv {
+
+enum SeriesKind { SeriesT1 = 0, SeriesT2 = 1, SeriesPet = 2 };
+inline const char* seriesKindName(int kind) { return kind == SeriesT1 ? "T1" : kind == SeriesT2 ? "T2" : "PET"; }
+
+struct StudySeriesEntry {
+  std::string folder;   ///< absolute path of the DICOM series folder
+  std::string uid;
+  std::string modality;
+  std::string description;
+  std::string mask;     ///< absolute path of the mask NIfTI, empty if none
+};
+
+struct StudyTimePoint {
+  std::string name;
+  std::string date;
+  std::array<StudySeriesEntry, 3> series; ///< by SeriesKind
+};
+
+struct StudyManifest {
+  std::string root;
+  std::string patientName, patientId;
+  std::array<StudyTimePoint, 2> timePoints;
+};
+
+/// Throws InputError naming study.json and the missing or malformed field.
+StudyManifest readStudyManifest(const std::string& folder);
+
+} // namespace tv

@@ -1,0 +1,138 @@
+// tumorvis bench registration --study DIR [--elastix] [--json]
+//   every series of a sample study registered to the baseline T1; TRE against truth.json
+//   over brain voxels (brain-extracted Colin27), time; with --elastix the same pairs with
+//   elastix (standard rigid Mattes-MI parameter file), side by side.
+#include "Arguments.h"
+#include "Commands.h"
+#include "TerminalProgress.h"
+
+#include "Bench/RegistrationBench.h"
+#include "Core/Error.h"
+#include "IO/NiftiIO.h"
+#include "IO/StudyManifest.h"
+#include "IO/VolumeSource.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace fs = std::filesystem;
+
+namespace tv::cli {
+
+namespace {
+
+const char* kElastixRigidParameters = R"((FixedInternalImagePixelType "float")
+(MovingInternalImagePixelType "float")
+(Registration "MultiResolutionRegistration")
+(Interpolator "BSplineInterpolator")
+(ResampleInterpolator "FinalBSplineInterpolator")
+(Resampler "DefaultResampler")
+(FixedImagePyramid "FixedSmoothingImagePyramid")
+(MovingImagePyramid "MovingSmoothingImagePyramid")
+(Optimizer "AdaptiveStochasticGradientDescent")
+(Transform "EulerTransform")
+(Metric "AdvancedMattesMutualInformation")
+(AutomaticScalesEstimation "true")
+(AutomaticTransformInitialization "true")
+(AutomaticTransformInitializationMethod "GeometricalCenter")
+(HowToCombineTransforms "Compose")
+(NumberOfHistogramBins 32)
+(NumberOfResolutions 4)
+(MaximumNumberOfIterations 250)
+(NumberOfSpatialSamples 2048)
+(NewSamplesEveryIteration "true")
+(ImageSampler "RandomCoordinate")
+(BSplineInterpolationOrder 1)
+(FinalBSplineInterpolationOrder 3)
+(DefaultPixelValue 0)
+(WriteResultImage "false")
+(ResultImagePixelType "float")
+(ResultImageFormat "nii")
+)";
+
+bench::RegistrationRow runElastix(const bench::RegistrationCase& c, const std::string& referenceNifti,
+                                  const std::vector<glm::dvec3>& brain, const fs::path& work) {
+  const fs::path moving = work / (c.timePoint + "_" + c.series + ".nii");
+  writeNifti(loadVolume(describeVolumes(c.movingFolder), ""), moving.string());
+  const fs::path out = work / (c.timePoint + "_" + c.series + "_elastix");
+  fs::create_directories(out);
+  const std::string command = "elastix -f " + referenceNifti + " -m " + moving.string() + " -p " +
+                              (work / "rigid.txt").string() + " -out " + out.string() + " -threads 2 >/dev/null 2>&1";
+  const auto start = std::chrono::steady_clock::now();
+  if (std::system(command.c_str()) != 0) throw InputError("elastix", "failed on " + moving.string());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const RigidTransform t = bench::readElastixEulerTransform((out / "TransformParameters.0.txt").string());
+  const TargetRegistrationError tre = targetRegistrationError(t, c.truth, brain);
+  return {"elastix", c.timePoint, c.series, tre.mean, tre.max, seconds, 0};
+}
+
+} // namespace
+
+int runBench(int argc, char** argv) {
+  if (argc < 3 || std::string(argv[2]) != "registration") throw UsageError{"bench takes: registration"};
+  Arguments args(argc, argv, 3, {"--study", "--brain", "--samples", "--bins", "--sigmas", "--shrink", "--only", "--match"}, {"--json", "--elastix"});
+  const auto study = args.value("--study");
+  if (!study) throw UsageError{"bench registration needs --study DIR (a sample study)"};
+  TerminalProgress progress;
+  const auto cases = bench::registrationCases(*study);
+  const StudyManifest manifest = readStudyManifest(*study);
+  const ImageF reference = loadVolume(describeVolumes(manifest.timePoints[0].series[SeriesT1].folder), "");
+  const auto brain = bench::brainPoints(args.value("--brain").value_or(TUMORVIS_CH2BET_PATH));
+  RigidRegistrationSettings settings;
+  if (auto samples = args.value("--samples")) settings.samplesPerLevel = unsigned(std::stoul(*samples));
+  if (auto match = args.value("--match")) settings.fixedResolutionMatchingMm = std::stod(*match);
+  if (auto bins = args.value("--bins")) settings.histogramBins = unsigned(std::stoul(*bins));
+  auto parseList = [](const std::string& text) {
+    std::vector<double> v;
+    std::size_t start = 0;
+    while (start < text.size()) {
+      const std::size_t comma = text.find(',', start);
+      v.push_back(std::stod(text.substr(start, comma - start)));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    return v;
+  };
+  if (auto sigmas = args.value("--sigmas")) settings.smoothingSigmasMm = parseList(*sigmas);
+  if (auto shrink = args.value("--shrink")) {
+    settings.shrinkFactors.clear();
+    for (double f : parseList(*shrink)) settings.shrinkFactors.push_back(unsigned(f));
+  }
+  const std::string only = args.value("--only").value_or("");
+  std::vector<bench::RegistrationCase> selected;
+  for (const auto& c : cases)
+    if (only.empty() || only == c.timePoint + "/" + c.series) selected.push_back(c);
+
+  std::vector<bench::RegistrationRow> rows;
+  for (const auto& c : selected) rows.push_back(bench::runTumorvisCase(c, reference, brain, settings, progress));
+  if (args.flag("--elastix")) {
+    char pattern[] = "/tmp/tumorvis-elastix-XXXXXX";
+    const fs::path work = mkdtemp(pattern);
+    std::ofstream(work / "rigid.txt") << kElastixRigidParameters;
+    const std::string referenceNifti = (work / "reference.nii").string();
+    writeNifti(reference, referenceNifti);
+    for (const auto& c : selected) rows.push_back(runElastix(c, referenceNifti, brain, work));
+    fs::remove_all(work);
+  }
+  if (args.flag("--json")) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& r : rows)
+      j.push_back({{"method", r.method}, {"timepoint", r.timePoint}, {"series", r.series}, {"tre_mean_mm", r.treMeanMm},
+                   {"tre_max_mm", r.treMaxMm}, {"seconds", r.seconds}, {"iterations", r.iterations}});
+    std::cout << nlohmann::json{{"brain_points", brain.size()}, {"rows", j}}.dump(2) << std::endl;
+  } else {
+    std::printf("%-9s %-4s %-4s %12s %12s %9s\n", "method", "tp", "ser", "TRE mean mm", "TRE max mm", "time s");
+    for (const auto& r : rows)
+      std::printf("%-9s %-4s %-4s %12.4f %12.4f %9.2f\n", r.method.c_str(), r.timePoint.c_str(), r.series.c_str(),
+                  r.treMeanMm, r.treMaxMm, r.seconds);
+  }
+  return 0;
+}
+
+} // namespace tv::cli
