@@ -17,6 +17,9 @@ add_library(tv_logic STATIC
   IO/VolumeSource.cpp
   Registration/RigidRegistration.cpp
   Bench/RegistrationBench.cpp
+  Tumor/OverlapStatistics.cpp
+  Tumor/TumorIndex.cpp
+  Tumor/StudyTumorIndex.cpp
 )
 target_include_directories(tv_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tv_logic SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})

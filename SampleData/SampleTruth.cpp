@@ -2,6 +2,7 @@
 
 #include "Core/ItkBridge.h"
 #include "IO/NiftiIO.h"
+#include "Tumor/OverlapStatistics.h"
 
 #include <itkConnectedComponentImageFilter.h>
 
@@ -9,11 +10,6 @@
 #include <stdexcept>
 
 namespace tv::sample {
-
-const char* regionName(int code) {
-  static const char* names[] = {"", "T1", "T2", "T1+T2", "PET", "T1+PET", "T2+PET", "T1+T2+PET"};
-  return names[code & 7];
-}
 
 namespace {
 
@@ -103,8 +99,8 @@ nlohmann::json computeSampleTruth(const SampleStudyDesign& design, const std::ar
     for (std::uint8_t v : index.voxels) regionVoxels[(v >> (3 * tp)) & 7]++;
     for (int code = 1; code < 8; ++code) {
       if (regionVoxels[std::size_t(code)] == 0)
-        throw std::logic_error(std::string("sample design leaves region ") + regionName(code) + " empty at " + t.name);
-      tpJson["regions"][regionName(code)] = {{"voxels", regionVoxels[std::size_t(code)]},
+        throw std::logic_error(std::string("sample design leaves region ") + overlapRegionName(code) + " empty at " + t.name);
+      tpJson["regions"][overlapRegionName(code)] = {{"voxels", regionVoxels[std::size_t(code)]},
                                              {"ml", double(regionVoxels[std::size_t(code)]) * voxelMl}};
     }
     for (int s = 0; s < 3; ++s) {

@@ -13,9 +13,6 @@
 
 namespace tv::sample {
 
-/// Names of the seven exclusive overlap regions by their 3-bit code (T1=1, T2=2, PET=4).
-const char* regionName(int code);
-
 nlohmann::json computeSampleTruth(const SampleStudyDesign& design, const std::array<std::array<ImageU8, 3>, 2>& masks,
                                   const Geometry& referenceGrid, const std::filesystem::path& root);
 

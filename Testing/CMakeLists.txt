@@ -11,7 +11,8 @@ function(tv_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE tv_test_fixtures ${ARG_LIBS})
   target_compile_options(${name} PRIVATE -UNDEBUG)
-  target_compile_definitions(${name} PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")
+  target_compile_definitions(${name} PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}"
+    TUMORVIS_CH2BET_PATH="${TUMORVIS_CH2BET_PATH}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -19,6 +20,8 @@ tv_add_test(tv_core_tests SOURCES Unit/Core/CoreTest.cpp)
 tv_add_test(tv_io_tests SOURCES Unit/IO/DicomLoadingTest.cpp Unit/IO/BadInputTest.cpp Unit/IO/NiftiTest.cpp
   Unit/IO/PetSuvTest.cpp)
 tv_add_test(tv_sampledata_tests SOURCES Unit/SampleData/SampleStudyTest.cpp LIBS tv_sampledata)
+tv_add_test(tv_tumor_tests SOURCES Unit/Tumor/TumorIndexTest.cpp LIBS tv_sampledata)
+tv_add_test(tv_registration_tests SOURCES Unit/Registration/RigidRegistrationTest.cpp LIBS tv_sampledata)
 tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp)
 target_compile_definitions(tv_cli_tests PRIVATE TUMORVIS_EXECUTABLE="$<TARGET_FILE:tumorvis>")
 add_dependencies(tv_cli_tests tumorvis)

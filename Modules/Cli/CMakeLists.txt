@@ -7,6 +7,8 @@ add_executable(tumorvis
   CommandSampleData.cpp
   CommandRegister.cpp
   CommandBench.cpp
+  CommandIndex.cpp
+  CommandStats.cpp
 )
 target_link_libraries(tumorvis PRIVATE tv_logic tv_sampledata)
 target_compile_definitions(tumorvis PRIVATE TUMORVIS_VERSION="${PROJECT_VERSION}")

@@ -7,4 +7,6 @@ int runConvert(int argc, char** argv);
 int runSampleData(int argc, char** argv);
 int runRegister(int argc, char** argv);
 int runBench(int argc, char** argv);
+int runIndex(int argc, char** argv);
+int runStats(int argc, char** argv);
 } // namespace tv::cli

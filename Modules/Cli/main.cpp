@@ -24,6 +24,11 @@ const char* kUsage =
     "  sample-data OUTDIR [--t1 CH2.nii.gz]       write the two-time-point sample study\n"
     "  register --fixed F --moving M -o T.tfm [--resampled OUT.nii.gz] [--samples N] [--json]\n"
     "                                             rigid Mattes-MI registration; T maps fixed to moving points\n"
+    "  index --study DIR [--transforms DIR] [--transforms-out DIR] -o INDEX.nii.gz\n"
+    "  index --reference REF --t1 M [--t2 M --pet M --t1-2 M --t2-2 M --pet-2 M]\n"
+    "        [--transform-t1 T.tfm ...] -o INDEX.nii.gz\n"
+    "                                             tumor index (bits: T1,T2,PET at tp1; the same at tp2)\n"
+    "  stats INDEX [--json]                       overlap regions (voxels, mL), totals, union, Dice\n"
     "  bench registration --study DIR [--elastix] [--json]\n"
     "                                             TRE and time of every series against truth.json\n"
     "\n"
@@ -56,6 +61,8 @@ int main(int argc, char** argv) {
     if (command == "sample-data") return tv::cli::runSampleData(argc, argv);
     if (command == "register") return tv::cli::runRegister(argc, argv);
     if (command == "bench") return tv::cli::runBench(argc, argv);
+    if (command == "index") return tv::cli::runIndex(argc, argv);
+    if (command == "stats") return tv::cli::runStats(argc, argv);
     throw tv::cli::UsageError{"unknown command '" + command + "'"};
   } catch (const tv::cli::UsageError& e) {
     std::fprintf(stderr, "tumorvis: %s (see tumorvis --help)\n", e.message.c_str());

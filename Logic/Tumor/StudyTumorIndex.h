@@ -1,0 +1,36 @@
+#pragma once
+/// The tumor index of a study folder (study.json): every series registered to the
+/// reference T1 (or the given transforms used), every mask checked against its series'
+/// grid and resampled into reference space.
+#include "Core/Image.h"
+#include "Core/Progress.h"
+#include "IO/StudyManifest.h"
+#include "Registration/RigidRegistration.h"
+#include "Tumor/TumorIndex.h"
+
+#include <array>
+#include <string>
+
+namespace tv {
+
+struct StudyTumorIndexOptions {
+  /// Folder with "<tp>_<series>_from_reference.tfm" files (the sample study's truth/):
+  /// used instead of registering. Empty: register.
+  std::string transformsFolder;
+  RigidRegistrationSettings registration;
+  /// Resolution matching for PET (see RigidRegistrationSettings): measured on the sample
+  /// study, 4 mm brings the PET error from 0.4-0.6 mm down to 0.13-0.36 mm.
+  double petResolutionMatchingMm = 4.0;
+};
+
+struct StudyTumorIndex {
+  ImageU8 index;
+  Geometry reference;
+  std::array<RigidTransform, kTumorIndexBits> referenceToSeries; ///< by bit (kind + 3 * timePoint)
+  std::array<RigidRegistrationResult, kTumorIndexBits> registrations; ///< empty for given or identity transforms
+};
+
+StudyTumorIndex buildStudyTumorIndex(const StudyManifest& study, const StudyTumorIndexOptions& options = {},
+                                     ProgressReporter& progress = silentProgress());
+
+} // namespace tv

@@ -1,0 +1,58 @@
+// tumorvis stats INDEX [--json]
+#include "Arguments.h"
+#include "Commands.h"
+
+#include "IO/NiftiIO.h"
+#include "Tumor/OverlapStatistics.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace tv::cli {
+
+namespace {
+nlohmann::json number(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
+nlohmann::json sizeJson(const RegionSize& s) { return {{"voxels", s.voxels}, {"ml", s.ml}}; }
+const char* kMasks[3] = {"T1", "T2", "PET"};
+} // namespace
+
+int runStats(int argc, char** argv) {
+  Arguments args(argc, argv, 2, {}, {"--json"});
+  if (args.positional().size() != 1) throw UsageError{"stats takes one INDEX.nii.gz"};
+  const OverlapStatistics stats = computeOverlapStatistics(readNiftiMask(args.positional()[0]));
+  if (args.flag("--json")) {
+    nlohmann::json j;
+    for (int tp = 0; tp < 2; ++tp) {
+      const TimePointOverlap& t = stats.timePoints[std::size_t(tp)];
+      nlohmann::json tj;
+      for (int code = 1; code < 8; ++code) tj["regions"][overlapRegionName(code)] = sizeJson(t.regions[std::size_t(code)]);
+      for (int m = 0; m < 3; ++m) tj["masks"][kMasks[m]] = sizeJson(t.masks[std::size_t(m)]);
+      tj["union"] = sizeJson(t.unionSize);
+      tj["dice"] = {{"T1,T2", number(t.diceT1T2)}, {"T1,PET", number(t.diceT1Pet)}, {"T2,PET", number(t.diceT2Pet)}};
+      j["timepoints"].push_back(tj);
+    }
+    for (int m = 0; m < 3; ++m) j["dice_between_timepoints"][kMasks[m]] = number(stats.diceBetweenTimePoints[std::size_t(m)]);
+    std::cout << j.dump(2) << std::endl;
+    return 0;
+  }
+  for (int tp = 0; tp < 2; ++tp) {
+    const TimePointOverlap& t = stats.timePoints[std::size_t(tp)];
+    std::printf("time point %d\n", tp + 1);
+    for (int code = 1; code < 8; ++code)
+      std::printf("  %-10s %8lld voxels %9.3f mL\n", overlapRegionName(code), (long long)t.regions[std::size_t(code)].voxels,
+                  t.regions[std::size_t(code)].ml);
+    for (int m = 0; m < 3; ++m)
+      std::printf("  total %-4s %8lld voxels %9.3f mL\n", kMasks[m], (long long)t.masks[std::size_t(m)].voxels,
+                  t.masks[std::size_t(m)].ml);
+    std::printf("  union      %8lld voxels %9.3f mL\n", (long long)t.unionSize.voxels, t.unionSize.ml);
+    std::printf("  Dice T1,T2 %.4f  T1,PET %.4f  T2,PET %.4f\n", t.diceT1T2, t.diceT1Pet, t.diceT2Pet);
+  }
+  std::printf("Dice between time points: T1 %.4f  T2 %.4f  PET %.4f\n", stats.diceBetweenTimePoints[0],
+              stats.diceBetweenTimePoints[1], stats.diceBetweenTimePoints[2]);
+  return 0;
+}
+
+} // namespace tv::cli
