@@ -17,6 +17,8 @@ add_library(tv_logic STATIC
   IO/VolumeSource.cpp
   Registration/RigidRegistration.cpp
   Bench/RegistrationBench.cpp
+  Tumor/Components.cpp
+  Tumor/MinimumVolumeEllipsoid.cpp
   Tumor/OverlapStatistics.cpp
   Tumor/TumorIndex.cpp
   Tumor/StudyTumorIndex.cpp
@@ -24,5 +26,5 @@ add_library(tv_logic STATIC
 target_include_directories(tv_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tv_logic SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
 target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls
-  DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json)
+  DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json qhull_r)
 add_dependencies(tv_logic tv_check_logic_qt_free)

@@ -9,6 +9,7 @@ add_executable(tumorvis
   CommandBench.cpp
   CommandIndex.cpp
   CommandStats.cpp
+  CommandEllipsoids.cpp
 )
 target_link_libraries(tumorvis PRIVATE tv_logic tv_sampledata)
 target_compile_definitions(tumorvis PRIVATE TUMORVIS_VERSION="${PROJECT_VERSION}")

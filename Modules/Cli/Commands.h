@@ -9,4 +9,5 @@ int runRegister(int argc, char** argv);
 int runBench(int argc, char** argv);
 int runIndex(int argc, char** argv);
 int runStats(int argc, char** argv);
+int runEllipsoids(int argc, char** argv);
 } // namespace tv::cli

@@ -29,6 +29,8 @@ const char* kUsage =
     "        [--transform-t1 T.tfm ...] -o INDEX.nii.gz\n"
     "                                             tumor index (bits: T1,T2,PET at tp1; the same at tp2)\n"
     "  stats INDEX [--json]                       overlap regions (voxels, mL), totals, union, Dice\n"
+    "  ellipsoids MASK_OR_INDEX [--region NAME] [--tolerance T] [--no-away-steps] [--json]\n"
+    "                                             minimum-volume ellipsoid of every 26-connected component\n"
     "  bench registration --study DIR [--elastix] [--json]\n"
     "                                             TRE and time of every series against truth.json\n"
     "\n"
@@ -63,6 +65,7 @@ int main(int argc, char** argv) {
     if (command == "bench") return tv::cli::runBench(argc, argv);
     if (command == "index") return tv::cli::runIndex(argc, argv);
     if (command == "stats") return tv::cli::runStats(argc, argv);
+    if (command == "ellipsoids") return tv::cli::runEllipsoids(argc, argv);
     throw tv::cli::UsageError{"unknown command '" + command + "'"};
   } catch (const tv::cli::UsageError& e) {
     std::fprintf(stderr, "tumorvis: %s (see tumorvis --help)\n", e.message.c_str());

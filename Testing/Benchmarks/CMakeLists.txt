@@ -1,1 +1,4 @@
-
+find_package(benchmark REQUIRED)
+add_executable(tv_ellipsoid_benchmark EllipsoidBenchmark.cpp)
+target_link_libraries(tv_ellipsoid_benchmark PRIVATE tv_logic tv_sampledata benchmark::benchmark)
+target_compile_definitions(tv_ellipsoid_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")

@@ -1,0 +1,95 @@
+// tumorvis ellipsoids MASK_OR_INDEX [--region NAME] [--tolerance T] [--json]
+//   A file whose voxels are all 0 or 1 is a mask; otherwise a tumor index, whose regions
+//   are the masks ("T1", "T2", "PET", "T1-2", "T2-2", "PET-2") and the exclusive overlap
+//   regions with more than one mask ("T1+T2", "T1+PET", "T2+PET", "T1+T2+PET", and the
+//   same with "-2" for time point 2). Without --region: every non-empty one.
+#include "Arguments.h"
+#include "Commands.h"
+
+#include "Core/Error.h"
+#include "IO/NiftiIO.h"
+#include "Tumor/Components.h"
+#include "Tumor/MinimumVolumeEllipsoid.h"
+#include "Tumor/OverlapStatistics.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <iostream>
+
+namespace tv::cli {
+
+namespace {
+
+struct NamedRegion {
+  std::string name;
+  std::function<bool(std::uint8_t)> inside;
+};
+
+std::vector<NamedRegion> indexRegions() {
+  std::vector<NamedRegion> regions;
+  const char* masks[3] = {"T1", "T2", "PET"};
+  for (int tp = 0; tp < 2; ++tp) {
+    const std::string suffix = tp == 0 ? "" : "-2";
+    for (int m = 0; m < 3; ++m) {
+      const int bit = m + 3 * tp;
+      regions.push_back({masks[m] + suffix, [bit](std::uint8_t v) { return (v >> bit) & 1; }});
+    }
+    for (int code : {3, 5, 6, 7})
+      regions.push_back({overlapRegionName(code) + suffix, [code, tp](std::uint8_t v) { return ((v >> (3 * tp)) & 7) == code; }});
+  }
+  return regions;
+}
+
+} // namespace
+
+int runEllipsoids(int argc, char** argv) {
+  Arguments args(argc, argv, 2, {"--region", "--tolerance"}, {"--json", "--no-away-steps"});
+  if (args.positional().size() != 1) throw UsageError{"ellipsoids takes one MASK_OR_INDEX"};
+  const ImageU8 image = readNiftiMask(args.positional()[0]);
+  MveeSettings settings;
+  if (auto t = args.value("--tolerance")) settings.tolerance = std::stod(*t);
+  settings.awaySteps = !args.flag("--no-away-steps");
+  const bool isMask = std::all_of(image.voxels.begin(), image.voxels.end(), [](std::uint8_t v) { return v <= 1; });
+  std::vector<NamedRegion> regions =
+      isMask ? std::vector<NamedRegion>{{"mask", [](std::uint8_t v) { return v != 0; }}} : indexRegions();
+  if (auto wanted = args.value("--region"); wanted && !isMask) {
+    auto it = std::find_if(regions.begin(), regions.end(), [&](const NamedRegion& r) { return r.name == *wanted; });
+    if (it == regions.end()) throw InputError(*wanted, "unknown region (see tumorvis ellipsoids --help)");
+    regions = {*it};
+  }
+  nlohmann::json components = nlohmann::json::array();
+  for (const NamedRegion& region : regions) {
+    ImageU8 binary(image.geometry, 0);
+    for (std::size_t n = 0; n < image.voxels.size(); ++n) binary.voxels[n] = region.inside(image.voxels[n]) ? 1 : 0;
+    for (const Component& c : connectedComponents(binary)) {
+      const Ellipsoid e = componentEllipsoid(c.voxels, image.geometry, settings);
+      nlohmann::json axes = nlohmann::json::array();
+      for (int k = 0; k < 3; ++k)
+        for (int a = 0; a < 3; ++a) axes.push_back(e.axes[k][a]);
+      components.push_back({{"region", region.name},
+                            {"voxels", c.voxels.size()},
+                            {"center", {e.center.x, e.center.y, e.center.z}},
+                            {"radii", {e.radii.x, e.radii.y, e.radii.z}},
+                            {"axes", axes},
+                            {"volume_mm3", e.volumeMm3},
+                            {"iterations", e.iterations},
+                            {"converged", e.converged}});
+    }
+  }
+  if (args.flag("--json")) {
+    std::cout << nlohmann::json{{"components", components}}.dump(2) << std::endl;
+  } else {
+    std::printf("%-12s %8s %28s %26s %12s %6s\n", "region", "voxels", "center (LPS mm)", "radii (mm)", "volume mm3", "iter");
+    for (const auto& c : components)
+      std::printf("%-12s %8zu %8.2f %8.2f %8.2f   %7.2f %7.2f %7.2f %12.1f %6d\n", c["region"].get<std::string>().c_str(),
+                  c["voxels"].get<std::size_t>(), c["center"][0].get<double>(), c["center"][1].get<double>(),
+                  c["center"][2].get<double>(), c["radii"][0].get<double>(), c["radii"][1].get<double>(),
+                  c["radii"][2].get<double>(), c["volume_mm3"].get<double>(), c["iterations"].get<int>());
+  }
+  return 0;
+}
+
+} // namespace tv::cli
