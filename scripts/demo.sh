@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Command 1 of the README: install, build, and run the main job on the sample study.
 # Until the workstation exists this is what the CLI can do with the study: generate it,
-# describe every series, and convert the baseline series to NIfTI under out/.
+# describe every series, convert the baseline series to NIfTI, register every series to
+# the baseline T1 and build the tumor index, its overlap statistics and the ellipsoids of
+# its components, all under out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -12,4 +14,8 @@ mkdir -p out
 for tp in tp1 tp2; do "$tumorvis" info "out/sample-study/$tp"; done
 for s in T1 T2 PET; do "$tumorvis" convert "out/sample-study/tp1/$s" -o "out/tp1_$s.nii.gz"; done
 "$tumorvis" convert out/sample-study/tp1/PET --suv -o out/tp1_PET_suv.nii.gz
-echo "demo: sample study in out/sample-study, NIfTI conversions in out/"
+"$tumorvis" index --study out/sample-study --transforms-out out/transforms -o out/tumor_index.nii.gz
+"$tumorvis" stats out/tumor_index.nii.gz | tee out/stats.txt
+"$tumorvis" stats out/tumor_index.nii.gz --json > out/stats.json
+"$tumorvis" ellipsoids out/tumor_index.nii.gz | tee out/ellipsoids.txt
+echo "demo: sample study in out/sample-study; NIfTI, transforms, tumor index, statistics and ellipsoids in out/"

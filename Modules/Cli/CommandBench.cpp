@@ -11,6 +11,7 @@
 #include "IO/NiftiIO.h"
 #include "IO/StudyManifest.h"
 #include "IO/VolumeSource.h"
+#include "Tumor/StudyTumorIndex.h"
 
 #include <nlohmann/json.hpp>
 
@@ -86,7 +87,7 @@ int runBench(int argc, char** argv) {
   const auto brain = bench::brainPoints(args.value("--brain").value_or(TUMORVIS_CH2BET_PATH));
   RigidRegistrationSettings settings;
   if (auto samples = args.value("--samples")) settings.samplesPerLevel = unsigned(std::stoul(*samples));
-  if (auto match = args.value("--match")) settings.fixedResolutionMatchingMm = std::stod(*match);
+  if (auto m = args.value("--match")) settings.fixedResolutionMatchingMm = std::stod(*m);
   if (auto bins = args.value("--bins")) settings.histogramBins = unsigned(std::stoul(*bins));
   auto parseList = [](const std::string& text) {
     std::vector<double> v;
@@ -110,7 +111,13 @@ int runBench(int argc, char** argv) {
     if (only.empty() || only == c.timePoint + "/" + c.series) selected.push_back(c);
 
   std::vector<bench::RegistrationRow> rows;
-  for (const auto& c : selected) rows.push_back(bench::runTumorvisCase(c, reference, brain, settings, progress));
+  const auto match = args.value("--match");
+  for (const auto& c : selected) {
+    RigidRegistrationSettings caseSettings = settings;
+    // PET as the study index registers it, unless --match says otherwise.
+    if (c.series == "PET" && !match) caseSettings.fixedResolutionMatchingMm = StudyTumorIndexOptions{}.petResolutionMatchingMm;
+    rows.push_back(bench::runTumorvisCase(c, reference, brain, caseSettings, progress));
+  }
   if (args.flag("--elastix")) {
     char pattern[] = "/tmp/tumorvis-elastix-XXXXXX";
     const fs::path work = mkdtemp(pattern);
