@@ -10,7 +10,6 @@
 #include <dcmtk/dcmdata/dcxfer.h>
 #include <tbb/parallel_for.h>
 
-#include <atomic>
 #include <filesystem>
 #include <map>
 
@@ -106,14 +105,11 @@ ImageF readDicomVolume(const DicomSeries& series, ProgressReporter& progress) {
   std::vector<const decltype(byFile)::value_type*> tasks;
   for (const auto& entry : byFile) tasks.push_back(&entry);
 
-  std::atomic<std::size_t> done{0};
   tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t t) {
     if (progress.cancelRequested()) return;
     readFile(tasks[t]->first, tasks[t]->second, series, volume);
-    ++done;
   });
   progress.step(1.0, "reading DICOM pixels");
-  (void)done;
   return volume;
 }
 

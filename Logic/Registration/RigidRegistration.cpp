@@ -45,6 +45,15 @@ double boxVolume(const glm::dvec3& lo, const glm::dvec3& hi) {
   return e.x * e.y * e.z;
 }
 
+/// Appends the summary of a finished pyramid level to the result.
+void recordLevel(RigidRegistrationResult& result, const Optimizer& optimizer, unsigned level) {
+  std::ostringstream line;
+  line << "level " << level << ": " << optimizer.GetCurrentIteration() << " iterations, metric "
+       << optimizer.GetCurrentMetricValue() << ", " << optimizer.GetStopConditionDescription();
+  result.log.push_back(line.str());
+  result.iterations += unsigned(optimizer.GetCurrentIteration());
+}
+
 /// Progress and cancellation from the optimizer's iterations.
 class IterationObserver : public itk::Command {
 public:
@@ -183,13 +192,7 @@ RigidRegistrationResult registerRigid(const ImageF& fixed, const ImageF& moving,
     void Execute(itk::Object* caller, const itk::EventObject& event) override { Execute((const itk::Object*)caller, event); }
     void Execute(const itk::Object*, const itk::EventObject&) override {
       const unsigned level = registration->GetCurrentLevel();
-      if (level > 0) {
-        std::ostringstream line;
-        line << "level " << level << ": " << optimizer->GetCurrentIteration() << " iterations, metric "
-             << optimizer->GetCurrentMetricValue() << ", " << optimizer->GetStopConditionDescription();
-        result->log.push_back(line.str());
-        result->iterations += unsigned(optimizer->GetCurrentIteration());
-      }
+      if (level > 0) recordLevel(*result, *optimizer, level);
       iterations->level = level;
       if (iterations->cancelled) optimizer->StopOptimization();
     }
@@ -208,13 +211,7 @@ RigidRegistrationResult registerRigid(const ImageF& fixed, const ImageF& moving,
     throw InputError("registration", std::string("metric cannot be evaluated (") + e.GetDescription() + ")");
   }
   if (observer->cancelled || progress.cancelRequested()) throw Cancelled();
-  {
-    std::ostringstream line;
-    line << "level " << levels << ": " << optimizer->GetCurrentIteration() << " iterations, metric "
-         << optimizer->GetCurrentMetricValue() << ", " << optimizer->GetStopConditionDescription();
-    result.log.push_back(line.str());
-    result.iterations += unsigned(optimizer->GetCurrentIteration());
-  }
+  recordLevel(result, *optimizer, levels);
   result.metricValue = optimizer->GetCurrentMetricValue();
   // Mattes MI is negative; near zero means the images share no information where they meet.
   if (!std::isfinite(result.metricValue) || result.metricValue > -1e-3)
