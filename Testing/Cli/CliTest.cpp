@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -107,4 +109,48 @@ TEST_F(Cli, Convert_into_a_missing_folder_exits_2_and_writes_nothing) {
   const auto r = test::runCommand(kTumorvis + " convert " + study() + "/tp1/T1 -o /nonexistent/out.nii.gz");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(test::lineCount(r.err), 1u) << r.err;
+}
+
+TEST_F(Cli, Index_with_the_true_transforms_and_stats_json_reproduce_the_truth_regions) {
+  test::TempFolder out;
+  const auto index = test::runCommand(kTumorvis + " index --study " + study() + " --transforms " + study() + "/truth -o " +
+                                      out / "index.nii.gz");
+  ASSERT_EQ(index.status, 0) << index.err;
+  const auto stats = test::runCommand(kTumorvis + " stats " + out / "index.nii.gz --json");
+  ASSERT_EQ(stats.status, 0) << stats.err;
+  const auto j = nlohmann::json::parse(stats.out);
+  std::ifstream in(study() + "/truth.json");
+  const auto truth = nlohmann::json::parse(in);
+  for (std::size_t tp = 0; tp < 2; ++tp)
+    for (const auto& [name, region] : truth["timepoints"][tp]["regions"].items())
+      EXPECT_EQ(j["timepoints"][tp]["regions"][name]["voxels"], region["voxels"]) << name;
+}
+
+TEST(CliEllipsoids, A_box_mask_gives_one_component_with_the_closed_form_semi_axes) {
+  test::TempFolder folder;
+  ImageU8 mask(test::makeGeometry(12, 12, 12, {1.0, 2.0, 0.5}), 0);
+  for (std::size_t k = 2; k < 6; ++k)
+    for (std::size_t j = 3; j < 5; ++j)
+      for (std::size_t i = 1; i < 7; ++i) mask.at(i, j, k) = 1;
+  writeNifti(mask, folder / "box.nii.gz");
+  const auto r = test::runCommand(kTumorvis + " ellipsoids " + folder / "box.nii.gz --tolerance 1e-9 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["components"].size(), 1u);
+  const auto& c = j["components"][0];
+  EXPECT_EQ(c["voxels"].get<int>(), 6 * 2 * 4);
+  std::vector<double> radii = c["radii"].get<std::vector<double>>();
+  std::sort(radii.begin(), radii.end());
+  const double h = std::sqrt(3.0) / 2.0; // box of 6 x 1 mm, 2 x 2 mm, 4 x 0.5 mm
+  EXPECT_NEAR(radii[0], h * 2.0, 1e-6);
+  EXPECT_NEAR(radii[1], h * 4.0, 1e-6);
+  EXPECT_NEAR(radii[2], h * 6.0, 1e-6);
+}
+
+TEST(CliErrors, Index_of_a_folder_without_a_study_manifest_exits_2_naming_it) {
+  test::TempFolder folder;
+  const auto r = test::runCommand(kTumorvis + " index --study " + folder.path() + " -o " + folder / "i.nii.gz");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(folder / "study.json"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(folder / "i.nii.gz"));
 }
