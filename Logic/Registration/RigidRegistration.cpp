@@ -3,6 +3,7 @@
 #include "Core/Error.h"
 #include "Core/ItkBridge.h"
 
+#include <itkBSplineInterpolateImageFunction.h>
 #include <itkCenteredTransformInitializer.h>
 #include <itkCommand.h>
 #include <itkImageMaskSpatialObject.h>
@@ -121,6 +122,8 @@ RigidRegistrationResult registerRigid(const ImageF& fixed, const ImageF& moving,
   metric->SetNumberOfHistogramBins(s.histogramBins);
   metric->SetUseMovingImageGradientFilter(false);
   metric->SetUseFixedImageGradientFilter(false);
+  if (s.bsplineMovingInterpolation)
+    metric->SetMovingInterpolator(itk::BSplineInterpolateImageFunction<ItkImage, double>::New());
   itk::ImageMaskSpatialObject<3>::Pointer maskObject;
   itk::Image<unsigned char, 3>::Pointer maskItk;
   if (fixedMask) {

@@ -27,6 +27,11 @@ struct RigidRegistrationSettings {
   /// modality (PET): mutual information between a sharp and a blurred image is biased
   /// by several tenths of a mm; matching resolutions removes most of it. 0 = off.
   double fixedResolutionMatchingMm = 0.0;
+  /// Cubic B-spline interpolation of the moving image instead of linear: linear
+  /// interpolation smooths by an amount that varies with the sub-voxel position, which
+  /// biases mutual information toward grid-aligned positions (the interpolation
+  /// artefact), worst for coarse moving images such as 2 mm PET.
+  bool bsplineMovingInterpolation = false;
   unsigned randomSeed = 20261212;  ///< fixed: the same inputs give the same transform
   /// Minimum overlap of the moving image's box with the fixed box, as a fraction of the
   /// smaller box volume, before registration is attempted.

@@ -77,7 +77,7 @@ bench::RegistrationRow runElastix(const bench::RegistrationCase& c, const std::s
 
 int runBench(int argc, char** argv) {
   if (argc < 3 || std::string(argv[2]) != "registration") throw UsageError{"bench takes: registration"};
-  Arguments args(argc, argv, 3, {"--study", "--brain", "--samples", "--bins", "--sigmas", "--shrink", "--only", "--match"}, {"--json", "--elastix"});
+  Arguments args(argc, argv, 3, {"--study", "--brain", "--samples", "--bins", "--sigmas", "--shrink", "--only", "--match"}, {"--json", "--elastix", "--bspline"});
   const auto study = args.value("--study");
   if (!study) throw UsageError{"bench registration needs --study DIR (a sample study)"};
   TerminalProgress progress;
@@ -88,6 +88,7 @@ int runBench(int argc, char** argv) {
   RigidRegistrationSettings settings;
   if (auto samples = args.value("--samples")) settings.samplesPerLevel = unsigned(std::stoul(*samples));
   if (auto m = args.value("--match")) settings.fixedResolutionMatchingMm = std::stod(*m);
+  settings.bsplineMovingInterpolation = args.flag("--bspline");
   if (auto bins = args.value("--bins")) settings.histogramBins = unsigned(std::stoul(*bins));
   auto parseList = [](const std::string& text) {
     std::vector<double> v;
