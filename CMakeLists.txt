@@ -33,6 +33,8 @@ find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONIFTI ITK
   ITKSmoothing ITKImageFilterBase ITKIOTransformHDF5 ITKRegistrationMethodsv4 ITKOptimizersv4
   ITKMetricsv4 ITKSpatialObjects ITKLabelMap)
 find_package(DCMTK REQUIRED CONFIG)
+# Logic uses VTK's non-GUI parts only (PNG IO); the GUI modules come with tv_widgets.
+find_package(VTK 9.1 REQUIRED COMPONENTS IOImage ImagingCore CommonDataModel CommonCore)
 find_package(glm REQUIRED CONFIG)
 find_package(TBB REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)

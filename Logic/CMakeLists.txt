@@ -13,6 +13,7 @@ add_library(tv_logic STATIC
   IO/DicomVolumeReader.cpp
   IO/NiftiIO.cpp
   IO/PetSuv.cpp
+  IO/PngIO.cpp
   IO/StudyManifest.cpp
   IO/VolumeSource.cpp
   Registration/RigidRegistration.cpp
@@ -22,9 +23,19 @@ add_library(tv_logic STATIC
   Tumor/OverlapStatistics.cpp
   Tumor/TumorIndex.cpp
   Tumor/StudyTumorIndex.cpp
+  Rendering/AuxiliaryVolumes.cpp
+  Rendering/Camera.cpp
+  Rendering/EffectGraph.cpp
+  Rendering/RayCaster.cpp
+  Rendering/ScreenSpace/ScreenSpacePasses.cpp
+  Rendering/Shading/BlinnPhong.cpp
+  Rendering/TransferFunction.cpp
+  Rendering/VolumeRenderer.cpp
 )
 target_include_directories(tv_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tv_logic SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
 target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls
-  DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json qhull_r)
+  DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json qhull_r
+  VTK::IOImage VTK::ImagingCore VTK::CommonDataModel VTK::CommonCore)
+target_compile_definitions(tv_logic PUBLIC TUMORVIS_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/Resources")
 add_dependencies(tv_logic tv_check_logic_qt_free)

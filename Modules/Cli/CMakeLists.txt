@@ -10,6 +10,7 @@ add_executable(tumorvis
   CommandIndex.cpp
   CommandStats.cpp
   CommandEllipsoids.cpp
+  CommandRender.cpp
 )
 target_link_libraries(tumorvis PRIVATE tv_logic tv_sampledata)
 target_compile_definitions(tumorvis PRIVATE TUMORVIS_VERSION="${PROJECT_VERSION}")

@@ -10,4 +10,5 @@ int runBench(int argc, char** argv);
 int runIndex(int argc, char** argv);
 int runStats(int argc, char** argv);
 int runEllipsoids(int argc, char** argv);
+int runRender(int argc, char** argv);
 } // namespace tv::cli

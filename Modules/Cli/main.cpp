@@ -31,6 +31,10 @@ const char* kUsage =
     "  stats INDEX [--json]                       overlap regions (voxels, mL), totals, union, Dice\n"
     "  ellipsoids MASK_OR_INDEX [--region NAME] [--tolerance T] [--no-away-steps] [--json]\n"
     "                                             minimum-volume ellipsoid of every 26-connected component\n"
+    "  render --volume V [--tf FILE|PRESET] [--model phong|none] [--step MM] [--size WxH]\n"
+    "         [--view AZ,EL] [--zoom Z] [--light AZ,EL] [--ssao] [--depth-darkening] [--contours]\n"
+    "         [--orbit N [--last]] [--threads N] [--early-termination A] [--no-skipping] -o OUT.png [--json]\n"
+    "                                             CPU volume rendering; --view 0,0 looks at the face\n"
     "  bench registration --study DIR [--elastix] [--json]\n"
     "                                             TRE and time of every series against truth.json\n"
     "\n"
@@ -66,6 +70,7 @@ int main(int argc, char** argv) {
     if (command == "index") return tv::cli::runIndex(argc, argv);
     if (command == "stats") return tv::cli::runStats(argc, argv);
     if (command == "ellipsoids") return tv::cli::runEllipsoids(argc, argv);
+    if (command == "render") return tv::cli::runRender(argc, argv);
     throw tv::cli::UsageError{"unknown command '" + command + "'"};
   } catch (const tv::cli::UsageError& e) {
     std::fprintf(stderr, "tumorvis: %s (see tumorvis --help)\n", e.message.c_str());

@@ -1,0 +1,76 @@
+#include "Rendering/EffectGraph.h"
+
+#include "Core/MemoryLimits.h"
+
+#include <algorithm>
+
+namespace tv {
+
+EffectGraph::VolumeKey EffectGraph::keyOf(const RenderRequest& r) {
+  return {r.volume->voxels.data(), r.volume->voxels.size(), r.volumeVersion};
+}
+
+const TransferFunctionTable& EffectGraph::table(const RenderRequest& r, std::vector<std::string>& built) {
+  const VolumeKey key = keyOf(r);
+  const std::uint64_t tf = r.transferFunction.fingerprint();
+  if (!table_.value || !(table_.volume == key) || table_.tf != tf) {
+    const auto [lo, hi] = std::minmax_element(r.volume->voxels.begin(), r.volume->voxels.end());
+    table_.value = std::make_unique<TransferFunctionTable>(TransferFunctionTable::build(r.transferFunction, *lo, *hi));
+    table_.volume = key;
+    table_.tf = tf;
+    ++counters_.tableBuilds;
+    built.push_back("transfer-function-table");
+  }
+  return *table_.value;
+}
+
+const GradientVolume& EffectGraph::gradients(const RenderRequest& r, std::vector<std::string>& built) {
+  const VolumeKey key = keyOf(r);
+  const std::uint64_t tf = r.transferFunction.fingerprint();
+  if (!gradients_.value || !(gradients_.volume == key) || gradients_.tf != tf) {
+    const TransferFunctionTable& t = table(r, built);
+    gradients_.value = std::make_unique<GradientVolume>(GradientVolume::build(*r.volume, t));
+    gradients_.volume = key;
+    gradients_.tf = tf;
+    ++counters_.gradientBuilds;
+    built.push_back("gradient-volume");
+  }
+  return *gradients_.value;
+}
+
+const BrickMinMax& EffectGraph::bricks(const RenderRequest& r, std::vector<std::string>& built) {
+  const VolumeKey key = keyOf(r);
+  if (!bricks_.value || !(bricks_.volume == key) || bricks_.parameter != r.rayCast.brickSize) {
+    bricks_.value = std::make_unique<BrickMinMax>(BrickMinMax::build(*r.volume, std::max(2, r.rayCast.brickSize)));
+    bricks_.volume = key;
+    bricks_.parameter = r.rayCast.brickSize;
+    ++counters_.brickBuilds;
+    built.push_back("brick-min-max");
+  }
+  return *bricks_.value;
+}
+
+const std::vector<std::uint8_t>& EffectGraph::brickClasses(const RenderRequest& r, std::vector<std::string>& built) {
+  const VolumeKey key = keyOf(r);
+  const std::uint64_t tf = r.transferFunction.fingerprint();
+  if (!brickClasses_.value || !(brickClasses_.volume == key) || brickClasses_.tf != tf ||
+      brickClasses_.parameter != r.rayCast.brickSize) {
+    const BrickMinMax& b = bricks(r, built);
+    brickClasses_.value = std::make_unique<std::vector<std::uint8_t>>(classifyBricks(b, table(r, built)));
+    brickClasses_.volume = key;
+    brickClasses_.tf = tf;
+    brickClasses_.parameter = r.rayCast.brickSize;
+    ++counters_.brickClassBuilds;
+    built.push_back("brick-classes");
+  }
+  return *brickClasses_.value;
+}
+
+bool EffectGraph::useCachedGradients(const RenderRequest& r) const {
+  // 12 bytes per voxel; cache when that is under a quarter of the memory available.
+  const std::size_t bytes = r.volume->voxels.size() * sizeof(glm::vec3);
+  const std::size_t available = availableMemoryBytes();
+  return available == 0 || bytes < available / 4;
+}
+
+} // namespace tv

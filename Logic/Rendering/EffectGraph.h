@@ -1,0 +1,53 @@
+#pragma once
+/// Builds auxiliary structures only when a requested effect needs them, and keeps each
+/// until one of the inputs it depends on changes: the TF table and gradient volume depend on
+/// (volume, transfer function); brick min/max on the volume; brick classes on both. Moving
+/// the camera builds nothing. Counters tell tests and the bench what was built.
+#include "Rendering/AuxiliaryVolumes.h"
+#include "Rendering/RenderRequest.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace tv {
+
+class EffectGraph {
+public:
+  struct Counters {
+    int tableBuilds = 0, gradientBuilds = 0, brickBuilds = 0, brickClassBuilds = 0;
+  };
+
+  const TransferFunctionTable& table(const RenderRequest& r, std::vector<std::string>& built);
+  const GradientVolume& gradients(const RenderRequest& r, std::vector<std::string>& built);
+  const BrickMinMax& bricks(const RenderRequest& r, std::vector<std::string>& built);
+  const std::vector<std::uint8_t>& brickClasses(const RenderRequest& r, std::vector<std::string>& built);
+  /// Whether the caster should read cached gradients (memory permitting) or compute them.
+  bool useCachedGradients(const RenderRequest& r) const;
+
+  const Counters& counters() const { return counters_; }
+
+private:
+  struct VolumeKey {
+    const void* voxels = nullptr;
+    std::size_t count = 0;
+    std::uint64_t version = 0;
+    bool operator==(const VolumeKey& o) const { return voxels == o.voxels && count == o.count && version == o.version; }
+  };
+  static VolumeKey keyOf(const RenderRequest& r);
+
+  template <typename T>
+  struct Slot {
+    VolumeKey volume;
+    std::uint64_t tf = 0;
+    int parameter = 0;
+    std::unique_ptr<T> value;
+  };
+  Slot<TransferFunctionTable> table_;
+  Slot<GradientVolume> gradients_;
+  Slot<BrickMinMax> bricks_;
+  Slot<std::vector<std::uint8_t>> brickClasses_;
+  Counters counters_;
+};
+
+} // namespace tv

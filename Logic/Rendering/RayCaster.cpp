@@ -1,0 +1,150 @@
+#include "Rendering/RayCaster.h"
+
+#include "Rendering/Compositing.h"
+#include "Rendering/RayBox.h"
+#include "Rendering/Shading/BlinnPhong.h"
+#include "Rendering/VolumeSampler.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <atomic>
+#include <cmath>
+
+namespace tv {
+
+namespace {
+
+constexpr int kTile = 16;
+
+/// Everything a ray needs, computed once per frame.
+struct FrameSetup {
+  glm::dmat3 worldToIndex;  ///< spacing^-1 direction^-1
+  glm::dvec3 origin;
+  glm::mat3 indexGradientToWorld; ///< transpose(worldToIndex)
+  glm::dvec3 boxHi;
+  std::vector<ShadingLight> lights;
+};
+
+FrameSetup setupFrame(const RenderRequest& r) {
+  FrameSetup f;
+  const Geometry& g = r.volume->geometry;
+  glm::dmat3 inverseSpacing(1.0);
+  for (int a = 0; a < 3; ++a) inverseSpacing[a][a] = 1.0 / g.spacing[a];
+  f.worldToIndex = inverseSpacing * glm::inverse(g.direction);
+  f.origin = g.origin;
+  f.indexGradientToWorld = glm::mat3(glm::transpose(f.worldToIndex));
+  f.boxHi = glm::dvec3(double(g.size[0] - 1), double(g.size[1] - 1), double(g.size[2] - 1));
+  f.lights = worldLights(r.lights, r.camera);
+  return f;
+}
+
+/// Opacity gradient (index space) at p, computed from six TF-classified samples.
+glm::vec3 gradientOnTheFly(const VolumeSampler<float>& s, const TransferFunctionTable& t, const glm::vec3& p, Interpolation mode) {
+  auto alpha = [&](float dx, float dy, float dz) { return t.lookup(s.sample(p + glm::vec3(dx, dy, dz), mode)).a; };
+  return 0.5f * glm::vec3(alpha(1, 0, 0) - alpha(-1, 0, 0), alpha(0, 1, 0) - alpha(0, -1, 0), alpha(0, 0, 1) - alpha(0, 0, -1));
+}
+
+struct PixelOutput {
+  glm::vec4 color{0.f};
+  float depth = RenderResult::noDepth();
+  glm::vec3 hit{0.f};
+  std::uint64_t samples = 0;
+};
+
+PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const FrameSetup& f, const VolumeSampler<float>& sampler,
+                    const Ray& ray) {
+  PixelOutput out;
+  // The ray in continuous index coordinates: q(t) = A (o + t d - origin), t in mm.
+  const glm::dvec3 qOrigin = f.worldToIndex * (ray.origin - f.origin);
+  const glm::dvec3 qDirection = f.worldToIndex * ray.direction;
+  const RaySpan span = intersectBox(qOrigin, qDirection, glm::dvec3(0.0), f.boxHi);
+  if (span.empty()) return out;
+  const double step = r.rayCast.stepMm;
+  const float surface = float(r.rayCast.surfaceOpacity);
+  const float termination = float(r.rayCast.earlyTerminationOpacity);
+  const glm::vec3 toEye = glm::vec3(-ray.direction);
+  const bool phong = r.model == IlluminationModel::Phong;
+  const int brick = in.bricks ? in.bricks->brickSize : 0;
+  // Sample k covers [enter + k step, ...): positions come from k, so skipping bricks leaves
+  // the remaining samples exactly where they would be without skipping.
+  for (std::int64_t k = 0;; ) {
+    const double t = span.enter + double(k) * step;
+    if (!(t < span.exit)) break;
+    // Each sample stands for the segment [t, t + length] and is taken at its middle; the
+    // last segment is shortened to the exit so slabs integrate exactly for any step.
+    const double length = std::min(step, span.exit - t);
+    const glm::dvec3 qd = qOrigin + qDirection * (t + 0.5 * length);
+    const glm::vec3 q(qd);
+    if (in.brickClasses) {
+      const int bi = std::min(int(q.x) / brick, in.bricks->bricks[0] - 1), bj = std::min(int(q.y) / brick, in.bricks->bricks[1] - 1),
+                bk = std::min(int(q.z) / brick, in.bricks->bricks[2] - 1);
+      if (!(*in.brickClasses)[in.bricks->index(bi, bj, bk)]) {
+        // Skip to the brick's exit, in whole steps so the remaining samples fall where
+        // they would without skipping.
+        const glm::dvec3 lo(bi * brick, bj * brick, bk * brick);
+        const RaySpan inBrick = intersectBox(qOrigin, qDirection, lo, lo + double(brick));
+        const double skipTo = inBrick.empty() ? t + length : inBrick.exit;
+        k += std::max<std::int64_t>(1, std::int64_t(std::floor((skipTo - t) / step)));
+        continue;
+      }
+    }
+    const float value = sampler.sample(q, r.rayCast.interpolation);
+    ++out.samples;
+    const glm::vec4 classified = in.table->lookup(value);
+    const float alpha = correctedOpacity(classified.a, float(length));
+    if (alpha > 0.f) {
+      glm::vec3 rgb(classified);
+      if (phong) {
+        const glm::vec3 g = in.gradients ? in.gradients->trilinear(q) : gradientOnTheFly(sampler, *in.table, q, r.rayCast.interpolation);
+        rgb = shadeBlinnPhong(rgb, f.indexGradientToWorld * g, toEye, f.lights, r.phong);
+      }
+      const float before = out.color.a;
+      compositeFrontToBack(out.color, rgb, alpha);
+      if (before < surface && out.color.a >= surface) {
+        out.depth = float(t + 0.5 * length);
+        out.hit = glm::vec3(ray.origin + ray.direction * (t + 0.5 * length));
+      }
+      if (out.color.a >= termination) break;
+    }
+    ++k;
+  }
+  return out;
+}
+
+} // namespace
+
+void castRays(const RenderRequest& r, const RayCastInputs& in, RenderResult& result) {
+  result.width = r.width;
+  result.height = r.height;
+  const std::size_t pixels = std::size_t(r.width) * std::size_t(r.height);
+  result.color.assign(pixels, glm::vec4(0.f));
+  result.depth.assign(pixels, RenderResult::noDepth());
+  result.firstHit.assign(pixels, glm::vec3(0.f));
+  const FrameSetup frame = setupFrame(r);
+  const VolumeSampler<float> sampler(*r.volume);
+  const int tilesX = (r.width + kTile - 1) / kTile, tilesY = (r.height + kTile - 1) / kTile;
+  std::vector<std::uint64_t> tileSamples(std::size_t(tilesX * tilesY), 0);
+  auto work = [&] {
+    tbb::parallel_for(0, tilesX * tilesY, [&](int tile) {
+      const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
+      std::uint64_t samples = 0;
+      for (int y = y0; y < std::min(y0 + kTile, r.height); ++y)
+        for (int x = x0; x < std::min(x0 + kTile, r.width); ++x) {
+          const PixelOutput p = castOne(r, in, frame, sampler, r.camera.rayThroughPixel(x, y, r.width, r.height));
+          const std::size_t n = result.index(x, y);
+          result.color[n] = p.color;
+          result.depth[n] = p.depth;
+          result.firstHit[n] = p.hit;
+          samples += p.samples;
+        }
+      tileSamples[std::size_t(tile)] = samples;
+    });
+  };
+  if (r.threads > 0) tbb::task_arena(r.threads).execute(work);
+  else work();
+  result.samples = 0;
+  for (std::uint64_t s : tileSamples) result.samples += s;
+}
+
+} // namespace tv

@@ -1,0 +1,24 @@
+#pragma once
+/// The ray-casting pass: for each pixel, march the ray through the volume's box in steps of
+/// `stepMm`, sample, classify with the TF table, shade, and composite front to back.
+/// Tiles of 16x16 pixels run in parallel (TBB); every pixel depends only on its own ray, so
+/// the image is bitwise identical for any thread count.
+#include "Rendering/AuxiliaryVolumes.h"
+#include "Rendering/RenderRequest.h"
+#include "Rendering/RenderResult.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace tv {
+
+struct RayCastInputs {
+  const TransferFunctionTable* table = nullptr;
+  const GradientVolume* gradients = nullptr;        ///< null: gradients on the fly
+  const BrickMinMax* bricks = nullptr;              ///< null: no empty-space skipping
+  const std::vector<std::uint8_t>* brickClasses = nullptr;
+};
+
+void castRays(const RenderRequest& request, const RayCastInputs& inputs, RenderResult& result);
+
+} // namespace tv

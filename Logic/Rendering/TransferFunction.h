@@ -1,0 +1,54 @@
+#pragma once
+/// 1D transfer function: piecewise-linear colour (linear RGB) and opacity over the scalar
+/// value. Opacity is per 1 mm of ray (VTK's default scalar-opacity unit distance); the ray
+/// caster corrects it for its actual step (Compositing.h).
+/// JSON: {"color": [[x, r, g, b], ...], "opacity": [[x, a], ...]}
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tv {
+
+struct TransferFunction {
+  struct ColorPoint {
+    double x;
+    glm::dvec3 rgb;
+  };
+  struct OpacityPoint {
+    double x;
+    double alpha;
+  };
+  std::vector<ColorPoint> color;     ///< sorted by x
+  std::vector<OpacityPoint> opacity; ///< sorted by x
+
+  glm::dvec3 colorAt(double x) const;
+  double opacityAt(double x) const;
+  /// Largest opacity over [lo, hi] (piecewise-linear: at the ends or a breakpoint inside).
+  double maxOpacity(double lo, double hi) const;
+  /// A hash of the points: the effect graph's cache key for everything the TF feeds.
+  std::uint64_t fingerprint() const;
+
+  static TransferFunction fromJson(const std::string& text, const std::string& source);
+  /// A preset name (Resources/TransferFunctions/NAME.json) or a file path.
+  static TransferFunction load(const std::string& presetOrPath);
+};
+
+/// The TF sampled into a table over [lo, hi], for the per-sample loop.
+struct TransferFunctionTable {
+  float lo = 0, scale = 1; ///< index = (x - lo) * scale
+  std::vector<glm::vec4> entries; ///< rgb, alpha per mm
+  static TransferFunctionTable build(const TransferFunction& tf, double lo, double hi, int size = 4096);
+  glm::vec4 lookup(float x) const {
+    float t = (x - lo) * scale;
+    const float last = float(entries.size() - 1);
+    t = t < 0.f ? 0.f : (t > last ? last : t);
+    const std::size_t i = std::size_t(t);
+    const float f = t - float(i);
+    const std::size_t j = i + 1 < entries.size() ? i + 1 : i;
+    return entries[i] * (1.f - f) + entries[j] * f;
+  }
+};
+
+} // namespace tv

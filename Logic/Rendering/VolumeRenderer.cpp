@@ -1,0 +1,76 @@
+#include "Rendering/VolumeRenderer.h"
+
+#include "Core/Error.h"
+#include "Rendering/RayCaster.h"
+#include "Rendering/ScreenSpace/ScreenSpacePasses.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace tv {
+
+namespace {
+class PassTimer {
+public:
+  PassTimer(RenderResult& r, const char* name) : result_(r), name_(name), start_(std::chrono::steady_clock::now()) {}
+  ~PassTimer() { result_.passMs[name_] += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count(); }
+
+private:
+  RenderResult& result_;
+  const char* name_;
+  std::chrono::steady_clock::time_point start_;
+};
+} // namespace
+
+RenderResult renderVolume(const RenderRequest& r, EffectGraph& graph) {
+  if (!r.volume || r.volume->empty()) throw InputError("render", "no volume to render");
+  if (r.width <= 0 || r.height <= 0 || r.width > 16384 || r.height > 16384)
+    throw InputError("render", "image size " + std::to_string(r.width) + "x" + std::to_string(r.height) + " outside 1..16384");
+  if (!(r.rayCast.stepMm > 1e-6) || !std::isfinite(r.rayCast.stepMm))
+    throw InputError("render", "step must be a positive number of mm");
+  RenderResult result;
+  RayCastInputs inputs;
+  {
+    PassTimer timer(result, "auxiliary");
+    inputs.table = &graph.table(r, result.built);
+    if (r.model == IlluminationModel::Phong && graph.useCachedGradients(r)) inputs.gradients = &graph.gradients(r, result.built);
+    if (r.rayCast.emptySpaceSkipping) {
+      inputs.bricks = &graph.bricks(r, result.built);
+      inputs.brickClasses = &graph.brickClasses(r, result.built);
+    }
+  }
+  {
+    PassTimer timer(result, "raycast");
+    castRays(r, inputs, result);
+  }
+  if (r.screenSpace.ssao) {
+    PassTimer timer(result, "ssao");
+    applySsao(result, r.screenSpace);
+  }
+  if (r.screenSpace.depthDarkening) {
+    PassTimer timer(result, "depth-darkening");
+    applyDepthDarkening(result, r.screenSpace);
+  }
+  if (r.screenSpace.contours) {
+    PassTimer timer(result, "contours");
+    applyContours(result, r.screenSpace);
+  }
+  return result;
+}
+
+std::vector<std::uint8_t> toSrgb8(const RenderResult& image, const glm::vec3& background) {
+  std::vector<std::uint8_t> out(image.color.size() * 3);
+  auto encode = [](float linear) {
+    linear = std::clamp(linear, 0.f, 1.f);
+    const float s = linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.f / 2.4f) - 0.055f;
+    return std::uint8_t(std::lround(s * 255.f));
+  };
+  for (std::size_t n = 0; n < image.color.size(); ++n) {
+    const glm::vec4 c = image.color[n];
+    const glm::vec3 rgb = glm::vec3(c) + (1.f - c.a) * background;
+    for (int k = 0; k < 3; ++k) out[n * 3 + std::size_t(k)] = encode(rgb[k]);
+  }
+  return out;
+}
+
+} // namespace tv

@@ -1,0 +1,123 @@
+// tumorvis render --volume V [--tf FILE|PRESET] [--model phong|none] [--step S] [--size WxH]
+//   [--view AZ,EL] [--zoom Z] [--light AZ,EL] [--ssao] [--depth-darkening] [--contours]
+//   [--orbit N [--last]] [--threads N] [--early-termination A] [--no-skipping] -o OUT.png [--json]
+#include "Arguments.h"
+#include "Commands.h"
+#include "TerminalProgress.h"
+
+#include "Core/Error.h"
+#include "IO/PngIO.h"
+#include "IO/VolumeSource.h"
+#include "Rendering/VolumeRenderer.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace tv::cli {
+
+namespace {
+
+std::pair<double, double> parsePair(const std::string& text, const std::string& option) {
+  const std::size_t comma = text.find(',');
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument(text);
+    return {std::stod(text.substr(0, comma)), std::stod(text.substr(comma + 1))};
+  } catch (const std::exception&) {
+    throw UsageError{option + " takes two numbers A,B"};
+  }
+}
+
+double parseNumber(const std::string& text, const std::string& option) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used != text.size()) throw std::invalid_argument(text);
+    return v;
+  } catch (const std::exception&) {
+    throw UsageError{option + " takes a number, not '" + text + "'"};
+  }
+}
+
+std::string framePath(const std::string& output, int frame) {
+  const std::size_t dot = output.rfind('.');
+  char suffix[16];
+  std::snprintf(suffix, sizeof suffix, "-%03d", frame);
+  return dot == std::string::npos ? output + suffix : output.substr(0, dot) + suffix + output.substr(dot);
+}
+
+} // namespace
+
+/// The camera that frames the whole volume box from (azimuth, elevation).
+Camera framingCamera(const Geometry& g, double azimuth, double elevation, double zoom) {
+  const glm::dvec3 center = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
+  const double radius = 0.5 * glm::length(g.extent());
+  const double fov = 30.0;
+  return Camera::orbit(center, radius / std::sin(glm::radians(fov) * 0.5) / std::max(zoom, 1e-3), azimuth, elevation, fov);
+}
+
+int runRender(int argc, char** argv) {
+  Arguments args(argc, argv, 2,
+                 {"--volume", "--tf", "--model", "--step", "--size", "--view", "--zoom", "--light", "--orbit", "--threads",
+                  "--early-termination", "-o"},
+                 {"--ssao", "--depth-darkening", "--contours", "--json", "--last", "--no-skipping"});
+  const auto volumePath = args.value("--volume");
+  const auto output = args.value("-o");
+  if (!volumePath || !output) throw UsageError{"render needs --volume V and -o OUT.png"};
+  TerminalProgress progress;
+  const ImageF volume = loadVolume(describeVolumes(*volumePath, progress), "", progress);
+
+  RenderRequest request;
+  request.volume = &volume;
+  request.transferFunction = TransferFunction::load(args.value("--tf").value_or("t1-brain"));
+  const std::string model = args.value("--model").value_or("phong");
+  if (model == "phong") request.model = IlluminationModel::Phong;
+  else if (model == "none") request.model = IlluminationModel::None;
+  else throw InputError(model, "unknown model (phong, none)");
+  if (auto s = args.value("--step")) request.rayCast.stepMm = parseNumber(*s, "--step");
+  if (auto e = args.value("--early-termination")) request.rayCast.earlyTerminationOpacity = parseNumber(*e, "--early-termination");
+  request.rayCast.emptySpaceSkipping = !args.flag("--no-skipping");
+  if (auto size = args.value("--size")) {
+    const std::size_t x = size->find('x');
+    if (x == std::string::npos) throw UsageError{"--size takes WxH"};
+    request.width = int(parseNumber(size->substr(0, x), "--size"));
+    request.height = int(parseNumber(size->substr(x + 1), "--size"));
+  } else {
+    request.width = request.height = 512;
+  }
+  auto [azimuth, elevation] = args.value("--view") ? parsePair(*args.value("--view"), "--view") : std::pair{0.0, 0.0};
+  if (auto light = args.value("--light")) {
+    const auto [la, le] = parsePair(*light, "--light");
+    request.lights = {RenderLight{la, le, glm::dvec3(1.0), 1.0}};
+  }
+  if (auto t = args.value("--threads")) request.threads = int(parseNumber(*t, "--threads"));
+  request.screenSpace.ssao = args.flag("--ssao");
+  request.screenSpace.depthDarkening = args.flag("--depth-darkening");
+  request.screenSpace.contours = args.flag("--contours");
+  const double zoom = args.value("--zoom") ? parseNumber(*args.value("--zoom"), "--zoom") : 1.0;
+  const int frames = args.value("--orbit") ? int(parseNumber(*args.value("--orbit"), "--orbit")) : 1;
+  if (frames < 1 || frames > 3600) throw UsageError{"--orbit takes 1..3600 frames"};
+
+  EffectGraph graph;
+  nlohmann::json report = {{"frames", nlohmann::json::array()}};
+  for (int f = 0; f < frames; ++f) {
+    progress.step(double(f) / frames, "rendering");
+    request.camera = framingCamera(volume.geometry, azimuth + 360.0 * f / frames, elevation, zoom);
+    const auto start = std::chrono::steady_clock::now();
+    const RenderResult result = renderVolume(request, graph);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    report["frames"].push_back({{"total_ms", ms}, {"passes", result.passMs}, {"samples", result.samples}, {"built", result.built}});
+    if (frames == 1 || !args.flag("--last") || f == frames - 1) {
+      const std::string path = frames == 1 || args.flag("--last") ? *output : framePath(*output, f);
+      writePng({result.width, result.height, toSrgb8(result)}, path);
+    }
+  }
+  progress.step(1.0, "rendering");
+  if (args.flag("--json")) std::cout << report.dump(2) << std::endl;
+  return 0;
+}
+
+} // namespace tv::cli
