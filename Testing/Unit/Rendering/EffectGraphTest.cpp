@@ -1,0 +1,42 @@
+// The effect graph builds what a frame needs once and keeps it while its inputs stay.
+#include "Fixtures/TestFixtures.h"
+
+#include "Rendering/VolumeRenderer.h"
+
+#include <gtest/gtest.h>
+
+using namespace tv;
+
+TEST(EffectGraph, The_gradient_volume_is_built_once_across_an_orbit_and_again_after_the_TF_changes) {
+  const Geometry g = test::makeGeometry(32, 32, 32);
+  const ImageF ball = test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) {
+    return std::hypot(double(i) - 16, double(j) - 16, double(k) - 16) < 10 ? 100.f : 0.f;
+  });
+  RenderRequest r;
+  r.volume = &ball;
+  r.transferFunction.color = {{0, glm::dvec3(1.0)}};
+  r.transferFunction.opacity = {{0, 0.0}, {50, 0.0}, {100, 0.8}};
+  r.width = r.height = 24;
+  EffectGraph graph;
+  ASSERT_TRUE(graph.useCachedGradients(r));
+  for (int frame = 0; frame < 8; ++frame) {
+    r.camera = Camera::orbit(glm::dvec3(16), 120, frame * 45.0, 15);
+    const RenderResult result = renderVolume(r, graph);
+    if (frame > 0) {
+      EXPECT_TRUE(result.built.empty()) << "frame " << frame;
+    }
+  }
+  EXPECT_EQ(graph.counters().gradientBuilds, 1);
+  EXPECT_EQ(graph.counters().brickBuilds, 1);
+  r.transferFunction.opacity = {{0, 0.0}, {30, 0.0}, {100, 0.5}};
+  renderVolume(r, graph);
+  EXPECT_EQ(graph.counters().gradientBuilds, 2);
+  EXPECT_EQ(graph.counters().brickClassBuilds, 2);
+  EXPECT_EQ(graph.counters().brickBuilds, 1); // min/max depend on the voxels only
+  // No shading, no gradients: an unshaded render of a new volume builds none.
+  const ImageF other = ball;
+  r.volume = &other;
+  r.model = IlluminationModel::None;
+  renderVolume(r, graph);
+  EXPECT_EQ(graph.counters().gradientBuilds, 2);
+}
