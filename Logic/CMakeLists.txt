@@ -17,6 +17,7 @@ add_library(tv_logic STATIC
   IO/StudyManifest.cpp
   IO/VolumeSource.cpp
   Registration/RigidRegistration.cpp
+  Bench/AccuracyBench.cpp
   Bench/RegistrationBench.cpp
   Tumor/Components.cpp
   Tumor/MinimumVolumeEllipsoid.cpp

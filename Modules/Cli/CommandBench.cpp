@@ -6,7 +6,9 @@
 #include "Commands.h"
 #include "TerminalProgress.h"
 
+#include "Bench/AccuracyBench.h"
 #include "Bench/RegistrationBench.h"
+#include "IO/PngIO.h"
 #include "Core/Error.h"
 #include "IO/NiftiIO.h"
 #include "IO/StudyManifest.h"
@@ -75,8 +77,48 @@ bench::RegistrationRow runElastix(const bench::RegistrationCase& c, const std::s
 
 } // namespace
 
+namespace {
+
+int runAccuracy(int argc, char** argv) {
+  Arguments args(argc, argv, 3, {"--csv", "--plot", "--volume", "--size"}, {"--json"});
+  TerminalProgress progress;
+  const ImageF volume = args.value("--volume") ? loadVolume(describeVolumes(*args.value("--volume"), progress), "", progress)
+                                               : readNiftiFloat(TUMORVIS_CH2_PATH);
+  bench::AccuracySettings settings;
+  if (auto size = args.value("--size")) settings.width = settings.height = std::stoi(*size);
+  const auto rows = bench::runAccuracyBench(volume, settings);
+  if (auto csv = args.value("--csv")) {
+    std::ofstream out(*csv);
+    out << bench::accuracyCsv(rows);
+    if (!out) throw InputError(*csv, "cannot write");
+  }
+  if (auto plot = args.value("--plot")) {
+    writePng(bench::accuracyPlot(rows), *plot);
+    std::fprintf(stderr, "plot %s: log10 RMSE (up) against log10 frame time in ms (right), grid lines at decades;\n"
+                 "  blue none/step_mm, orange none/early_termination, green phong/step_mm, red phong/early_termination\n",
+                 plot->c_str());
+  }
+  if (args.flag("--json")) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& r : rows)
+      j.push_back({{"model", r.model}, {"knob", r.knob}, {"value", r.value}, {"time_ms", r.timeMs}, {"build_ms", r.buildMs},
+                   {"rmse", r.rmse}, {"psnr", r.psnr}});
+    std::cout << nlohmann::json{{"rows", j}}.dump(2) << std::endl;
+  } else {
+    std::printf("%-7s %-18s %8s %10s %10s %10s %8s\n", "model", "knob", "value", "time ms", "build ms", "rmse", "psnr");
+    for (const auto& r : rows)
+      std::printf("%-7s %-18s %8g %10.1f %10.1f %10.2e %8.2f\n", r.model.c_str(), r.knob.c_str(), r.value, r.timeMs, r.buildMs,
+                  r.rmse, r.psnr);
+  }
+  return 0;
+}
+
+} // namespace
+
 int runBench(int argc, char** argv) {
-  if (argc < 3 || std::string(argv[2]) != "registration") throw UsageError{"bench takes: registration"};
+  if (argc >= 3 && std::string(argv[2]) == "accuracy") return runAccuracy(argc, argv);
+  if (argc < 3 || std::string(argv[2]) != "registration") throw UsageError{"bench takes: accuracy, registration"};
+  // registration
   Arguments args(argc, argv, 3, {"--study", "--brain", "--samples", "--bins", "--sigmas", "--shrink", "--only", "--match"}, {"--json", "--elastix", "--bspline"});
   const auto study = args.value("--study");
   if (!study) throw UsageError{"bench registration needs --study DIR (a sample study)"};

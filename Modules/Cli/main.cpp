@@ -35,6 +35,8 @@ const char* kUsage =
     "         [--view AZ,EL] [--zoom Z] [--light AZ,EL] [--ssao] [--depth-darkening] [--contours]\n"
     "         [--orbit N [--last]] [--threads N] [--early-termination A] [--no-skipping] -o OUT.png [--json]\n"
     "                                             CPU volume rendering; --view 0,0 looks at the face\n"
+    "  bench accuracy [--volume V] [--size N] [--csv F] [--plot F.png] [--json]\n"
+    "                                             error against a converged reference and time, per model and knob\n"
     "  bench registration --study DIR [--elastix] [--json]\n"
     "                                             TRE and time of every series against truth.json\n"
     "\n"

@@ -40,3 +40,30 @@ TEST(EffectGraph, The_gradient_volume_is_built_once_across_an_orbit_and_again_af
   renderVolume(r, graph);
   EXPECT_EQ(graph.counters().gradientBuilds, 2);
 }
+
+#include "Bench/AccuracyBench.h"
+
+TEST(AccuracyBench, Error_falls_as_the_step_shrinks_and_as_early_termination_tightens) {
+  const Geometry g = test::makeGeometry(40, 40, 40, {1, 1, 1});
+  const ImageF head = test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) {
+    const double r = std::hypot(double(i) - 20, double(j) - 20, double(k) - 20);
+    return float(r < 16 ? 30 + 4 * r + 10 * std::sin(0.7 * double(i)) : 0);
+  });
+  bench::AccuracySettings s;
+  s.width = s.height = 32;
+  s.repeats = 1;
+  const auto rows = bench::runAccuracyBench(head, s);
+  for (const char* model : {"none", "phong"}) {
+    std::vector<double> stepErrors, terminationErrors;
+    for (const auto& r : rows) {
+      if (r.model != model) continue;
+      (r.knob == "step_mm" ? stepErrors : terminationErrors).push_back(r.rmse);
+      EXPECT_TRUE(std::isfinite(r.timeMs) && r.timeMs > 0);
+    }
+    ASSERT_EQ(stepErrors.size(), 5u);
+    // Steps 2 -> 0.125 mm and termination 0.8 -> 0.999: each setting at least as close.
+    for (std::size_t i = 1; i < 5; ++i) EXPECT_LE(stepErrors[i], stepErrors[i - 1] * 1.05) << model << " step " << i;
+    EXPECT_LT(stepErrors.back(), 0.5 * stepErrors.front()) << model;
+    EXPECT_LT(terminationErrors.back(), 0.2 * terminationErrors.front()) << model;
+  }
+}

@@ -1,0 +1,142 @@
+#include "Bench/AccuracyBench.h"
+
+#include "Rendering/VolumeRenderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace tv::bench {
+
+namespace {
+
+struct Knob {
+  std::string name;
+  std::vector<double> values;
+  void (*apply)(RenderRequest&, double);
+};
+
+const std::vector<Knob>& knobs() {
+  static const std::vector<Knob> k = {
+      {"step_mm", {2.0, 1.0, 0.5, 0.25, 0.125}, [](RenderRequest& r, double v) { r.rayCast.stepMm = v; }},
+      {"early_termination", {0.8, 0.9, 0.95, 0.99, 0.999},
+       [](RenderRequest& r, double v) { r.rayCast.earlyTerminationOpacity = v; }},
+  };
+  return k;
+}
+
+double rmseOf(const RenderResult& a, const RenderResult& b) {
+  double sum = 0;
+  for (std::size_t n = 0; n < a.color.size(); ++n) {
+    const glm::vec3 d = glm::vec3(a.color[n]) - glm::vec3(b.color[n]);
+    sum += double(glm::dot(d, d));
+  }
+  return std::sqrt(sum / (3.0 * double(a.color.size())));
+}
+
+RenderRequest scene(const ImageF& volume, const AccuracySettings& s) {
+  RenderRequest r;
+  r.volume = &volume;
+  r.transferFunction = TransferFunction::load("t1-skin");
+  const Geometry& g = volume.geometry;
+  const glm::dvec3 center = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
+  r.camera = Camera::orbit(center, 0.5 * glm::length(g.extent()) / std::sin(glm::radians(15.0)), 30, 15);
+  r.lights = {RenderLight{25, 20, glm::dvec3(1.0), 1.0}};
+  r.width = s.width;
+  r.height = s.height;
+  return r;
+}
+
+} // namespace
+
+std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySettings& s) {
+  std::vector<AccuracyRow> rows;
+  const std::pair<const char*, IlluminationModel> models[] = {{"none", IlluminationModel::None}, {"phong", IlluminationModel::Phong}};
+  for (const auto& [name, model] : models) {
+    RenderRequest reference = scene(volume, s);
+    reference.model = model;
+    reference.rayCast.stepMm = s.referenceStepMm;
+    reference.rayCast.earlyTerminationOpacity = 1.0;
+    EffectGraph graph;
+    const RenderResult converged = renderVolume(reference, graph);
+    for (const Knob& knob : knobs())
+      for (double value : knob.values) {
+        // Each knob moves alone from the converged settings, so its row shows its own cost.
+        RenderRequest r = reference;
+        knob.apply(r, value);
+        EffectGraph fresh; // the first frame pays for the auxiliary structures
+        RenderResult image = renderVolume(r, fresh);
+        const double buildMs = image.passMs["auxiliary"];
+        std::vector<double> times;
+        for (int i = 0; i < s.repeats; ++i) {
+          const auto start = std::chrono::steady_clock::now();
+          image = renderVolume(r, fresh);
+          times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        }
+        std::sort(times.begin(), times.end());
+        const double rmse = rmseOf(image, converged);
+        rows.push_back({name, knob.name, value, times[times.size() / 2], buildMs, rmse,
+                        rmse > 0 ? 20.0 * std::log10(1.0 / rmse) : INFINITY});
+      }
+  }
+  return rows;
+}
+
+std::string accuracyCsv(const std::vector<AccuracyRow>& rows) {
+  std::ostringstream out;
+  out << "model,knob,value,time_ms,build_ms,rmse,psnr\n";
+  for (const auto& r : rows)
+    out << r.model << "," << r.knob << "," << r.value << "," << r.timeMs << "," << r.buildMs << "," << r.rmse << "," << r.psnr << "\n";
+  return out.str();
+}
+
+RgbImage accuracyPlot(const std::vector<AccuracyRow>& rows, int width, int height) {
+  // Written by hand: VTK's charts need an OpenGL context, and a headless bench has none.
+  RgbImage plot{width, height, std::vector<std::uint8_t>(std::size_t(width * height * 3), 255)};
+  auto put = [&](int x, int y, glm::ivec3 c) {
+    if (x < 0 || y < 0 || x >= width || y >= height) return;
+    const std::size_t n = (std::size_t(y) * std::size_t(width) + std::size_t(x)) * 3;
+    plot.rgb[n] = std::uint8_t(c.r);
+    plot.rgb[n + 1] = std::uint8_t(c.g);
+    plot.rgb[n + 2] = std::uint8_t(c.b);
+  };
+  double tLo = 1e300, tHi = -1e300, eLo = 1e300, eHi = -1e300;
+  for (const auto& r : rows) {
+    if (!(r.rmse > 0) || !(r.timeMs > 0)) continue;
+    tLo = std::min(tLo, std::log10(r.timeMs)), tHi = std::max(tHi, std::log10(r.timeMs));
+    eLo = std::min(eLo, std::log10(r.rmse)), eHi = std::max(eHi, std::log10(r.rmse));
+  }
+  if (tLo > tHi) return plot;
+  tLo = std::floor(tLo), tHi = std::ceil(tHi + 1e-9), eLo = std::floor(eLo), eHi = std::ceil(eHi + 1e-9);
+  const int left = 50, right = width - 20, top = 20, bottom = height - 40;
+  auto px = [&](double logT) { return int(left + (logT - tLo) / (tHi - tLo) * (right - left)); };
+  auto py = [&](double logE) { return int(bottom - (logE - eLo) / (eHi - eLo) * (bottom - top)); };
+  for (double d = tLo; d <= tHi + 1e-9; d += 1)
+    for (int y = top; y <= bottom; ++y) put(px(d), y, {210, 210, 210}); // decades of time
+  for (double d = eLo; d <= eHi + 1e-9; d += 1)
+    for (int x = left; x <= right; ++x) put(x, py(d), {210, 210, 210}); // decades of error
+  for (int x = left; x <= right; ++x) put(x, bottom, {0, 0, 0});
+  for (int y = top; y <= bottom; ++y) put(left, y, {0, 0, 0});
+  const glm::ivec3 palette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40}, {148, 103, 189}, {140, 86, 75}};
+  std::map<std::string, int> series;
+  std::map<std::string, glm::ivec2> previous;
+  for (const auto& r : rows) {
+    if (!(r.rmse > 0)) continue;
+    const std::string key = r.model + "/" + r.knob;
+    const int colour = series.emplace(key, int(series.size())).first->second % 6;
+    const glm::ivec2 p(px(std::log10(r.timeMs)), py(std::log10(r.rmse)));
+    for (int dy = -3; dy <= 3; ++dy)
+      for (int dx = -3; dx <= 3; ++dx) put(p.x + dx, p.y + dy, palette[colour]);
+    if (auto it = previous.find(key); it != previous.end()) {
+      const glm::ivec2 a = it->second;
+      const int steps = std::max(std::abs(p.x - a.x), std::abs(p.y - a.y));
+      for (int i = 0; i <= steps; ++i) put(a.x + (p.x - a.x) * i / std::max(steps, 1), a.y + (p.y - a.y) * i / std::max(steps, 1), palette[colour]);
+    }
+    previous[key] = p;
+  }
+  return plot;
+}
+
+} // namespace tv::bench
