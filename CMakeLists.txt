@@ -33,8 +33,11 @@ find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONIFTI ITK
   ITKSmoothing ITKImageFilterBase ITKIOTransformHDF5 ITKRegistrationMethodsv4 ITKOptimizersv4
   ITKMetricsv4 ITKSpatialObjects ITKLabelMap)
 find_package(DCMTK REQUIRED CONFIG)
-# Logic uses VTK's non-GUI parts only (PNG IO); the GUI modules come with tv_widgets.
-find_package(VTK 9.1 REQUIRED COMPONENTS IOImage ImagingCore CommonDataModel CommonCore)
+# Logic links VTK's non-GUI parts only (PNG IO); rendering is for the peer benchmark and,
+# later, tv_widgets. One find_package for all: Debian's VTK config resolves its X11 and
+# GLEW dependencies only for the components of the first call.
+find_package(VTK 9.1 REQUIRED COMPONENTS IOImage ImagingCore CommonDataModel CommonCore
+  RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2 RenderingCore)
 find_package(glm REQUIRED CONFIG)
 find_package(TBB REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)

@@ -2,3 +2,12 @@ find_package(benchmark REQUIRED)
 add_executable(tv_ellipsoid_benchmark EllipsoidBenchmark.cpp)
 target_link_libraries(tv_ellipsoid_benchmark PRIVATE tv_logic tv_sampledata benchmark::benchmark)
 target_compile_definitions(tv_ellipsoid_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")
+
+# The peer benchmark needs VTK's rendering (run under Xvfb); it is not part of the tests.
+if(TARGET VTK::RenderingVolumeOpenGL2)
+  add_executable(tv_vtk_peer_benchmark VtkPeerBenchmark.cpp)
+  target_link_libraries(tv_vtk_peer_benchmark PRIVATE tv_logic VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
+    VTK::RenderingOpenGL2 VTK::RenderingCore)
+  target_compile_definitions(tv_vtk_peer_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")
+  vtk_module_autoinit(TARGETS tv_vtk_peer_benchmark MODULES VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2)
+endif()

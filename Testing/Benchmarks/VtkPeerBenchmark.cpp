@@ -1,0 +1,193 @@
+// Tumorvis against VTK 9.1's vtkFixedPointVolumeRayCastMapper (CPU, 2 threads) on the
+// sample T1 (Colin27): same transfer function, 512x512, sample distance 0.5 mm, same views,
+// shaded and unshaded. Reports the median frame time of each and the ratio, and each
+// renderer's RMSE against its own converged reference (sample distance 0.05 mm).
+// Run under a display: xvfb-run -a build/Testing/Benchmarks/tv_vtk_peer_benchmark
+#include "IO/NiftiIO.h"
+#include "Rendering/VolumeRenderer.h"
+
+#include <vtkCamera.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkFixedPointVolumeRayCastMapper.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkPointData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+using namespace tv;
+
+namespace {
+
+constexpr int kSize = 512;
+
+/// The same voxels on an identity-direction grid (VTK's fixed-point mapper ignores
+/// direction matrices): axes with negative direction are flipped, so world points match.
+vtkNew<vtkImageData> toVtk(const ImageF& image) {
+  const Geometry& g = image.geometry;
+  vtkNew<vtkImageData> data;
+  data->SetDimensions(int(g.size[0]), int(g.size[1]), int(g.size[2]));
+  data->SetSpacing(g.spacing.x, g.spacing.y, g.spacing.z);
+  bool flip[3];
+  double origin[3];
+  for (int a = 0; a < 3; ++a) {
+    flip[a] = g.direction[a][a] < 0;
+    const double end = g.origin[a] + g.direction[a][a] * g.spacing[a] * double(g.size[std::size_t(a)] - 1);
+    origin[a] = flip[a] ? end : g.origin[a];
+  }
+  data->SetOrigin(origin);
+  data->AllocateScalars(VTK_FLOAT, 1);
+  auto* out = static_cast<float*>(data->GetScalarPointer());
+  for (std::size_t k = 0; k < g.size[2]; ++k)
+    for (std::size_t j = 0; j < g.size[1]; ++j)
+      for (std::size_t i = 0; i < g.size[0]; ++i) {
+        const std::size_t si = flip[0] ? g.size[0] - 1 - i : i, sj = flip[1] ? g.size[1] - 1 - j : j,
+                          sk = flip[2] ? g.size[2] - 1 - k : k;
+        out[i + g.size[0] * (j + g.size[1] * k)] = image.at(si, sj, sk);
+      }
+  return data;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+double rmse(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
+  double s = 0;
+  for (std::size_t n = 0; n < a.size(); ++n) {
+    const glm::vec3 d = a[n] - b[n];
+    s += double(glm::dot(d, d));
+  }
+  return std::sqrt(s / (3.0 * double(a.size())));
+}
+
+struct VtkScene {
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkFixedPointVolumeRayCastMapper> mapper;
+  vtkNew<vtkVolume> volume;
+  vtkNew<vtkVolumeProperty> property;
+
+  VtkScene(vtkImageData* data, const TransferFunction& tf, bool shaded, const BlinnPhongSettings& phong) {
+    vtkNew<vtkColorTransferFunction> color;
+    for (const auto& p : tf.color) color->AddRGBPoint(p.x, p.rgb.r, p.rgb.g, p.rgb.b);
+    vtkNew<vtkPiecewiseFunction> opacity;
+    for (const auto& p : tf.opacity) opacity->AddPoint(p.x, p.alpha);
+    property->SetColor(color);
+    property->SetScalarOpacity(opacity);
+    property->SetScalarOpacityUnitDistance(1.0);
+    property->SetInterpolationTypeToLinear();
+    property->SetShade(shaded);
+    property->SetAmbient(phong.ambient);
+    property->SetDiffuse(phong.diffuse);
+    property->SetSpecular(phong.specular);
+    property->SetSpecularPower(phong.shininess);
+    mapper->SetInputData(data);
+    mapper->SetNumberOfThreads(2);
+    mapper->SetAutoAdjustSampleDistances(0);
+    mapper->SetLockSampleDistanceToInputSpacing(0);
+    volume->SetMapper(mapper);
+    volume->SetProperty(property);
+    renderer->AddVolume(volume);
+    renderer->SetBackground(0, 0, 0);
+    window->SetOffScreenRendering(1);
+    window->AddRenderer(renderer);
+    window->SetSize(kSize, kSize);
+  }
+
+  std::vector<glm::vec3> render(const Camera& c, double sampleDistance, double& ms) {
+    mapper->SetSampleDistance(sampleDistance);
+    mapper->SetInteractiveSampleDistance(sampleDistance);
+    mapper->SetImageSampleDistance(1.0);
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->SetPosition(c.eye.x, c.eye.y, c.eye.z);
+    camera->SetFocalPoint(c.target.x, c.target.y, c.target.z);
+    camera->SetViewUp(c.up.x, c.up.y, c.up.z);
+    camera->SetViewAngle(c.verticalFieldOfViewDeg);
+    renderer->ResetCameraClippingRange();
+    const auto start = std::chrono::steady_clock::now();
+    window->Render();
+    ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    vtkNew<vtkUnsignedCharArray> array;
+    window->GetPixelData(0, 0, kSize - 1, kSize - 1, 1, array);
+    const unsigned char* pixels = array->GetPointer(0);
+    std::vector<glm::vec3> out(std::size_t(kSize * kSize));
+    for (int y = 0; y < kSize; ++y) // VTK rows bottom-up
+      for (int x = 0; x < kSize; ++x) {
+        const std::size_t n = (std::size_t(kSize - 1 - y) * kSize + std::size_t(x)) * 3;
+        out[std::size_t(y) * kSize + std::size_t(x)] = glm::vec3(pixels[n], pixels[n + 1], pixels[n + 2]) / 255.f;
+      }
+    return out;
+  }
+};
+
+std::vector<glm::vec3> ours(RenderRequest r, double step, EffectGraph& graph, double& ms) {
+  r.rayCast.stepMm = step;
+  const auto start = std::chrono::steady_clock::now();
+  const RenderResult result = renderVolume(r, graph);
+  ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  // Compare like VTK: 8-bit display values without sRGB encoding.
+  std::vector<glm::vec3> out(result.color.size());
+  for (std::size_t n = 0; n < out.size(); ++n)
+    out[n] = glm::round(glm::clamp(glm::vec3(result.color[n]), 0.f, 1.f) * 255.f) / 255.f;
+  return out;
+}
+
+} // namespace
+
+int main() {
+  const ImageF t1 = readNiftiFloat(TUMORVIS_CH2_PATH);
+  const TransferFunction tf = TransferFunction::load("t1-skin");
+  const Geometry& g = t1.geometry;
+  const glm::dvec3 center = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
+  const double distance = 0.5 * glm::length(g.extent()) / std::sin(glm::radians(15.0));
+  const std::vector<std::pair<double, double>> views = {{0, 0}, {60, 15}, {150, -10}, {240, 30}};
+  vtkNew<vtkImageData> data;
+  data->DeepCopy(toVtk(t1));
+  std::printf("%-9s %6s %12s %12s %8s %12s %12s\n", "shading", "view", "tumorvis ms", "vtk ms", "ratio", "tv rmse", "vtk rmse");
+  for (bool shaded : {false, true}) {
+    RenderRequest request;
+    request.volume = &t1;
+    request.transferFunction = tf;
+    request.model = shaded ? IlluminationModel::Phong : IlluminationModel::None;
+    request.width = request.height = kSize;
+    request.threads = 2;
+    request.rayCast.earlyTerminationOpacity = 0.99;
+    VtkScene vtk(data, tf, shaded, request.phong);
+    EffectGraph graph;
+    std::vector<double> ourTimes, vtkTimes, ratios;
+    for (std::size_t v = 0; v < views.size(); ++v) {
+      request.camera = Camera::orbit(center, distance, views[v].first, views[v].second, 30.0);
+      double ms = 0, vms = 0, ignore = 0;
+      if (v == 0) ours(request, 0.5, graph, ignore); // builds the cached structures once
+      const auto referenceOurs = ours(request, 0.05, graph, ignore);
+      const auto referenceVtk = vtk.render(request.camera, 0.05, ignore);
+      std::vector<double> t, vt;
+      std::vector<glm::vec3> imageOurs, imageVtk;
+      for (int repeat = 0; repeat < 3; ++repeat) {
+        imageOurs = ours(request, 0.5, graph, ms);
+        imageVtk = vtk.render(request.camera, 0.5, vms);
+        t.push_back(ms);
+        vt.push_back(vms);
+      }
+      ourTimes.push_back(median(t));
+      vtkTimes.push_back(median(vt));
+      std::printf("%-9s %6zu %12.1f %12.1f %8.3f %12.3e %12.3e\n", shaded ? "shaded" : "unshaded", v, median(t), median(vt),
+                  median(t) / median(vt), rmse(imageOurs, referenceOurs), rmse(imageVtk, referenceVtk));
+    }
+    std::printf("%-9s median frame: tumorvis %.1f ms, vtk %.1f ms, ratio %.3f\n", shaded ? "shaded" : "unshaded",
+                median(ourTimes), median(vtkTimes), median(ourTimes) / median(vtkTimes));
+  }
+  return 0;
+}
