@@ -17,15 +17,11 @@ Camera Camera::orbit(const glm::dvec3& center, double distance, double azimuthDe
   return c;
 }
 
-Ray Camera::rayThroughPixel(double x, double y, int width, int height) const {
-  const double tanHalf = std::tan(glm::radians(verticalFieldOfViewDeg) * 0.5);
-  const double aspect = double(width) / double(height);
-  const double u = (2.0 * (x + 0.5) / width - 1.0) * tanHalf * aspect;
-  const double v = (1.0 - 2.0 * (y + 0.5) / height) * tanHalf;
-  Ray r;
-  r.origin = eye;
-  r.direction = glm::normalize(forward() + right() * u + trueUp() * v);
-  return r;
+Camera::PixelRays Camera::pixelRays(int width, int height) const {
+  return PixelRays{eye, forward(), right(), trueUp(), std::tan(glm::radians(verticalFieldOfViewDeg) * 0.5),
+                   double(width) / double(height), width, height};
 }
+
+Ray Camera::rayThroughPixel(double x, double y, int width, int height) const { return pixelRays(width, height)(x, y); }
 
 } // namespace tv

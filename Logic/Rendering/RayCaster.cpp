@@ -8,7 +8,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <atomic>
+#include <memory>
 #include <cmath>
 
 namespace tv {
@@ -24,9 +24,10 @@ struct FrameSetup {
   glm::mat3 indexGradientToWorld; ///< transpose(worldToIndex)
   glm::dvec3 boxHi;
   std::vector<ShadingLight> lights;
+  std::shared_ptr<TransferFunctionTable> stepTable; ///< alpha corrected for one full step
 };
 
-FrameSetup setupFrame(const RenderRequest& r) {
+FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table) {
   FrameSetup f;
   const Geometry& g = r.volume->geometry;
   glm::dmat3 inverseSpacing(1.0);
@@ -36,6 +37,8 @@ FrameSetup setupFrame(const RenderRequest& r) {
   f.indexGradientToWorld = glm::mat3(glm::transpose(f.worldToIndex));
   f.boxHi = glm::dvec3(double(g.size[0] - 1), double(g.size[1] - 1), double(g.size[2] - 1));
   f.lights = worldLights(r.lights, r.camera);
+  f.stepTable = std::make_shared<TransferFunctionTable>(table);
+  for (glm::vec4& e : f.stepTable->entries) e.a = correctedOpacity(e.a, float(r.rayCast.stepMm));
   return f;
 }
 
@@ -64,6 +67,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   const float surface = float(r.rayCast.surfaceOpacity);
   const float termination = float(r.rayCast.earlyTerminationOpacity);
   const glm::vec3 toEye = glm::vec3(-ray.direction);
+  const TransferFunctionTable& stepTable = *f.stepTable;
   const bool phong = r.model == IlluminationModel::Phong;
   const int brick = in.bricks ? in.bricks->brickSize : 0;
   // Sample k covers [enter + k step, ...): positions come from k, so skipping bricks leaves
@@ -91,8 +95,17 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
     }
     const float value = sampler.sample(q, r.rayCast.interpolation);
     ++out.samples;
-    const glm::vec4 classified = in.table->lookup(value);
-    const float alpha = correctedOpacity(classified.a, float(length));
+    // Full steps read opacity already corrected for the step; only the last, shortened
+    // segment pays for the exact correction.
+    glm::vec4 classified;
+    float alpha;
+    if (length == step) {
+      classified = stepTable.lookup(value);
+      alpha = classified.a;
+    } else {
+      classified = in.table->lookup(value);
+      alpha = correctedOpacity(classified.a, float(length));
+    }
     if (alpha > 0.f) {
       glm::vec3 rgb(classified);
       if (phong) {
@@ -121,7 +134,8 @@ void castRays(const RenderRequest& r, const RayCastInputs& in, RenderResult& res
   result.color.assign(pixels, glm::vec4(0.f));
   result.depth.assign(pixels, RenderResult::noDepth());
   result.firstHit.assign(pixels, glm::vec3(0.f));
-  const FrameSetup frame = setupFrame(r);
+  const FrameSetup frame = setupFrame(r, *in.table);
+  const Camera::PixelRays rays = r.camera.pixelRays(r.width, r.height);
   const VolumeSampler<float> sampler(*r.volume);
   const int tilesX = (r.width + kTile - 1) / kTile, tilesY = (r.height + kTile - 1) / kTile;
   std::vector<std::uint64_t> tileSamples(std::size_t(tilesX * tilesY), 0);
@@ -131,7 +145,7 @@ void castRays(const RenderRequest& r, const RayCastInputs& in, RenderResult& res
       std::uint64_t samples = 0;
       for (int y = y0; y < std::min(y0 + kTile, r.height); ++y)
         for (int x = x0; x < std::min(x0 + kTile, r.width); ++x) {
-          const PixelOutput p = castOne(r, in, frame, sampler, r.camera.rayThroughPixel(x, y, r.width, r.height));
+          const PixelOutput p = castOne(r, in, frame, sampler, rays(x, y));
           const std::size_t n = result.index(x, y);
           result.color[n] = p.color;
           result.depth[n] = p.depth;
