@@ -3,7 +3,7 @@
 # Until the workstation exists this is what the CLI can do with the study: generate it,
 # describe every series, convert the baseline series to NIfTI, register every series to
 # the baseline T1 and build the tumor index, its overlap statistics and the ellipsoids of
-# its components, all under out/.
+# its components, and render the baseline T1 headless, all under out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -18,4 +18,8 @@ for s in T1 T2 PET; do "$tumorvis" convert "out/sample-study/tp1/$s" -o "out/tp1
 "$tumorvis" stats out/tumor_index.nii.gz | tee out/stats.txt
 "$tumorvis" stats out/tumor_index.nii.gz --json > out/stats.json
 "$tumorvis" ellipsoids out/tumor_index.nii.gz | tee out/ellipsoids.txt
-echo "demo: sample study in out/sample-study; NIfTI, transforms, tumor index, statistics and ellipsoids in out/"
+"$tumorvis" render --volume out/sample-study/tp1/T1 --tf t1-skin --view 30,10 --ssao --contours \
+  -o out/render_t1_face.png --json > out/render_t1_face.json
+"$tumorvis" render --volume out/sample-study/tp1/T1 --tf t1-brain --view 90,0 --depth-darkening \
+  -o out/render_t1_side.png --json > out/render_t1_side.json
+echo "demo: sample study in out/sample-study; NIfTI, transforms, tumor index, statistics, ellipsoids and renders in out/"
