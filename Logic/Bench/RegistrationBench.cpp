@@ -59,6 +59,15 @@ RegistrationRow runTumorvisCase(const RegistrationCase& c, const ImageF& referen
   return {"tumorvis", c.timePoint, c.series, tre.mean, tre.max, r.seconds, r.iterations};
 }
 
+RegistrationRow runTumorvisCaseViaOwnT1(const RegistrationCase& c, const ImageF& ownT1, const RigidTransform& referenceToOwnT1,
+                                        const std::vector<glm::dvec3>& brain, const RigidRegistrationSettings& settings,
+                                        ProgressReporter& progress) {
+  const ImageF moving = loadVolume(describeVolumes(c.movingFolder), "");
+  const RigidRegistrationResult r = registerRigid(ownT1, moving, settings, progress);
+  const TargetRegistrationError tre = targetRegistrationError(referenceToOwnT1.then(r.fixedToMoving), c.truth, brain);
+  return {"tumorvis-via-own-t1", c.timePoint, c.series, tre.mean, tre.max, r.seconds, r.iterations};
+}
+
 RigidTransform readElastixEulerTransform(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "cannot read elastix transform parameters");

@@ -32,6 +32,12 @@ std::vector<glm::dvec3> brainPoints(const std::string& brainMaskPath, int stride
 RegistrationRow runTumorvisCase(const RegistrationCase& c, const ImageF& reference, const std::vector<glm::dvec3>& brain,
                                 const RigidRegistrationSettings& settings, ProgressReporter& progress = silentProgress());
 
+/// The same case registered to the T1 of its own time point, then composed with the
+/// (given) reference -> own-T1 transform: the within-session route.
+RegistrationRow runTumorvisCaseViaOwnT1(const RegistrationCase& c, const ImageF& ownT1, const RigidTransform& referenceToOwnT1,
+                                        const std::vector<glm::dvec3>& brain, const RigidRegistrationSettings& settings,
+                                        ProgressReporter& progress = silentProgress());
+
 /// Reads an elastix EulerTransform parameter file (TransformParameters.0.txt) as a
 /// fixed -> moving rigid transform.
 RigidTransform readElastixEulerTransform(const std::string& path);

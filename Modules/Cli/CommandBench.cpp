@@ -119,7 +119,7 @@ int runBench(int argc, char** argv) {
   if (argc >= 3 && std::string(argv[2]) == "accuracy") return runAccuracy(argc, argv);
   if (argc < 3 || std::string(argv[2]) != "registration") throw UsageError{"bench takes: accuracy, registration"};
   // registration
-  Arguments args(argc, argv, 3, {"--study", "--brain", "--samples", "--bins", "--sigmas", "--shrink", "--only", "--match"}, {"--json", "--elastix", "--bspline"});
+  Arguments args(argc, argv, 3, {"--study", "--brain", "--samples", "--bins", "--sigmas", "--shrink", "--only", "--match"}, {"--json", "--elastix", "--bspline", "--via-own-t1"});
   const auto study = args.value("--study");
   if (!study) throw UsageError{"bench registration needs --study DIR (a sample study)"};
   TerminalProgress progress;
@@ -160,6 +160,17 @@ int runBench(int argc, char** argv) {
     // PET as the study index registers it, unless --match says otherwise.
     if (c.series == "PET" && !match) caseSettings.fixedResolutionMatchingMm = StudyTumorIndexOptions{}.petResolutionMatchingMm;
     rows.push_back(bench::runTumorvisCase(c, reference, brain, caseSettings, progress));
+  }
+  if (args.flag("--via-own-t1")) {
+    // Follow-up T2 and PET through the follow-up T1, whose registration is measured above.
+    const ImageF ownT1 = loadVolume(describeVolumes(manifest.timePoints[1].series[SeriesT1].folder), "");
+    const RigidTransform referenceToOwnT1 = registerRigid(reference, ownT1, settings, progress).fixedToMoving;
+    for (const auto& c : selected) {
+      if (c.timePoint != manifest.timePoints[1].name || c.series == "T1") continue;
+      RigidRegistrationSettings caseSettings = settings;
+      if (c.series == "PET" && !match) caseSettings.fixedResolutionMatchingMm = StudyTumorIndexOptions{}.petResolutionMatchingMm;
+      rows.push_back(bench::runTumorvisCaseViaOwnT1(c, ownT1, referenceToOwnT1, brain, caseSettings, progress));
+    }
   }
   if (args.flag("--elastix")) {
     char pattern[] = "/tmp/tumorvis-elastix-XXXXXX";
