@@ -127,7 +127,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
 
 } // namespace
 
-void castRays(const RenderRequest& r, const RayCastInputs& in, RenderResult& result) {
+void castRays(const RenderRequest& r, const RayCastInputs& in, RenderResult& result, ProgressReporter& progress) {
   result.width = r.width;
   result.height = r.height;
   const std::size_t pixels = std::size_t(r.width) * std::size_t(r.height);
@@ -141,6 +141,7 @@ void castRays(const RenderRequest& r, const RayCastInputs& in, RenderResult& res
   std::vector<std::uint64_t> tileSamples(std::size_t(tilesX * tilesY), 0);
   auto work = [&] {
     tbb::parallel_for(0, tilesX * tilesY, [&](int tile) {
+      if (progress.cancelRequested()) return; // the remaining tiles are skipped
       const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
       std::uint64_t samples = 0;
       for (int y = y0; y < std::min(y0 + kTile, r.height); ++y)
@@ -157,6 +158,7 @@ void castRays(const RenderRequest& r, const RayCastInputs& in, RenderResult& res
   };
   if (r.threads > 0) tbb::task_arena(r.threads).execute(work);
   else work();
+  if (progress.cancelRequested()) throw Cancelled();
   result.samples = 0;
   for (std::uint64_t s : tileSamples) result.samples += s;
 }

@@ -3,6 +3,7 @@
 /// `stepMm`, sample, classify with the TF table, shade, and composite front to back.
 /// Tiles of 16x16 pixels run in parallel (TBB); every pixel depends only on its own ray, so
 /// the image is bitwise identical for any thread count.
+#include "Core/Progress.h"
 #include "Rendering/AuxiliaryVolumes.h"
 #include "Rendering/RenderRequest.h"
 #include "Rendering/RenderResult.h"
@@ -19,6 +20,8 @@ struct RayCastInputs {
   const std::vector<std::uint8_t>* brickClasses = nullptr;
 };
 
-void castRays(const RenderRequest& request, const RayCastInputs& inputs, RenderResult& result);
+/// Throws Cancelled (leaving `result` incomplete) when `progress` asks to stop.
+void castRays(const RenderRequest& request, const RayCastInputs& inputs, RenderResult& result,
+              ProgressReporter& progress = silentProgress());
 
 } // namespace tv

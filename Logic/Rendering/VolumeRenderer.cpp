@@ -22,7 +22,7 @@ private:
 };
 } // namespace
 
-RenderResult renderVolume(const RenderRequest& r, EffectGraph& graph) {
+RenderResult renderVolume(const RenderRequest& r, EffectGraph& graph, ProgressReporter& progress) {
   if (!r.volume || r.volume->empty()) throw InputError("render", "no volume to render");
   if (r.width <= 0 || r.height <= 0 || r.width > 16384 || r.height > 16384)
     throw InputError("render", "image size " + std::to_string(r.width) + "x" + std::to_string(r.height) + " outside 1..16384");
@@ -41,7 +41,7 @@ RenderResult renderVolume(const RenderRequest& r, EffectGraph& graph) {
   }
   {
     PassTimer timer(result, "raycast");
-    castRays(r, inputs, result);
+    castRays(r, inputs, result, progress);
   }
   if (r.screenSpace.ssao) {
     PassTimer timer(result, "ssao");

@@ -107,7 +107,7 @@ int runRender(int argc, char** argv) {
     progress.step(double(f) / frames, "rendering");
     request.camera = framingCamera(volume.geometry, azimuth + 360.0 * f / frames, elevation, zoom);
     const auto start = std::chrono::steady_clock::now();
-    const RenderResult result = renderVolume(request, graph);
+    const RenderResult result = renderVolume(request, graph, progress);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     report["frames"].push_back({{"total_ms", ms}, {"passes", result.passMs}, {"samples", result.samples}, {"built", result.built}});
     if (frames == 1 || !args.flag("--last") || f == frames - 1) {

@@ -1,6 +1,7 @@
 // The effect graph builds what a frame needs once and keeps it while its inputs stay.
 #include "Fixtures/TestFixtures.h"
 
+#include "Core/Error.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include <gtest/gtest.h>
@@ -66,4 +67,23 @@ TEST(AccuracyBench, Error_falls_as_the_step_shrinks_and_as_early_termination_tig
     EXPECT_LT(stepErrors.back(), 0.5 * stepErrors.front()) << model;
     EXPECT_LT(terminationErrors.back(), 0.2 * terminationErrors.front()) << model;
   }
+}
+
+namespace {
+class CancelNow final : public ProgressReporter {
+public:
+  void report(double, const std::string&) override {}
+  bool cancelRequested() const override { return true; }
+};
+} // namespace
+
+TEST(Rendering, A_cancelled_frame_throws_Cancelled) {
+  const ImageF v(test::makeGeometry(16, 16, 16), 1.f);
+  RenderRequest r;
+  r.volume = &v;
+  r.transferFunction.opacity = {{0, 0.5}};
+  r.camera = Camera::orbit(glm::dvec3(8), 80, 0, 0);
+  EffectGraph graph;
+  CancelNow cancel;
+  EXPECT_THROW(renderVolume(r, graph, cancel), Cancelled);
 }
