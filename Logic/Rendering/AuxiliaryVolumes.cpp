@@ -9,12 +9,13 @@
 
 namespace tv {
 
-GradientVolume GradientVolume::build(const ImageF& volume, const TransferFunctionTable& table) {
+template <typename T>
+GradientVolume GradientVolume::build(const Image<T>& volume, const TransferFunctionTable& table) {
   GradientVolume g;
   g.size = volume.geometry.size;
   const int nx = int(g.size[0]), ny = int(g.size[1]), nz = int(g.size[2]);
   g.gradients.resize(volume.voxels.size());
-  const VolumeSampler<float> sampler(volume);
+  const VolumeSampler<T> sampler(volume);
   auto alpha = [&](int i, int j, int k) {
     return table.lookup(sampler.at(std::clamp(i, 0, nx - 1), std::clamp(j, 0, ny - 1), std::clamp(k, 0, nz - 1))).a;
   };
@@ -40,7 +41,8 @@ glm::vec3 GradientVolume::trilinear(const glm::vec3& p) const {
   return glm::mix(glm::mix(c00, c10, fy), glm::mix(c01, c11, fy), fz);
 }
 
-BrickMinMax BrickMinMax::build(const ImageF& volume, int brickSize) {
+template <typename T>
+BrickMinMax BrickMinMax::build(const Image<T>& volume, int brickSize) {
   BrickMinMax b;
   b.brickSize = brickSize;
   const auto& size = volume.geometry.size;
@@ -48,7 +50,7 @@ BrickMinMax BrickMinMax::build(const ImageF& volume, int brickSize) {
   const std::size_t count = std::size_t(b.bricks[0]) * std::size_t(b.bricks[1]) * std::size_t(b.bricks[2]);
   b.minimum.assign(count, 0.f);
   b.maximum.assign(count, 0.f);
-  const VolumeSampler<float> sampler(volume);
+  const VolumeSampler<T> sampler(volume);
   tbb::parallel_for(0, b.bricks[2], [&](int bk) {
     for (int bj = 0; bj < b.bricks[1]; ++bj)
       for (int bi = 0; bi < b.bricks[0]; ++bi) {
@@ -70,6 +72,15 @@ BrickMinMax BrickMinMax::build(const ImageF& volume, int brickSize) {
   });
   return b;
 }
+
+#define TV_INSTANTIATE(T)                                                                      \
+  template GradientVolume GradientVolume::build<T>(const Image<T>&, const TransferFunctionTable&); \
+  template BrickMinMax BrickMinMax::build<T>(const Image<T>&, int);
+TV_INSTANTIATE(float)
+TV_INSTANTIATE(std::uint8_t)
+TV_INSTANTIATE(std::uint16_t)
+TV_INSTANTIATE(std::int16_t)
+#undef TV_INSTANTIATE
 
 std::vector<std::uint8_t> classifyBricks(const BrickMinMax& bricks, const TransferFunctionTable& table) {
   // Per table cell the largest alpha of the cell and its neighbour, so that the check

@@ -14,7 +14,8 @@ namespace tv {
 struct GradientVolume {
   std::array<std::size_t, 3> size{};
   std::vector<glm::vec3> gradients;
-  static GradientVolume build(const ImageF& volume, const TransferFunctionTable& table);
+  template <typename T>
+  static GradientVolume build(const Image<T>& volume, const TransferFunctionTable& table);
   glm::vec3 trilinear(const glm::vec3& p) const;
 };
 
@@ -23,7 +24,8 @@ struct BrickMinMax {
   int brickSize = 8;
   std::array<int, 3> bricks{};
   std::vector<float> minimum, maximum;
-  static BrickMinMax build(const ImageF& volume, int brickSize);
+  template <typename T>
+  static BrickMinMax build(const Image<T>& volume, int brickSize);
   std::size_t index(int bi, int bj, int bk) const { return std::size_t(bi + bricks[0] * (bj + bricks[1] * bk)); }
 };
 

@@ -3,19 +3,26 @@
 #include "Core/MemoryLimits.h"
 
 #include <algorithm>
+#include <utility>
+#include <variant>
 
 namespace tv {
 
 EffectGraph::VolumeKey EffectGraph::keyOf(const RenderRequest& r) {
-  return {r.volume->voxels.data(), r.volume->voxels.size(), r.volumeVersion};
+  return {volumeVoxels(r.volume), volumeVoxelCount(r.volume), r.volumeVersion};
 }
 
 const TransferFunctionTable& EffectGraph::table(const RenderRequest& r, std::vector<std::string>& built) {
   const VolumeKey key = keyOf(r);
   const std::uint64_t tf = r.transferFunction.fingerprint();
   if (!table_.value || !(table_.volume == key) || table_.tf != tf) {
-    const auto [lo, hi] = std::minmax_element(r.volume->voxels.begin(), r.volume->voxels.end());
-    table_.value = std::make_unique<TransferFunctionTable>(TransferFunctionTable::build(r.transferFunction, *lo, *hi));
+    const auto [lo, hi] = std::visit(
+        [](auto* image) {
+          const auto [a, b] = std::minmax_element(image->voxels.begin(), image->voxels.end());
+          return std::pair<double, double>(double(*a), double(*b));
+        },
+        r.volume);
+    table_.value = std::make_unique<TransferFunctionTable>(TransferFunctionTable::build(r.transferFunction, lo, hi));
     table_.volume = key;
     table_.tf = tf;
     ++counters_.tableBuilds;
@@ -29,7 +36,7 @@ const GradientVolume& EffectGraph::gradients(const RenderRequest& r, std::vector
   const std::uint64_t tf = r.transferFunction.fingerprint();
   if (!gradients_.value || !(gradients_.volume == key) || gradients_.tf != tf) {
     const TransferFunctionTable& t = table(r, built);
-    gradients_.value = std::make_unique<GradientVolume>(GradientVolume::build(*r.volume, t));
+    gradients_.value = std::make_unique<GradientVolume>(std::visit([&](auto* image) { return GradientVolume::build(*image, t); }, r.volume));
     gradients_.volume = key;
     gradients_.tf = tf;
     ++counters_.gradientBuilds;
@@ -41,7 +48,8 @@ const GradientVolume& EffectGraph::gradients(const RenderRequest& r, std::vector
 const BrickMinMax& EffectGraph::bricks(const RenderRequest& r, std::vector<std::string>& built) {
   const VolumeKey key = keyOf(r);
   if (!bricks_.value || !(bricks_.volume == key) || bricks_.parameter != r.rayCast.brickSize) {
-    bricks_.value = std::make_unique<BrickMinMax>(BrickMinMax::build(*r.volume, std::max(2, r.rayCast.brickSize)));
+    const int size = std::max(2, r.rayCast.brickSize);
+    bricks_.value = std::make_unique<BrickMinMax>(std::visit([&](auto* image) { return BrickMinMax::build(*image, size); }, r.volume));
     bricks_.volume = key;
     bricks_.parameter = r.rayCast.brickSize;
     ++counters_.brickBuilds;
@@ -68,7 +76,7 @@ const std::vector<std::uint8_t>& EffectGraph::brickClasses(const RenderRequest& 
 
 bool EffectGraph::useCachedGradients(const RenderRequest& r) const {
   // 12 bytes per voxel; cache when that is under a quarter of the memory available.
-  const std::size_t bytes = r.volume->voxels.size() * sizeof(glm::vec3);
+  const std::size_t bytes = volumeVoxelCount(r.volume) * sizeof(glm::vec3);
   const std::size_t available = availableMemoryBytes();
   return available == 0 || bytes < available / 4;
 }

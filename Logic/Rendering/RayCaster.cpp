@@ -29,7 +29,7 @@ struct FrameSetup {
 
 FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table) {
   FrameSetup f;
-  const Geometry& g = r.volume->geometry;
+  const Geometry& g = *volumeGeometry(r.volume);
   glm::dmat3 inverseSpacing(1.0);
   for (int a = 0; a < 3; ++a) inverseSpacing[a][a] = 1.0 / g.spacing[a];
   f.worldToIndex = inverseSpacing * glm::inverse(g.direction);
@@ -43,7 +43,8 @@ FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table
 }
 
 /// Opacity gradient (index space) at p, computed from six TF-classified samples.
-glm::vec3 gradientOnTheFly(const VolumeSampler<float>& s, const TransferFunctionTable& t, const glm::vec3& p, Interpolation mode) {
+template <typename T>
+glm::vec3 gradientOnTheFly(const VolumeSampler<T>& s, const TransferFunctionTable& t, const glm::vec3& p, Interpolation mode) {
   auto alpha = [&](float dx, float dy, float dz) { return t.lookup(s.sample(p + glm::vec3(dx, dy, dz), mode)).a; };
   return 0.5f * glm::vec3(alpha(1, 0, 0) - alpha(-1, 0, 0), alpha(0, 1, 0) - alpha(0, -1, 0), alpha(0, 0, 1) - alpha(0, 0, -1));
 }
@@ -55,7 +56,8 @@ struct PixelOutput {
   std::uint64_t samples = 0;
 };
 
-PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const FrameSetup& f, const VolumeSampler<float>& sampler,
+template <typename T>
+PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const FrameSetup& f, const VolumeSampler<T>& sampler,
                     const Ray& ray) {
   PixelOutput out;
   // The ray in continuous index coordinates: q(t) = A (o + t d - origin), t in mm.
@@ -125,9 +127,9 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   return out;
 }
 
-} // namespace
-
-void castRays(const RenderRequest& r, const RayCastInputs& in, RenderResult& result, ProgressReporter& progress) {
+template <typename T>
+void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs& in, RenderResult& result,
+             ProgressReporter& progress) {
   result.width = r.width;
   result.height = r.height;
   const std::size_t pixels = std::size_t(r.width) * std::size_t(r.height);
@@ -136,7 +138,7 @@ void castRays(const RenderRequest& r, const RayCastInputs& in, RenderResult& res
   result.firstHit.assign(pixels, glm::vec3(0.f));
   const FrameSetup frame = setupFrame(r, *in.table);
   const Camera::PixelRays rays = r.camera.pixelRays(r.width, r.height);
-  const VolumeSampler<float> sampler(*r.volume);
+  const VolumeSampler<T> sampler(volume);
   const int tilesX = (r.width + kTile - 1) / kTile, tilesY = (r.height + kTile - 1) / kTile;
   std::vector<std::uint64_t> tileSamples(std::size_t(tilesX * tilesY), 0);
   auto work = [&] {
@@ -161,6 +163,12 @@ void castRays(const RenderRequest& r, const RayCastInputs& in, RenderResult& res
   if (progress.cancelRequested()) throw Cancelled();
   result.samples = 0;
   for (std::uint64_t s : tileSamples) result.samples += s;
+}
+
+} // namespace
+
+void castRays(const RenderRequest& r, const RayCastInputs& in, RenderResult& result, ProgressReporter& progress) {
+  std::visit([&](auto* image) { castAll(*image, r, in, result, progress); }, r.volume);
 }
 
 } // namespace tv

@@ -3,6 +3,7 @@
 #include "Core/Image.h"
 #include "Rendering/Camera.h"
 #include "Rendering/TransferFunction.h"
+#include "Rendering/VolumeRef.h"
 #include "Rendering/VolumeSampler.h"
 
 #include <cstdint>
@@ -45,7 +46,7 @@ struct ScreenSpaceSettings {
 };
 
 struct RenderRequest {
-  const ImageF* volume = nullptr;
+  VolumeRef volume{static_cast<const ImageF*>(nullptr)};
   std::uint64_t volumeVersion = 0; ///< bump when the voxels change (cache key)
   TransferFunction transferFunction;
   Camera camera;

@@ -23,7 +23,7 @@ private:
 } // namespace
 
 RenderResult renderVolume(const RenderRequest& r, EffectGraph& graph, ProgressReporter& progress) {
-  if (!r.volume || r.volume->empty()) throw InputError("render", "no volume to render");
+  if (volumeEmpty(r.volume)) throw InputError("render", "no volume to render");
   if (r.width <= 0 || r.height <= 0 || r.width > 16384 || r.height > 16384)
     throw InputError("render", "image size " + std::to_string(r.width) + "x" + std::to_string(r.height) + " outside 1..16384");
   if (!(r.rayCast.stepMm > 1e-6) || !std::isfinite(r.rayCast.stepMm))

@@ -198,6 +198,40 @@ TEST(Rendering, Bad_requests_are_refused) {
   r.width = 0;
   EXPECT_THROW(renderVolume(r, graph), InputError);
   r.width = 1;
-  r.volume = nullptr;
+  r.volume = static_cast<const ImageF*>(nullptr);
   EXPECT_THROW(renderVolume(r, graph), InputError);
+}
+
+TEST(Rendering, Integer_volumes_render_exactly_like_their_float_copies) {
+  const Geometry g = test::makeGeometry(24, 20, 18, {1, 1.2, 1.5});
+  Image<std::uint8_t> bytes(g, 0);
+  Image<std::int16_t> shorts(g, 0);
+  ImageF floats(g, 0.f);
+  for (std::size_t n = 0; n < bytes.voxels.size(); ++n) {
+    const int v = int((n * 2654435761u) % 7 == 0 ? 200 : (n % 23) * 3);
+    bytes.voxels[n] = std::uint8_t(v);
+    shorts.voxels[n] = std::int16_t(v - 100);
+    floats.voxels[n] = float(v);
+  }
+  RenderRequest r;
+  r.transferFunction.color = {{0, glm::dvec3(0.1, 0.3, 0.9)}, {200, glm::dvec3(1.0, 0.8, 0.2)}};
+  r.transferFunction.opacity = {{0, 0.0}, {30, 0.0}, {200, 0.7}};
+  r.camera = Camera::orbit(glm::dvec3(12, 12, 12), 90, 40, 20);
+  r.width = r.height = 32;
+  EffectGraph a, b, c;
+  r.volume = &floats;
+  const RenderResult fromFloat = renderVolume(r, a);
+  r.volume = &bytes;
+  const RenderResult fromBytes = renderVolume(r, b);
+  EXPECT_EQ(fromFloat.color, fromBytes.color);
+  // Signed voxels shifted by -100 with the TF shifted alike give the same image too.
+  for (auto& p : r.transferFunction.color) p.x -= 100;
+  for (auto& p : r.transferFunction.opacity) p.x -= 100;
+  r.volume = &shorts;
+  const RenderResult fromShorts = renderVolume(r, c);
+  double worst = 0;
+  for (std::size_t n = 0; n < fromFloat.color.size(); ++n)
+    worst = std::max(worst, double(glm::length(fromFloat.color[n] - fromShorts.color[n])));
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_GT(fromFloat.samples, 0u);
 }
