@@ -20,10 +20,12 @@ add_library(tv_logic STATIC
   Bench/AccuracyBench.cpp
   Bench/RegistrationBench.cpp
   Tumor/Components.cpp
+  Tumor/CurveSkeleton.cpp
   Tumor/MinimumVolumeEllipsoid.cpp
   Tumor/OverlapStatistics.cpp
   Tumor/TumorIndex.cpp
   Tumor/StudyTumorIndex.cpp
+  Tumor/SurfaceChange.cpp
   Rendering/AuxiliaryVolumes.cpp
   Rendering/Camera.cpp
   Rendering/EffectGraph.cpp
