@@ -1,5 +1,7 @@
 #include "Tumor/CurveSkeleton.h"
 
+#include "Tumor/Components.h"
+
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -134,7 +136,12 @@ bool isSimplePoint(std::uint32_t n) {
   return touching == 1;
 }
 
-ImageU8 curveSkeleton(const ImageU8& mask) {
+ImageU8 curveSkeleton(const ImageU8& fullMask) {
+  // Thin only the box around the object: each pass scans every voxel it holds.
+  const VoxelBox box = boundingBox(fullMask, 1);
+  ImageU8 result(fullMask.geometry, 0);
+  if (box.empty()) return result;
+  const ImageU8 mask = crop(fullMask, box);
   ImageU8 skeleton(mask.geometry, 0);
   const auto& size = mask.geometry.size;
   const int nx = int(size[0]), ny = int(size[1]), nz = int(size[2]);
@@ -176,7 +183,8 @@ ImageU8 curveSkeleton(const ImageU8& mask) {
     }
   }
   pruneShortBranches(skeleton, 4);
-  return skeleton;
+  paste(result, skeleton, box);
+  return result;
 }
 
 } // namespace tv

@@ -1,6 +1,7 @@
 #include "Tumor/SurfaceChange.h"
 
 #include "Core/Error.h"
+#include "Tumor/Components.h"
 #include "Tumor/CurveSkeleton.h"
 
 #include <algorithm>
@@ -52,10 +53,18 @@ std::size_t closest(const glm::dvec3& p, const Points& points) {
 
 } // namespace
 
-SurfaceChange computeSurfaceChange(const ImageU8& before, const ImageU8& after) {
-  if (!before.geometry.sameGrid(after.geometry, 1e-4))
+SurfaceChange computeSurfaceChange(const ImageU8& fullBefore, const ImageU8& fullAfter) {
+  if (!fullBefore.geometry.sameGrid(fullAfter.geometry, 1e-4))
     throw InputError("surface change", "the two masks are not on the same grid (resample them into the reference space first)");
   SurfaceChange result;
+  // Work in the box around both masks (one voxel of margin keeps surfaces at the box faces
+  // surfaces); world positions come from the cropped geometry and are unchanged.
+  const VoxelBox box = boundingBox(fullBefore, 1, &fullAfter);
+  if (box.empty()) {
+    result.message = "both masks are empty: no change";
+    return result;
+  }
+  const ImageU8 before = crop(fullBefore, box), after = crop(fullAfter, box);
   ImageU8 intersection(before.geometry, 0);
   std::size_t both = 0, countBefore = 0, countAfter = 0;
   for (std::size_t n = 0; n < before.voxels.size(); ++n) {

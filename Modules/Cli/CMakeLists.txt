@@ -11,6 +11,7 @@ add_executable(tumorvis
   CommandStats.cpp
   CommandEllipsoids.cpp
   CommandRender.cpp
+  CommandChange.cpp
 )
 target_link_libraries(tumorvis PRIVATE tv_logic tv_sampledata)
 target_compile_definitions(tumorvis PRIVATE TUMORVIS_VERSION="${PROJECT_VERSION}")

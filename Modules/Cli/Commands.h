@@ -11,4 +11,6 @@ int runIndex(int argc, char** argv);
 int runStats(int argc, char** argv);
 int runEllipsoids(int argc, char** argv);
 int runRender(int argc, char** argv);
+int runSkeleton(int argc, char** argv);
+int runChange(int argc, char** argv);
 } // namespace tv::cli

@@ -31,6 +31,10 @@ const char* kUsage =
     "  stats INDEX [--json]                       overlap regions (voxels, mL), totals, union, Dice\n"
     "  ellipsoids MASK_OR_INDEX [--region NAME] [--tolerance T] [--no-away-steps] [--json]\n"
     "                                             minimum-volume ellipsoid of every 26-connected component\n"
+    "  skeleton MASK -o SKELETON.nii.gz [--json]  curve skeleton (topology-preserving thinning)\n"
+    "  change --before M1 --after M2 [-o VECTORS.json] [--json]\n"
+    "  change --study DIR --region T1|T2|PET [--transforms DIR] [-o VECTORS.json] [--json]\n"
+    "                                             surface change between time points (growth, shrinkage)\n"
     "  render --volume V [--tf FILE|PRESET] [--model phong|none] [--step MM] [--size WxH]\n"
     "         [--view AZ,EL] [--zoom Z] [--light AZ,EL] [--ssao] [--depth-darkening] [--contours]\n"
     "         [--orbit N [--last]] [--threads N] [--early-termination A] [--no-skipping] -o OUT.png [--json]\n"
@@ -73,6 +77,8 @@ int main(int argc, char** argv) {
     if (command == "stats") return tv::cli::runStats(argc, argv);
     if (command == "ellipsoids") return tv::cli::runEllipsoids(argc, argv);
     if (command == "render") return tv::cli::runRender(argc, argv);
+    if (command == "skeleton") return tv::cli::runSkeleton(argc, argv);
+    if (command == "change") return tv::cli::runChange(argc, argv);
     throw tv::cli::UsageError{"unknown command '" + command + "'"};
   } catch (const tv::cli::UsageError& e) {
     std::fprintf(stderr, "tumorvis: %s (see tumorvis --help)\n", e.message.c_str());

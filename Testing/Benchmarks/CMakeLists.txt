@@ -11,3 +11,7 @@ if(TARGET VTK::RenderingVolumeOpenGL2)
   target_compile_definitions(tv_vtk_peer_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")
   vtk_module_autoinit(TARGETS tv_vtk_peer_benchmark MODULES VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2)
 endif()
+
+add_executable(tv_change_benchmark ChangeBenchmark.cpp)
+target_link_libraries(tv_change_benchmark PRIVATE tv_logic tv_sampledata benchmark::benchmark)
+target_compile_definitions(tv_change_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")

@@ -154,3 +154,33 @@ TEST(CliErrors, Index_of_a_folder_without_a_study_manifest_exits_2_naming_it) {
   EXPECT_NE(r.err.find(folder / "study.json"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(folder / "i.nii.gz"));
 }
+
+TEST(CliChange, Concentric_ball_masks_give_growth_only_and_a_vector_file) {
+  test::TempFolder folder;
+  auto ball = [](double r) {
+    ImageU8 m(test::makeGeometry(36, 36, 36, {1.0, 1.0, 1.0}), 0);
+    for (std::size_t k = 0; k < 36; ++k)
+      for (std::size_t j = 0; j < 36; ++j)
+        for (std::size_t i = 0; i < 36; ++i) m.at(i, j, k) = std::hypot(i - 18.0, j - 18.0, k - 18.0) <= r;
+    return m;
+  };
+  writeNifti(ball(10), folder / "before.nii.gz");
+  writeNifti(ball(14), folder / "after.nii.gz");
+  const auto r = test::runCommand(kTumorvis + " change --before " + folder / "before.nii.gz --after " + folder / "after.nii.gz -o " +
+                                  folder / "vectors.json --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["shrink_voxels"].get<int>(), 0);
+  EXPECT_NEAR(j["median_mm"].get<double>(), 4.0, 1.0);
+  std::ifstream in(folder / "vectors.json");
+  const auto vectors = nlohmann::json::parse(in)["vectors"];
+  EXPECT_EQ(vectors.size(), j["vectors"].get<std::size_t>());
+  EXPECT_EQ(vectors[0]["kind"], "growth");
+  const auto s = test::runCommand(kTumorvis + " skeleton " + folder / "before.nii.gz -o " + folder / "skeleton.nii.gz --json");
+  ASSERT_EQ(s.status, 0) << s.err;
+  EXPECT_EQ(nlohmann::json::parse(s.out)["components"].get<int>(), 1);
+  writeNifti(ImageU8(test::makeGeometry(20, 20, 20), 0), folder / "other-grid.nii.gz");
+  const auto mismatch = test::runCommand(kTumorvis + " change --before " + folder / "before.nii.gz --after " + folder / "other-grid.nii.gz");
+  EXPECT_EQ(mismatch.status, 2);
+  EXPECT_NE(mismatch.err.find("other-grid.nii.gz"), std::string::npos) << mismatch.err;
+}

@@ -126,8 +126,7 @@ TEST(CurveSkeleton, The_skeleton_lies_inside_and_keeps_one_component_per_compone
     return std::hypot(i - 7, j - 10, k - 10) <= 5 || (i >= 16 && i <= 27 && j >= 6 && j <= 12 && k >= 8 && k <= 11);
   });
   const ImageU8 s = curveSkeleton(two);
-  for (std::size_t n = 0; n < s.voxels.size(); ++n)
-    if (s.voxels[n]) EXPECT_TRUE(two.voxels[n]);
+  for (std::size_t n = 0; n < s.voxels.size(); ++n) EXPECT_TRUE(!s.voxels[n] || two.voxels[n]) << n;
   EXPECT_EQ(connectedComponents(s).size(), 2u);
   const ImageU8 single = shape(5, 5, 5, [](double i, double j, double k) { return i == 2 && j == 2 && k == 2; });
   EXPECT_EQ(count(curveSkeleton(single)), 1u);

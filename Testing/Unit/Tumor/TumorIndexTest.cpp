@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 
 using namespace tv;
 
@@ -136,5 +137,32 @@ TEST_F(SampleStudyIndex, With_registered_transforms_every_mask_has_Dice_at_least
     const double d = dice(both, a, b);
     std::cout << "bit " << bit << " Dice vs truth " << d << "\n";
     EXPECT_GE(d, 0.95) << "bit " << bit;
+  }
+}
+
+#include "Tumor/SurfaceChange.h"
+
+TEST_F(SampleStudyIndex, Surface_change_grows_and_shrinks_where_the_generator_made_it) {
+  const ImageU8 index = readNiftiMask(root() + "/truth/index_reference.nii.gz");
+  const std::map<std::string, int> kindOf = {{"T1", 0}, {"T2", 1}, {"PET", 2}};
+  std::map<int, SurfaceChange> changes;
+  for (const auto& [name, kind] : kindOf) {
+    ImageU8 before(index.geometry, 0), after(index.geometry, 0);
+    for (std::size_t n = 0; n < index.voxels.size(); ++n) {
+      before.voxels[n] = (index.voxels[n] >> tumorIndexBit(kind, 0)) & 1;
+      after.voxels[n] = (index.voxels[n] >> tumorIndexBit(kind, 1)) & 1;
+    }
+    changes[kind] = computeSurfaceChange(before, after);
+    EXPECT_TRUE(changes[kind].message.empty()) << changes[kind].message;
+  }
+  for (const auto& c : (*truth_)["changes"]) {
+    const glm::dvec3 center(c["center"][0].get<double>(), c["center"][1].get<double>(), c["center"][2].get<double>());
+    const double radius = c["radius_mm"].get<double>();
+    std::size_t growth = 0, shrink = 0;
+    for (const ChangeVector& v : changes[kindOf.at(c["mask"])].vectors)
+      if (glm::length(v.position - center) <= radius + 2.0) (v.growth ? growth : shrink)++;
+    ASSERT_GT(growth + shrink, 0u) << c.dump();
+    const bool grew = c["kind"] == "growth";
+    EXPECT_GT(grew ? growth : shrink, 2 * (grew ? shrink : growth)) << c.dump() << " growth " << growth << " shrink " << shrink;
   }
 }
