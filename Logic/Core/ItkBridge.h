@@ -1,5 +1,5 @@
 #pragma once
-/// Copies between tv::Image and itk::Image with full geometry. Written by hand because
+/// Between tv::Image and itk::Image with full geometry (borrowed views, copies back). Written by hand because
 /// Debian's ITK 5.2 has no ITKVtkGlue and our Image is plain data shared with the renderer.
 #include "Core/Image.h"
 
@@ -26,19 +26,6 @@ inline ItkGeometry toItkGeometry(const Geometry& g) {
     out.origin[a] = g.origin[a];
     for (unsigned b = 0; b < 3; ++b) out.direction(a, b) = g.direction[b][a];
   }
-  return out;
-}
-
-template <typename T>
-typename itk::Image<T, 3>::Pointer toItk(const Image<T>& image) {
-  const ItkGeometry g = toItkGeometry(image.geometry);
-  auto out = itk::Image<T, 3>::New();
-  out->SetRegions(typename itk::Image<T, 3>::RegionType(g.size));
-  out->SetSpacing(g.spacing);
-  out->SetOrigin(g.origin);
-  out->SetDirection(g.direction);
-  out->Allocate();
-  std::copy(image.voxels.begin(), image.voxels.end(), out->GetBufferPointer());
   return out;
 }
 

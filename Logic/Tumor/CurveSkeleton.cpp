@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <vector>
 
 namespace tv {
 
@@ -14,15 +15,15 @@ constexpr int kCentre = 13;
 
 bool set(std::uint32_t n, int bit) { return (n >> bit) & 1u; }
 
-/// Number of components of the voxels in `members` (bits of the 3x3x3 block) under the
-/// given adjacency (26 or 6).
-int components(std::uint32_t members, int adjacency) {
-  int count = 0;
+/// The components of the voxels in `members` (bits of the 3x3x3 block) under 26- or
+/// 6-adjacency, each as a bit set.
+std::vector<std::uint32_t> components(std::uint32_t members, int adjacency) {
+  std::vector<std::uint32_t> out;
   std::uint32_t left = members;
   while (left) {
-    ++count;
     int stack[27], top = 0;
     const int seed = __builtin_ctz(left);
+    std::uint32_t component = 1u << seed;
     stack[top++] = seed;
     left &= ~(1u << seed);
     while (top) {
@@ -31,15 +32,16 @@ int components(std::uint32_t members, int adjacency) {
       for (int w = 0; w < 27; ++w) {
         if (!set(left, w)) continue;
         const int dx = std::abs(w % 3 - x), dy = std::abs(w / 3 % 3 - y), dz = std::abs(w / 9 - z);
-        const bool adjacent = adjacency == 26 ? std::max({dx, dy, dz}) == 1 : dx + dy + dz == 1;
-        if (adjacent) {
+        if (adjacency == 26 ? std::max({dx, dy, dz}) == 1 : dx + dy + dz == 1) {
           left &= ~(1u << w);
+          component |= 1u << w;
           stack[top++] = w;
         }
       }
     }
+    out.push_back(component);
   }
-  return count;
+  return out;
 }
 
 std::uint32_t maskOf(bool (*select)(int, int, int)) {
@@ -104,35 +106,11 @@ void pruneShortBranches(ImageU8& skeleton, int minimumLength) {
 } // namespace
 
 bool isSimplePoint(std::uint32_t n) {
-  const std::uint32_t object = n & kN26;
-  // T26: object voxels of N26* form one 26-component.
-  if (components(object, 26) != 1) return false;
-  // T6: background voxels of N18* that lie in a 6-component touching a face neighbour.
-  const std::uint32_t background = ~n & kN18;
-  if ((background & kN6) == 0) return false; // interior point
-  // Count the 6-components of the background in N18* that contain a 6-neighbour of p.
+  // T26: the object voxels of N26* form one 26-component.
+  if (components(n & kN26, 26).size() != 1) return false;
+  // T6: one 6-component of the background in N18* touches a face neighbour of p.
   int touching = 0;
-  std::uint32_t left = background;
-  while (left) {
-    int stack[27], top = 0;
-    const int seed = __builtin_ctz(left);
-    std::uint32_t component = 1u << seed;
-    stack[top++] = seed;
-    left &= ~(1u << seed);
-    while (top) {
-      const int v = stack[--top];
-      const int x = v % 3, y = v / 3 % 3, z = v / 9;
-      for (int w = 0; w < 27; ++w) {
-        if (!set(left, w)) continue;
-        if (std::abs(w % 3 - x) + std::abs(w / 3 % 3 - y) + std::abs(w / 9 - z) == 1) {
-          left &= ~(1u << w);
-          component |= 1u << w;
-          stack[top++] = w;
-        }
-      }
-    }
-    if (component & kN6) ++touching;
-  }
+  for (std::uint32_t component : components(~n & kN18, 6)) touching += (component & kN6) != 0;
   return touching == 1;
 }
 
