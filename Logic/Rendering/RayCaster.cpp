@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <limits>
 #include <memory>
 #include <cmath>
 
@@ -72,6 +73,15 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   const TransferFunctionTable& stepTable = *f.stepTable;
   const bool phong = r.model == IlluminationModel::Phong;
   const int brick = in.bricks ? in.bricks->brickSize : 0;
+  int shift = -1;
+  for (int b = 0; b < 16; ++b)
+    if (brick == (1 << b)) shift = b;
+  // For leaving a brick: per axis the parameter at which the ray reaches a plane.
+  glm::dvec3 inverse, ahead;
+  for (int a = 0; a < 3; ++a) {
+    inverse[a] = qDirection[a] != 0.0 ? 1.0 / qDirection[a] : std::numeric_limits<double>::infinity();
+    ahead[a] = qDirection[a] > 0.0 ? double(brick) : 0.0; // the face the ray leaves through
+  }
   // Sample k covers [enter + k step, ...): positions come from k, so skipping bricks leaves
   // the remaining samples exactly where they would be without skipping.
   for (std::int64_t k = 0;; ) {
@@ -83,15 +93,20 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
     const glm::dvec3 qd = qOrigin + qDirection * (t + 0.5 * length);
     const glm::vec3 q(qd);
     if (in.brickClasses) {
-      const int bi = std::min(int(q.x) / brick, in.bricks->bricks[0] - 1), bj = std::min(int(q.y) / brick, in.bricks->bricks[1] - 1),
-                bk = std::min(int(q.z) / brick, in.bricks->bricks[2] - 1);
+      // Brick sizes are powers of two in practice: a shift instead of three divisions.
+      auto brickOf = [&](float c) { return shift >= 0 ? int(c) >> shift : int(c) / brick; };
+      const int bi = std::min(brickOf(q.x), in.bricks->bricks[0] - 1), bj = std::min(brickOf(q.y), in.bricks->bricks[1] - 1),
+                bk = std::min(brickOf(q.z), in.bricks->bricks[2] - 1);
       if (!(*in.brickClasses)[in.bricks->index(bi, bj, bk)]) {
         // Skip to the brick's exit, in whole steps so the remaining samples fall where
         // they would without skipping.
-        const glm::dvec3 lo(bi * brick, bj * brick, bk * brick);
-        const RaySpan inBrick = intersectBox(qOrigin, qDirection, lo, lo + double(brick));
-        const double skipTo = inBrick.empty() ? t + length : inBrick.exit;
-        k += std::max<std::int64_t>(1, std::int64_t(std::floor((skipTo - t) / step)));
+        const glm::dvec3 exitFace = glm::dvec3(bi * brick, bj * brick, bk * brick) + ahead;
+        double skipTo = std::numeric_limits<double>::infinity();
+        for (int a = 0; a < 3; ++a)
+          if (qDirection[a] != 0.0) skipTo = std::min(skipTo, (exitFace[a] - qOrigin[a]) * inverse[a]);
+        // Whole steps (truncation is floor here: the difference is positive or we take one).
+        const double steps = (skipTo - t) / step;
+        k += steps >= 1.0 ? std::int64_t(steps) : 1;
         continue;
       }
     }
