@@ -2,6 +2,7 @@
 /// Small synthetic inputs shared by the tests: temporary folders and volumes with known
 /// geometry and voxel values.
 #include "Core/Image.h"
+#include "Core/Progress.h"
 
 #include <functional>
 #include <string>
@@ -40,5 +41,17 @@ struct CommandResult {
 CommandResult runCommand(const std::string& command);
 
 std::size_t lineCount(const std::string& text);
+
+/// A reporter that asks to cancel from its `after`-th question on.
+class CancelAfter final : public ProgressReporter {
+public:
+  explicit CancelAfter(int after = 0) : after_(after) {}
+  void report(double, const std::string&) override {}
+  bool cancelRequested() const override { return asked_++ >= after_; }
+
+private:
+  int after_;
+  mutable int asked_ = 0;
+};
 
 } // namespace tv::test

@@ -51,17 +51,9 @@ TEST(RigidRegistration, A_constant_moving_image_gives_no_transform) {
   EXPECT_THROW(registerRigid(fixed, ImageF(g, 5.0f)), InputError);
 }
 
-namespace {
-class CancelFirst final : public ProgressReporter {
-public:
-  void report(double, const std::string&) override {}
-  bool cancelRequested() const override { return true; }
-};
-} // namespace
-
 TEST(RigidRegistration, A_cancelled_registration_throws_Cancelled) {
   const Geometry g = test::makeGeometry(24, 24, 24);
   const ImageF image = test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) { return float(i + 2 * j + 3 * k); });
-  CancelFirst cancel;
+  test::CancelAfter cancel;
   EXPECT_THROW(registerRigid(image, image, {}, cancel), Cancelled);
 }

@@ -69,14 +69,6 @@ TEST(AccuracyBench, Error_falls_as_the_step_shrinks_and_as_early_termination_tig
   }
 }
 
-namespace {
-class CancelNow final : public ProgressReporter {
-public:
-  void report(double, const std::string&) override {}
-  bool cancelRequested() const override { return true; }
-};
-} // namespace
-
 TEST(Rendering, A_cancelled_frame_throws_Cancelled) {
   const ImageF v(test::makeGeometry(16, 16, 16), 1.f);
   RenderRequest r;
@@ -84,6 +76,6 @@ TEST(Rendering, A_cancelled_frame_throws_Cancelled) {
   r.transferFunction.opacity = {{0, 0.5}};
   r.camera = Camera::orbit(glm::dvec3(8), 80, 0, 0);
   EffectGraph graph;
-  CancelNow cancel;
+  test::CancelAfter cancel;
   EXPECT_THROW(renderVolume(r, graph, cancel), Cancelled);
 }

@@ -198,20 +198,9 @@ TEST_F(SampleStudy, Generating_again_gives_identical_files) {
     EXPECT_TRUE(bytes(root() + "/" + file) == bytes(again / ("study/" + std::string(file)))) << file;
 }
 
-namespace {
-class CancelAtOnce final : public ProgressReporter {
-public:
-  void report(double, const std::string&) override {}
-  bool cancelRequested() const override { return calls_++ > 3; }
-
-private:
-  mutable int calls_ = 0;
-};
-} // namespace
-
 TEST(SampleStudyGeneration, A_cancelled_run_leaves_no_folder_and_no_partial_files) {
   test::TempFolder folder;
-  CancelAtOnce cancel;
+  test::CancelAfter cancel(4); // a few steps in: the first series is being written
   EXPECT_THROW(sample::generateSampleStudy(folder / "study", {TUMORVIS_CH2_PATH}, cancel), Cancelled);
   EXPECT_TRUE(fs::is_empty(folder.path()));
 }
