@@ -32,6 +32,7 @@ add_library(tv_logic STATIC
   Rendering/RayCaster.cpp
   Rendering/ScreenSpace/ScreenSpacePasses.cpp
   Rendering/Shading/BlinnPhong.cpp
+  Rendering/SphericalHarmonics/SphericalHarmonics.cpp
   Rendering/TransferFunction.cpp
   Rendering/VolumeRenderer.cpp
 )
