@@ -31,6 +31,7 @@ add_library(tv_logic STATIC
   Rendering/EffectGraph.cpp
   Rendering/RayCaster.cpp
   Rendering/ScreenSpace/ScreenSpacePasses.cpp
+  Rendering/Illumination/ShadowVolume/LightVolume.cpp
   Rendering/Shading/BlinnPhong.cpp
   Rendering/SphericalHarmonics/SphericalHarmonics.cpp
   Rendering/TransferFunction.cpp

@@ -1,6 +1,7 @@
 #include "Rendering/EffectGraph.h"
 
 #include "Core/MemoryLimits.h"
+#include "Rendering/Shading/BlinnPhong.h"
 
 #include <algorithm>
 #include <utility>
@@ -72,6 +73,32 @@ const std::vector<std::uint8_t>& EffectGraph::brickClasses(const RenderRequest& 
     built.push_back("brick-classes");
   }
   return *brickClasses_.value;
+}
+
+const LightVolume& EffectGraph::lightVolume(const RenderRequest& r, std::vector<std::string>& built) {
+  const VolumeKey key = keyOf(r);
+  const std::uint64_t tf = r.transferFunction.fingerprint();
+  const glm::dvec3 toLight = glm::dvec3(worldLights(r.lights, r.camera).at(0).toLight);
+  const ShadowVolumeSettings& s = r.shadowVolume;
+  const bool same = lightVolume_.value && lightVolume_.volume == key && lightVolume_.tf == tf &&
+                    glm::length(toLight - lightDirection_) < 1e-9 && s.resolutionScale == lightSettings_.resolutionScale &&
+                    s.coneAngleDeg == lightSettings_.coneAngleDeg && s.coneSamples == lightSettings_.coneSamples;
+  if (!same) {
+    const TransferFunctionTable& t = table(r, built);
+    const Geometry& g = *volumeGeometry(r.volume);
+    glm::dmat3 inverseSpacing(1.0);
+    for (int a = 0; a < 3; ++a) inverseSpacing[a][a] = 1.0 / g.spacing[a];
+    const glm::dvec3 toLightIndex = inverseSpacing * glm::inverse(g.direction) * toLight;
+    lightVolume_.value = std::make_unique<LightVolume>(
+        std::visit([&](auto* image) { return LightVolume::build(*image, t, toLightIndex, g, s); }, r.volume));
+    lightVolume_.volume = key;
+    lightVolume_.tf = tf;
+    lightDirection_ = toLight;
+    lightSettings_ = s;
+    ++counters_.lightVolumeBuilds;
+    built.push_back("light-volume");
+  }
+  return *lightVolume_.value;
 }
 
 bool EffectGraph::useCachedGradients(const RenderRequest& r) const {

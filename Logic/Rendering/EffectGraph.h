@@ -4,6 +4,7 @@
 /// (volume, transfer function); brick min/max on the volume; brick classes on both. Moving
 /// the camera builds nothing. Counters tell tests and the bench what was built.
 #include "Rendering/AuxiliaryVolumes.h"
+#include "Rendering/Illumination/ShadowVolume/LightVolume.h"
 #include "Rendering/RenderRequest.h"
 
 #include <memory>
@@ -15,13 +16,15 @@ namespace tv {
 class EffectGraph {
 public:
   struct Counters {
-    int tableBuilds = 0, gradientBuilds = 0, brickBuilds = 0, brickClassBuilds = 0;
+    int tableBuilds = 0, gradientBuilds = 0, brickBuilds = 0, brickClassBuilds = 0, lightVolumeBuilds = 0;
   };
 
   const TransferFunctionTable& table(const RenderRequest& r, std::vector<std::string>& built);
   const GradientVolume& gradients(const RenderRequest& r, std::vector<std::string>& built);
   const BrickMinMax& bricks(const RenderRequest& r, std::vector<std::string>& built);
   const std::vector<std::uint8_t>& brickClasses(const RenderRequest& r, std::vector<std::string>& built);
+  /// Depends on (volume, TF, the first light's direction in the scene, settings).
+  const LightVolume& lightVolume(const RenderRequest& r, std::vector<std::string>& built);
   /// Whether the caster should read cached gradients (memory permitting) or compute them.
   bool useCachedGradients(const RenderRequest& r) const;
 
@@ -47,6 +50,9 @@ private:
   Slot<GradientVolume> gradients_;
   Slot<BrickMinMax> bricks_;
   Slot<std::vector<std::uint8_t>> brickClasses_;
+  Slot<LightVolume> lightVolume_;
+  glm::dvec3 lightDirection_{0.0};
+  ShadowVolumeSettings lightSettings_;
   Counters counters_;
 };
 

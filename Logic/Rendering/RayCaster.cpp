@@ -71,7 +71,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   const float termination = float(r.rayCast.earlyTerminationOpacity);
   const glm::vec3 toEye = glm::vec3(-ray.direction);
   const TransferFunctionTable& stepTable = *f.stepTable;
-  const bool phong = r.model == IlluminationModel::Phong;
+  const bool phong = r.model == IlluminationModel::Phong || r.model == IlluminationModel::ShadowVolume;
   const int brick = in.bricks ? in.bricks->brickSize : 0;
   int shift = -1;
   for (int b = 0; b < 16; ++b)
@@ -127,7 +127,8 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
       glm::vec3 rgb(classified);
       if (phong) {
         const glm::vec3 g = in.gradients ? in.gradients->trilinear(q) : gradientOnTheFly(sampler, *in.table, q, r.rayCast.interpolation);
-        rgb = shadeBlinnPhong(rgb, f.indexGradientToWorld * g, toEye, f.lights, r.phong);
+        const float reaching = in.lightVolume ? in.lightVolume->at(q) : 1.f;
+        rgb = shadeBlinnPhong(rgb, f.indexGradientToWorld * g, toEye, f.lights, r.phong, reaching);
       }
       const float before = out.color.a;
       compositeFrontToBack(out.color, rgb, alpha);

@@ -5,6 +5,7 @@
 /// the image is bitwise identical for any thread count.
 #include "Core/Progress.h"
 #include "Rendering/AuxiliaryVolumes.h"
+#include "Rendering/Illumination/ShadowVolume/LightVolume.h"
 #include "Rendering/RenderRequest.h"
 #include "Rendering/RenderResult.h"
 
@@ -18,6 +19,7 @@ struct RayCastInputs {
   const GradientVolume* gradients = nullptr;        ///< null: gradients on the fly
   const BrickMinMax* bricks = nullptr;              ///< null: no empty-space skipping
   const std::vector<std::uint8_t>* brickClasses = nullptr;
+  const LightVolume* lightVolume = nullptr;          ///< shadow-volume model only
 };
 
 /// Throws Cancelled (leaving `result` incomplete) when `progress` asks to stop.

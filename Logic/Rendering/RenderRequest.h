@@ -15,9 +15,22 @@ struct RenderLight {
   double azimuthDeg = 0, elevationDeg = 0; ///< relative to the camera; (0, 0) is a headlight
   glm::dvec3 color{1.0};
   double intensity = 1.0;
+  /// When set, the light is fixed in the scene: `worldToLight` (unit, LPS) points from the
+  /// scene toward the light, and moving the camera leaves its light volume valid.
+  bool fixedInWorld = false;
+  glm::dvec3 worldToLight{0.0, 0.0, 1.0};
 };
 
-enum class IlluminationModel { None, Phong };
+enum class IlluminationModel { None, Phong, ShadowVolume };
+
+/// Shadow volume propagation (Ropinski et al. 2010): a light volume propagated slice by
+/// slice from the face of the box that receives most light; each voxel is fed by a cone of
+/// the previous slice.
+struct ShadowVolumeSettings {
+  double resolutionScale = 0.5; ///< light-volume voxels per volume voxel along each axis
+  double coneAngleDeg = 10.0;   ///< half opening angle of the cone each voxel gathers from
+  int coneSamples = 5;          ///< samples of the previous slice per voxel (1 = hard shadows)
+};
 
 struct RayCastSettings {
   double stepMm = 0.5;
@@ -54,6 +67,7 @@ struct RenderRequest {
   IlluminationModel model = IlluminationModel::Phong;
   RayCastSettings rayCast;
   BlinnPhongSettings phong;
+  ShadowVolumeSettings shadowVolume;
   ScreenSpaceSettings screenSpace;
   int width = 256, height = 256;
   int threads = 0; ///< 0: all cores

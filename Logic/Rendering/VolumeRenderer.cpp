@@ -33,7 +33,9 @@ RenderResult renderVolume(const RenderRequest& r, EffectGraph& graph, ProgressRe
   {
     PassTimer timer(result, "auxiliary");
     inputs.table = &graph.table(r, result.built);
-    if (r.model == IlluminationModel::Phong && graph.useCachedGradients(r)) inputs.gradients = &graph.gradients(r, result.built);
+    const bool shaded = r.model == IlluminationModel::Phong || r.model == IlluminationModel::ShadowVolume;
+    if (shaded && graph.useCachedGradients(r)) inputs.gradients = &graph.gradients(r, result.built);
+    if (r.model == IlluminationModel::ShadowVolume) inputs.lightVolume = &graph.lightVolume(r, result.built);
     if (r.rayCast.emptySpaceSkipping) {
       inputs.bricks = &graph.bricks(r, result.built);
       inputs.brickClasses = &graph.brickClasses(r, result.built);

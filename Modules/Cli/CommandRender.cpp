@@ -8,6 +8,7 @@
 #include "Core/Error.h"
 #include "IO/PngIO.h"
 #include "IO/VolumeSource.h"
+#include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include <nlohmann/json.hpp>
@@ -76,7 +77,8 @@ int runRender(int argc, char** argv) {
   const std::string model = args.value("--model").value_or("phong");
   if (model == "phong") request.model = IlluminationModel::Phong;
   else if (model == "none") request.model = IlluminationModel::None;
-  else throw InputError(model, "unknown model (phong, none)");
+  else if (model == "shadow-volume") request.model = IlluminationModel::ShadowVolume;
+  else throw InputError(model, "unknown model (phong, none, shadow-volume)");
   if (auto s = args.value("--step")) request.rayCast.stepMm = parseNumber(*s, "--step");
   if (auto e = args.value("--early-termination")) request.rayCast.earlyTerminationOpacity = parseNumber(*e, "--early-termination");
   request.rayCast.emptySpaceSkipping = !args.flag("--no-skipping");
@@ -101,6 +103,15 @@ int runRender(int argc, char** argv) {
   const int frames = args.value("--orbit") ? int(parseNumber(*args.value("--orbit"), "--orbit")) : 1;
   if (frames < 1 || frames > 3600) throw UsageError{"--orbit takes 1..3600 frames"};
 
+  if (request.model == IlluminationModel::ShadowVolume) {
+    // A light volume belongs to the scene: fix the light where the first view puts it, so an
+    // orbit moves the camera, not the light.
+    const Camera first = framingCamera(volume.geometry, azimuth, elevation, zoom);
+    for (RenderLight& l : request.lights) {
+      l.worldToLight = glm::dvec3(worldLights({l}, first).at(0).toLight);
+      l.fixedInWorld = true;
+    }
+  }
   EffectGraph graph;
   nlohmann::json report = {{"frames", nlohmann::json::array()}};
   for (int f = 0; f < frames; ++f) {

@@ -9,7 +9,9 @@ std::vector<ShadingLight> worldLights(const std::vector<RenderLight>& lights, co
   const glm::dvec3 back = -camera.forward(), right = camera.right(), up = camera.trueUp();
   for (const RenderLight& l : lights) {
     const double az = glm::radians(l.azimuthDeg), el = glm::radians(l.elevationDeg);
-    const glm::dvec3 toLight = back * (std::cos(el) * std::cos(az)) + right * (std::cos(el) * std::sin(az)) + up * std::sin(el);
+    const glm::dvec3 toLight = l.fixedInWorld ? l.worldToLight
+                                              : back * (std::cos(el) * std::cos(az)) + right * (std::cos(el) * std::sin(az)) +
+                                                    up * std::sin(el);
     out.push_back({glm::vec3(glm::normalize(toLight)), glm::vec3(l.color * l.intensity)});
   }
   return out;
@@ -28,7 +30,7 @@ inline float power(float x, double e) {
 } // namespace
 
 glm::vec3 shadeBlinnPhong(const glm::vec3& albedo, const glm::vec3& gradient, const glm::vec3& toEye,
-                          const std::vector<ShadingLight>& lights, const BlinnPhongSettings& s) {
+                          const std::vector<ShadingLight>& lights, const BlinnPhongSettings& s, float lightReaching) {
   glm::vec3 result = albedo * float(s.ambient);
   const float length = glm::length(gradient);
   if (!(length > 1e-6f)) return result; // homogeneous: no surface to light
@@ -38,7 +40,7 @@ glm::vec3 shadeBlinnPhong(const glm::vec3& albedo, const glm::vec3& gradient, co
     const float diffuse = std::max(0.f, glm::dot(n, l.toLight));
     const glm::vec3 h = glm::normalize(l.toLight + toEye);
     const float specular = diffuse > 0.f ? power(std::max(0.f, glm::dot(n, h)), s.shininess) : 0.f;
-    result += (albedo * float(s.diffuse) * diffuse + glm::vec3(float(s.specular) * specular)) * l.color;
+    result += (albedo * float(s.diffuse) * diffuse + glm::vec3(float(s.specular) * specular)) * l.color * lightReaching;
   }
   return result;
 }

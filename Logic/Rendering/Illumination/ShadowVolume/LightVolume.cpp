@@ -1,0 +1,111 @@
+#include "Rendering/Illumination/ShadowVolume/LightVolume.h"
+
+#include "Rendering/Compositing.h"
+#include "Rendering/VolumeSampler.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tv {
+
+template <typename T>
+LightVolume LightVolume::build(const Image<T>& volume, const TransferFunctionTable& table, const glm::dvec3& toLightIndex,
+                               const Geometry& g, const ShadowVolumeSettings& s) {
+  LightVolume lv;
+  for (int a = 0; a < 3; ++a) {
+    const int n = int(g.size[std::size_t(a)]);
+    lv.size[std::size_t(a)] = std::max(2, int(std::lround((n - 1) * s.resolutionScale)) + 1);
+    lv.volumeToLight[a] = n > 1 ? float(lv.size[std::size_t(a)] - 1) / float(n - 1) : 1.f;
+  }
+  const std::size_t count = std::size_t(lv.size[0]) * std::size_t(lv.size[1]) * std::size_t(lv.size[2]);
+  lv.light.assign(count, 1.f);
+  std::vector<float> transmitted(count, 1.f);
+
+  // The direction light travels, in light-volume index space; slices along its main axis.
+  const glm::dvec3 travel = -toLightIndex * glm::dvec3(lv.volumeToLight);
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::abs(travel[a]) > std::abs(travel[axis])) axis = a;
+  if (!(std::abs(travel[axis]) > 0)) return lv;
+  const glm::dvec3 perSlice = travel / std::abs(travel[axis]); // one slice along `axis`
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  // Path length (mm) between slices, for the opacity correction.
+  const glm::dvec3 perSliceVolume = perSlice / glm::dvec3(lv.volumeToLight);
+  const float pathMm = float(glm::length(g.direction * (g.spacing * perSliceVolume)));
+  const double radius = std::tan(glm::radians(s.coneAngleDeg)) * glm::length(perSlice);
+  std::vector<glm::dvec2> cone{glm::dvec2(0.0)};
+  for (int k = 1; k < s.coneSamples; ++k) {
+    const double angle = 2.0 * 3.14159265358979323846 * k / (s.coneSamples - 1);
+    cone.push_back(radius * glm::dvec2(std::cos(angle), std::sin(angle)));
+  }
+  const VolumeSampler<T> sampler(volume);
+  auto index = [&](int i, int j, int k) {
+    return std::size_t(i) + std::size_t(lv.size[0]) * (std::size_t(j) + std::size_t(lv.size[1]) * std::size_t(k));
+  };
+  auto at3 = [&](int a, int b, int slice) {
+    int p[3];
+    p[axis] = slice;
+    p[u] = a;
+    p[v] = b;
+    return index(p[0], p[1], p[2]);
+  };
+  // Transmitted light of the previous slice at fractional (a, b); outside the box light is full.
+  auto previous = [&](int slice, double a, double b) -> float {
+    if (a < 0 || b < 0 || a > lv.size[std::size_t(u)] - 1 || b > lv.size[std::size_t(v)] - 1) return 1.f;
+    const int a0 = std::min(int(a), lv.size[std::size_t(u)] - 2), b0 = std::min(int(b), lv.size[std::size_t(v)] - 2);
+    const float fa = float(a - a0), fb = float(b - b0);
+    const float t00 = transmitted[at3(a0, b0, slice)], t10 = transmitted[at3(a0 + 1, b0, slice)];
+    const float t01 = transmitted[at3(a0, b0 + 1, slice)], t11 = transmitted[at3(a0 + 1, b0 + 1, slice)];
+    return (t00 * (1 - fa) + t10 * fa) * (1 - fb) + (t01 * (1 - fa) + t11 * fa) * fb;
+  };
+  const int slices = lv.size[std::size_t(axis)];
+  const int first = travel[axis] > 0 ? 0 : slices - 1, stepDirection = travel[axis] > 0 ? 1 : -1;
+  for (int n = 0; n < slices; ++n) {
+    const int slice = first + n * stepDirection;
+    tbb::parallel_for(0, lv.size[std::size_t(v)], [&](int b) {
+      for (int a = 0; a < lv.size[std::size_t(u)]; ++a) {
+        float arriving = 1.f;
+        if (n > 0) {
+          float sum = 0.f;
+          for (const glm::dvec2& o : cone) sum += previous(slice - stepDirection, a - perSlice[u] + o.x, b - perSlice[v] + o.y);
+          arriving = sum / float(cone.size());
+        }
+        int p[3];
+        p[axis] = slice;
+        p[u] = a;
+        p[v] = b;
+        const glm::vec3 volumeIndex = glm::vec3(float(p[0]), float(p[1]), float(p[2])) / lv.volumeToLight;
+        const float alpha = correctedOpacity(table.lookup(sampler.trilinear(volumeIndex)).a, pathMm);
+        const std::size_t i = index(p[0], p[1], p[2]);
+        lv.light[i] = arriving;
+        transmitted[i] = arriving * (1.f - alpha);
+      }
+    });
+  }
+  return lv;
+}
+
+float LightVolume::at(const glm::vec3& volumeIndex) const {
+  const glm::vec3 p = volumeIndex * volumeToLight;
+  const float x = std::clamp(p.x, 0.f, float(size[0] - 1)), y = std::clamp(p.y, 0.f, float(size[1] - 1)),
+              z = std::clamp(p.z, 0.f, float(size[2] - 1));
+  const int i = std::min(int(x), size[0] - 2), j = std::min(int(y), size[1] - 2), k = std::min(int(z), size[2] - 2);
+  const float fx = x - float(i), fy = y - float(j), fz = z - float(k);
+  auto l = [&](int a, int b, int c) { return light[std::size_t(a) + std::size_t(size[0]) * (std::size_t(b) + std::size_t(size[1]) * std::size_t(c))]; };
+  const float c00 = l(i, j, k) * (1 - fx) + l(i + 1, j, k) * fx, c10 = l(i, j + 1, k) * (1 - fx) + l(i + 1, j + 1, k) * fx;
+  const float c01 = l(i, j, k + 1) * (1 - fx) + l(i + 1, j, k + 1) * fx, c11 = l(i, j + 1, k + 1) * (1 - fx) + l(i + 1, j + 1, k + 1) * fx;
+  return (c00 * (1 - fy) + c10 * fy) * (1 - fz) + (c01 * (1 - fy) + c11 * fy) * fz;
+}
+
+template LightVolume LightVolume::build<float>(const Image<float>&, const TransferFunctionTable&, const glm::dvec3&, const Geometry&,
+                                               const ShadowVolumeSettings&);
+template LightVolume LightVolume::build<std::uint8_t>(const Image<std::uint8_t>&, const TransferFunctionTable&, const glm::dvec3&,
+                                                      const Geometry&, const ShadowVolumeSettings&);
+template LightVolume LightVolume::build<std::uint16_t>(const Image<std::uint16_t>&, const TransferFunctionTable&, const glm::dvec3&,
+                                                       const Geometry&, const ShadowVolumeSettings&);
+template LightVolume LightVolume::build<std::int16_t>(const Image<std::int16_t>&, const TransferFunctionTable&, const glm::dvec3&,
+                                                      const Geometry&, const ShadowVolumeSettings&);
+
+} // namespace tv

@@ -1,0 +1,109 @@
+// Illumination models on an opaque ball above an opaque floor, with and without the ball.
+#include "Fixtures/TestFixtures.h"
+
+#include "Rendering/VolumeRenderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace tv;
+
+namespace {
+
+ImageF ballAboveFloor(bool withBall) {
+  const Geometry g = test::makeGeometry(64, 64, 48, {1, 1, 1});
+  return test::makeVolume(g, [withBall](std::size_t i, std::size_t j, std::size_t k) {
+    if (k < 6) return 100.f;                                                                       // floor
+    if (withBall && std::hypot(double(i) - 32, double(j) - 32, double(k) - 28) < 9) return 100.f;  // ball
+    return 0.f;
+  });
+}
+
+/// Pixel of a world point in the request's image.
+glm::ivec2 project(const RenderRequest& r, const glm::dvec3& p) {
+  const Camera::PixelRays rays = r.camera.pixelRays(r.width, r.height);
+  const glm::dvec3 d = p - rays.eye;
+  const double z = glm::dot(d, rays.forward);
+  const double u = glm::dot(d, rays.right) / z / (rays.tanHalf * rays.aspect), v = glm::dot(d, rays.up) / z / rays.tanHalf;
+  return glm::ivec2(int((u + 1) * 0.5 * r.width), int((1 - v) * 0.5 * r.height));
+}
+
+RenderRequest scene(const ImageF& v, IlluminationModel model) {
+  RenderRequest r;
+  r.volume = &v;
+  r.transferFunction.color = {{0, glm::dvec3(0.8)}, {100, glm::dvec3(0.8)}};
+  r.transferFunction.opacity = {{0, 0.0}, {50, 0.0}, {100, 1.0}};
+  r.model = model;
+  // Light from above and +x; the shadow falls toward -x on the floor; the camera looks from
+  // -x and above, so the shadowed floor is in view.
+  RenderLight light;
+  light.fixedInWorld = true;
+  light.worldToLight = glm::normalize(glm::dvec3(1, 0, 1.2));
+  r.lights = {light};
+  r.camera = Camera::orbit(glm::dvec3(32, 32, 10), 160, -90, 45);
+  r.width = r.height = 96;
+  r.shadowVolume.coneSamples = 1;
+  return r;
+}
+
+float floorBrightness(IlluminationModel model, bool withBall, const glm::dvec3& floorPoint) {
+  const ImageF v = ballAboveFloor(withBall);
+  const RenderRequest r = scene(v, model);
+  EffectGraph graph;
+  const RenderResult image = renderVolume(r, graph);
+  const glm::ivec2 p = project(r, floorPoint);
+  const glm::vec4 c = image.color[image.index(p.x, p.y)];
+  return (c.r + c.g + c.b) / 3.f;
+}
+
+} // namespace
+
+TEST(Illumination, Shadow_volume_darkens_the_floor_under_the_ball_and_Blinn_Phong_does_not) {
+  // Where the ray from the ball centre toward -light meets the floor top (k = 5.5).
+  const glm::dvec3 toLight = glm::normalize(glm::dvec3(1, 0, 1.2));
+  const glm::dvec3 centre(32, 32, 28);
+  const glm::dvec3 shadow = centre - toLight * ((centre.z - 5.5) / toLight.z);
+  const float litShadowVolume = floorBrightness(IlluminationModel::ShadowVolume, false, shadow);
+  const float shadedShadowVolume = floorBrightness(IlluminationModel::ShadowVolume, true, shadow);
+  EXPECT_LT(shadedShadowVolume, 0.6f * litShadowVolume);
+  const float litPhong = floorBrightness(IlluminationModel::Phong, false, shadow);
+  const float phongWithBall = floorBrightness(IlluminationModel::Phong, true, shadow);
+  EXPECT_NEAR(phongWithBall, litPhong, 0.01f * litPhong);
+  // Far from the shadow the floor is as bright with the ball as without.
+  const glm::dvec3 away(50, 10, 5.5);
+  EXPECT_NEAR(floorBrightness(IlluminationModel::ShadowVolume, true, away),
+              floorBrightness(IlluminationModel::ShadowVolume, false, away), 0.02f);
+}
+
+TEST(Illumination, Orbiting_builds_no_light_volume_after_the_first_frame_and_a_light_rotation_rebuilds_it) {
+  const ImageF v = ballAboveFloor(true);
+  RenderRequest r = scene(v, IlluminationModel::ShadowVolume);
+  r.width = r.height = 32;
+  EffectGraph graph;
+  for (int frame = 0; frame < 6; ++frame) {
+    r.camera = Camera::orbit(glm::dvec3(32, 32, 10), 160, frame * 60.0, 30);
+    const RenderResult result = renderVolume(r, graph);
+    if (frame > 0) {
+      EXPECT_TRUE(result.built.empty()) << frame;
+    }
+  }
+  EXPECT_EQ(graph.counters().lightVolumeBuilds, 1);
+  r.lights[0].worldToLight = glm::normalize(glm::dvec3(-1, 0.5, 1));
+  renderVolume(r, graph);
+  EXPECT_EQ(graph.counters().lightVolumeBuilds, 2);
+  EXPECT_EQ(graph.counters().gradientBuilds, 1); // the light does not touch the gradients
+}
+
+TEST(Illumination, Light_exactly_along_an_axis_and_grazing_stays_finite) {
+  const ImageF v = ballAboveFloor(true);
+  for (const glm::dvec3& toLight : {glm::dvec3(0, 0, 1), glm::dvec3(0, 0, -1), glm::dvec3(1, 0, 0), glm::normalize(glm::dvec3(1, 1, 1e-6))}) {
+    RenderRequest r = scene(v, IlluminationModel::ShadowVolume);
+    r.lights[0].worldToLight = toLight;
+    r.width = r.height = 24;
+    r.shadowVolume.coneSamples = 5;
+    EffectGraph graph;
+    const RenderResult image = renderVolume(r, graph);
+    for (const auto& c : image.color) ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.a));
+  }
+}
