@@ -1,5 +1,6 @@
 #include "Bench/AccuracyBench.h"
 
+#include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include <algorithm>
@@ -16,15 +17,37 @@ struct Knob {
   std::string name;
   std::vector<double> values;
   void (*apply)(RenderRequest&, double);
+  /// For knobs of the lighting, not the sampling: reference and sweep both use this step
+  /// (0 = the converged reference step), so the row isolates the knob at a bearable cost.
+  double stepMm = 0;
 };
 
-const std::vector<Knob>& knobs() {
-  static const std::vector<Knob> k = {
-      {"step_mm", {2.0, 1.0, 0.5, 0.25, 0.125}, [](RenderRequest& r, double v) { r.rayCast.stepMm = v; }},
-      {"early_termination", {0.8, 0.9, 0.95, 0.99, 0.999},
-       [](RenderRequest& r, double v) { r.rayCast.earlyTerminationOpacity = v; }},
+/// A model, its knobs, and the settings at which it is converged (the reference).
+struct ModelSweep {
+  const char* name;
+  IlluminationModel model;
+  std::vector<Knob> knobs;
+  void (*converge)(RenderRequest&);
+};
+
+const std::vector<ModelSweep>& sweeps() {
+  static const Knob step{"step_mm", {2.0, 1.0, 0.5, 0.25, 0.125}, [](RenderRequest& r, double v) { r.rayCast.stepMm = v; }};
+  static const Knob termination{"early_termination", {0.8, 0.9, 0.95, 0.99, 0.999},
+                                [](RenderRequest& r, double v) { r.rayCast.earlyTerminationOpacity = v; }};
+  static const std::vector<ModelSweep> all = {
+      {"none", IlluminationModel::None, {step, termination}, [](RenderRequest&) {}},
+      {"phong", IlluminationModel::Phong, {step, termination}, [](RenderRequest&) {}},
+      {"shadow-volume",
+       IlluminationModel::ShadowVolume,
+       {step, termination,
+        {"light_volume_scale", {0.25, 0.5, 0.75}, [](RenderRequest& r, double v) { r.shadowVolume.resolutionScale = v; }, 0.5},
+        {"cone_samples", {1, 3, 5}, [](RenderRequest& r, double v) { r.shadowVolume.coneSamples = int(v); }, 0.5}},
+       [](RenderRequest& r) {
+         r.shadowVolume.resolutionScale = 1.0;
+         r.shadowVolume.coneSamples = 9;
+       }},
   };
-  return k;
+  return all;
 }
 
 double rmseOf(const RenderResult& a, const RenderResult& b) {
@@ -43,7 +66,10 @@ RenderRequest scene(const ImageF& volume, const AccuracySettings& s) {
   const Geometry& g = volume.geometry;
   const glm::dvec3 center = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
   r.camera = Camera::orbit(center, 0.5 * glm::length(g.extent()) / std::sin(glm::radians(15.0)), 30, 15);
-  r.lights = {RenderLight{25, 20, glm::dvec3(1.0), 1.0}};
+  RenderLight light{25, 20, glm::dvec3(1.0), 1.0};
+  light.fixedInWorld = true; // in the scene, so the light volume is the scene's
+  light.worldToLight = glm::dvec3(worldLights({light}, r.camera).at(0).toLight);
+  r.lights = {light};
   r.width = s.width;
   r.height = s.height;
   return r;
@@ -53,18 +79,27 @@ RenderRequest scene(const ImageF& volume, const AccuracySettings& s) {
 
 std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySettings& s) {
   std::vector<AccuracyRow> rows;
-  const std::pair<const char*, IlluminationModel> models[] = {{"none", IlluminationModel::None}, {"phong", IlluminationModel::Phong}};
-  for (const auto& [name, model] : models) {
+  for (const ModelSweep& sweep : sweeps()) {
+    const std::string name = sweep.name;
     RenderRequest reference = scene(volume, s);
-    reference.model = model;
+    reference.model = sweep.model;
+    sweep.converge(reference);
     reference.rayCast.stepMm = s.referenceStepMm;
     reference.rayCast.earlyTerminationOpacity = 1.0;
     EffectGraph graph;
     const RenderResult converged = renderVolume(reference, graph);
-    for (const Knob& knob : knobs())
+    for (const Knob& knob : sweep.knobs) {
+      RenderRequest base = reference;
+      RenderResult baseImage;
+      if (knob.stepMm > 0) {
+        base.rayCast.stepMm = knob.stepMm;
+        EffectGraph own;
+        baseImage = renderVolume(base, own);
+      }
+      const RenderResult& target = knob.stepMm > 0 ? baseImage : converged;
       for (double value : knob.values) {
         // Each knob moves alone from the converged settings, so its row shows its own cost.
-        RenderRequest r = reference;
+        RenderRequest r = base;
         knob.apply(r, value);
         EffectGraph fresh; // the first frame pays for the auxiliary structures
         RenderResult image = renderVolume(r, fresh);
@@ -76,10 +111,11 @@ std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySe
           times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         }
         std::sort(times.begin(), times.end());
-        const double rmse = rmseOf(image, converged);
+        const double rmse = rmseOf(image, target);
         rows.push_back({name, knob.name, value, times[times.size() / 2], buildMs, rmse,
                         rmse > 0 ? 20.0 * std::log10(1.0 / rmse) : INFINITY});
       }
+    }
   }
   return rows;
 }
@@ -119,13 +155,14 @@ RgbImage accuracyPlot(const std::vector<AccuracyRow>& rows, int width, int heigh
     for (int x = left; x <= right; ++x) put(x, py(d), {210, 210, 210}); // decades of error
   for (int x = left; x <= right; ++x) put(x, bottom, {0, 0, 0});
   for (int y = top; y <= bottom; ++y) put(left, y, {0, 0, 0});
-  const glm::ivec3 palette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40}, {148, 103, 189}, {140, 86, 75}};
+  const glm::ivec3 palette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},
+                                {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {127, 127, 127}};
   std::map<std::string, int> series;
   std::map<std::string, glm::ivec2> previous;
   for (const auto& r : rows) {
     if (!(r.rmse > 0)) continue;
     const std::string key = r.model + "/" + r.knob;
-    const int colour = series.emplace(key, int(series.size())).first->second % 6;
+    const int colour = series.emplace(key, int(series.size())).first->second % 8;
     const glm::ivec2 p(px(std::log10(r.timeMs)), py(std::log10(r.rmse)));
     for (int dy = -3; dy <= 3; ++dy)
       for (int dx = -3; dx <= 3; ++dx) put(p.x + dx, p.y + dy, palette[colour]);

@@ -95,7 +95,7 @@ int runAccuracy(int argc, char** argv) {
   if (auto plot = args.value("--plot")) {
     writePng(bench::accuracyPlot(rows), *plot);
     std::fprintf(stderr, "plot %s: log10 RMSE (up) against log10 frame time in ms (right), grid lines at decades;\n"
-                 "  blue none/step_mm, orange none/early_termination, green phong/step_mm, red phong/early_termination\n",
+                 "  in order: blue, orange, green, red, purple, brown, pink, grey = the model/knob pairs of the table\n",
                  plot->c_str());
   }
   if (args.flag("--json")) {
@@ -105,9 +105,9 @@ int runAccuracy(int argc, char** argv) {
                    {"rmse", r.rmse}, {"psnr", r.psnr}});
     std::cout << nlohmann::json{{"rows", j}}.dump(2) << std::endl;
   } else {
-    std::printf("%-7s %-18s %8s %10s %10s %10s %8s\n", "model", "knob", "value", "time ms", "build ms", "rmse", "psnr");
+    std::printf("%-14s %-19s %8s %10s %10s %10s %8s\n", "model", "knob", "value", "time ms", "build ms", "rmse", "psnr");
     for (const auto& r : rows)
-      std::printf("%-7s %-18s %8g %10.1f %10.1f %10.2e %8.2f\n", r.model.c_str(), r.knob.c_str(), r.value, r.timeMs, r.buildMs,
+      std::printf("%-14s %-19s %8g %10.1f %10.1f %10.2e %8.2f\n", r.model.c_str(), r.knob.c_str(), r.value, r.timeMs, r.buildMs,
                   r.rmse, r.psnr);
   }
   return 0;
