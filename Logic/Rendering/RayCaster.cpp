@@ -26,6 +26,7 @@ struct FrameSetup {
   glm::dvec3 boxHi;
   std::vector<ShadingLight> lights;
   std::shared_ptr<TransferFunctionTable> stepTable; ///< alpha corrected for one full step
+  glm::vec3 lightLookupOffset{0.f}; ///< index-space shift toward the light for light-volume reads
 };
 
 FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table) {
@@ -38,6 +39,13 @@ FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table
   f.indexGradientToWorld = glm::mat3(glm::transpose(f.worldToIndex));
   f.boxHi = glm::dvec3(double(g.size[0] - 1), double(g.size[1] - 1), double(g.size[2] - 1));
   f.lights = worldLights(r.lights, r.camera);
+  if (!f.lights.empty()) {
+    // Read the light volume one light-volume voxel toward the light: a surface sample then
+    // reads the light that reaches the surface, not the light already dimmed by the surface.
+    const glm::dvec3 toLight = f.worldToIndex * glm::dvec3(f.lights.front().toLight);
+    const double longest = std::max({std::abs(toLight.x), std::abs(toLight.y), std::abs(toLight.z)});
+    if (longest > 0) f.lightLookupOffset = glm::vec3(toLight / longest / std::max(1e-3, r.shadowVolume.resolutionScale));
+  }
   f.stepTable = std::make_shared<TransferFunctionTable>(table);
   for (glm::vec4& e : f.stepTable->entries) e.a = correctedOpacity(e.a, float(r.rayCast.stepMm));
   return f;
@@ -127,7 +135,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
       glm::vec3 rgb(classified);
       if (phong) {
         const glm::vec3 g = in.gradients ? in.gradients->trilinear(q) : gradientOnTheFly(sampler, *in.table, q, r.rayCast.interpolation);
-        const float reaching = in.lightVolume ? in.lightVolume->at(q) : 1.f;
+        const float reaching = in.lightVolume ? in.lightVolume->at(q + f.lightLookupOffset) : 1.f;
         rgb = shadeBlinnPhong(rgb, f.indexGradientToWorld * g, toEye, f.lights, r.phong, reaching);
       }
       const float before = out.color.a;
