@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace tv::sh {
@@ -62,6 +63,17 @@ std::vector<double> solve(std::vector<double> a, std::vector<double> b, int n, i
   return b;
 }
 
+/// P_n(x) and its derivative, by the three-term recurrence.
+std::pair<double, double> legendreWithDerivative(int n, double x) {
+  double p0 = 1, p1 = x;
+  for (int k = 2; k <= n; ++k) {
+    const double p2 = ((2.0 * k - 1) * x * p1 - (k - 1.0) * p0) / k;
+    p0 = p1;
+    p1 = p2;
+  }
+  return {p1, n * (x * p1 - p0) / (x * x - 1.0)};
+}
+
 /// Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n).
 void gaussLegendre(int n, std::vector<double>& nodes, std::vector<double>& weights) {
   nodes.resize(std::size_t(n));
@@ -69,24 +81,12 @@ void gaussLegendre(int n, std::vector<double>& nodes, std::vector<double>& weigh
   for (int i = 0; i < n; ++i) {
     double x = std::cos(kPi * (i + 0.75) / (n + 0.5));
     for (int iteration = 0; iteration < 100; ++iteration) {
-      double p0 = 1, p1 = x;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2.0 * k - 1) * x * p1 - (k - 1.0) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      const double derivative = n * (x * p1 - p0) / (x * x - 1.0);
-      const double dx = p1 / derivative;
+      const auto [p, derivative] = legendreWithDerivative(n, x);
+      const double dx = p / derivative;
       x -= dx;
       if (std::abs(dx) < 1e-16) break;
     }
-    double p0 = 1, p1 = x;
-    for (int k = 2; k <= n; ++k) {
-      const double p2 = ((2.0 * k - 1) * x * p1 - (k - 1.0) * p0) / k;
-      p0 = p1;
-      p1 = p2;
-    }
-    const double derivative = n * (x * p1 - p0) / (x * x - 1.0);
+    const double derivative = legendreWithDerivative(n, x).second;
     nodes[std::size_t(i)] = x;
     weights[std::size_t(i)] = 2.0 / ((1.0 - x * x) * derivative * derivative);
   }

@@ -46,7 +46,7 @@ TEST(OverlapStatistics, Region_sizes_and_Dice_of_a_hand_built_index_match_their_
   EXPECT_DOUBLE_EQ(t.diceT1T2, 2.0 * 30 / (60 + 30));
   EXPECT_DOUBLE_EQ(t.diceT1Pet, 2.0 * 10 / (60 + 15));
   EXPECT_DOUBLE_EQ(s.diceBetweenTimePoints[1], 2.0 * 0 / (30 + 40));
-  EXPECT_TRUE(std::isnan(s.diceBetweenTimePoints[2]) == false);
+  EXPECT_DOUBLE_EQ(s.diceBetweenTimePoints[2], 0.0); // 15 PET voxels at tp1, none at tp2
   EXPECT_EQ(s.timePoints[1].masks[1].voxels, 40);
 }
 
