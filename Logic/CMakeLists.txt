@@ -31,7 +31,12 @@ add_library(tv_logic STATIC
   Rendering/EffectGraph.cpp
   Rendering/RayCaster.cpp
   Rendering/ScreenSpace/ScreenSpacePasses.cpp
+  Rendering/Illumination/DirectionalOcclusion/DirectionalOcclusion.cpp
+  Rendering/Illumination/HalfAngle/HalfAngle.cpp
+  Rendering/Illumination/Models.cpp
+  Rendering/Illumination/MultidirectionalOcclusion/MultidirectionalOcclusion.cpp
   Rendering/Illumination/ShadowVolume/LightVolume.cpp
+  Rendering/Illumination/Slicing/SliceRenderer.cpp
   Rendering/Shading/BlinnPhong.cpp
   Rendering/SphericalHarmonics/SphericalHarmonics.cpp
   Rendering/TransferFunction.cpp

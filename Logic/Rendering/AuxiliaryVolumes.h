@@ -3,6 +3,7 @@
 /// requested effect needs it.
 #include "Core/Image.h"
 #include "Rendering/TransferFunction.h"
+#include "Rendering/VolumeSampler.h"
 
 #include <array>
 #include <cstdint>
@@ -31,5 +32,33 @@ struct BrickMinMax {
 
 /// Per brick: can any sample in it have non-zero opacity under the table?
 std::vector<std::uint8_t> classifyBricks(const BrickMinMax& bricks, const TransferFunctionTable& table);
+
+/// Which brick a sample falls in and whether that brick can be skipped, for every pass
+/// that samples the volume (ray casting, slicing, light propagation).
+struct BrickLookup {
+  const BrickMinMax* bricks = nullptr;
+  const std::vector<std::uint8_t>* classes = nullptr; ///< null: nothing is skipped
+  int shift = -1; ///< log2 of the brick size when it is a power of two
+
+  BrickLookup(const BrickMinMax* b, const std::vector<std::uint8_t>* c) : bricks(b), classes(b ? c : nullptr) {
+    for (int s = 0; b && s < 16; ++s)
+      if (b->brickSize == (1 << s)) shift = s;
+  }
+  /// Brick indices of an index-space point inside the box.
+  glm::ivec3 brickOf(const glm::vec3& q) const {
+    auto one = [&](float c, int count) { return std::min(shift >= 0 ? int(c) >> shift : int(c) / bricks->brickSize, count - 1); };
+    return {one(q.x, bricks->bricks[0]), one(q.y, bricks->bricks[1]), one(q.z, bricks->bricks[2])};
+  }
+  bool emptyBrick(const glm::ivec3& b) const { return classes && !(*classes)[bricks->index(b.x, b.y, b.z)]; }
+  bool empty(const glm::vec3& q) const { return classes && emptyBrick(brickOf(q)); }
+};
+
+/// Opacity gradient (index space) at p from six TF-classified samples, when no gradient
+/// volume is cached.
+template <typename T>
+glm::vec3 opacityGradient(const VolumeSampler<T>& s, const TransferFunctionTable& t, const glm::vec3& p, Interpolation mode) {
+  auto alpha = [&](float dx, float dy, float dz) { return t.lookup(s.sample(p + glm::vec3(dx, dy, dz), mode)).a; };
+  return 0.5f * glm::vec3(alpha(1, 0, 0) - alpha(-1, 0, 0), alpha(0, 1, 0) - alpha(0, -1, 0), alpha(0, 0, 1) - alpha(0, 0, -1));
+}
 
 } // namespace tv

@@ -1,6 +1,7 @@
 #include "Rendering/EffectGraph.h"
 
 #include "Core/MemoryLimits.h"
+#include "Rendering/IndexSpace.h"
 #include "Rendering/Shading/BlinnPhong.h"
 
 #include <algorithm>
@@ -86,9 +87,7 @@ const LightVolume& EffectGraph::lightVolume(const RenderRequest& r, std::vector<
   if (!same) {
     const TransferFunctionTable& t = table(r, built);
     const Geometry& g = *volumeGeometry(r.volume);
-    glm::dmat3 inverseSpacing(1.0);
-    for (int a = 0; a < 3; ++a) inverseSpacing[a][a] = 1.0 / g.spacing[a];
-    const glm::dvec3 toLightIndex = inverseSpacing * glm::inverse(g.direction) * toLight;
+    const glm::dvec3 toLightIndex = IndexSpace::of(g).vector(toLight);
     lightVolume_.value = std::make_unique<LightVolume>(
         std::visit([&](auto* image) { return LightVolume::build(*image, t, toLightIndex, g, s); }, r.volume));
     lightVolume_.volume = key;

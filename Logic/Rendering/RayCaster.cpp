@@ -1,12 +1,13 @@
 #include "Rendering/RayCaster.h"
 
 #include "Rendering/Compositing.h"
+#include "Rendering/Illumination/Models.h"
+#include "Rendering/IndexSpace.h"
 #include "Rendering/RayBox.h"
 #include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/VolumeSampler.h"
 
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <limits>
 #include <memory>
@@ -20,10 +21,7 @@ constexpr int kTile = 16;
 
 /// Everything a ray needs, computed once per frame.
 struct FrameSetup {
-  glm::dmat3 worldToIndex;  ///< spacing^-1 direction^-1
-  glm::dvec3 origin;
-  glm::mat3 indexGradientToWorld; ///< transpose(worldToIndex)
-  glm::dvec3 boxHi;
+  IndexSpace space;
   std::vector<ShadingLight> lights;
   std::shared_ptr<TransferFunctionTable> stepTable; ///< alpha corrected for one full step
   glm::vec3 lightLookupOffset{0.f}; ///< index-space shift toward the light for light-volume reads
@@ -31,31 +29,18 @@ struct FrameSetup {
 
 FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table) {
   FrameSetup f;
-  const Geometry& g = *volumeGeometry(r.volume);
-  glm::dmat3 inverseSpacing(1.0);
-  for (int a = 0; a < 3; ++a) inverseSpacing[a][a] = 1.0 / g.spacing[a];
-  f.worldToIndex = inverseSpacing * glm::inverse(g.direction);
-  f.origin = g.origin;
-  f.indexGradientToWorld = glm::mat3(glm::transpose(f.worldToIndex));
-  f.boxHi = glm::dvec3(double(g.size[0] - 1), double(g.size[1] - 1), double(g.size[2] - 1));
+  f.space = IndexSpace::of(*volumeGeometry(r.volume));
   f.lights = worldLights(r.lights, r.camera);
   if (!f.lights.empty()) {
     // Read the light volume one light-volume voxel toward the light: a surface sample then
     // reads the light that reaches the surface, not the light already dimmed by the surface.
-    const glm::dvec3 toLight = f.worldToIndex * glm::dvec3(f.lights.front().toLight);
+    const glm::dvec3 toLight = f.space.vector(glm::dvec3(f.lights.front().toLight));
     const double longest = std::max({std::abs(toLight.x), std::abs(toLight.y), std::abs(toLight.z)});
     if (longest > 0) f.lightLookupOffset = glm::vec3(toLight / longest / std::max(1e-3, r.shadowVolume.resolutionScale));
   }
   f.stepTable = std::make_shared<TransferFunctionTable>(table);
   for (glm::vec4& e : f.stepTable->entries) e.a = correctedOpacity(e.a, float(r.rayCast.stepMm));
   return f;
-}
-
-/// Opacity gradient (index space) at p, computed from six TF-classified samples.
-template <typename T>
-glm::vec3 gradientOnTheFly(const VolumeSampler<T>& s, const TransferFunctionTable& t, const glm::vec3& p, Interpolation mode) {
-  auto alpha = [&](float dx, float dy, float dz) { return t.lookup(s.sample(p + glm::vec3(dx, dy, dz), mode)).a; };
-  return 0.5f * glm::vec3(alpha(1, 0, 0) - alpha(-1, 0, 0), alpha(0, 1, 0) - alpha(0, -1, 0), alpha(0, 0, 1) - alpha(0, 0, -1));
 }
 
 struct PixelOutput {
@@ -70,20 +55,18 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
                     const Ray& ray) {
   PixelOutput out;
   // The ray in continuous index coordinates: q(t) = A (o + t d - origin), t in mm.
-  const glm::dvec3 qOrigin = f.worldToIndex * (ray.origin - f.origin);
-  const glm::dvec3 qDirection = f.worldToIndex * ray.direction;
-  const RaySpan span = intersectBox(qOrigin, qDirection, glm::dvec3(0.0), f.boxHi);
+  const glm::dvec3 qOrigin = f.space.point(ray.origin);
+  const glm::dvec3 qDirection = f.space.vector(ray.direction);
+  const RaySpan span = intersectBox(qOrigin, qDirection, glm::dvec3(0.0), f.space.boxHi);
   if (span.empty()) return out;
   const double step = r.rayCast.stepMm;
   const float surface = float(r.rayCast.surfaceOpacity);
   const float termination = float(r.rayCast.earlyTerminationOpacity);
   const glm::vec3 toEye = glm::vec3(-ray.direction);
   const TransferFunctionTable& stepTable = *f.stepTable;
-  const bool phong = r.model == IlluminationModel::Phong || r.model == IlluminationModel::ShadowVolume;
+  const bool phong = modelInfo(r.model).gradients;
   const int brick = in.bricks ? in.bricks->brickSize : 0;
-  int shift = -1;
-  for (int b = 0; b < 16; ++b)
-    if (brick == (1 << b)) shift = b;
+  const BrickLookup bricks(in.bricks, in.brickClasses);
   // For leaving a brick: per axis the parameter at which the ray reaches a plane.
   glm::dvec3 inverse, ahead;
   for (int a = 0; a < 3; ++a) {
@@ -100,15 +83,12 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
     const double length = std::min(step, span.exit - t);
     const glm::dvec3 qd = qOrigin + qDirection * (t + 0.5 * length);
     const glm::vec3 q(qd);
-    if (in.brickClasses) {
-      // Brick sizes are powers of two in practice: a shift instead of three divisions.
-      auto brickOf = [&](float c) { return shift >= 0 ? int(c) >> shift : int(c) / brick; };
-      const int bi = std::min(brickOf(q.x), in.bricks->bricks[0] - 1), bj = std::min(brickOf(q.y), in.bricks->bricks[1] - 1),
-                bk = std::min(brickOf(q.z), in.bricks->bricks[2] - 1);
-      if (!(*in.brickClasses)[in.bricks->index(bi, bj, bk)]) {
+    if (bricks.classes) {
+      const glm::ivec3 b = bricks.brickOf(q);
+      if (bricks.emptyBrick(b)) {
         // Skip to the brick's exit, in whole steps so the remaining samples fall where
         // they would without skipping.
-        const glm::dvec3 exitFace = glm::dvec3(bi * brick, bj * brick, bk * brick) + ahead;
+        const glm::dvec3 exitFace = glm::dvec3(b * brick) + ahead;
         double skipTo = std::numeric_limits<double>::infinity();
         for (int a = 0; a < 3; ++a)
           if (qDirection[a] != 0.0) skipTo = std::min(skipTo, (exitFace[a] - qOrigin[a]) * inverse[a]);
@@ -134,9 +114,9 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
     if (alpha > 0.f) {
       glm::vec3 rgb(classified);
       if (phong) {
-        const glm::vec3 g = in.gradients ? in.gradients->trilinear(q) : gradientOnTheFly(sampler, *in.table, q, r.rayCast.interpolation);
+        const glm::vec3 g = in.gradients ? in.gradients->trilinear(q) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
         const float reaching = in.lightVolume ? in.lightVolume->at(q + f.lightLookupOffset) : 1.f;
-        rgb = shadeBlinnPhong(rgb, f.indexGradientToWorld * g, toEye, f.lights, r.phong, reaching);
+        rgb = shadeBlinnPhong(rgb, f.space.indexGradientToWorld * g, toEye, f.lights, r.phong, reaching);
       }
       const float before = out.color.a;
       compositeFrontToBack(out.color, rgb, alpha);
@@ -165,8 +145,7 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
   const VolumeSampler<T> sampler(volume);
   const int tilesX = (r.width + kTile - 1) / kTile, tilesY = (r.height + kTile - 1) / kTile;
   std::vector<std::uint64_t> tileSamples(std::size_t(tilesX * tilesY), 0);
-  auto work = [&] {
-    tbb::parallel_for(0, tilesX * tilesY, [&](int tile) {
+  tbb::parallel_for(0, tilesX * tilesY, [&](int tile) {
       if (progress.cancelRequested()) return; // the remaining tiles are skipped
       const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
       std::uint64_t samples = 0;
@@ -181,9 +160,6 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
         }
       tileSamples[std::size_t(tile)] = samples;
     });
-  };
-  if (r.threads > 0) tbb::task_arena(r.threads).execute(work);
-  else work();
   if (progress.cancelRequested()) throw Cancelled();
   result.samples = 0;
   for (std::uint64_t s : tileSamples) result.samples += s;

@@ -21,7 +21,18 @@ struct RenderLight {
   glm::dvec3 worldToLight{0.0, 0.0, 1.0};
 };
 
-enum class IlluminationModel { None, Phong, ShadowVolume };
+/// The illumination models (thesis chapter 3); Auto picks one per thesis 6.5.
+enum class IlluminationModel {
+  None,
+  Phong,
+  ShadowVolume,
+  HalfAngle,
+  DirectionalOcclusion,
+  MultidirectionalOcclusion,
+  SphericalHarmonics,
+  AmbientOcclusion,
+  Auto
+};
 
 /// Shadow volume propagation (Ropinski et al. 2010): a light volume propagated slice by
 /// slice from the face of the box that receives most light; each voxel is fed by a cone of
@@ -31,6 +42,54 @@ struct ShadowVolumeSettings {
   double coneAngleDeg = 10.0;   ///< half opening angle of the cone each voxel gathers from
   int coneSamples = 5;          ///< samples of the previous slice per voxel (1 = hard shadows)
 };
+
+/// Half angle slicing (Kniss et al. 2002): slices perpendicular to the half vector, a view
+/// buffer and a light buffer updated per slice.
+struct HalfAngleSettings {
+  int slices = 512;            ///< across the volume's box along the slice normal
+  int lightBufferSize = 256;   ///< light-buffer texels along its longer side
+  double scatteringConeDeg = 0; ///< forward-scattering blur of the light buffer (0 = hard shadows)
+  int scatteringSamples = 7;
+  double scatteringLengthMm = 16; ///< see OcclusionSettings::coneLengthMm
+};
+
+/// Directional (Schott et al. 2009) and multidirectional (Soltészová et al. 2010) occlusion:
+/// view-aligned slices, an occlusion buffer blurred within a cone toward the light.
+struct OcclusionSettings {
+  int slices = 512;
+  double coneAngleDeg = 30; ///< half opening angle of the occlusion cone
+  /// The blur of one slice is a disk of radius tan(angle) sqrt(gap * coneLength): repeated
+  /// over slices the blur spreads like diffusion, and with this radius it reaches the cone's
+  /// radius (coneLength tan(angle)) after coneLength for any slice count. (A radius of
+  /// gap tan(angle), as in Schott et al., shrinks the halo as slices are added.)
+  double coneLengthMm = 16;
+  int samples = 9;          ///< occlusion-buffer samples per texel and slice (on a disk)
+  int bufferSize = 256;     ///< occlusion-buffer texels along its longer side
+};
+
+/// Spherical harmonic lighting (Ritschel 2007): per-voxel visibility by Monte Carlo rays,
+/// projected onto real SH into a coarser coefficient volume; an SH-projected disk light.
+struct SphericalHarmonicsSettings {
+  int bands = 4;                ///< 1..4 (1, 4, 9 or 16 coefficients)
+  int samples = 64;             ///< visibility rays per coefficient voxel (stratified)
+  double resolutionScale = 0.25; ///< coefficient voxels per volume voxel along each axis
+  double rayLengthMm = 40;      ///< how far a visibility ray looks
+  double lightRadiusDeg = 20;   ///< angular radius of the disk light
+};
+
+/// Dynamic ambient occlusion (Ropinski et al. 2008): local histograms of each voxel's
+/// neighbourhood (concentric layers within a radius), clustered by k-means; a transfer-
+/// function change recomputes only the per-cluster occlusion table.
+struct AmbientOcclusionSettings {
+  double radiusMm = 8;           ///< 0: no occlusion
+  int layers = 3;                ///< concentric shells within the radius
+  int bins = 16;                 ///< histogram bins over the volume's value range
+  int clusters = 48;             ///< k-means clusters (0: one table row per voxel)
+  double resolutionScale = 0.5;  ///< histogram voxels per volume voxel along each axis
+};
+
+/// What the user is looking for, for IlluminationModel::Auto (thesis 6.5).
+enum class ViewingTask { RelativeDepth, AbsoluteDepth, RelativeSize };
 
 struct RayCastSettings {
   double stepMm = 0.5;
@@ -68,6 +127,12 @@ struct RenderRequest {
   RayCastSettings rayCast;
   BlinnPhongSettings phong;
   ShadowVolumeSettings shadowVolume;
+  HalfAngleSettings halfAngle;
+  OcclusionSettings directionalOcclusion;
+  OcclusionSettings multidirectionalOcclusion;
+  SphericalHarmonicsSettings sphericalHarmonics;
+  AmbientOcclusionSettings ambientOcclusion;
+  ViewingTask task = ViewingTask::RelativeDepth;
   ScreenSpaceSettings screenSpace;
   int width = 256, height = 256;
   int threads = 0; ///< 0: all cores

@@ -19,6 +19,9 @@ struct RenderResult {
   std::map<std::string, double> passMs;
   std::uint64_t samples = 0;
   std::vector<std::string> built; ///< auxiliary structures built for this frame
+  std::size_t workingBytes = 0;   ///< per-frame buffers of the model (light or occlusion buffers)
+  std::string model;              ///< the model that rendered (Auto resolves to one)
+  std::vector<std::string> notes; ///< why Auto chose, settings a model had to clamp
 
   static constexpr float noDepth() { return std::numeric_limits<float>::infinity(); }
   std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width) + std::size_t(x); }

@@ -1,8 +1,14 @@
 #include "Rendering/VolumeRenderer.h"
 
 #include "Core/Error.h"
+#include "Rendering/Illumination/DirectionalOcclusion/DirectionalOcclusion.h"
+#include "Rendering/Illumination/HalfAngle/HalfAngle.h"
+#include "Rendering/Illumination/Models.h"
+#include "Rendering/Illumination/MultidirectionalOcclusion/MultidirectionalOcclusion.h"
 #include "Rendering/RayCaster.h"
 #include "Rendering/ScreenSpace/ScreenSpacePasses.h"
+
+#include <tbb/task_arena.h>
 
 #include <chrono>
 #include <cmath>
@@ -22,26 +28,34 @@ private:
 };
 } // namespace
 
-RenderResult renderVolume(const RenderRequest& r, EffectGraph& graph, ProgressReporter& progress) {
-  if (volumeEmpty(r.volume)) throw InputError("render", "no volume to render");
-  if (r.width <= 0 || r.height <= 0 || r.width > 16384 || r.height > 16384)
-    throw InputError("render", "image size " + std::to_string(r.width) + "x" + std::to_string(r.height) + " outside 1..16384");
-  if (!(r.rayCast.stepMm > 1e-6) || !std::isfinite(r.rayCast.stepMm))
-    throw InputError("render", "step must be a positive number of mm");
+namespace {
+
+/// The passes of one frame for a resolved (not Auto) model.
+RenderResult renderResolved(const RenderRequest& r, EffectGraph& graph, ProgressReporter& progress) {
   RenderResult result;
+  result.model = modelInfo(r.model).name;
+  const ModelInfo& info = modelInfo(r.model);
   RayCastInputs inputs;
   {
     PassTimer timer(result, "auxiliary");
     inputs.table = &graph.table(r, result.built);
-    const bool shaded = r.model == IlluminationModel::Phong || r.model == IlluminationModel::ShadowVolume;
-    if (shaded && graph.useCachedGradients(r)) inputs.gradients = &graph.gradients(r, result.built);
+    if (info.gradients && graph.useCachedGradients(r)) inputs.gradients = &graph.gradients(r, result.built);
     if (r.model == IlluminationModel::ShadowVolume) inputs.lightVolume = &graph.lightVolume(r, result.built);
     if (r.rayCast.emptySpaceSkipping) {
       inputs.bricks = &graph.bricks(r, result.built);
       inputs.brickClasses = &graph.brickClasses(r, result.built);
     }
   }
-  {
+  if (info.slicing) {
+    PassTimer timer(result, "slicing");
+    std::string note;
+    SlicingPlan plan;
+    if (r.model == IlluminationModel::HalfAngle) plan = halfAnglePlan(r);
+    else if (r.model == IlluminationModel::DirectionalOcclusion) plan = directionalOcclusionPlan(r);
+    else plan = multidirectionalOcclusionPlan(r, &note);
+    if (!note.empty()) result.notes.push_back(note);
+    renderSlices(r, inputs, plan, result, progress);
+  } else {
     PassTimer timer(result, "raycast");
     castRays(r, inputs, result, progress);
   }
@@ -57,6 +71,25 @@ RenderResult renderVolume(const RenderRequest& r, EffectGraph& graph, ProgressRe
     PassTimer timer(result, "contours");
     applyContours(result, r.screenSpace);
   }
+  return result;
+}
+
+} // namespace
+
+RenderResult renderVolume(const RenderRequest& r, EffectGraph& graph, ProgressReporter& progress) {
+  if (volumeEmpty(r.volume)) throw InputError("render", "no volume to render");
+  if (r.width <= 0 || r.height <= 0 || r.width > 16384 || r.height > 16384)
+    throw InputError("render", "image size " + std::to_string(r.width) + "x" + std::to_string(r.height) + " outside 1..16384");
+  if (!(r.rayCast.stepMm > 1e-6) || !std::isfinite(r.rayCast.stepMm))
+    throw InputError("render", "step must be a positive number of mm");
+  const bool directional = r.model == IlluminationModel::ShadowVolume || r.model == IlluminationModel::HalfAngle ||
+                           r.model == IlluminationModel::MultidirectionalOcclusion || r.model == IlluminationModel::SphericalHarmonics;
+  if (r.lights.empty() && directional)
+    throw InputError("render", std::string(modelInfo(r.model).name) + " needs a light");
+  RenderResult result;
+  auto run = [&] { result = renderResolved(r, graph, progress); };
+  if (r.threads > 0) tbb::task_arena(r.threads).execute(run);
+  else run();
   return result;
 }
 

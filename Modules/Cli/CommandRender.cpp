@@ -8,6 +8,7 @@
 #include "Core/Error.h"
 #include "IO/PngIO.h"
 #include "IO/VolumeSource.h"
+#include "Rendering/Illumination/Models.h"
 #include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/VolumeRenderer.h"
 
@@ -75,10 +76,9 @@ int runRender(int argc, char** argv) {
   request.volume = &volume;
   request.transferFunction = TransferFunction::load(args.value("--tf").value_or("t1-brain"));
   const std::string model = args.value("--model").value_or("phong");
-  if (model == "phong") request.model = IlluminationModel::Phong;
-  else if (model == "none") request.model = IlluminationModel::None;
-  else if (model == "shadow-volume") request.model = IlluminationModel::ShadowVolume;
-  else throw InputError(model, "unknown model (phong, none, shadow-volume)");
+  const auto chosen = modelByName(model);
+  if (!chosen) throw InputError(model, "unknown model (" + modelNames() + ")");
+  request.model = *chosen;
   if (auto s = args.value("--step")) request.rayCast.stepMm = parseNumber(*s, "--step");
   if (auto e = args.value("--early-termination")) request.rayCast.earlyTerminationOpacity = parseNumber(*e, "--early-termination");
   request.rayCast.emptySpaceSkipping = !args.flag("--no-skipping");
@@ -103,7 +103,7 @@ int runRender(int argc, char** argv) {
   const int frames = args.value("--orbit") ? int(parseNumber(*args.value("--orbit"), "--orbit")) : 1;
   if (frames < 1 || frames > 3600) throw UsageError{"--orbit takes 1..3600 frames"};
 
-  if (request.model == IlluminationModel::ShadowVolume) {
+  if (request.model == IlluminationModel::ShadowVolume || request.model == IlluminationModel::SphericalHarmonics) {
     // A light volume belongs to the scene: fix the light where the first view puts it, so an
     // orbit moves the camera, not the light.
     const Camera first = framingCamera(volume.geometry, azimuth, elevation, zoom);
@@ -120,7 +120,10 @@ int runRender(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     const RenderResult result = renderVolume(request, graph, progress);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    report["frames"].push_back({{"total_ms", ms}, {"passes", result.passMs}, {"samples", result.samples}, {"built", result.built}});
+    report["frames"].push_back({{"total_ms", ms}, {"passes", result.passMs}, {"samples", result.samples}, {"built", result.built},
+                                {"model", result.model}, {"notes", result.notes}, {"working_bytes", result.workingBytes}});
+    if (f == 0)
+      for (const std::string& note : result.notes) std::cerr << "tumorvis: " << note << "\n";
     if (frames == 1 || !args.flag("--last") || f == frames - 1) {
       const std::string path = frames == 1 || args.flag("--last") ? *output : framePath(*output, f);
       writePng({result.width, result.height, toSrgb8(result)}, path);

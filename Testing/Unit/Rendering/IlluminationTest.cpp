@@ -1,6 +1,7 @@
 // Illumination models on an opaque ball above an opaque floor, with and without the ball.
 #include "Fixtures/TestFixtures.h"
 
+#include "Rendering/Illumination/Models.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include <gtest/gtest.h>
@@ -29,7 +30,7 @@ glm::ivec2 project(const RenderRequest& r, const glm::dvec3& p) {
   return glm::ivec2(int((u + 1) * 0.5 * r.width), int((1 - v) * 0.5 * r.height));
 }
 
-RenderRequest scene(const ImageF& v, IlluminationModel model) {
+RenderRequest scene(const ImageF& v, IlluminationModel model, double cameraElevation = 45) {
   RenderRequest r;
   r.volume = &v;
   r.transferFunction.color = {{0, glm::dvec3(0.8)}, {100, glm::dvec3(0.8)}};
@@ -41,15 +42,15 @@ RenderRequest scene(const ImageF& v, IlluminationModel model) {
   light.fixedInWorld = true;
   light.worldToLight = glm::normalize(glm::dvec3(1, 0, 1.2));
   r.lights = {light};
-  r.camera = Camera::orbit(glm::dvec3(32, 32, 10), 160, -90, 45);
+  r.camera = Camera::orbit(glm::dvec3(32, 32, 10), 160, -90, cameraElevation);
   r.width = r.height = 96;
   r.shadowVolume.coneSamples = 1;
   return r;
 }
 
-float floorBrightness(IlluminationModel model, bool withBall, const glm::dvec3& floorPoint) {
+float floorBrightness(IlluminationModel model, bool withBall, const glm::dvec3& floorPoint, double cameraElevation = 45) {
   const ImageF v = ballAboveFloor(withBall);
-  const RenderRequest r = scene(v, model);
+  const RenderRequest r = scene(v, model, cameraElevation);
   EffectGraph graph;
   const RenderResult image = renderVolume(r, graph);
   const glm::ivec2 p = project(r, floorPoint);
@@ -74,6 +75,57 @@ TEST(Illumination, Shadow_volume_darkens_the_floor_under_the_ball_and_Blinn_Phon
   const glm::dvec3 away(50, 10, 5.5);
   EXPECT_NEAR(floorBrightness(IlluminationModel::ShadowVolume, true, away),
               floorBrightness(IlluminationModel::ShadowVolume, false, away), 0.02f);
+}
+
+const glm::dvec3 kToLight = glm::normalize(glm::dvec3(1, 0, 1.2));
+const glm::dvec3 kBallCentre(32, 32, 28);
+
+/// Where the ray from the ball centre away from the light meets the floor top (k = 5.5).
+glm::dvec3 shadowCentre() { return kBallCentre - kToLight * ((kBallCentre.z - 5.5) / kToLight.z); }
+
+TEST(Illumination, Half_angle_slicing_and_multidirectional_occlusion_darken_the_floor_under_the_ball) {
+  // Camera elevation 60: the light is 68 degrees from the viewer, inside the hemisphere
+  // multidirectional occlusion lights (no clamping moves the shadow).
+  for (IlluminationModel model : {IlluminationModel::HalfAngle, IlluminationModel::MultidirectionalOcclusion}) {
+    const float lit = floorBrightness(model, false, shadowCentre(), 60);
+    const float shadowed = floorBrightness(model, true, shadowCentre(), 60);
+    EXPECT_LT(shadowed, 0.6f * lit) << int(model);
+    const glm::dvec3 away(50, 10, 5.5);
+    EXPECT_NEAR(floorBrightness(model, true, away, 60), floorBrightness(model, false, away, 60), 0.03f) << int(model);
+  }
+}
+
+TEST(Illumination, Directional_occlusion_darkens_the_floor_around_the_ball_toward_the_camera) {
+  const ImageF v = ballAboveFloor(true);
+  const RenderRequest r = scene(v, IlluminationModel::DirectionalOcclusion);
+  // The floor point seen just past the ball's side silhouette: the ray passes 2 mm beside
+  // the ball, which lies inside that point's occlusion cone toward the camera.
+  const glm::dvec3 eye = r.camera.eye;
+  const glm::dvec3 grazing = kBallCentre + r.camera.right() * 11.0;
+  const glm::dvec3 direction = glm::normalize(grazing - eye);
+  const glm::dvec3 behind = eye + direction * ((5.5 - eye.z) / direction.z);
+  const float with = floorBrightness(IlluminationModel::DirectionalOcclusion, true, behind);
+  const float without = floorBrightness(IlluminationModel::DirectionalOcclusion, false, behind);
+  EXPECT_LT(with, 0.85f * without) << with << " " << without;
+  const glm::dvec3 away(50, 10, 5.5);
+  EXPECT_NEAR(floorBrightness(IlluminationModel::DirectionalOcclusion, true, away),
+              floorBrightness(IlluminationModel::DirectionalOcclusion, false, away), 0.03f);
+}
+
+TEST(Illumination, Every_model_builds_nothing_while_the_camera_orbits) {
+  const ImageF v = ballAboveFloor(true);
+  for (const ModelInfo& info : illuminationModels()) {
+    RenderRequest r = scene(v, info.model);
+    r.width = r.height = 24;
+    EffectGraph graph;
+    for (int frame = 0; frame < 4; ++frame) {
+      r.camera = Camera::orbit(glm::dvec3(32, 32, 10), 160, frame * 90.0, 30);
+      const RenderResult result = renderVolume(r, graph);
+      if (frame > 0) {
+        EXPECT_TRUE(result.built.empty()) << info.name << " frame " << frame;
+      }
+    }
+  }
 }
 
 TEST(Illumination, Orbiting_builds_no_light_volume_after_the_first_frame_and_a_light_rotation_rebuilds_it) {

@@ -1,0 +1,38 @@
+#include "Rendering/Illumination/Models.h"
+
+namespace tv {
+
+const std::vector<ModelInfo>& illuminationModels() {
+  static const std::vector<ModelInfo> all = {
+      {IlluminationModel::None, "none", false, false},
+      {IlluminationModel::Phong, "phong", true, false},
+      {IlluminationModel::HalfAngle, "half-angle", true, true},
+      {IlluminationModel::DirectionalOcclusion, "directional-occlusion", false, true},
+      {IlluminationModel::MultidirectionalOcclusion, "multidirectional-occlusion", false, true},
+      {IlluminationModel::ShadowVolume, "shadow-volume", true, false},
+      {IlluminationModel::SphericalHarmonics, "spherical-harmonics", false, false},
+      {IlluminationModel::AmbientOcclusion, "ambient-occlusion", false, false},
+      {IlluminationModel::Auto, "auto", false, false},
+  };
+  return all;
+}
+
+const ModelInfo& modelInfo(IlluminationModel model) {
+  for (const ModelInfo& m : illuminationModels())
+    if (m.model == model) return m;
+  return illuminationModels().front();
+}
+
+std::optional<IlluminationModel> modelByName(const std::string& name) {
+  for (const ModelInfo& m : illuminationModels())
+    if (name == m.name) return m.model;
+  return std::nullopt;
+}
+
+std::string modelNames() {
+  std::string names;
+  for (const ModelInfo& m : illuminationModels()) names += (names.empty() ? "" : ", ") + std::string(m.name);
+  return names;
+}
+
+} // namespace tv
