@@ -37,6 +37,7 @@ add_library(tv_logic STATIC
   Rendering/Illumination/MultidirectionalOcclusion/MultidirectionalOcclusion.cpp
   Rendering/Illumination/ShadowVolume/LightVolume.cpp
   Rendering/Illumination/Slicing/SliceRenderer.cpp
+  Rendering/Illumination/SphericalHarmonicLighting/ShVolume.cpp
   Rendering/Shading/BlinnPhong.cpp
   Rendering/SphericalHarmonics/SphericalHarmonics.cpp
   Rendering/TransferFunction.cpp

@@ -100,6 +100,38 @@ const LightVolume& EffectGraph::lightVolume(const RenderRequest& r, std::vector<
   return *lightVolume_.value;
 }
 
+const ShVolume& EffectGraph::shVolume(const RenderRequest& r, std::vector<std::string>& built) {
+  const VolumeKey key = keyOf(r);
+  const std::uint64_t tf = r.transferFunction.fingerprint();
+  const SphericalHarmonicsSettings& s = r.sphericalHarmonics;
+  const bool same = shVolume_.value && shVolume_.volume == key && shVolume_.tf == tf && s.bands == shSettings_.bands &&
+                    s.samples == shSettings_.samples && s.resolutionScale == shSettings_.resolutionScale &&
+                    s.rayLengthMm == shSettings_.rayLengthMm;
+  if (!same) {
+    const TransferFunctionTable& t = table(r, built);
+    const BrickLookup lookup(&bricks(r, built), &brickClasses(r, built));
+    shVolume_.value =
+        std::make_unique<ShVolume>(std::visit([&](auto* image) { return ShVolume::build(*image, t, lookup, s); }, r.volume));
+    shVolume_.volume = key;
+    shVolume_.tf = tf;
+    shSettings_ = s;
+    ++counters_.shVolumeBuilds;
+    built.push_back("sh-volume");
+  }
+  return *shVolume_.value;
+}
+
+std::size_t EffectGraph::cachedBytes() const {
+  std::size_t bytes = 0;
+  if (table_.value) bytes += table_.value->entries.size() * sizeof(glm::vec4);
+  if (gradients_.value) bytes += gradients_.value->gradients.size() * sizeof(glm::vec3);
+  if (bricks_.value) bytes += 2 * bricks_.value->minimum.size() * sizeof(float);
+  if (brickClasses_.value) bytes += brickClasses_.value->size();
+  if (lightVolume_.value) bytes += lightVolume_.value->light.size() * sizeof(float);
+  if (shVolume_.value) bytes += shVolume_.value->bytes();
+  return bytes;
+}
+
 bool EffectGraph::useCachedGradients(const RenderRequest& r) const {
   // 12 bytes per voxel; cache when that is under a quarter of the memory available.
   const std::size_t bytes = volumeVoxelCount(r.volume) * sizeof(glm::vec3);

@@ -5,6 +5,7 @@
 /// the camera builds nothing. Counters tell tests and the bench what was built.
 #include "Rendering/AuxiliaryVolumes.h"
 #include "Rendering/Illumination/ShadowVolume/LightVolume.h"
+#include "Rendering/Illumination/SphericalHarmonicLighting/ShVolume.h"
 #include "Rendering/RenderRequest.h"
 
 #include <memory>
@@ -16,7 +17,7 @@ namespace tv {
 class EffectGraph {
 public:
   struct Counters {
-    int tableBuilds = 0, gradientBuilds = 0, brickBuilds = 0, brickClassBuilds = 0, lightVolumeBuilds = 0;
+    int tableBuilds = 0, gradientBuilds = 0, brickBuilds = 0, brickClassBuilds = 0, lightVolumeBuilds = 0, shVolumeBuilds = 0;
   };
 
   const TransferFunctionTable& table(const RenderRequest& r, std::vector<std::string>& built);
@@ -25,6 +26,10 @@ public:
   const std::vector<std::uint8_t>& brickClasses(const RenderRequest& r, std::vector<std::string>& built);
   /// Depends on (volume, TF, the first light's direction in the scene, settings).
   const LightVolume& lightVolume(const RenderRequest& r, std::vector<std::string>& built);
+  /// Depends on (volume, TF, bands, samples, scale, ray length); never on the light.
+  const ShVolume& shVolume(const RenderRequest& r, std::vector<std::string>& built);
+  /// Bytes held by the cached structures.
+  std::size_t cachedBytes() const;
   /// Whether the caster should read cached gradients (memory permitting) or compute them.
   bool useCachedGradients(const RenderRequest& r) const;
 
@@ -51,6 +56,8 @@ private:
   Slot<BrickMinMax> bricks_;
   Slot<std::vector<std::uint8_t>> brickClasses_;
   Slot<LightVolume> lightVolume_;
+  Slot<ShVolume> shVolume_;
+  SphericalHarmonicsSettings shSettings_;
   glm::dvec3 lightDirection_{0.0};
   ShadowVolumeSettings lightSettings_;
   Counters counters_;

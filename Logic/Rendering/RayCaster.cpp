@@ -9,6 +9,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <limits>
 #include <memory>
 #include <cmath>
@@ -25,6 +26,9 @@ struct FrameSetup {
   std::vector<ShadingLight> lights;
   std::shared_ptr<TransferFunctionTable> stepTable; ///< alpha corrected for one full step
   glm::vec3 lightLookupOffset{0.f}; ///< index-space shift toward the light for light-volume reads
+  std::array<float, sh::kCoefficients> shLight{}; ///< the frame's light in SH (spherical-harmonics model)
+  glm::vec3 shLightColor{1.f};
+  float shLookupDistance = 0.f; ///< mm, one SH-grid spacing
 };
 
 FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table) {
@@ -37,6 +41,12 @@ FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table
     const glm::dvec3 toLight = f.space.vector(glm::dvec3(f.lights.front().toLight));
     const double longest = std::max({std::abs(toLight.x), std::abs(toLight.y), std::abs(toLight.z)});
     if (longest > 0) f.lightLookupOffset = glm::vec3(toLight / longest / std::max(1e-3, r.shadowVolume.resolutionScale));
+  }
+  if (r.model == IlluminationModel::SphericalHarmonics && !f.lights.empty()) {
+    f.shLight = shLightCoefficients(glm::dvec3(f.lights.front().toLight), r.sphericalHarmonics, r.phong.ambient);
+    f.shLightColor = f.lights.front().color;
+    const Geometry& g = *volumeGeometry(r.volume);
+    f.shLookupDistance = float(std::min({g.spacing[0], g.spacing[1], g.spacing[2]}) / std::clamp(r.sphericalHarmonics.resolutionScale, 0.01, 1.0));
   }
   f.stepTable = std::make_shared<TransferFunctionTable>(table);
   for (glm::vec4& e : f.stepTable->entries) e.a = correctedOpacity(e.a, float(r.rayCast.stepMm));
@@ -64,7 +74,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   const float termination = float(r.rayCast.earlyTerminationOpacity);
   const glm::vec3 toEye = glm::vec3(-ray.direction);
   const TransferFunctionTable& stepTable = *f.stepTable;
-  const bool phong = modelInfo(r.model).gradients;
+  const bool phong = modelInfo(r.model).gradients && r.model != IlluminationModel::SphericalHarmonics;
   const int brick = in.bricks ? in.bricks->brickSize : 0;
   const BrickLookup bricks(in.bricks, in.brickClasses);
   // For leaving a brick: per axis the parameter at which the ray reaches a plane.
@@ -117,6 +127,14 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
         const glm::vec3 g = in.gradients ? in.gradients->trilinear(q) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
         const float reaching = in.lightVolume ? in.lightVolume->at(q + f.lightLookupOffset) : 1.f;
         rgb = shadeBlinnPhong(rgb, f.space.indexGradientToWorld * g, toEye, f.lights, r.phong, reaching);
+      } else if (in.shVolume) {
+        // Read the visibility one SH-grid spacing outside the surface: a coarse grid point
+        // inside the material sees no light, and would darken the surface between points.
+        const glm::vec3 g = in.gradients ? in.gradients->trilinear(q) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
+        const glm::vec3 world = f.space.indexGradientToWorld * g;
+        const float length = glm::length(world);
+        const glm::vec3 lookup = length > 1e-6f ? q - f.shLookupDistance * glm::vec3(f.space.vector(glm::dvec3(world / length))) : q;
+        rgb *= f.shLightColor * std::max(0.f, in.shVolume->dot(lookup, f.shLight.data()));
       }
       const float before = out.color.a;
       compositeFrontToBack(out.color, rgb, alpha);

@@ -6,6 +6,7 @@
 #include "Core/Progress.h"
 #include "Rendering/AuxiliaryVolumes.h"
 #include "Rendering/Illumination/ShadowVolume/LightVolume.h"
+#include "Rendering/Illumination/SphericalHarmonicLighting/ShVolume.h"
 #include "Rendering/RenderRequest.h"
 #include "Rendering/RenderResult.h"
 
@@ -20,6 +21,7 @@ struct RayCastInputs {
   const BrickMinMax* bricks = nullptr;              ///< null: no empty-space skipping
   const std::vector<std::uint8_t>* brickClasses = nullptr;
   const LightVolume* lightVolume = nullptr;          ///< shadow-volume model only
+  const ShVolume* shVolume = nullptr;                ///< spherical-harmonics model only
 };
 
 /// Throws Cancelled (leaving `result` incomplete) when `progress` asks to stop.

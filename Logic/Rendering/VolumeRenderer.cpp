@@ -41,6 +41,7 @@ RenderResult renderResolved(const RenderRequest& r, EffectGraph& graph, Progress
     inputs.table = &graph.table(r, result.built);
     if (info.gradients && graph.useCachedGradients(r)) inputs.gradients = &graph.gradients(r, result.built);
     if (r.model == IlluminationModel::ShadowVolume) inputs.lightVolume = &graph.lightVolume(r, result.built);
+    if (r.model == IlluminationModel::SphericalHarmonics) inputs.shVolume = &graph.shVolume(r, result.built);
     if (r.rayCast.emptySpaceSkipping) {
       inputs.bricks = &graph.bricks(r, result.built);
       inputs.brickClasses = &graph.brickClasses(r, result.built);

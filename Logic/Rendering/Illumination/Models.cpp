@@ -10,7 +10,7 @@ const std::vector<ModelInfo>& illuminationModels() {
       {IlluminationModel::DirectionalOcclusion, "directional-occlusion", false, true},
       {IlluminationModel::MultidirectionalOcclusion, "multidirectional-occlusion", false, true},
       {IlluminationModel::ShadowVolume, "shadow-volume", true, false},
-      {IlluminationModel::SphericalHarmonics, "spherical-harmonics", false, false},
+      {IlluminationModel::SphericalHarmonics, "spherical-harmonics", true, false},
       {IlluminationModel::AmbientOcclusion, "ambient-occlusion", false, false},
       {IlluminationModel::Auto, "auto", false, false},
   };

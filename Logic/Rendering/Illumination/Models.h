@@ -12,7 +12,7 @@ namespace tv {
 struct ModelInfo {
   IlluminationModel model;
   const char* name;
-  bool gradients;  ///< shades with Blinn-Phong, so needs opacity gradients
+  bool gradients;  ///< needs opacity gradients (Blinn-Phong, or SH's lookup along the normal)
   bool slicing;    ///< rendered by the slice renderer instead of the ray caster
 };
 

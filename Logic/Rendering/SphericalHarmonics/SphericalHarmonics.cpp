@@ -1,5 +1,6 @@
 #include "Rendering/SphericalHarmonics/SphericalHarmonics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -159,6 +160,32 @@ Coefficients projectStratified(const std::function<double(const glm::dvec3&)>& f
       for (int k = 0; k < kCoefficients; ++k) c[std::size_t(k)] += value * y[std::size_t(k)];
     }
   return c;
+}
+
+Coefficients diskLight(double radius) {
+  // Y_l0 = sqrt((2l + 1) / 4 pi) P_l(cos theta); the integral of P_l over [c, 1] is
+  // (P_{l-1}(c) - P_{l+1}(c)) / (2l + 1) for l >= 1 and 1 - c for l = 0.
+  const double c = std::cos(std::clamp(radius, 1e-6, kPi));
+  const double radiance = 1.0 / (2.0 * kPi * (1.0 - c));
+  Coefficients out{};
+  for (int l = 0; l < kBands; ++l) {
+    const double integral = l == 0 ? 1.0 - c : (legendre(l - 1, 0, c) - legendre(l + 1, 0, c)) / (2.0 * l + 1.0);
+    out[std::size_t(index(l, 0))] = 2.0 * kPi * radiance * std::sqrt((2.0 * l + 1.0) / (4.0 * kPi)) * integral;
+  }
+  return out;
+}
+
+Coefficients uniformLight() {
+  Coefficients out{};
+  out[0] = 1.0 / (4.0 * kPi) * 4.0 * kPi * 0.5 / std::sqrt(kPi); // (1 / 4 pi) * integral of Y_00
+  return out;
+}
+
+std::vector<glm::dvec3> sphereDirections(int count) {
+  std::vector<glm::dvec3> out;
+  const double golden = kPi * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < std::max(1, count); ++i) out.push_back(direction(1.0 - (2.0 * i + 1.0) / std::max(1, count), golden * i));
+  return out;
 }
 
 double reconstruct(const Coefficients& c, const glm::dvec3& d) {

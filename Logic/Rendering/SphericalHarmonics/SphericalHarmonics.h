@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 namespace tv::sh {
 
@@ -30,6 +31,18 @@ Coefficients projectQuadrature(const std::function<double(const glm::dvec3&)>& f
 /// deterministic jittered sample each.
 Coefficients projectStratified(const std::function<double(const glm::dvec3&)>& f, int rows, int columns,
                                std::uint64_t seed = 1);
+
+/// A disk light of angular radius `radius` (radians) around +z with unit total power
+/// (radiance 1 / solid angle): zonal, from the closed form of the integral of P_l.
+Coefficients diskLight(double radius);
+/// A constant environment of unit total power (radiance 1 / 4 pi): only band 0.
+Coefficients uniformLight();
+
+/// `count` directions evenly over the sphere (the spherical Fibonacci lattice: equal-area
+/// bands in cos(theta), the golden angle in phi), each standing for 4 pi / count steradians.
+/// Quasi-Monte Carlo: far less bias on smooth integrands than jittered strata of the same
+/// count, and deterministic.
+std::vector<glm::dvec3> sphereDirections(int count);
 
 /// sum_i c_i Y_i(direction)
 double reconstruct(const Coefficients& c, const glm::dvec3& direction);

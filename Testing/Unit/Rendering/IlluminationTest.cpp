@@ -112,6 +112,57 @@ TEST(Illumination, Directional_occlusion_darkens_the_floor_around_the_ball_towar
               floorBrightness(IlluminationModel::DirectionalOcclusion, false, away), 0.03f);
 }
 
+TEST(Illumination, Spherical_harmonic_lighting_darkens_the_floor_under_the_ball_softly) {
+  const float lit = floorBrightness(IlluminationModel::SphericalHarmonics, false, shadowCentre());
+  const float shadowed = floorBrightness(IlluminationModel::SphericalHarmonics, true, shadowCentre());
+  EXPECT_LT(shadowed, 0.85f * lit);
+  // Soft: 12 mm from the centre, 3 mm beyond the geometric edge of the ball's shadow, the
+  // floor is still darker than unshadowed, where the hard shadow volume is back to full light.
+  const glm::dvec3 beyond = shadowCentre() + glm::dvec3(0, 12, 0);
+  EXPECT_LT(floorBrightness(IlluminationModel::SphericalHarmonics, true, beyond), 0.95f * lit);
+  EXPECT_NEAR(floorBrightness(IlluminationModel::ShadowVolume, true, beyond), floorBrightness(IlluminationModel::ShadowVolume, false, beyond),
+              0.02f);
+  const glm::dvec3 away(50, 10, 5.5);
+  EXPECT_NEAR(floorBrightness(IlluminationModel::SphericalHarmonics, true, away),
+              floorBrightness(IlluminationModel::SphericalHarmonics, false, away), 0.03f);
+}
+
+TEST(Illumination, Rotating_the_light_rotates_SH_coefficients_and_rebuilds_no_SH_volume) {
+  const ImageF v = ballAboveFloor(true);
+  RenderRequest r = scene(v, IlluminationModel::SphericalHarmonics);
+  r.width = r.height = 32;
+  EffectGraph graph;
+  const RenderResult first = renderVolume(r, graph);
+  r.lights[0].worldToLight = glm::normalize(glm::dvec3(-1, 0.5, 1));
+  const RenderResult second = renderVolume(r, graph);
+  EXPECT_EQ(graph.counters().shVolumeBuilds, 1);
+  EXPECT_TRUE(second.built.empty());
+  double change = 0;
+  for (std::size_t n = 0; n < first.color.size(); ++n) change += std::abs(first.color[n].r - second.color[n].r);
+  EXPECT_GT(change, 0.5); // the lighting did move
+  r.transferFunction.opacity.back().alpha = 0.5;
+  renderVolume(r, graph);
+  EXPECT_EQ(graph.counters().shVolumeBuilds, 2); // a TF change rebuilds it
+}
+
+TEST(Illumination, An_empty_scene_sees_the_whole_sphere) {
+  // Nothing occludes: every SH point holds the projection of visibility 1 - band 0 is
+  // 2 sqrt(pi) exactly; the rest is the quadrature error of the 64 directions.
+  const ImageF v = test::makeVolume(test::makeGeometry(12, 12, 12, {2, 2, 2}), [](std::size_t, std::size_t, std::size_t) { return 0.f; });
+  RenderRequest r = scene(v, IlluminationModel::SphericalHarmonics);
+  EffectGraph graph;
+  std::vector<std::string> built;
+  const ShVolume& s = graph.shVolume(r, built);
+  ASSERT_EQ(s.coefficients, 16);
+  for (std::size_t p = 0; p < s.values.size() / 16; ++p) {
+    EXPECT_NEAR(s.values[p * 16], 2.0 * std::sqrt(3.14159265358979323846), 1e-5);
+    for (int i = 1; i < 16; ++i) EXPECT_LT(std::abs(s.values[p * 16 + std::size_t(i)]), 0.05) << i; // 1.5 % of band 0
+  }
+  // Lit by the disk light alone, an unoccluded point receives the light's whole power.
+  const auto light = shLightCoefficients(glm::normalize(glm::dvec3(1, 2, 3)), r.sphericalHarmonics, 0.0);
+  EXPECT_NEAR(s.dot(glm::vec3(5, 5, 5), light.data()), 1.0, 0.05);
+}
+
 TEST(Illumination, Every_model_builds_nothing_while_the_camera_orbits) {
   const ImageF v = ballAboveFloor(true);
   for (const ModelInfo& info : illuminationModels()) {

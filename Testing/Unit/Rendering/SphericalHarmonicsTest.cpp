@@ -60,3 +60,25 @@ TEST(SphericalHarmonics, A_constant_visibility_projects_to_a_single_band_0_coeff
   for (int k = 1; k < sh::kCoefficients; ++k) EXPECT_NEAR(c[std::size_t(k)], 0.0, 1e-13) << k;
   EXPECT_NEAR(sh::reconstruct(c, glm::dvec3(0, 1, 0)), 0.7, 1e-12);
 }
+
+TEST(SphericalHarmonics, The_disk_light_tends_to_a_delta_and_to_the_uniform_light_at_its_limits) {
+  // A vanishing disk of unit power is a delta at +z: coefficient l0 -> Y_l0(+z), others 0.
+  const sh::Coefficients tiny = sh::diskLight(1e-4);
+  const sh::Coefficients atPole = sh::evaluate(glm::dvec3(0, 0, 1));
+  for (int i = 0; i < sh::kCoefficients; ++i) EXPECT_NEAR(tiny[std::size_t(i)], atPole[std::size_t(i)], 1e-6) << i;
+  // A disk of radius pi is the whole sphere.
+  const sh::Coefficients whole = sh::diskLight(3.14159265358979323846);
+  const sh::Coefficients uniform = sh::uniformLight();
+  for (int i = 0; i < sh::kCoefficients; ++i) EXPECT_NEAR(whole[std::size_t(i)], uniform[std::size_t(i)], 1e-9) << i;
+  EXPECT_NEAR(uniform[0], 1.0 / (2.0 * std::sqrt(3.14159265358979323846)), 1e-15); // (1 / 4 pi) 4 pi Y_00
+}
+
+TEST(SphericalHarmonics, The_disk_light_matches_a_fine_projection_of_its_indicator) {
+  // Independent check of the closed form: a stratified projection of the indicator of a
+  // 30-degree cap with radiance 1 / solid angle (discontinuous, so a loose tolerance).
+  const double radius = 3.14159265358979323846 / 6, solid = 2 * 3.14159265358979323846 * (1 - std::cos(radius));
+  const sh::Coefficients reference = sh::projectStratified(
+      [&](const glm::dvec3& w) { return w.z >= std::cos(radius) ? 1.0 / solid : 0.0; }, 400, 800);
+  const sh::Coefficients disk = sh::diskLight(radius);
+  for (int i = 0; i < sh::kCoefficients; ++i) EXPECT_NEAR(disk[std::size_t(i)], reference[std::size_t(i)], 2e-3) << i;
+}

@@ -1,0 +1,118 @@
+#include "Rendering/Illumination/SphericalHarmonicLighting/ShVolume.h"
+
+#include "Core/Error.h"
+#include "Rendering/Compositing.h"
+#include "Rendering/IndexSpace.h"
+#include "Rendering/Illumination/Slicing/SliceRenderer.h"
+#include "Rendering/VolumeSampler.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tv {
+
+template <typename T>
+ShVolume ShVolume::build(const Image<T>& volume, const TransferFunctionTable& table, const BrickLookup& bricks,
+                         const SphericalHarmonicsSettings& s, ProgressReporter& progress) {
+  const Geometry& g = volume.geometry;
+  ShVolume out;
+  const int bands = std::clamp(s.bands, 1, sh::kBands);
+  out.coefficients = bands * bands;
+  for (int a = 0; a < 3; ++a) {
+    const int n = int(g.size[std::size_t(a)]);
+    out.size[std::size_t(a)] = std::max(2, int(std::lround((n - 1) * std::clamp(s.resolutionScale, 0.01, 1.0))) + 1);
+    out.volumeToSh[a] = n > 1 ? float(out.size[std::size_t(a)] - 1) / float(n - 1) : 1.f;
+  }
+  const std::size_t points = std::size_t(out.size[0]) * std::size_t(out.size[1]) * std::size_t(out.size[2]);
+  out.values.assign(points * std::size_t(out.coefficients), 0.f);
+
+  // The same directions at every point, with their basis values: a fixed set keeps
+  // neighbouring points consistent (no noise between them).
+  const std::vector<glm::dvec3> directions = sh::sphereDirections(std::max(1, s.samples));
+  const IndexSpace space = IndexSpace::of(g);
+  std::vector<glm::vec3> indexDirections;
+  std::vector<float> basis;
+  for (const glm::dvec3& w : directions) {
+    indexDirections.push_back(glm::vec3(space.vector(w)));
+    const sh::Coefficients y = sh::evaluate(w);
+    for (int i = 0; i < out.coefficients; ++i) basis.push_back(float(y[std::size_t(i)]));
+  }
+  const float weight = float(4.0 * 3.14159265358979323846 / double(directions.size()));
+  // Steps grow geometrically from a quarter of the finest spacing; each starts one voxel out
+  // so a point does not occlude itself.
+  const double finest = std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
+  const double first = 0.5 * finest, growth = 1.15, length = std::max(0.0, s.rayLengthMm);
+  std::vector<double> stepStarts, stepLengths;
+  for (double t = finest, h = first; t < length; t += h, h *= growth) {
+    stepStarts.push_back(t);
+    stepLengths.push_back(std::min(h, length - t));
+  }
+  const VolumeSampler<T> sampler(volume);
+  const glm::vec3 boxHi(space.boxHi);
+  tbb::parallel_for(0, out.size[2], [&](int k) {
+    if (progress.cancelRequested()) return;
+    for (int j = 0; j < out.size[1]; ++j)
+      for (int i = 0; i < out.size[0]; ++i) {
+        const glm::vec3 p = glm::vec3(float(i), float(j), float(k)) / out.volumeToSh;
+        float* c = &out.values[(std::size_t(i) + std::size_t(out.size[0]) * (std::size_t(j) + std::size_t(out.size[1]) * std::size_t(k))) *
+                               std::size_t(out.coefficients)];
+        for (std::size_t d = 0; d < directions.size(); ++d) {
+          float transmittance = 1.f;
+          for (std::size_t n = 0; n < stepStarts.size() && transmittance > 1e-3f; ++n) {
+            const glm::vec3 q = p + indexDirections[d] * float(stepStarts[n] + 0.5 * stepLengths[n]);
+            if (q.x < 0.f || q.y < 0.f || q.z < 0.f || q.x > boxHi.x || q.y > boxHi.y || q.z > boxHi.z) break; // left the volume
+            if (bricks.empty(q)) continue;
+            transmittance *= 1.f - correctedOpacity(table.lookup(sampler.trilinear(q)).a, float(stepLengths[n]));
+          }
+          const float v = transmittance * weight;
+          for (int b = 0; b < out.coefficients; ++b) c[b] += v * basis[d * std::size_t(out.coefficients) + std::size_t(b)];
+        }
+      }
+  });
+  if (progress.cancelRequested()) throw Cancelled();
+  return out;
+}
+
+float ShVolume::dot(const glm::vec3& volumeIndex, const float* light) const {
+  const glm::vec3 p = volumeIndex * volumeToSh;
+  const float x = std::clamp(p.x, 0.f, float(size[0] - 1)), y = std::clamp(p.y, 0.f, float(size[1] - 1)),
+              z = std::clamp(p.z, 0.f, float(size[2] - 1));
+  const int i = std::min(int(x), size[0] - 2), j = std::min(int(y), size[1] - 2), k = std::min(int(z), size[2] - 2);
+  const float fx = x - float(i), fy = y - float(j), fz = z - float(k);
+  auto lit = [&](int a, int b, int c) {
+    const float* v = &values[(std::size_t(a) + std::size_t(size[0]) * (std::size_t(b) + std::size_t(size[1]) * std::size_t(c))) *
+                             std::size_t(coefficients)];
+    float sum = 0.f;
+    for (int n = 0; n < coefficients; ++n) sum += v[n] * light[n];
+    return sum;
+  };
+  const float c00 = lit(i, j, k) * (1 - fx) + lit(i + 1, j, k) * fx, c10 = lit(i, j + 1, k) * (1 - fx) + lit(i + 1, j + 1, k) * fx;
+  const float c01 = lit(i, j, k + 1) * (1 - fx) + lit(i + 1, j, k + 1) * fx,
+              c11 = lit(i, j + 1, k + 1) * (1 - fx) + lit(i + 1, j + 1, k + 1) * fx;
+  return (c00 * (1 - fy) + c10 * fy) * (1 - fz) + (c01 * (1 - fy) + c11 * fy) * fz;
+}
+
+std::array<float, sh::kCoefficients> shLightCoefficients(const glm::dvec3& toLight, const SphericalHarmonicsSettings& s, double ambient) {
+  glm::dvec3 u, v;
+  perpendicularBasis(toLight, u, v);
+  const sh::Rotation rotation(glm::dmat3(u, v, toLight)); // +z to the light
+  const sh::Coefficients disk = rotation.apply(sh::diskLight(glm::radians(s.lightRadiusDeg)));
+  const sh::Coefficients uniform = sh::uniformLight();
+  std::array<float, sh::kCoefficients> out{};
+  for (int i = 0; i < sh::kCoefficients; ++i)
+    out[std::size_t(i)] = float((1.0 - ambient) * disk[std::size_t(i)] + ambient * uniform[std::size_t(i)]);
+  return out;
+}
+
+#define TV_INSTANTIATE(T)                                                                                               \
+  template ShVolume ShVolume::build<T>(const Image<T>&, const TransferFunctionTable&, const BrickLookup&,                 \
+                                       const SphericalHarmonicsSettings&, ProgressReporter&);
+TV_INSTANTIATE(float)
+TV_INSTANTIATE(std::uint8_t)
+TV_INSTANTIATE(std::uint16_t)
+TV_INSTANTIATE(std::int16_t)
+#undef TV_INSTANTIATE
+
+} // namespace tv
