@@ -31,8 +31,10 @@ add_library(tv_logic STATIC
   Rendering/EffectGraph.cpp
   Rendering/RayCaster.cpp
   Rendering/ScreenSpace/ScreenSpacePasses.cpp
+  Rendering/Illumination/AmbientOcclusion/LocalHistograms.cpp
   Rendering/Illumination/DirectionalOcclusion/DirectionalOcclusion.cpp
   Rendering/Illumination/HalfAngle/HalfAngle.cpp
+  Rendering/Illumination/Knobs.cpp
   Rendering/Illumination/Models.cpp
   Rendering/Illumination/MultidirectionalOcclusion/MultidirectionalOcclusion.cpp
   Rendering/Illumination/ShadowVolume/LightVolume.cpp

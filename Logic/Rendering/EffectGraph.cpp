@@ -121,6 +121,35 @@ const ShVolume& EffectGraph::shVolume(const RenderRequest& r, std::vector<std::s
   return *shVolume_.value;
 }
 
+const LocalHistograms& EffectGraph::aoHistograms(const RenderRequest& r, std::vector<std::string>& built) {
+  const VolumeKey key = keyOf(r);
+  const AmbientOcclusionSettings& s = r.ambientOcclusion;
+  const bool same = aoHistograms_.value && aoHistograms_.volume == key && s.radiusMm == aoSettings_.radiusMm &&
+                    s.layers == aoSettings_.layers && s.bins == aoSettings_.bins && s.clusters == aoSettings_.clusters &&
+                    s.resolutionScale == aoSettings_.resolutionScale;
+  if (!same) {
+    aoHistograms_.value = std::make_unique<LocalHistograms>(std::visit([&](auto* image) { return LocalHistograms::build(*image, s); }, r.volume));
+    aoHistograms_.volume = key;
+    aoSettings_ = s;
+    ++counters_.aoHistogramBuilds;
+    built.push_back("ao-histograms");
+  }
+  return *aoHistograms_.value;
+}
+
+const std::vector<float>& EffectGraph::aoTable(const RenderRequest& r, std::vector<std::string>& built) {
+  const LocalHistograms& histograms = aoHistograms(r, built);
+  const std::uint64_t tf = r.transferFunction.fingerprint();
+  if (!aoTable_.value || aoTable_.tf != tf || aoTable_.parameter != counters_.aoHistogramBuilds) {
+    aoTable_.value = std::make_unique<std::vector<float>>(histograms.visibilityTable(table(r, built)));
+    aoTable_.tf = tf;
+    aoTable_.parameter = counters_.aoHistogramBuilds;
+    ++counters_.aoTableBuilds;
+    built.push_back("ao-table");
+  }
+  return *aoTable_.value;
+}
+
 std::size_t EffectGraph::cachedBytes() const {
   std::size_t bytes = 0;
   if (table_.value) bytes += table_.value->entries.size() * sizeof(glm::vec4);
@@ -129,6 +158,8 @@ std::size_t EffectGraph::cachedBytes() const {
   if (brickClasses_.value) bytes += brickClasses_.value->size();
   if (lightVolume_.value) bytes += lightVolume_.value->light.size() * sizeof(float);
   if (shVolume_.value) bytes += shVolume_.value->bytes();
+  if (aoHistograms_.value) bytes += aoHistograms_.value->bytes();
+  if (aoTable_.value) bytes += aoTable_.value->size() * sizeof(float);
   return bytes;
 }
 

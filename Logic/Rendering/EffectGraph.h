@@ -4,6 +4,7 @@
 /// (volume, transfer function); brick min/max on the volume; brick classes on both. Moving
 /// the camera builds nothing. Counters tell tests and the bench what was built.
 #include "Rendering/AuxiliaryVolumes.h"
+#include "Rendering/Illumination/AmbientOcclusion/LocalHistograms.h"
 #include "Rendering/Illumination/ShadowVolume/LightVolume.h"
 #include "Rendering/Illumination/SphericalHarmonicLighting/ShVolume.h"
 #include "Rendering/RenderRequest.h"
@@ -17,7 +18,8 @@ namespace tv {
 class EffectGraph {
 public:
   struct Counters {
-    int tableBuilds = 0, gradientBuilds = 0, brickBuilds = 0, brickClassBuilds = 0, lightVolumeBuilds = 0, shVolumeBuilds = 0;
+    int tableBuilds = 0, gradientBuilds = 0, brickBuilds = 0, brickClassBuilds = 0, lightVolumeBuilds = 0, shVolumeBuilds = 0, aoHistogramBuilds = 0,
+        aoTableBuilds = 0;
   };
 
   const TransferFunctionTable& table(const RenderRequest& r, std::vector<std::string>& built);
@@ -28,6 +30,10 @@ public:
   const LightVolume& lightVolume(const RenderRequest& r, std::vector<std::string>& built);
   /// Depends on (volume, TF, bands, samples, scale, ray length); never on the light.
   const ShVolume& shVolume(const RenderRequest& r, std::vector<std::string>& built);
+  /// Depends on (volume, radius, layers, bins, clusters, scale); never on the TF.
+  const LocalHistograms& aoHistograms(const RenderRequest& r, std::vector<std::string>& built);
+  /// Per-cluster visibility: depends on the histograms and the TF; all a TF change redoes.
+  const std::vector<float>& aoTable(const RenderRequest& r, std::vector<std::string>& built);
   /// Bytes held by the cached structures.
   std::size_t cachedBytes() const;
   /// Whether the caster should read cached gradients (memory permitting) or compute them.
@@ -58,6 +64,9 @@ private:
   Slot<LightVolume> lightVolume_;
   Slot<ShVolume> shVolume_;
   SphericalHarmonicsSettings shSettings_;
+  Slot<LocalHistograms> aoHistograms_;
+  AmbientOcclusionSettings aoSettings_;
+  Slot<std::vector<float>> aoTable_; ///< `parameter`: the histogram build it belongs to
   glm::dvec3 lightDirection_{0.0};
   ShadowVolumeSettings lightSettings_;
   Counters counters_;

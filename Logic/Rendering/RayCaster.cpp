@@ -28,7 +28,7 @@ struct FrameSetup {
   glm::vec3 lightLookupOffset{0.f}; ///< index-space shift toward the light for light-volume reads
   std::array<float, sh::kCoefficients> shLight{}; ///< the frame's light in SH (spherical-harmonics model)
   glm::vec3 shLightColor{1.f};
-  float shLookupDistance = 0.f; ///< mm, one SH-grid spacing
+  float gridLookupDistance = 0.f; ///< mm, one spacing of the SH or AO grid
 };
 
 FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table) {
@@ -45,9 +45,11 @@ FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table
   if (r.model == IlluminationModel::SphericalHarmonics && !f.lights.empty()) {
     f.shLight = shLightCoefficients(glm::dvec3(f.lights.front().toLight), r.sphericalHarmonics, r.phong.ambient);
     f.shLightColor = f.lights.front().color;
-    const Geometry& g = *volumeGeometry(r.volume);
-    f.shLookupDistance = float(std::min({g.spacing[0], g.spacing[1], g.spacing[2]}) / std::clamp(r.sphericalHarmonics.resolutionScale, 0.01, 1.0));
   }
+  const Geometry& g = *volumeGeometry(r.volume);
+  const double gridScale = r.model == IlluminationModel::SphericalHarmonics ? r.sphericalHarmonics.resolutionScale
+                                                                           : r.ambientOcclusion.resolutionScale;
+  f.gridLookupDistance = float(std::min({g.spacing[0], g.spacing[1], g.spacing[2]}) / std::clamp(gridScale, 0.01, 1.0));
   f.stepTable = std::make_shared<TransferFunctionTable>(table);
   for (glm::vec4& e : f.stepTable->entries) e.a = correctedOpacity(e.a, float(r.rayCast.stepMm));
   return f;
@@ -74,7 +76,8 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   const float termination = float(r.rayCast.earlyTerminationOpacity);
   const glm::vec3 toEye = glm::vec3(-ray.direction);
   const TransferFunctionTable& stepTable = *f.stepTable;
-  const bool phong = modelInfo(r.model).gradients && r.model != IlluminationModel::SphericalHarmonics;
+  const bool phong = modelInfo(r.model).gradients && r.model != IlluminationModel::SphericalHarmonics &&
+                     r.model != IlluminationModel::AmbientOcclusion;
   const int brick = in.bricks ? in.bricks->brickSize : 0;
   const BrickLookup bricks(in.bricks, in.brickClasses);
   // For leaving a brick: per axis the parameter at which the ray reaches a plane.
@@ -127,14 +130,15 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
         const glm::vec3 g = in.gradients ? in.gradients->trilinear(q) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
         const float reaching = in.lightVolume ? in.lightVolume->at(q + f.lightLookupOffset) : 1.f;
         rgb = shadeBlinnPhong(rgb, f.space.indexGradientToWorld * g, toEye, f.lights, r.phong, reaching);
-      } else if (in.shVolume) {
-        // Read the visibility one SH-grid spacing outside the surface: a coarse grid point
-        // inside the material sees no light, and would darken the surface between points.
+      } else if (in.shVolume || in.aoHistograms) {
+        // Read the coarse grid one grid spacing outside the surface: a grid point inside the
+        // material sees no light, and would darken the surface between grid points.
         const glm::vec3 g = in.gradients ? in.gradients->trilinear(q) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
         const glm::vec3 world = f.space.indexGradientToWorld * g;
         const float length = glm::length(world);
-        const glm::vec3 lookup = length > 1e-6f ? q - f.shLookupDistance * glm::vec3(f.space.vector(glm::dvec3(world / length))) : q;
-        rgb *= f.shLightColor * std::max(0.f, in.shVolume->dot(lookup, f.shLight.data()));
+        const glm::vec3 lookup = length > 1e-6f ? q - f.gridLookupDistance * glm::vec3(f.space.vector(glm::dvec3(world / length))) : q;
+        if (in.shVolume) rgb *= f.shLightColor * std::max(0.f, in.shVolume->dot(lookup, f.shLight.data()));
+        else rgb *= in.aoHistograms->visibility(lookup, *in.aoTable);
       }
       const float before = out.color.a;
       compositeFrontToBack(out.color, rgb, alpha);

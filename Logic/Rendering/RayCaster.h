@@ -5,6 +5,7 @@
 /// the image is bitwise identical for any thread count.
 #include "Core/Progress.h"
 #include "Rendering/AuxiliaryVolumes.h"
+#include "Rendering/Illumination/AmbientOcclusion/LocalHistograms.h"
 #include "Rendering/Illumination/ShadowVolume/LightVolume.h"
 #include "Rendering/Illumination/SphericalHarmonicLighting/ShVolume.h"
 #include "Rendering/RenderRequest.h"
@@ -22,6 +23,8 @@ struct RayCastInputs {
   const std::vector<std::uint8_t>* brickClasses = nullptr;
   const LightVolume* lightVolume = nullptr;          ///< shadow-volume model only
   const ShVolume* shVolume = nullptr;                ///< spherical-harmonics model only
+  const LocalHistograms* aoHistograms = nullptr;     ///< ambient-occlusion model only
+  const std::vector<float>* aoTable = nullptr;
 };
 
 /// Throws Cancelled (leaving `result` incomplete) when `progress` asks to stop.

@@ -42,6 +42,10 @@ RenderResult renderResolved(const RenderRequest& r, EffectGraph& graph, Progress
     if (info.gradients && graph.useCachedGradients(r)) inputs.gradients = &graph.gradients(r, result.built);
     if (r.model == IlluminationModel::ShadowVolume) inputs.lightVolume = &graph.lightVolume(r, result.built);
     if (r.model == IlluminationModel::SphericalHarmonics) inputs.shVolume = &graph.shVolume(r, result.built);
+    if (r.model == IlluminationModel::AmbientOcclusion) {
+      inputs.aoHistograms = &graph.aoHistograms(r, result.built);
+      inputs.aoTable = &graph.aoTable(r, result.built);
+    }
     if (r.rayCast.emptySpaceSkipping) {
       inputs.bricks = &graph.bricks(r, result.built);
       inputs.brickClasses = &graph.brickClasses(r, result.built);

@@ -8,6 +8,7 @@
 #include "Core/Error.h"
 #include "IO/PngIO.h"
 #include "IO/VolumeSource.h"
+#include "Rendering/Illumination/Knobs.h"
 #include "Rendering/Illumination/Models.h"
 #include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/VolumeRenderer.h"
@@ -64,7 +65,7 @@ Camera framingCamera(const Geometry& g, double azimuth, double elevation, double
 int runRender(int argc, char** argv) {
   Arguments args(argc, argv, 2,
                  {"--volume", "--tf", "--model", "--step", "--size", "--view", "--zoom", "--light", "--orbit", "--threads",
-                  "--early-termination", "-o"},
+                  "--early-termination", "--set", "-o"},
                  {"--ssao", "--depth-darkening", "--contours", "--json", "--last", "--no-skipping"});
   const auto volumePath = args.value("--volume");
   const auto output = args.value("-o");
@@ -82,6 +83,7 @@ int runRender(int argc, char** argv) {
   if (auto s = args.value("--step")) request.rayCast.stepMm = parseNumber(*s, "--step");
   if (auto e = args.value("--early-termination")) request.rayCast.earlyTerminationOpacity = parseNumber(*e, "--early-termination");
   request.rayCast.emptySpaceSkipping = !args.flag("--no-skipping");
+  if (auto knobs = args.value("--set")) applyKnobs(request, *knobs);
   if (auto size = args.value("--size")) {
     const std::size_t x = size->find('x');
     if (x == std::string::npos) throw UsageError{"--size takes WxH"};

@@ -11,7 +11,7 @@ const std::vector<ModelInfo>& illuminationModels() {
       {IlluminationModel::MultidirectionalOcclusion, "multidirectional-occlusion", false, true},
       {IlluminationModel::ShadowVolume, "shadow-volume", true, false},
       {IlluminationModel::SphericalHarmonics, "spherical-harmonics", true, false},
-      {IlluminationModel::AmbientOcclusion, "ambient-occlusion", false, false},
+      {IlluminationModel::AmbientOcclusion, "ambient-occlusion", true, false},
       {IlluminationModel::Auto, "auto", false, false},
   };
   return all;

@@ -1,6 +1,7 @@
 #include "Rendering/Illumination/ShadowVolume/LightVolume.h"
 
 #include "Rendering/Compositing.h"
+#include "Rendering/GridInterpolation.h"
 #include "Rendering/VolumeSampler.h"
 
 #include <tbb/parallel_for.h>
@@ -88,15 +89,7 @@ LightVolume LightVolume::build(const Image<T>& volume, const TransferFunctionTab
 }
 
 float LightVolume::at(const glm::vec3& volumeIndex) const {
-  const glm::vec3 p = volumeIndex * volumeToLight;
-  const float x = std::clamp(p.x, 0.f, float(size[0] - 1)), y = std::clamp(p.y, 0.f, float(size[1] - 1)),
-              z = std::clamp(p.z, 0.f, float(size[2] - 1));
-  const int i = std::min(int(x), size[0] - 2), j = std::min(int(y), size[1] - 2), k = std::min(int(z), size[2] - 2);
-  const float fx = x - float(i), fy = y - float(j), fz = z - float(k);
-  auto l = [&](int a, int b, int c) { return light[std::size_t(a) + std::size_t(size[0]) * (std::size_t(b) + std::size_t(size[1]) * std::size_t(c))]; };
-  const float c00 = l(i, j, k) * (1 - fx) + l(i + 1, j, k) * fx, c10 = l(i, j + 1, k) * (1 - fx) + l(i + 1, j + 1, k) * fx;
-  const float c01 = l(i, j, k + 1) * (1 - fx) + l(i + 1, j, k + 1) * fx, c11 = l(i, j + 1, k + 1) * (1 - fx) + l(i + 1, j + 1, k + 1) * fx;
-  return (c00 * (1 - fy) + c10 * fy) * (1 - fz) + (c01 * (1 - fy) + c11 * fy) * fz;
+  return trilinearGrid(size, volumeIndex * volumeToLight, [&](int i, int j, int k) { return light[gridIndex(size, i, j, k)]; });
 }
 
 template LightVolume LightVolume::build<float>(const Image<float>&, const TransferFunctionTable&, const glm::dvec3&, const Geometry&,

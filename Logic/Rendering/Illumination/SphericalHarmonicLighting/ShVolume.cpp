@@ -2,6 +2,7 @@
 
 #include "Core/Error.h"
 #include "Rendering/Compositing.h"
+#include "Rendering/GridInterpolation.h"
 #include "Rendering/IndexSpace.h"
 #include "Rendering/Illumination/Slicing/SliceRenderer.h"
 #include "Rendering/VolumeSampler.h"
@@ -56,8 +57,7 @@ ShVolume ShVolume::build(const Image<T>& volume, const TransferFunctionTable& ta
     for (int j = 0; j < out.size[1]; ++j)
       for (int i = 0; i < out.size[0]; ++i) {
         const glm::vec3 p = glm::vec3(float(i), float(j), float(k)) / out.volumeToSh;
-        float* c = &out.values[(std::size_t(i) + std::size_t(out.size[0]) * (std::size_t(j) + std::size_t(out.size[1]) * std::size_t(k))) *
-                               std::size_t(out.coefficients)];
+        float* c = &out.values[gridIndex(out.size, i, j, k) * std::size_t(out.coefficients)];
         for (std::size_t d = 0; d < directions.size(); ++d) {
           float transmittance = 1.f;
           for (std::size_t n = 0; n < stepStarts.size() && transmittance > 1e-3f; ++n) {
@@ -76,22 +76,12 @@ ShVolume ShVolume::build(const Image<T>& volume, const TransferFunctionTable& ta
 }
 
 float ShVolume::dot(const glm::vec3& volumeIndex, const float* light) const {
-  const glm::vec3 p = volumeIndex * volumeToSh;
-  const float x = std::clamp(p.x, 0.f, float(size[0] - 1)), y = std::clamp(p.y, 0.f, float(size[1] - 1)),
-              z = std::clamp(p.z, 0.f, float(size[2] - 1));
-  const int i = std::min(int(x), size[0] - 2), j = std::min(int(y), size[1] - 2), k = std::min(int(z), size[2] - 2);
-  const float fx = x - float(i), fy = y - float(j), fz = z - float(k);
-  auto lit = [&](int a, int b, int c) {
-    const float* v = &values[(std::size_t(a) + std::size_t(size[0]) * (std::size_t(b) + std::size_t(size[1]) * std::size_t(c))) *
-                             std::size_t(coefficients)];
+  return trilinearGrid(size, volumeIndex * volumeToSh, [&](int i, int j, int k) {
+    const float* v = &values[gridIndex(size, i, j, k) * std::size_t(coefficients)];
     float sum = 0.f;
     for (int n = 0; n < coefficients; ++n) sum += v[n] * light[n];
     return sum;
-  };
-  const float c00 = lit(i, j, k) * (1 - fx) + lit(i + 1, j, k) * fx, c10 = lit(i, j + 1, k) * (1 - fx) + lit(i + 1, j + 1, k) * fx;
-  const float c01 = lit(i, j, k + 1) * (1 - fx) + lit(i + 1, j, k + 1) * fx,
-              c11 = lit(i, j + 1, k + 1) * (1 - fx) + lit(i + 1, j + 1, k + 1) * fx;
-  return (c00 * (1 - fy) + c10 * fy) * (1 - fz) + (c01 * (1 - fy) + c11 * fy) * fz;
+  });
 }
 
 std::array<float, sh::kCoefficients> shLightCoefficients(const glm::dvec3& toLight, const SphericalHarmonicsSettings& s, double ambient) {
