@@ -32,6 +32,7 @@ add_library(tv_logic STATIC
   Rendering/RayCaster.cpp
   Rendering/ScreenSpace/ScreenSpacePasses.cpp
   Rendering/Illumination/AmbientOcclusion/LocalHistograms.cpp
+  Rendering/Illumination/Auto/AutoModel.cpp
   Rendering/Illumination/DirectionalOcclusion/DirectionalOcclusion.cpp
   Rendering/Illumination/HalfAngle/HalfAngle.cpp
   Rendering/Illumination/Knobs.cpp

@@ -150,6 +150,19 @@ const std::vector<float>& EffectGraph::aoTable(const RenderRequest& r, std::vect
   return *aoTable_.value;
 }
 
+const VolumeTraits& EffectGraph::traits(const RenderRequest& r, std::vector<std::string>& built) {
+  const VolumeKey key = keyOf(r);
+  const std::uint64_t tf = r.transferFunction.fingerprint();
+  if (!traits_.value || !(traits_.volume == key) || traits_.tf != tf) {
+    const TransferFunctionTable& t = table(r, built);
+    traits_.value = std::make_unique<VolumeTraits>(std::visit([&](auto* image) { return VolumeTraits::of(*image, t); }, r.volume));
+    traits_.volume = key;
+    traits_.tf = tf;
+    built.push_back("volume-traits");
+  }
+  return *traits_.value;
+}
+
 std::size_t EffectGraph::cachedBytes() const {
   std::size_t bytes = 0;
   if (table_.value) bytes += table_.value->entries.size() * sizeof(glm::vec4);

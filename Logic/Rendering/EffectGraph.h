@@ -5,6 +5,7 @@
 /// the camera builds nothing. Counters tell tests and the bench what was built.
 #include "Rendering/AuxiliaryVolumes.h"
 #include "Rendering/Illumination/AmbientOcclusion/LocalHistograms.h"
+#include "Rendering/Illumination/Auto/AutoModel.h"
 #include "Rendering/Illumination/ShadowVolume/LightVolume.h"
 #include "Rendering/Illumination/SphericalHarmonicLighting/ShVolume.h"
 #include "Rendering/RenderRequest.h"
@@ -34,6 +35,8 @@ public:
   const LocalHistograms& aoHistograms(const RenderRequest& r, std::vector<std::string>& built);
   /// Per-cluster visibility: depends on the histograms and the TF; all a TF change redoes.
   const std::vector<float>& aoTable(const RenderRequest& r, std::vector<std::string>& built);
+  /// What Auto decides on; depends on (volume, TF).
+  const VolumeTraits& traits(const RenderRequest& r, std::vector<std::string>& built);
   /// Bytes held by the cached structures.
   std::size_t cachedBytes() const;
   /// Whether the caster should read cached gradients (memory permitting) or compute them.
@@ -66,7 +69,8 @@ private:
   SphericalHarmonicsSettings shSettings_;
   Slot<LocalHistograms> aoHistograms_;
   AmbientOcclusionSettings aoSettings_;
-  Slot<std::vector<float>> aoTable_; ///< `parameter`: the histogram build it belongs to
+  Slot<std::vector<float>> aoTable_;
+  Slot<VolumeTraits> traits_; ///< `parameter`: the histogram build it belongs to
   glm::dvec3 lightDirection_{0.0};
   ShadowVolumeSettings lightSettings_;
   Counters counters_;

@@ -1,6 +1,7 @@
 #include "Rendering/VolumeRenderer.h"
 
 #include "Core/Error.h"
+#include "Rendering/Illumination/Auto/AutoModel.h"
 #include "Rendering/Illumination/DirectionalOcclusion/DirectionalOcclusion.h"
 #include "Rendering/Illumination/HalfAngle/HalfAngle.h"
 #include "Rendering/Illumination/Models.h"
@@ -88,11 +89,22 @@ RenderResult renderVolume(const RenderRequest& r, EffectGraph& graph, ProgressRe
   if (!(r.rayCast.stepMm > 1e-6) || !std::isfinite(r.rayCast.stepMm))
     throw InputError("render", "step must be a positive number of mm");
   const bool directional = r.model == IlluminationModel::ShadowVolume || r.model == IlluminationModel::HalfAngle ||
-                           r.model == IlluminationModel::MultidirectionalOcclusion || r.model == IlluminationModel::SphericalHarmonics;
+                           r.model == IlluminationModel::MultidirectionalOcclusion || r.model == IlluminationModel::SphericalHarmonics ||
+                           r.model == IlluminationModel::Auto;
   if (r.lights.empty() && directional)
     throw InputError("render", std::string(modelInfo(r.model).name) + " needs a light");
   RenderResult result;
-  auto run = [&] { result = renderResolved(r, graph, progress); };
+  auto run = [&] {
+    if (r.model != IlluminationModel::Auto) {
+      result = renderResolved(r, graph, progress);
+      return;
+    }
+    std::vector<std::string> built;
+    const ModelChoice choice = chooseModel(r, graph.traits(r, built));
+    result = renderResolved(choice.request, graph, progress);
+    result.built.insert(result.built.begin(), built.begin(), built.end());
+    result.notes.insert(result.notes.begin(), choice.reason);
+  };
   if (r.threads > 0) tbb::task_arena(r.threads).execute(run);
   else run();
   return result;

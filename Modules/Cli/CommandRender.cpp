@@ -65,7 +65,7 @@ Camera framingCamera(const Geometry& g, double azimuth, double elevation, double
 int runRender(int argc, char** argv) {
   Arguments args(argc, argv, 2,
                  {"--volume", "--tf", "--model", "--step", "--size", "--view", "--zoom", "--light", "--orbit", "--threads",
-                  "--early-termination", "--set", "-o"},
+                  "--early-termination", "--set", "--task", "-o"},
                  {"--ssao", "--depth-darkening", "--contours", "--json", "--last", "--no-skipping"});
   const auto volumePath = args.value("--volume");
   const auto output = args.value("-o");
@@ -84,6 +84,12 @@ int runRender(int argc, char** argv) {
   if (auto e = args.value("--early-termination")) request.rayCast.earlyTerminationOpacity = parseNumber(*e, "--early-termination");
   request.rayCast.emptySpaceSkipping = !args.flag("--no-skipping");
   if (auto knobs = args.value("--set")) applyKnobs(request, *knobs);
+  if (auto task = args.value("--task")) {
+    if (*task == "relative-depth") request.task = ViewingTask::RelativeDepth;
+    else if (*task == "absolute-depth") request.task = ViewingTask::AbsoluteDepth;
+    else if (*task == "relative-size") request.task = ViewingTask::RelativeSize;
+    else throw InputError(*task, "unknown task (relative-depth, absolute-depth, relative-size)");
+  }
   if (auto size = args.value("--size")) {
     const std::size_t x = size->find('x');
     if (x == std::string::npos) throw UsageError{"--size takes WxH"};

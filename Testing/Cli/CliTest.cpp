@@ -184,3 +184,29 @@ TEST(CliChange, Concentric_ball_masks_give_growth_only_and_a_vector_file) {
   EXPECT_EQ(mismatch.status, 2);
   EXPECT_NE(mismatch.err.find("other-grid.nii.gz"), std::string::npos) << mismatch.err;
 }
+
+TEST(CliRender, Auto_names_its_choice_and_reason_and_unknown_knobs_exit_2) {
+  test::TempFolder folder;
+  ImageU8 mask(test::makeGeometry(24, 24, 24, {1.0, 1.0, 1.0}), 0);
+  for (std::size_t k = 6; k < 18; ++k)
+    for (std::size_t j = 6; j < 18; ++j)
+      for (std::size_t i = 6; i < 18; ++i) mask.at(i, j, k) = 200;
+  writeNifti(mask, folder / "mask.nii.gz");
+  // The mask as a binary volume through a TF that makes 200 opaque.
+  std::ofstream(folder / "tf.json") << R"({"color": [[0, 1, 1, 1], [200, 1, 1, 1]], "opacity": [[0, 0], [100, 0], [200, 1]]})";
+  const auto r = test::runCommand(kTumorvis + " render --volume " + folder / "mask.nii.gz --tf " + folder / "tf.json" +
+                                  " --model auto --size 32x32 --json -o " + folder / "auto.png");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto frame = nlohmann::json::parse(r.out)["frames"][0];
+  EXPECT_EQ(frame["model"], "phong");
+  ASSERT_FALSE(frame["notes"].empty());
+  EXPECT_NE(frame["notes"][0].get<std::string>().find("binary mask"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(folder / "auto.png"));
+  const auto bad = test::runCommand(kTumorvis + " render --volume " + folder / "mask.nii.gz --model half-angle --set cone_samples=3 -o " +
+                                    folder / "x.png");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("cone_samples"), std::string::npos);
+  EXPECT_NE(bad.err.find("slices"), std::string::npos); // lists the knobs it has
+  EXPECT_EQ(test::lineCount(bad.err), 1);
+  EXPECT_FALSE(std::filesystem::exists(folder / "x.png"));
+}
