@@ -1,5 +1,7 @@
 #include "Bench/AccuracyBench.h"
 
+#include "Rendering/Illumination/Knobs.h"
+#include "Rendering/Illumination/Models.h"
 #include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/VolumeRenderer.h"
 
@@ -8,15 +10,15 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 namespace tv::bench {
 
 namespace {
 
 struct Knob {
-  std::string name;
+  std::string name; ///< a knob of Rendering/Illumination/Knobs.h
   std::vector<double> values;
-  void (*apply)(RenderRequest&, double);
   /// For knobs of the lighting, not the sampling: reference and sweep both use this step
   /// (0 = the converged reference step), so the row isolates the knob at a bearable cost.
   double stepMm = 0;
@@ -24,30 +26,64 @@ struct Knob {
 
 /// A model, its knobs, and the settings at which it is converged (the reference).
 struct ModelSweep {
-  const char* name;
   IlluminationModel model;
   std::vector<Knob> knobs;
   void (*converge)(RenderRequest&);
 };
 
 const std::vector<ModelSweep>& sweeps() {
-  static const Knob step{"step_mm", {2.0, 1.0, 0.5, 0.25, 0.125}, [](RenderRequest& r, double v) { r.rayCast.stepMm = v; }};
-  static const Knob termination{"early_termination", {0.8, 0.9, 0.95, 0.99, 0.999},
-                                [](RenderRequest& r, double v) { r.rayCast.earlyTerminationOpacity = v; }};
+  static const Knob step{"step_mm", {2.0, 1.0, 0.5, 0.25, 0.125}};
+  static const Knob termination{"early_termination", {0.8, 0.9, 0.95, 0.99, 0.999}};
   static const std::vector<ModelSweep> all = {
-      {"none", IlluminationModel::None, {step, termination}, [](RenderRequest&) {}},
-      {"phong", IlluminationModel::Phong, {step, termination}, [](RenderRequest&) {}},
-      {"shadow-volume",
-       IlluminationModel::ShadowVolume,
-       {step, termination,
-        {"light_volume_scale", {0.25, 0.5, 0.75}, [](RenderRequest& r, double v) { r.shadowVolume.resolutionScale = v; }, 0.5},
-        {"cone_samples", {1, 3, 5}, [](RenderRequest& r, double v) { r.shadowVolume.coneSamples = int(v); }, 0.5}},
+      {IlluminationModel::None, {step, termination}, [](RenderRequest&) {}},
+      {IlluminationModel::Phong, {step, termination}, [](RenderRequest&) {}},
+      {IlluminationModel::HalfAngle,
+       {{"slices", {64, 128, 256, 512}}, {"light_buffer", {32, 64, 128}}},
+       [](RenderRequest& r) {
+         r.halfAngle.slices = 1024;
+         r.halfAngle.lightBufferSize = 256;
+       }},
+      {IlluminationModel::DirectionalOcclusion,
+       {{"slices", {64, 128, 256, 512}}, {"occlusion_samples", {1, 4, 9}}, {"buffer", {32, 64, 128}}},
+       [](RenderRequest& r) {
+         r.directionalOcclusion.slices = 1024;
+         r.directionalOcclusion.samples = 32;
+         r.directionalOcclusion.bufferSize = 256;
+       }},
+      {IlluminationModel::MultidirectionalOcclusion,
+       {{"slices", {64, 128, 256, 512}}, {"occlusion_samples", {1, 4, 9}}, {"buffer", {32, 64, 128}}},
+       [](RenderRequest& r) {
+         r.multidirectionalOcclusion.slices = 1024;
+         r.multidirectionalOcclusion.samples = 32;
+         r.multidirectionalOcclusion.bufferSize = 256;
+       }},
+      {IlluminationModel::ShadowVolume,
+       {step, termination, {"light_volume_scale", {0.25, 0.5, 0.75}, 0.5}, {"cone_samples", {1, 3, 5}, 0.5}},
        [](RenderRequest& r) {
          r.shadowVolume.resolutionScale = 1.0;
          r.shadowVolume.coneSamples = 9;
        }},
+      {IlluminationModel::SphericalHarmonics,
+       {{"bands", {1, 2, 3}, 0.5}, {"samples", {16, 32, 64}, 0.5}, {"sh_scale", {0.125, 0.1875, 0.25}, 0.5}},
+       [](RenderRequest& r) {
+         r.sphericalHarmonics.samples = 128;
+         r.sphericalHarmonics.resolutionScale = 0.3125;
+       }},
+      {IlluminationModel::AmbientOcclusion,
+       {{"clusters", {16, 64, 256}, 0.5}, {"bins", {4, 8, 16}, 0.5}, {"ao_scale", {0.25, 0.375, 0.5}, 0.5}},
+       [](RenderRequest& r) {
+         r.ambientOcclusion.clusters = 0; // one table row per grid point: no clustering error
+         r.ambientOcclusion.bins = 32;
+         r.ambientOcclusion.resolutionScale = 0.625;
+       }},
   };
   return all;
+}
+
+void applyKnob(RenderRequest& r, const std::string& name, double value) {
+  for (const ModelKnob* k : knobsOf(r.model))
+    if (k->name == name) return k->set(r, value);
+  throw std::logic_error("accuracy bench: " + name + " is not a knob of " + modelInfo(r.model).name);
 }
 
 double rmseOf(const RenderResult& a, const RenderResult& b) {
@@ -80,7 +116,8 @@ RenderRequest scene(const ImageF& volume, const AccuracySettings& s) {
 std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySettings& s) {
   std::vector<AccuracyRow> rows;
   for (const ModelSweep& sweep : sweeps()) {
-    const std::string name = sweep.name;
+    const std::string name = modelInfo(sweep.model).name;
+    if (!s.models.empty() && std::find(s.models.begin(), s.models.end(), name) == s.models.end()) continue;
     RenderRequest reference = scene(volume, s);
     reference.model = sweep.model;
     sweep.converge(reference);
@@ -100,10 +137,11 @@ std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySe
       for (double value : knob.values) {
         // Each knob moves alone from the converged settings, so its row shows its own cost.
         RenderRequest r = base;
-        knob.apply(r, value);
+        applyKnob(r, knob.name, value);
         EffectGraph fresh; // the first frame pays for the auxiliary structures
         RenderResult image = renderVolume(r, fresh);
         const double buildMs = image.passMs["auxiliary"];
+        const double megabytes = double(fresh.cachedBytes() + image.workingBytes) / (1024.0 * 1024.0);
         std::vector<double> times;
         for (int i = 0; i < s.repeats; ++i) {
           const auto start = std::chrono::steady_clock::now();
@@ -112,7 +150,7 @@ std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySe
         }
         std::sort(times.begin(), times.end());
         const double rmse = rmseOf(image, target);
-        rows.push_back({name, knob.name, value, times[times.size() / 2], buildMs, rmse,
+        rows.push_back({name, knob.name, value, times[times.size() / 2], buildMs, megabytes, rmse,
                         rmse > 0 ? 20.0 * std::log10(1.0 / rmse) : INFINITY});
       }
     }
@@ -122,9 +160,10 @@ std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySe
 
 std::string accuracyCsv(const std::vector<AccuracyRow>& rows) {
   std::ostringstream out;
-  out << "model,knob,value,time_ms,build_ms,rmse,psnr\n";
+  out << "model,knob,value,time_ms,build_ms,memory_mb,rmse,psnr\n";
   for (const auto& r : rows)
-    out << r.model << "," << r.knob << "," << r.value << "," << r.timeMs << "," << r.buildMs << "," << r.rmse << "," << r.psnr << "\n";
+    out << r.model << "," << r.knob << "," << r.value << "," << r.timeMs << "," << r.buildMs << "," << r.memoryMb << "," << r.rmse << ","
+        << r.psnr << "\n";
   return out.str();
 }
 
@@ -157,15 +196,25 @@ RgbImage accuracyPlot(const std::vector<AccuracyRow>& rows, int width, int heigh
   for (int y = top; y <= bottom; ++y) put(left, y, {0, 0, 0});
   const glm::ivec3 palette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},
                                 {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {127, 127, 127}};
-  std::map<std::string, int> series;
+  // Colour by model, marker by knob (filled square, hollow square, cross, plus).
+  std::map<std::string, int> models;
+  std::map<std::string, std::map<std::string, int>> knobs;
   std::map<std::string, glm::ivec2> previous;
+  auto marker = [&](glm::ivec2 p, int shape, glm::ivec3 c) {
+    for (int dy = -3; dy <= 3; ++dy)
+      for (int dx = -3; dx <= 3; ++dx) {
+        const bool edge = std::abs(dx) == 3 || std::abs(dy) == 3;
+        const bool on = shape == 0 ? true : shape == 1 ? edge : shape == 2 ? std::abs(dx) == std::abs(dy) : (dx == 0 || dy == 0);
+        if (on) put(p.x + dx, p.y + dy, c);
+      }
+  };
   for (const auto& r : rows) {
     if (!(r.rmse > 0)) continue;
     const std::string key = r.model + "/" + r.knob;
-    const int colour = series.emplace(key, int(series.size())).first->second % 8;
+    const int colour = models.emplace(r.model, int(models.size())).first->second % 8;
+    const int shape = knobs[r.model].emplace(r.knob, int(knobs[r.model].size())).first->second % 4;
     const glm::ivec2 p(px(std::log10(r.timeMs)), py(std::log10(r.rmse)));
-    for (int dy = -3; dy <= 3; ++dy)
-      for (int dx = -3; dx <= 3; ++dx) put(p.x + dx, p.y + dy, palette[colour]);
+    marker(p, shape, palette[colour]);
     if (auto it = previous.find(key); it != previous.end()) {
       const glm::ivec2 a = it->second;
       const int steps = std::max(std::abs(p.x - a.x), std::abs(p.y - a.y));

@@ -16,6 +16,7 @@ struct AccuracyRow {
   double value = 0;
   double timeMs = 0;  ///< median frame time over `repeats` frames, auxiliary structures cached
   double buildMs = 0; ///< auxiliary structures of the first frame
+  double memoryMb = 0; ///< cached auxiliary structures plus the model's per-frame buffers
   double rmse = 0, psnr = 0; ///< over linear premultiplied RGB in [0, 1]
 };
 
@@ -23,6 +24,7 @@ struct AccuracySettings {
   int width = 128, height = 128;
   int repeats = 3;
   double referenceStepMm = 0.05;
+  std::vector<std::string> models; ///< empty: every model
 };
 
 std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySettings& settings = {});

@@ -15,6 +15,8 @@
 #include "IO/VolumeSource.h"
 #include "Tumor/StudyTumorIndex.h"
 
+#include "Rendering/Illumination/Models.h"
+
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -22,6 +24,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <iostream>
 
 namespace fs = std::filesystem;
@@ -80,12 +83,19 @@ bench::RegistrationRow runElastix(const bench::RegistrationCase& c, const std::s
 namespace {
 
 int runAccuracy(int argc, char** argv) {
-  Arguments args(argc, argv, 3, {"--csv", "--plot", "--volume", "--size"}, {"--json"});
+  Arguments args(argc, argv, 3, {"--csv", "--plot", "--volume", "--size", "--models"}, {"--json"});
   TerminalProgress progress;
   const ImageF volume = args.value("--volume") ? loadVolume(describeVolumes(*args.value("--volume"), progress), "", progress)
                                                : readNiftiFloat(TUMORVIS_CH2_PATH);
   bench::AccuracySettings settings;
   if (auto size = args.value("--size")) settings.width = settings.height = std::stoi(*size);
+  if (auto models = args.value("--models")) {
+    std::istringstream list(*models);
+    for (std::string name; std::getline(list, name, ',');) {
+      if (!modelByName(name) || name == "auto") throw InputError(name, "unknown model for the bench (" + modelNames() + ")");
+      settings.models.push_back(name);
+    }
+  }
   const auto rows = bench::runAccuracyBench(volume, settings);
   if (auto csv = args.value("--csv")) {
     std::ofstream out(*csv);
@@ -95,20 +105,22 @@ int runAccuracy(int argc, char** argv) {
   if (auto plot = args.value("--plot")) {
     writePng(bench::accuracyPlot(rows), *plot);
     std::fprintf(stderr, "plot %s: log10 RMSE (up) against log10 frame time in ms (right), grid lines at decades;\n"
-                 "  in order: blue, orange, green, red, purple, brown, pink, grey = the model/knob pairs of the table\n",
+                 "  colour = model in table order (blue, orange, green, red, purple, brown, pink, grey),\n"
+                 "  marker = its knobs in table order (filled square, hollow square, cross, plus)\n",
                  plot->c_str());
   }
   if (args.flag("--json")) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& r : rows)
       j.push_back({{"model", r.model}, {"knob", r.knob}, {"value", r.value}, {"time_ms", r.timeMs}, {"build_ms", r.buildMs},
-                   {"rmse", r.rmse}, {"psnr", r.psnr}});
+                   {"memory_mb", r.memoryMb}, {"rmse", r.rmse}, {"psnr", r.psnr}});
     std::cout << nlohmann::json{{"rows", j}}.dump(2) << std::endl;
   } else {
-    std::printf("%-14s %-19s %8s %10s %10s %10s %8s\n", "model", "knob", "value", "time ms", "build ms", "rmse", "psnr");
+    std::printf("%-26s %-19s %8s %10s %10s %9s %10s %8s\n", "model", "knob", "value", "time ms", "build ms", "memory MB", "rmse",
+                "psnr");
     for (const auto& r : rows)
-      std::printf("%-14s %-19s %8g %10.1f %10.1f %10.2e %8.2f\n", r.model.c_str(), r.knob.c_str(), r.value, r.timeMs, r.buildMs,
-                  r.rmse, r.psnr);
+      std::printf("%-26s %-19s %8g %10.1f %10.1f %9.1f %10.2e %8.2f\n", r.model.c_str(), r.knob.c_str(), r.value, r.timeMs,
+                  r.buildMs, r.memoryMb, r.rmse, r.psnr);
   }
   return 0;
 }
