@@ -156,12 +156,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
 template <typename T>
 void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs& in, RenderResult& result,
              ProgressReporter& progress) {
-  result.width = r.width;
-  result.height = r.height;
-  const std::size_t pixels = std::size_t(r.width) * std::size_t(r.height);
-  result.color.assign(pixels, glm::vec4(0.f));
-  result.depth.assign(pixels, RenderResult::noDepth());
-  result.firstHit.assign(pixels, glm::vec3(0.f));
+  result.allocate(r.width, r.height);
   const FrameSetup frame = setupFrame(r, *in.table);
   const Camera::PixelRays rays = r.camera.pixelRays(r.width, r.height);
   const VolumeSampler<T> sampler(volume);

@@ -23,6 +23,15 @@ struct RenderResult {
   std::string model;              ///< the model that rendered (Auto resolves to one)
   std::vector<std::string> notes; ///< why Auto chose, settings a model had to clamp
 
+  /// Clears to an empty image of the size: transparent, no depth.
+  void allocate(int w, int h) {
+    width = w;
+    height = h;
+    const std::size_t pixels = std::size_t(w) * std::size_t(h);
+    color.assign(pixels, glm::vec4(0.f));
+    depth.assign(pixels, noDepth());
+    firstHit.assign(pixels, glm::vec3(0.f));
+  }
   static constexpr float noDepth() { return std::numeric_limits<float>::infinity(); }
   std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width) + std::size_t(x); }
 };

@@ -28,6 +28,16 @@ ImageF hollowShell() {
   });
 }
 
+RenderRequest shellScene(const ImageF& v) {
+  RenderRequest r;
+  r.volume = &v;
+  r.transferFunction.color = {{0, glm::dvec3(0.8)}, {100, glm::dvec3(0.8)}};
+  r.transferFunction.opacity = {{0, 0.0}, {50, 0.0}, {100, 1.0}};
+  r.camera = Camera::orbit(glm::dvec3(20), 150, 30, 20);
+  r.width = r.height = 32;
+  return r;
+}
+
 float centreVisibility(const ImageF& v, const AmbientOcclusionSettings& s, const glm::vec3& point) {
   const LocalHistograms h = LocalHistograms::build(v, s);
   return h.visibility(point, h.visibilityTable(binaryTable()));
@@ -60,12 +70,7 @@ TEST(AmbientOcclusion, A_point_inside_a_closed_opaque_shell_is_fully_occluded) {
 
 TEST(AmbientOcclusion, A_radius_of_zero_equals_no_occlusion) {
   const ImageF v = hollowShell();
-  RenderRequest r;
-  r.volume = &v;
-  r.transferFunction.color = {{0, glm::dvec3(0.8)}, {100, glm::dvec3(0.8)}};
-  r.transferFunction.opacity = {{0, 0.0}, {50, 0.0}, {100, 1.0}};
-  r.camera = Camera::orbit(glm::dvec3(20), 150, 30, 20);
-  r.width = r.height = 32;
+  RenderRequest r = shellScene(v);
   r.model = IlluminationModel::None;
   EffectGraph plainGraph, aoGraph;
   const RenderResult plain = renderVolume(r, plainGraph);
@@ -96,11 +101,7 @@ TEST(AmbientOcclusion, A_planar_surface_is_about_half_occluded) {
 
 TEST(AmbientOcclusion, A_transfer_function_change_recomputes_only_the_cluster_table) {
   const ImageF v = hollowShell();
-  RenderRequest r;
-  r.volume = &v;
-  r.transferFunction.color = {{0, glm::dvec3(0.8)}, {100, glm::dvec3(0.8)}};
-  r.transferFunction.opacity = {{0, 0.0}, {50, 0.0}, {100, 1.0}};
-  r.camera = Camera::orbit(glm::dvec3(20), 150, 30, 20);
+  RenderRequest r = shellScene(v);
   r.width = r.height = 16;
   r.model = IlluminationModel::AmbientOcclusion;
   r.ambientOcclusion.clusters = 8;

@@ -3,16 +3,8 @@
 namespace tv {
 
 SlicingPlan directionalOcclusionPlan(const RenderRequest& r) {
-  SlicingPlan plan;
-  plan.sliceNormal = plan.toLight = -r.camera.forward();
-  const OcclusionSettings& s = r.directionalOcclusion;
-  plan.slices = s.slices;
-  plan.bufferSize = s.bufferSize;
-  plan.coneAngleDeg = s.coneAngleDeg;
-  plan.coneLengthMm = s.coneLengthMm;
-  plan.coneSamples = s.samples;
-  plan.phong = false;
-  return plan;
+  const glm::dvec3 toEye = -r.camera.forward();
+  return occlusionPlan(r.directionalOcclusion, toEye, toEye); // the light is at the camera
 }
 
 } // namespace tv

@@ -26,17 +26,7 @@ SlicingPlan multidirectionalOcclusionPlan(const RenderRequest& r, std::string* n
       *note = text.str();
     }
   }
-  SlicingPlan plan;
-  plan.sliceNormal = toEye;
-  plan.toLight = toLight;
-  const OcclusionSettings& s = r.multidirectionalOcclusion;
-  plan.slices = s.slices;
-  plan.bufferSize = s.bufferSize;
-  plan.coneAngleDeg = s.coneAngleDeg;
-  plan.coneLengthMm = s.coneLengthMm;
-  plan.coneSamples = s.samples;
-  plan.phong = false;
-  return plan;
+  return occlusionPlan(r.multidirectionalOcclusion, toEye, toLight);
 }
 
 } // namespace tv

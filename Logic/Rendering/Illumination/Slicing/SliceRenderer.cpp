@@ -158,12 +158,8 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
                                                                     : BlurKernel{};
 
   // Pixels.
-  result.width = r.width;
-  result.height = r.height;
-  const std::size_t pixelCount = std::size_t(r.width) * std::size_t(r.height);
-  result.color.assign(pixelCount, glm::vec4(0.f));
-  result.depth.assign(pixelCount, RenderResult::noDepth());
-  result.firstHit.assign(pixelCount, glm::vec3(0.f));
+  result.allocate(r.width, r.height);
+  const std::size_t pixelCount = result.color.size();
   const Camera::PixelRays rays = r.camera.pixelRays(r.width, r.height);
   const bool frontToBack = glm::dot(r.camera.forward(), n) < 0.0;
   std::vector<PixelSlices> pixels(pixelCount);
@@ -297,6 +293,19 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
 }
 
 } // namespace
+
+SlicingPlan occlusionPlan(const OcclusionSettings& s, const glm::dvec3& sliceNormal, const glm::dvec3& toLight) {
+  SlicingPlan plan;
+  plan.sliceNormal = sliceNormal;
+  plan.toLight = toLight;
+  plan.slices = s.slices;
+  plan.bufferSize = s.bufferSize;
+  plan.coneAngleDeg = s.coneAngleDeg;
+  plan.coneLengthMm = s.coneLengthMm;
+  plan.coneSamples = s.samples;
+  plan.phong = false;
+  return plan;
+}
 
 void renderSlices(const RenderRequest& r, const RayCastInputs& in, const SlicingPlan& plan, RenderResult& result,
                   ProgressReporter& progress) {

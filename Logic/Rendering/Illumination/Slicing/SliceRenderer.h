@@ -36,6 +36,9 @@ void perpendicularBasis(const glm::dvec3& n, glm::dvec3& u, glm::dvec3& v);
 /// Points of a unit disk, evenly spread (Vogel's sunflower spiral), the first at the centre.
 std::vector<glm::dvec2> diskPattern(int count);
 
+/// The plan of the occlusion models: colour times the blurred occlusion buffer.
+SlicingPlan occlusionPlan(const OcclusionSettings& settings, const glm::dvec3& sliceNormal, const glm::dvec3& toLight);
+
 /// Throws Cancelled when `progress` asks to stop. `workingBytes` gets the per-frame buffers.
 void renderSlices(const RenderRequest& request, const RayCastInputs& inputs, const SlicingPlan& plan, RenderResult& result,
                   ProgressReporter& progress = silentProgress());
