@@ -83,7 +83,8 @@ const LightVolume& EffectGraph::lightVolume(const RenderRequest& r, std::vector<
   const ShadowVolumeSettings& s = r.shadowVolume;
   const bool same = lightVolume_.value && lightVolume_.volume == key && lightVolume_.tf == tf &&
                     glm::length(toLight - lightDirection_) < 1e-9 && s.resolutionScale == lightSettings_.resolutionScale &&
-                    s.coneAngleDeg == lightSettings_.coneAngleDeg && s.coneSamples == lightSettings_.coneSamples;
+                    s.coneAngleDeg == lightSettings_.coneAngleDeg && s.coneSamples == lightSettings_.coneSamples &&
+                    s.scatteringColor == lightSettings_.scatteringColor;
   if (!same) {
     const TransferFunctionTable& t = table(r, built);
     const Geometry& g = *volumeGeometry(r.volume);
@@ -169,7 +170,7 @@ std::size_t EffectGraph::cachedBytes() const {
   if (gradients_.value) bytes += gradients_.value->gradients.size() * sizeof(glm::vec3);
   if (bricks_.value) bytes += 2 * bricks_.value->minimum.size() * sizeof(float);
   if (brickClasses_.value) bytes += brickClasses_.value->size();
-  if (lightVolume_.value) bytes += lightVolume_.value->light.size() * sizeof(float);
+  if (lightVolume_.value) bytes += lightVolume_.value->light.size() * sizeof(glm::vec3);
   if (shVolume_.value) bytes += shVolume_.value->bytes();
   if (aoHistograms_.value) bytes += aoHistograms_.value->bytes();
   if (aoTable_.value) bytes += aoTable_.value->size() * sizeof(float);

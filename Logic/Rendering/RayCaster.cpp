@@ -128,7 +128,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
       glm::vec3 rgb(classified);
       if (phong) {
         const glm::vec3 g = in.gradients ? in.gradients->trilinear(q) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
-        const float reaching = in.lightVolume ? in.lightVolume->at(q + f.lightLookupOffset) : 1.f;
+        const glm::vec3 reaching = in.lightVolume ? in.lightVolume->at(q + f.lightLookupOffset) : glm::vec3(1.f);
         rgb = shadeBlinnPhong(rgb, f.space.indexGradientToWorld * g, toEye, f.lights, r.phong, reaching);
       } else if (in.shVolume || in.aoHistograms) {
         // Read the coarse grid one grid spacing outside the surface: a grid point inside the

@@ -41,6 +41,11 @@ struct ShadowVolumeSettings {
   double resolutionScale = 0.5; ///< light-volume voxels per volume voxel along each axis
   double coneAngleDeg = 10.0;   ///< half opening angle of the cone each voxel gathers from
   int coneSamples = 5;          ///< samples of the previous slice per voxel (1 = hard shadows)
+  /// Chromatic scattering: of the light a voxel removes, this fraction per channel is
+  /// scattered on toward the light's travel instead of absorbed (0 = grey shadows; skin-like
+  /// materials let red through, so their shadows glow red). Per channel the transmitted light
+  /// is arriving * (1 - alpha * (1 - scattering)).
+  glm::dvec3 scatteringColor{0.0};
 };
 
 /// Half angle slicing (Kniss et al. 2002): slices perpendicular to the half vector, a view

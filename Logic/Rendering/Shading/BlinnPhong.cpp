@@ -30,7 +30,7 @@ inline float power(float x, double e) {
 } // namespace
 
 glm::vec3 shadeBlinnPhong(const glm::vec3& albedo, const glm::vec3& gradient, const glm::vec3& toEye,
-                          const std::vector<ShadingLight>& lights, const BlinnPhongSettings& s, float lightReaching) {
+                          const std::vector<ShadingLight>& lights, const BlinnPhongSettings& s, const glm::vec3& lightReaching) {
   glm::vec3 result = albedo * float(s.ambient);
   const float length = glm::length(gradient);
   if (!(length > 1e-6f)) return result; // homogeneous: no surface to light

@@ -17,9 +17,9 @@ struct ShadingLight {
 /// Lights in world space for a camera.
 std::vector<ShadingLight> worldLights(const std::vector<RenderLight>& lights, const Camera& camera);
 
-/// `lightReaching` scales the direct (diffuse and specular) light: 1 unshadowed, from a light
-/// volume otherwise.
+/// `lightReaching` scales the direct (diffuse and specular) light per channel: 1 unshadowed,
+/// from a light volume or light buffer otherwise.
 glm::vec3 shadeBlinnPhong(const glm::vec3& albedo, const glm::vec3& gradient, const glm::vec3& toEye,
-                          const std::vector<ShadingLight>& lights, const BlinnPhongSettings& s, float lightReaching = 1.f);
+                          const std::vector<ShadingLight>& lights, const BlinnPhongSettings& s, const glm::vec3& lightReaching = glm::vec3(1.f));
 
 } // namespace tv

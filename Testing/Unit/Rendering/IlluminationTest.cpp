@@ -163,6 +163,34 @@ TEST(Illumination, An_empty_scene_sees_the_whole_sphere) {
   EXPECT_NEAR(s.dot(glm::vec3(5, 5, 5), light.data()), 1.0, 0.05);
 }
 
+TEST(Illumination, A_red_scattering_colour_lets_red_light_into_the_shadow_volume_shadow) {
+  const ImageF v = ballAboveFloor(true);
+  RenderRequest r = scene(v, IlluminationModel::ShadowVolume);
+  r.shadowVolume.scatteringColor = glm::dvec3(1, 0, 0); // red passes, green and blue are absorbed
+  EffectGraph graph;
+  const RenderResult image = renderVolume(r, graph);
+  const glm::ivec2 p = project(r, shadowCentre());
+  const glm::vec4 c = image.color[image.index(p.x, p.y)];
+  EXPECT_GT(c.r, 2.f * c.g); // a red shadow
+  const float grey = floorBrightness(IlluminationModel::ShadowVolume, true, shadowCentre());
+  EXPECT_NEAR(c.g, grey, 0.02f); // green is shadowed as without scattering
+}
+
+TEST(Illumination, One_light_rotation_rebuilds_the_light_volume_but_not_the_SH_volume) {
+  const ImageF v = ballAboveFloor(true);
+  RenderRequest shadow = scene(v, IlluminationModel::ShadowVolume), harmonics = scene(v, IlluminationModel::SphericalHarmonics);
+  shadow.width = shadow.height = harmonics.width = harmonics.height = 24;
+  EffectGraph graph; // one scene, two views sharing the graph
+  renderVolume(shadow, graph);
+  renderVolume(harmonics, graph);
+  shadow.lights[0].worldToLight = harmonics.lights[0].worldToLight = glm::normalize(glm::dvec3(0, -1, 1));
+  renderVolume(shadow, graph);
+  renderVolume(harmonics, graph);
+  EXPECT_EQ(graph.counters().lightVolumeBuilds, 2);
+  EXPECT_EQ(graph.counters().shVolumeBuilds, 1);
+  EXPECT_EQ(graph.counters().gradientBuilds, 1);
+}
+
 TEST(Illumination, Every_model_builds_nothing_while_the_camera_orbits) {
   const ImageF v = ballAboveFloor(true);
   for (const ModelInfo& info : illuminationModels()) {

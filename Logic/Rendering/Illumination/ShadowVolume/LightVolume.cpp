@@ -21,8 +21,9 @@ LightVolume LightVolume::build(const Image<T>& volume, const TransferFunctionTab
     lv.volumeToLight[a] = n > 1 ? float(lv.size[std::size_t(a)] - 1) / float(n - 1) : 1.f;
   }
   const std::size_t count = std::size_t(lv.size[0]) * std::size_t(lv.size[1]) * std::size_t(lv.size[2]);
-  lv.light.assign(count, 1.f);
-  std::vector<float> transmitted(count, 1.f);
+  lv.light.assign(count, glm::vec3(1.f));
+  std::vector<glm::vec3> transmitted(count, glm::vec3(1.f));
+  const glm::vec3 absorbed = glm::vec3(1.f) - glm::clamp(glm::vec3(s.scatteringColor), 0.f, 1.f);
 
   // The direction light travels, in light-volume index space; slices along its main axis.
   const glm::dvec3 travel = -toLightIndex * glm::dvec3(lv.volumeToLight);
@@ -53,12 +54,12 @@ LightVolume LightVolume::build(const Image<T>& volume, const TransferFunctionTab
     return index(p[0], p[1], p[2]);
   };
   // Transmitted light of the previous slice at fractional (a, b); outside the box light is full.
-  auto previous = [&](int slice, double a, double b) -> float {
-    if (a < 0 || b < 0 || a > lv.size[std::size_t(u)] - 1 || b > lv.size[std::size_t(v)] - 1) return 1.f;
+  auto previous = [&](int slice, double a, double b) -> glm::vec3 {
+    if (a < 0 || b < 0 || a > lv.size[std::size_t(u)] - 1 || b > lv.size[std::size_t(v)] - 1) return glm::vec3(1.f);
     const int a0 = std::min(int(a), lv.size[std::size_t(u)] - 2), b0 = std::min(int(b), lv.size[std::size_t(v)] - 2);
     const float fa = float(a - a0), fb = float(b - b0);
-    const float t00 = transmitted[at3(a0, b0, slice)], t10 = transmitted[at3(a0 + 1, b0, slice)];
-    const float t01 = transmitted[at3(a0, b0 + 1, slice)], t11 = transmitted[at3(a0 + 1, b0 + 1, slice)];
+    const glm::vec3 t00 = transmitted[at3(a0, b0, slice)], t10 = transmitted[at3(a0 + 1, b0, slice)];
+    const glm::vec3 t01 = transmitted[at3(a0, b0 + 1, slice)], t11 = transmitted[at3(a0 + 1, b0 + 1, slice)];
     return (t00 * (1 - fa) + t10 * fa) * (1 - fb) + (t01 * (1 - fa) + t11 * fa) * fb;
   };
   const int slices = lv.size[std::size_t(axis)];
@@ -67,9 +68,9 @@ LightVolume LightVolume::build(const Image<T>& volume, const TransferFunctionTab
     const int slice = first + n * stepDirection;
     tbb::parallel_for(0, lv.size[std::size_t(v)], [&](int b) {
       for (int a = 0; a < lv.size[std::size_t(u)]; ++a) {
-        float arriving = 1.f;
+        glm::vec3 arriving(1.f);
         if (n > 0) {
-          float sum = 0.f;
+          glm::vec3 sum(0.f);
           for (const glm::dvec2& o : cone) sum += previous(slice - stepDirection, a - perSlice[u] + o.x, b - perSlice[v] + o.y);
           arriving = sum / float(cone.size());
         }
@@ -81,14 +82,14 @@ LightVolume LightVolume::build(const Image<T>& volume, const TransferFunctionTab
         const float alpha = correctedOpacity(table.lookup(sampler.trilinear(volumeIndex)).a, pathMm);
         const std::size_t i = index(p[0], p[1], p[2]);
         lv.light[i] = arriving;
-        transmitted[i] = arriving * (1.f - alpha);
+        transmitted[i] = arriving * (1.f - alpha * absorbed);
       }
     });
   }
   return lv;
 }
 
-float LightVolume::at(const glm::vec3& volumeIndex) const {
+glm::vec3 LightVolume::at(const glm::vec3& volumeIndex) const {
   return trilinearGrid(size, volumeIndex * volumeToLight, [&](int i, int j, int k) { return light[gridIndex(size, i, j, k)]; });
 }
 

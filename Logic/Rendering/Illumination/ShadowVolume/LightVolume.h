@@ -14,14 +14,14 @@ namespace tv {
 struct LightVolume {
   std::array<int, 3> size{};
   glm::vec3 volumeToLight{1.f}; ///< light-volume index = volume index * this
-  std::vector<float> light;     ///< in [0, 1]
+  std::vector<glm::vec3> light; ///< per channel, in [0, 1]
 
   /// `toLightIndex`: direction toward the light in the volume's index space (any length).
   template <typename T>
   static LightVolume build(const Image<T>& volume, const TransferFunctionTable& table, const glm::dvec3& toLightIndex,
                            const Geometry& geometry, const ShadowVolumeSettings& settings);
   /// Light reaching a point given in volume index coordinates (trilinear, clamped).
-  float at(const glm::vec3& volumeIndex) const;
+  glm::vec3 at(const glm::vec3& volumeIndex) const;
 };
 
 } // namespace tv

@@ -219,7 +219,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
         glm::vec3 rgb(classified);
         if (plan.phong) {
           const glm::vec3 gradient = in.gradients ? in.gradients->trilinear(q) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
-          rgb = shadeBlinnPhong(rgb, space.indexGradientToWorld * gradient, p.toEye, lights, r.phong, light);
+          rgb = shadeBlinnPhong(rgb, space.indexGradientToWorld * gradient, p.toEye, lights, r.phong, glm::vec3(light));
         } else {
           rgb *= light;
         }
