@@ -17,6 +17,10 @@ add_library(tv_logic STATIC
   IO/StudyManifest.cpp
   IO/VolumeSource.cpp
   Registration/RigidRegistration.cpp
+  Comparison/RingDiagram.cpp
+  Comparison/SliceImage.cpp
+  Comparison/TumorComparison.cpp
+  Comparison/TumorViewRenderer.cpp
   Bench/AccuracyBench.cpp
   Bench/RegistrationBench.cpp
   Tumor/Components.cpp

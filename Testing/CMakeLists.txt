@@ -28,6 +28,7 @@ tv_add_test(tv_rendering_tests SOURCES Unit/Rendering/RenderingTest.cpp Unit/Ren
   Unit/Rendering/IlluminationTest.cpp Unit/Rendering/SlicingTest.cpp
   Unit/Rendering/AmbientOcclusionTest.cpp Unit/Rendering/AutoModelTest.cpp)
 target_compile_definitions(tv_rendering_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
+tv_add_test(tv_comparison_tests SOURCES Unit/Comparison/ComparisonTest.cpp LIBS tv_sampledata)
 tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp)
 target_compile_definitions(tv_cli_tests PRIVATE TUMORVIS_EXECUTABLE="$<TARGET_FILE:tumorvis>")
 add_dependencies(tv_cli_tests tumorvis)

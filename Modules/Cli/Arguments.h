@@ -25,6 +25,15 @@ private:
   std::map<std::string, std::string> values_;
 };
 
+/// A number option's value, or UsageError naming the option.
+double parseNumber(const std::string& text, const std::string& option);
+/// "A,B,..." with exactly `count` numbers, or UsageError naming the option.
+std::vector<double> parseNumbers(const std::string& text, std::size_t count, const std::string& option);
+inline std::pair<double, double> parsePair(const std::string& text, const std::string& option) {
+  const std::vector<double> v = parseNumbers(text, 2, option);
+  return {v[0], v[1]};
+}
+
 /// Bad command line: printed as one line with a hint to --help, exit 2.
 struct UsageError {
   std::string message;

@@ -12,6 +12,7 @@ add_executable(tumorvis
   CommandEllipsoids.cpp
   CommandRender.cpp
   CommandChange.cpp
+  CommandCompare.cpp
 )
 target_link_libraries(tumorvis PRIVATE tv_logic tv_sampledata)
 target_compile_definitions(tumorvis PRIVATE TUMORVIS_VERSION="${PROJECT_VERSION}")

@@ -24,27 +24,6 @@ namespace tv::cli {
 
 namespace {
 
-std::pair<double, double> parsePair(const std::string& text, const std::string& option) {
-  const std::size_t comma = text.find(',');
-  try {
-    if (comma == std::string::npos) throw std::invalid_argument(text);
-    return {std::stod(text.substr(0, comma)), std::stod(text.substr(comma + 1))};
-  } catch (const std::exception&) {
-    throw UsageError{option + " takes two numbers A,B"};
-  }
-}
-
-double parseNumber(const std::string& text, const std::string& option) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used != text.size()) throw std::invalid_argument(text);
-    return v;
-  } catch (const std::exception&) {
-    throw UsageError{option + " takes a number, not '" + text + "'"};
-  }
-}
-
 std::string framePath(const std::string& output, int frame) {
   const std::size_t dot = output.rfind('.');
   char suffix[16];

@@ -13,4 +13,5 @@ int runEllipsoids(int argc, char** argv);
 int runRender(int argc, char** argv);
 int runSkeleton(int argc, char** argv);
 int runChange(int argc, char** argv);
+int runCompare(int argc, char** argv);
 } // namespace tv::cli

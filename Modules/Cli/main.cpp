@@ -35,11 +35,17 @@ const char* kUsage =
     "  change --before M1 --after M2 [-o VECTORS.json] [--json]\n"
     "  change --study DIR --region T1|T2|PET [--transforms DIR] [-o VECTORS.json] [--json]\n"
     "                                             surface change between time points (growth, shrinkage)\n"
-    "  render --volume V [--tf FILE|PRESET] [--model phong|none] [--step MM] [--size WxH]\n"
-    "         [--view AZ,EL] [--zoom Z] [--light AZ,EL] [--ssao] [--depth-darkening] [--contours]\n"
-    "         [--orbit N [--last]] [--threads N] [--early-termination A] [--no-skipping] -o OUT.png [--json]\n"
-    "                                             CPU volume rendering; --view 0,0 looks at the face\n"
-    "  bench accuracy [--volume V] [--size N] [--csv F] [--plot F.png] [--json]\n"
+    "  render --volume V [--tf FILE|PRESET] [--model MODEL] [--set KNOB=V,...] [--task TASK]\n"
+    "         [--step MM] [--size WxH] [--view AZ,EL] [--zoom Z] [--light AZ,EL] [--ssao] [--depth-darkening]\n"
+    "         [--contours] [--orbit N [--last]] [--threads N] [--early-termination A] [--no-skipping]\n"
+    "         -o OUT.png [--json]                 CPU volume rendering; --view 0,0 looks at the face; MODEL:\n"
+    "                                             none phong half-angle directional-occlusion\n"
+    "                                             multidirectional-occlusion shadow-volume spherical-harmonics\n"
+    "                                             ambient-occlusion auto\n"
+    "  compare --study DIR [--transforms DIR] [--size N] [--timepoint 1|2] [--lens X,Y,Z,R] -o PREFIX [--json]\n"
+    "                                             the TumorComparison views headless: TCV, TIC, axial, coronal,\n"
+    "                                             sagittal PNGs and the ring diagram's regions\n"
+    "  bench accuracy [--volume V] [--size N] [--models M,...] [--csv F] [--plot F.png] [--json]\n"
     "                                             error against a converged reference and time, per model and knob\n"
     "  bench registration --study DIR [--elastix] [--json]\n"
     "                                             TRE and time of every series against truth.json\n"
@@ -75,6 +81,7 @@ int main(int argc, char** argv) {
     if (command == "bench") return tv::cli::runBench(argc, argv);
     if (command == "index") return tv::cli::runIndex(argc, argv);
     if (command == "stats") return tv::cli::runStats(argc, argv);
+    if (command == "compare") return tv::cli::runCompare(argc, argv);
     if (command == "ellipsoids") return tv::cli::runEllipsoids(argc, argv);
     if (command == "render") return tv::cli::runRender(argc, argv);
     if (command == "skeleton") return tv::cli::runSkeleton(argc, argv);

@@ -1,0 +1,34 @@
+#pragma once
+/// The linked state of the TumorComparison views (thesis ch. 7): every view reads it and
+/// edits it; nothing else links them. Plain data, so scripted tests and the GUI share it.
+#include <glm/glm.hpp>
+
+#include <array>
+
+namespace tv {
+
+struct ComparisonState {
+  int timePoint = 0;                 ///< 0 or 1: which time point's masks are shown
+  glm::dvec3 lensCentre{0.0};        ///< LPS mm
+  double lensRadiusMm = 20;
+  std::array<bool, 8> selected{};    ///< by overlap code 1..7: opaque in the TIC
+  bool overlapMode = true;           ///< ring diagram: overlap regions (true) or whole masks
+  glm::dvec3 cursor{0.0};            ///< LPS mm: the 3D point under the cursor (2D slices follow)
+  bool cursorValid = false;
+  double azimuthDeg = 30, elevationDeg = 15; ///< camera orbit shared by TCV, TIC and ellipsoids
+  double zoom = 1.0;
+  bool showAxialPlane = false;       ///< the current axial slice as a plane in the TIC
+
+  static ComparisonState allSelected() {
+    ComparisonState s;
+    for (int c = 1; c < 8; ++c) s.selected[std::size_t(c)] = true;
+    return s;
+  }
+};
+
+/// Overlap colours (DESIGN.md): T1 red, T2 green, PET blue, overlaps their sums.
+inline glm::vec3 overlapColour(int code) {
+  return glm::vec3(code & 1 ? 1.f : 0.f, code & 2 ? 1.f : 0.f, code & 4 ? 1.f : 0.f);
+}
+
+} // namespace tv

@@ -1,0 +1,139 @@
+#include "Comparison/TumorComparison.h"
+
+#include "Core/Error.h"
+#include "IO/StudyManifest.h"
+#include "IO/VolumeSource.h"
+#include "Tumor/StudyTumorIndex.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tv {
+
+void TumorComparison::loadStudy(const std::string& folder, const std::string& transformsFolder, ProgressReporter& progress) {
+  const StudyManifest study = readStudyManifest(folder);
+  StudyTumorIndexOptions options;
+  options.transformsFolder = transformsFolder;
+  StudyTumorIndex built = buildStudyTumorIndex(study, options, progress);
+  const StudySeriesEntry& t1 = study.timePoints[0].series[SeriesT1];
+  ImageF context = loadVolume(describeVolumes(t1.folder, progress), t1.uid, progress);
+  load(std::move(context), std::move(built.index)); // only now: a failure above keeps the old study
+}
+
+void TumorComparison::load(ImageF context, ImageU8 index) {
+  if (context.geometry.size != index.geometry.size)
+    throw InputError("tumor comparison", "the tumor index is not on the context volume's grid");
+  context_ = std::make_unique<ImageF>(std::move(context));
+  index_ = std::make_unique<ImageU8>(std::move(index));
+  statistics_ = computeOverlapStatistics(*index_);
+  graph_ = EffectGraph();
+  const ValueRange range = valueRange(*context_);
+  // Window and TF from the data's range: the T1 presets are for 0..255 data, so scale them.
+  windowLo_ = range.min;
+  windowHi_ = range.max;
+  contextTf_ = TransferFunction::load("t1-brain");
+  const double scale = range.max > range.min ? (range.max - range.min) / 255.0 : 1.0;
+  for (auto& p : contextTf_.color) p.x = range.min + p.x * scale;
+  for (auto& p : contextTf_.opacity) p.x = range.min + p.x * scale;
+  state_ = ComparisonState::allSelected();
+  const glm::dvec3 centre = unionCentre();
+  state_.lensCentre = centre;
+  state_.cursor = centre;
+}
+
+RingDiagram TumorComparison::ring(double radius) const {
+  const TimePointOverlap& s = statistics_.timePoints[std::size_t(state_.timePoint)];
+  return state_.overlapMode ? RingDiagram::overlaps(s, radius) : RingDiagram::masks(s, radius);
+}
+
+void TumorComparison::toggleRegion(int code) {
+  if (code < 1 || code > 7) throw InputError("tumor comparison", "overlap region code " + std::to_string(code) + " outside 1..7");
+  state_.selected[std::size_t(code)] = !state_.selected[std::size_t(code)];
+}
+
+void TumorComparison::setLens(const glm::dvec3& centre, double radiusMm) {
+  if (!(radiusMm > 0) || !std::isfinite(radiusMm)) throw InputError("tumor comparison", "lens radius must be a positive number of mm");
+  state_.lensCentre = centre;
+  state_.lensRadiusMm = radiusMm;
+}
+
+glm::dvec3 TumorComparison::unionCentre() const {
+  const Geometry& g = index_->geometry;
+  glm::dvec3 sum(0.0);
+  double count = 0;
+  const int shift = 3 * state_.timePoint;
+  for (std::size_t k = 0; k < g.size[2]; ++k)
+    for (std::size_t j = 0; j < g.size[1]; ++j)
+      for (std::size_t i = 0; i < g.size[0]; ++i)
+        if ((index_->voxels[i + g.size[0] * (j + g.size[1] * k)] >> shift) & 7) {
+          sum += glm::dvec3(double(i), double(j), double(k));
+          count += 1;
+        }
+  const glm::dvec3 centre = count > 0 ? sum / count : glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5;
+  return g.indexToWorld(centre);
+}
+
+Camera TumorComparison::contextCamera() const {
+  const Geometry& g = context_->geometry;
+  const glm::dvec3 centre = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
+  const double radius = 0.5 * glm::length(g.extent());
+  return Camera::orbit(centre, radius / std::sin(glm::radians(15.0)) / std::max(state_.zoom, 1e-3), state_.azimuthDeg, state_.elevationDeg);
+}
+
+Camera TumorComparison::closeupCamera() const {
+  // Framing the lens with a margin: the closeup's orbit centre is the lens centre.
+  const double radius = 1.3 * state_.lensRadiusMm;
+  return Camera::orbit(state_.lensCentre, radius / std::sin(glm::radians(15.0)), state_.azimuthDeg, state_.elevationDeg);
+}
+
+RenderResult TumorComparison::renderContextView(int width, int height, double stepMm, ProgressReporter& progress) {
+  ContextViewRequest r;
+  r.context = context_.get();
+  r.contextTf = contextTf_;
+  r.index = index_.get();
+  r.timePoint = state_.timePoint;
+  r.box = boundingBoxOf(*index_, std::uint8_t(7 << (3 * state_.timePoint)));
+  r.camera = contextCamera();
+  r.width = width;
+  r.height = height;
+  if (stepMm > 0) r.stepMm = stepMm;
+  RenderResult result = tv::renderContextView(r, graph_, progress);
+  drawLensRing(result, r.camera, state_.lensCentre, state_.lensRadiusMm);
+  return result;
+}
+
+CloseupResult TumorComparison::renderCloseup(int width, int height, double stepMm, ProgressReporter& progress) {
+  CloseupRequest r;
+  r.index = index_.get();
+  r.timePoint = state_.timePoint;
+  r.selected = state_.selected;
+  r.lensCentre = state_.lensCentre;
+  r.lensRadiusMm = state_.lensRadiusMm;
+  r.camera = closeupCamera();
+  r.width = width;
+  r.height = height;
+  if (stepMm > 0) r.stepMm = stepMm;
+  CloseupResult result = tv::renderCloseup(r, progress);
+  drawLensRing(result.image, r.camera, state_.lensCentre, state_.lensRadiusMm);
+  return result;
+}
+
+glm::ivec3 TumorComparison::slices() const {
+  return slicesThrough(context_->geometry, state_.cursorValid ? state_.cursor : state_.lensCentre);
+}
+
+RgbImage TumorComparison::renderSlice(SliceAxis axis) const {
+  SliceRequest r;
+  r.context = context_.get();
+  r.index = index_.get();
+  r.timePoint = state_.timePoint;
+  r.axis = axis;
+  r.slice = slices()[int(axis)];
+  r.windowLo = windowLo_;
+  r.windowHi = windowHi_;
+  r.lensCentre = state_.lensCentre;
+  r.lensRadiusMm = state_.lensRadiusMm;
+  return tv::renderSlice(r);
+}
+
+} // namespace tv

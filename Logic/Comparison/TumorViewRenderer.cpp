@@ -1,0 +1,215 @@
+#include "Comparison/TumorViewRenderer.h"
+
+#include "Core/Error.h"
+#include "Rendering/Compositing.h"
+#include "Rendering/IndexSpace.h"
+#include "Rendering/RayBox.h"
+#include "Rendering/ScreenSpace/ScreenSpacePasses.h"
+#include "Rendering/Shading/BlinnPhong.h"
+#include "Rendering/VolumeSampler.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tv {
+
+IndexBox boundingBoxOf(const ImageU8& index, std::uint8_t bits) {
+  IndexBox box;
+  const auto& n = index.geometry.size;
+  box.lo = {int(n[0]), int(n[1]), int(n[2])};
+  for (std::size_t k = 0; k < n[2]; ++k)
+    for (std::size_t j = 0; j < n[1]; ++j)
+      for (std::size_t i = 0; i < n[0]; ++i)
+        if (index.voxels[i + n[0] * (j + n[1] * k)] & bits) {
+          const int p[3] = {int(i), int(j), int(k)};
+          for (int a = 0; a < 3; ++a) {
+            box.lo[std::size_t(a)] = std::min(box.lo[std::size_t(a)], p[a]);
+            box.hi[std::size_t(a)] = std::max(box.hi[std::size_t(a)], p[a]);
+          }
+        }
+  if (box.hi[0] < 0) box = IndexBox{};
+  return box;
+}
+
+namespace {
+
+/// Overlap code of a voxel for one time point (nearest voxel of an index-space point).
+struct CodeSampler {
+  const ImageU8& index;
+  int shift;
+  int code(const glm::vec3& q) const {
+    const auto& n = index.geometry.size;
+    const int i = std::clamp(int(std::floor(q.x + 0.5f)), 0, int(n[0]) - 1), j = std::clamp(int(std::floor(q.y + 0.5f)), 0, int(n[1]) - 1),
+              k = std::clamp(int(std::floor(q.z + 0.5f)), 0, int(n[2]) - 1);
+    return (index.voxels[std::size_t(i) + n[0] * (std::size_t(j) + n[1] * std::size_t(k))] >> shift) & 7;
+  }
+  /// Outward normal (index space, unnormalised) of the tumor at q from its presence around.
+  glm::vec3 normal(const glm::vec3& q) const {
+    auto present = [&](float dx, float dy, float dz) { return code(q + glm::vec3(dx, dy, dz)) ? 1.f : 0.f; };
+    return -glm::vec3(present(1, 0, 0) - present(-1, 0, 0), present(0, 1, 0) - present(0, -1, 0), present(0, 0, 1) - present(0, 0, -1));
+  }
+};
+
+/// Flat overlap colour lit by a headlight: enough to read shape, no gradients needed.
+glm::vec3 shadeTumor(int code, const glm::vec3& worldNormal, const glm::vec3& toEye) {
+  const float length = glm::length(worldNormal);
+  const float diffuse = length > 1e-6f ? std::abs(glm::dot(worldNormal / length, toEye)) : 1.f;
+  return overlapColour(code) * (0.35f + 0.65f * diffuse);
+}
+
+void checkSameGrid(const Geometry& a, const Geometry& b) {
+  if (a.size != b.size) throw InputError("tumor views", "the tumor index is not on the context volume's grid");
+}
+
+} // namespace
+
+RenderResult renderContextView(const ContextViewRequest& r, EffectGraph& graph, ProgressReporter& progress) {
+  if (!r.context || !r.index) throw InputError("tumor context view", "no context volume or tumor index");
+  checkSameGrid(r.context->geometry, r.index->geometry);
+  RenderRequest context;
+  context.volume = r.context;
+  context.transferFunction = r.contextTf;
+  context.camera = r.camera;
+  context.phong = r.phong;
+  RenderResult result;
+  const TransferFunctionTable& table = graph.table(context, result.built);
+  const GradientVolume* gradients = graph.useCachedGradients(context) ? &graph.gradients(context, result.built) : nullptr;
+  result.allocate(r.width, r.height);
+  const IndexSpace space = IndexSpace::of(r.context->geometry);
+  const VolumeSampler<float> sampler(*r.context);
+  const CodeSampler codes{*r.index, 3 * r.timePoint};
+  const std::vector<ShadingLight> lights = worldLights({RenderLight{}}, r.camera);
+  const Camera::PixelRays rays = r.camera.pixelRays(r.width, r.height);
+  const glm::dvec3 boxLo = glm::dvec3(r.box.lo[0], r.box.lo[1], r.box.lo[2]) - 0.5,
+                   boxHi = glm::dvec3(r.box.hi[0], r.box.hi[1], r.box.hi[2]) + 0.5;
+  const double step = r.stepMm;
+  tbb::parallel_for(0, r.height, [&](int y) {
+    if (progress.cancelRequested()) return;
+    for (int x = 0; x < r.width; ++x) {
+      const Ray ray = rays(x, y);
+      const glm::dvec3 qo = space.point(ray.origin), qd = space.vector(ray.direction);
+      const RaySpan volume = intersectBox(qo, qd, glm::dvec3(0.0), space.boxHi);
+      if (volume.empty()) continue;
+      const std::size_t n = result.index(x, y);
+      glm::vec4& c = result.color[n];
+      const glm::vec3 toEye(-ray.direction);
+      double contextFrom = volume.enter;
+      const RaySpan box = r.box.empty() ? RaySpan{} : intersectBox(qo, qd, boxLo, boxHi);
+      if (!box.empty()) {
+        // Inside the box only tumor, opaque: the first voxel with a code ends the ray.
+        bool hit = false;
+        for (double t = box.enter + 0.5 * step; t < box.exit; t += step) {
+          const glm::vec3 q(qo + qd * t);
+          const int code = codes.code(q);
+          if (!code) continue;
+          c = glm::vec4(shadeTumor(code, space.indexGradientToWorld * codes.normal(q), toEye), 1.f);
+          result.depth[n] = float(t);
+          result.firstHit[n] = glm::vec3(ray.origin + ray.direction * t);
+          hit = true;
+          break;
+        }
+        if (hit) continue;
+        contextFrom = box.exit; // the context in front of the box is skipped
+      }
+      for (double t = contextFrom; t < volume.exit; t += step) {
+        const double length = std::min(step, volume.exit - t);
+        const glm::vec3 q(qo + qd * (t + 0.5 * length));
+        const glm::vec4 classified = table.lookup(sampler.trilinear(q));
+        const float alpha = correctedOpacity(classified.a, float(length));
+        if (!(alpha > 0.f)) continue;
+        const glm::vec3 g = gradients ? gradients->trilinear(q) : opacityGradient(sampler, table, q, Interpolation::Trilinear);
+        const float before = c.a;
+        compositeFrontToBack(c, shadeBlinnPhong(glm::vec3(classified), space.indexGradientToWorld * g, toEye, lights, r.phong), alpha);
+        if (before < 0.5f && c.a >= 0.5f) {
+          result.depth[n] = float(t);
+          result.firstHit[n] = glm::vec3(ray.origin + ray.direction * t);
+        }
+        if (c.a >= 0.99f) break;
+      }
+    }
+  });
+  if (progress.cancelRequested()) throw Cancelled();
+  result.model = "tumor-context-view";
+  return result;
+}
+
+CloseupResult renderCloseup(const CloseupRequest& r, ProgressReporter& progress) {
+  if (!r.index) throw InputError("tumor intersection closeup", "no tumor index");
+  CloseupResult out;
+  RenderResult& result = out.image;
+  result.allocate(r.width, r.height);
+  out.outerDepth.assign(result.color.size(), RenderResult::noDepth());
+  const IndexSpace space = IndexSpace::of(r.index->geometry);
+  const CodeSampler codes{*r.index, 3 * r.timePoint};
+  const Camera::PixelRays rays = r.camera.pixelRays(r.width, r.height);
+  const float outside = correctedOpacity(float(r.outsideOpacityPerMm), float(r.stepMm));
+  const double radius2 = r.lensRadiusMm * r.lensRadiusMm;
+  tbb::parallel_for(0, r.height, [&](int y) {
+    if (progress.cancelRequested()) return;
+    for (int x = 0; x < r.width; ++x) {
+      const Ray ray = rays(x, y);
+      const glm::dvec3 qo = space.point(ray.origin), qd = space.vector(ray.direction);
+      const RaySpan volume = intersectBox(qo, qd, glm::dvec3(0.0), space.boxHi);
+      if (volume.empty()) continue;
+      const std::size_t n = result.index(x, y);
+      const glm::vec3 toEye(-ray.direction);
+      glm::vec4 outer(0.f); // what the ray gathers from transparent tumor
+      for (double t = volume.enter + 0.5 * r.stepMm; t < volume.exit && outer.a < 0.99f; t += r.stepMm) {
+        const glm::vec3 q(qo + qd * t);
+        const int code = codes.code(q);
+        if (!code) continue;
+        const glm::dvec3 world = ray.origin + ray.direction * t;
+        const bool inLens = glm::dot(world - r.lensCentre, world - r.lensCentre) <= radius2;
+        if (inLens && r.selected[std::size_t(code)]) {
+          // Selected tumor in the lens: opaque, and what lay in front of it is discarded.
+          outer = glm::vec4(shadeTumor(code, space.indexGradientToWorld * codes.normal(q), toEye), 1.f);
+          result.depth[n] = float(t);
+          result.firstHit[n] = glm::vec3(world);
+          break;
+        }
+        if (!std::isfinite(out.outerDepth[n])) out.outerDepth[n] = float(t);
+        compositeFrontToBack(outer, overlapColour(code), outside);
+      }
+      result.color[n] = outer;
+    }
+  });
+  if (progress.cancelRequested()) throw Cancelled();
+  ScreenSpaceSettings s;
+  s.ssao = r.ssao;
+  s.ssaoColorBleeding = true;
+  if (r.ssao) applySsao(result, s);
+  applyContours(result, s);
+  // Contour hints of the occluders: light grey where the outer-hit depth jumps.
+  RenderResult hints;
+  hints.allocate(r.width, r.height);
+  hints.depth = out.outerDepth;
+  for (std::size_t i = 0; i < hints.color.size(); ++i) hints.color[i] = glm::vec4(0.f, 0.f, 0.f, 0.f);
+  applyContours(hints, s);
+  for (std::size_t i = 0; i < hints.color.size(); ++i)
+    if (hints.color[i].a > 0.f) result.color[i] = glm::vec4(glm::mix(glm::vec3(result.color[i]), glm::vec3(0.75f), 0.6f), std::max(result.color[i].a, 0.6f));
+  result.model = "tumor-intersection-closeup";
+  return out;
+}
+
+glm::dvec3 projectedSphere(const Camera& camera, int width, int height, const glm::dvec3& centre, double radiusMm) {
+  const Camera::PixelRays rays = camera.pixelRays(width, height);
+  const glm::dvec3 d = centre - rays.eye;
+  const double z = glm::dot(d, rays.forward), distance = glm::length(d);
+  if (z <= 0 || distance <= radiusMm) return glm::dvec3(0.0);
+  const double u = glm::dot(d, rays.right) / z / (rays.tanHalf * rays.aspect), v = glm::dot(d, rays.up) / z / rays.tanHalf;
+  const double angular = std::asin(radiusMm / distance); // half-angle the sphere subtends
+  const double pixels = std::tan(angular) / rays.tanHalf * 0.5 * height;
+  return glm::dvec3((u + 1) * 0.5 * width - 0.5, (1 - v) * 0.5 * height - 0.5, pixels);
+}
+
+void drawLensRing(RenderResult& image, const Camera& camera, const glm::dvec3& centre, double radiusMm) {
+  const glm::dvec3 ring = projectedSphere(camera, image.width, image.height, centre, radiusMm);
+  if (!(ring.z > 0)) return;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (std::abs(std::hypot(x - ring.x, y - ring.y) - ring.z) <= 1.0) image.color[image.index(x, y)] = glm::vec4(1.f, 0.f, 0.f, 1.f);
+}
+
+} // namespace tv

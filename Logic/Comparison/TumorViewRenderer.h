@@ -1,0 +1,70 @@
+#pragma once
+/// The two 3D views of TumorComparison (thesis 7.2-7.3), CPU ray casting over the context
+/// volume (T1) and the tumor index on the same grid.
+///  - Tumor context view (TCV): rays that meet the axis-aligned box around the union of the
+///    masks skip the context in front of it; inside the box only tumor is drawn, opaque, in
+///    its overlap colour; a ray that meets no tumor in the box goes on through the context
+///    behind it. Rays that miss the box see the context as usual.
+///  - Tumor intersection closeup (TIC): two-level casting with a spherical lens. Outside the
+///    lens, tumor is nearly transparent; inside it, the selected overlap regions are opaque
+///    and the colour gathered outside is discarded when one is hit, while the depth of the
+///    first outer hit is kept (outerDepth) for contour hints of the occluders. Nearest
+///    filtering; black silhouettes and light-grey inner contours; SSAO with colour bleeding.
+#include "Comparison/ComparisonState.h"
+#include "Core/Image.h"
+#include "Core/Progress.h"
+#include "Rendering/EffectGraph.h"
+#include "Rendering/RenderResult.h"
+
+#include <array>
+
+namespace tv {
+
+/// The union's box in voxel indices, inclusive; empty when hi < lo.
+struct IndexBox {
+  std::array<int, 3> lo{0, 0, 0}, hi{-1, -1, -1};
+  bool empty() const { return hi[0] < lo[0]; }
+};
+/// Box of the voxels with any of `bits` set.
+IndexBox boundingBoxOf(const ImageU8& index, std::uint8_t bits);
+
+struct ContextViewRequest {
+  const ImageF* context = nullptr;
+  TransferFunction contextTf;
+  const ImageU8* index = nullptr; ///< on the context's grid
+  int timePoint = 0;
+  IndexBox box;                   ///< around the union of the shown masks
+  Camera camera;
+  int width = 256, height = 256;
+  double stepMm = 0.5;
+  BlinnPhongSettings phong;
+};
+
+struct CloseupRequest {
+  const ImageU8* index = nullptr;
+  int timePoint = 0;
+  std::array<bool, 8> selected{};
+  glm::dvec3 lensCentre{0.0};
+  double lensRadiusMm = 20;
+  double outsideOpacityPerMm = 0.03; ///< tumor outside the lens (and unselected inside)
+  Camera camera;
+  int width = 256, height = 256;
+  double stepMm = 0.5;
+  bool ssao = true;
+};
+
+struct CloseupResult {
+  RenderResult image;
+  std::vector<float> outerDepth; ///< depth of the first tumor hit outside the lens (+inf: none)
+};
+
+RenderResult renderContextView(const ContextViewRequest& request, EffectGraph& graph, ProgressReporter& progress = silentProgress());
+CloseupResult renderCloseup(const CloseupRequest& request, ProgressReporter& progress = silentProgress());
+
+/// Draws the lens's outline (the sphere's silhouette) in red over an image of `camera`.
+void drawLensRing(RenderResult& image, const Camera& camera, const glm::dvec3& centre, double radiusMm);
+/// The silhouette circle of a sphere in pixels: centre (x, y) and radius; radius 0 when the
+/// eye is inside the sphere or it is behind the camera.
+glm::dvec3 projectedSphere(const Camera& camera, int width, int height, const glm::dvec3& centre, double radiusMm);
+
+} // namespace tv
