@@ -1,1 +1,3 @@
 add_subdirectory(Cli)
+add_subdirectory(Host)
+add_subdirectory(TumorComparison)

@@ -1,1 +1,12 @@
-# tv_widgets (Qt5 + VTK views) arrives with the workstation issue.
+# tv_widgets: Qt5 widgets that show Logic results and edit a module's linked state.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Concurrent)
+set(CMAKE_AUTOMOC ON)
+add_library(tv_widgets STATIC
+  ComparisonStateModel.cpp
+  ImageConversion.cpp
+  RenderView.cpp
+  RingDiagramWidget.cpp
+  SliceView.cpp
+)
+target_include_directories(tv_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tv_widgets PUBLIC tv_logic Qt5::Widgets Qt5::Concurrent)

@@ -10,14 +10,20 @@
 
 namespace tv {
 
-void TumorComparison::loadStudy(const std::string& folder, const std::string& transformsFolder, ProgressReporter& progress) {
+TumorComparison::StudyData TumorComparison::readStudy(const std::string& folder, const std::string& transformsFolder,
+                                                      ProgressReporter& progress) {
   const StudyManifest study = readStudyManifest(folder);
   StudyTumorIndexOptions options;
   options.transformsFolder = transformsFolder;
   StudyTumorIndex built = buildStudyTumorIndex(study, options, progress);
   const StudySeriesEntry& t1 = study.timePoints[0].series[SeriesT1];
   ImageF context = loadVolume(describeVolumes(t1.folder, progress), t1.uid, progress);
-  load(std::move(context), std::move(built.index)); // only now: a failure above keeps the old study
+  return {std::move(context), std::move(built.index)};
+}
+
+void TumorComparison::loadStudy(const std::string& folder, const std::string& transformsFolder, ProgressReporter& progress) {
+  StudyData data = readStudy(folder, transformsFolder, progress);
+  load(std::move(data.context), std::move(data.index)); // only now: a failure above keeps the old study
 }
 
 void TumorComparison::load(ImageF context, ImageU8 index) {
@@ -26,6 +32,7 @@ void TumorComparison::load(ImageF context, ImageU8 index) {
   context_ = std::make_unique<ImageF>(std::move(context));
   index_ = std::make_unique<ImageU8>(std::move(index));
   statistics_ = computeOverlapStatistics(*index_);
+  for (int tp = 0; tp < 2; ++tp) boxes_[std::size_t(tp)] = boundingBoxOf(*index_, std::uint8_t(7 << (3 * tp)));
   graph_ = EffectGraph();
   const ValueRange range = valueRange(*context_);
   // Window and TF from the data's range: the T1 presets are for 0..255 data, so scale them.
@@ -73,6 +80,27 @@ glm::dvec3 TumorComparison::unionCentre() const {
   return g.indexToWorld(centre);
 }
 
+std::array<bool, 8> TumorComparison::regionsInLens() const {
+  std::array<bool, 8> inside{};
+  const Geometry& g = index_->geometry;
+  const glm::dvec3 c = g.worldToIndex(state_.lensCentre);
+  const double r = state_.lensRadiusMm;
+  glm::ivec3 lo, hi;
+  for (int a = 0; a < 3; ++a) {
+    const double reach = r / g.spacing[std::size_t(a)] + 1;
+    lo[a] = std::max(0, int(std::floor(c[a] - reach)));
+    hi[a] = std::min(int(g.size[std::size_t(a)]) - 1, int(std::ceil(c[a] + reach)));
+  }
+  const int shift = 3 * state_.timePoint;
+  for (int k = lo.z; k <= hi.z; ++k)
+    for (int j = lo.y; j <= hi.y; ++j)
+      for (int i = lo.x; i <= hi.x; ++i) {
+        const int code = (index_->voxels[std::size_t(i) + g.size[0] * (std::size_t(j) + g.size[1] * std::size_t(k))] >> shift) & 7;
+        if (code && glm::length(g.indexToWorld(glm::dvec3(i, j, k)) - state_.lensCentre) <= r) inside[std::size_t(code)] = true;
+      }
+  return inside;
+}
+
 Camera TumorComparison::contextCamera() const {
   const Geometry& g = context_->geometry;
   const glm::dvec3 centre = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
@@ -86,23 +114,21 @@ Camera TumorComparison::closeupCamera() const {
   return Camera::orbit(state_.lensCentre, radius / std::sin(glm::radians(15.0)), state_.azimuthDeg, state_.elevationDeg);
 }
 
-RenderResult TumorComparison::renderContextView(int width, int height, double stepMm, ProgressReporter& progress) {
+ContextViewRequest TumorComparison::contextViewRequest(int width, int height, double stepMm) const {
   ContextViewRequest r;
   r.context = context_.get();
   r.contextTf = contextTf_;
   r.index = index_.get();
   r.timePoint = state_.timePoint;
-  r.box = boundingBoxOf(*index_, std::uint8_t(7 << (3 * state_.timePoint)));
+  r.box = boxes_[std::size_t(state_.timePoint)];
   r.camera = contextCamera();
   r.width = width;
   r.height = height;
   if (stepMm > 0) r.stepMm = stepMm;
-  RenderResult result = tv::renderContextView(r, graph_, progress);
-  drawLensRing(result, r.camera, state_.lensCentre, state_.lensRadiusMm);
-  return result;
+  return r;
 }
 
-CloseupResult TumorComparison::renderCloseup(int width, int height, double stepMm, ProgressReporter& progress) {
+CloseupRequest TumorComparison::closeupRequest(int width, int height, double stepMm) const {
   CloseupRequest r;
   r.index = index_.get();
   r.timePoint = state_.timePoint;
@@ -113,6 +139,18 @@ CloseupResult TumorComparison::renderCloseup(int width, int height, double stepM
   r.width = width;
   r.height = height;
   if (stepMm > 0) r.stepMm = stepMm;
+  return r;
+}
+
+RenderResult TumorComparison::renderContextView(int width, int height, double stepMm, ProgressReporter& progress) {
+  const ContextViewRequest r = contextViewRequest(width, height, stepMm);
+  RenderResult result = tv::renderContextView(r, graph_, progress);
+  drawLensRing(result, r.camera, state_.lensCentre, state_.lensRadiusMm);
+  return result;
+}
+
+CloseupResult TumorComparison::renderCloseup(int width, int height, double stepMm, ProgressReporter& progress) {
+  const CloseupRequest r = closeupRequest(width, height, stepMm);
   CloseupResult result = tv::renderCloseup(r, progress);
   drawLensRing(result.image, r.camera, state_.lensCentre, state_.lensRadiusMm);
   return result;

@@ -18,6 +18,14 @@ namespace tv {
 
 class TumorComparison {
 public:
+  struct StudyData {
+    ImageF context;
+    ImageU8 index;
+  };
+  /// The reference T1 and the tumor index of a study folder (study.json); see loadStudy.
+  /// Touches no module: a worker thread may read while the views keep showing the old one.
+  static StudyData readStudy(const std::string& folder, const std::string& transformsFolder = "",
+                             ProgressReporter& progress = silentProgress());
   /// Builds the tumor index of a study folder (study.json) and loads its reference T1.
   /// `transformsFolder`: reference-to-series transforms (e.g. from `tumorvis index
   /// --transforms-out`, or the sample study's truth/); empty: register every series.
@@ -36,6 +44,8 @@ public:
   RingDiagram ring(double radius = 1.0) const;
   void toggleRegion(int code);
   void setLens(const glm::dvec3& centre, double radiusMm);
+  /// Which overlap regions (by code) have voxels inside the lens, for the shown time point.
+  std::array<bool, 8> regionsInLens() const;
   /// Centre of mass of the union of the shown time point's masks (the initial lens centre).
   glm::dvec3 unionCentre() const;
 
@@ -43,7 +53,13 @@ public:
   /// the state's shared orientation.
   Camera contextCamera() const;
   Camera closeupCamera() const;
-  /// `stepMm` 0: the default (0.5 mm); larger while dragging.
+  /// The requests of the two 3D views for the current state (plain data: a worker thread
+  /// renders them while the state moves on). `stepMm` 0: the default (0.5 mm).
+  ContextViewRequest contextViewRequest(int width, int height, double stepMm = 0) const;
+  CloseupRequest closeupRequest(int width, int height, double stepMm = 0) const;
+  /// The caches of the context view (one context-view render at a time may use it).
+  EffectGraph& graph() { return graph_; }
+  /// Renders of the current state, with the lens ring drawn; larger steps while dragging.
   RenderResult renderContextView(int width, int height, double stepMm = 0, ProgressReporter& progress = silentProgress());
   CloseupResult renderCloseup(int width, int height, double stepMm = 0, ProgressReporter& progress = silentProgress());
   RgbImage renderSlice(SliceAxis axis) const;
@@ -55,6 +71,7 @@ private:
   std::unique_ptr<ImageF> context_;
   std::unique_ptr<ImageU8> index_;
   OverlapStatistics statistics_;
+  std::array<IndexBox, 2> boxes_; ///< around the union of each time point's masks
   ComparisonState state_ = ComparisonState::allSelected();
   EffectGraph graph_;
   TransferFunction contextTf_;

@@ -1,0 +1,223 @@
+#include "MainWindow.h"
+
+#include "SampleStudyGenerator.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QPluginLoader>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QStackedWidget>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTime>
+#include <QToolBar>
+#include <QtConcurrent>
+
+namespace tv {
+
+QVector<LoadedModule> loadModules(QStringList* errors) {
+  QStringList folders;
+  for (const QString& p : qEnvironmentVariable("TUMORVIS_PLUGIN_PATH").split(':', Qt::SkipEmptyParts)) folders << p;
+  const QString here = QCoreApplication::applicationDirPath();
+  folders << here + "/plugins" << here + "/../plugins" << here + "/../../plugins" << here + "/../lib/tumorvis/plugins";
+  QVector<LoadedModule> modules;
+  QStringList seen;
+  for (const QString& folder : folders) {
+    const QDir dir(folder);
+    if (!dir.exists()) continue;
+    for (const QString& file : dir.entryList(QStringList() << "*.so", QDir::Files)) {
+      QPluginLoader loader(dir.absoluteFilePath(file));
+      auto* plugin = qobject_cast<ModuleInterface*>(loader.instance());
+      if (!plugin) {
+        if (errors) *errors << dir.absoluteFilePath(file) + ": " + loader.errorString();
+        continue;
+      }
+      if (seen.contains(plugin->id())) continue;
+      seen << plugin->id();
+      modules.push_back({plugin, dir.absoluteFilePath(file)});
+    }
+  }
+  return modules;
+}
+
+MainWindow::MainWindow(const QVector<LoadedModule>& modules, bool interactive) : modules_(modules), interactive_(interactive) {
+  setWindowTitle("Tumorvis");
+  resize(1400, 900);
+  stack_ = new QStackedWidget;
+  setCentralWidget(stack_);
+  selector_ = new QComboBox;
+  auto* bar = addToolBar("Modules");
+  bar->setObjectName("modules");
+  bar->addWidget(new QLabel(" Module: "));
+  bar->addWidget(selector_);
+  for (const LoadedModule& m : modules_) {
+    selector_->addItem(m.plugin->title(), m.plugin->id());
+    ModuleWidget* w = m.plugin->create(stack_);
+    widgets_.push_back(w);
+    stack_->addWidget(w);
+    connect(w, &ModuleWidget::progress, this, [this](double f, const QString& stage) {
+      progress_->setVisible(true);
+      cancel_->setVisible(true);
+      progress_->setValue(int(f * 100));
+      message_->setText(stage);
+    });
+    connect(w, &ModuleWidget::studyOpened, this, [this, w](const QString& folder) {
+      progress_->setVisible(false);
+      cancel_->setVisible(false);
+      message_->setText("opened " + folder);
+      log("opened " + folder);
+      addRecent(folder);
+      emit studyReady();
+    });
+    connect(w, &ModuleWidget::failed, this, [this](const QString& text) {
+      progress_->setVisible(false);
+      cancel_->setVisible(false);
+      message_->setText(text);
+      log("error: " + text);
+      if (interactive_) QMessageBox::warning(this, "Tumorvis", text);
+      emit studyFailed(text);
+    });
+  }
+  connect(selector_, qOverload<int>(&QComboBox::currentIndexChanged), this, &MainWindow::selectModule);
+
+  auto* file = menuBar()->addMenu("&File");
+  file->addAction("Open &DICOM folder…", this, [this] { chooseFolder(true); });
+  file->addAction("Open &study…", this, [this] { chooseFolder(false); });
+  file->addAction("Open s&ample study", this, &MainWindow::openSample);
+  recent_ = file->addMenu("&Recent studies");
+  file->addSeparator();
+  file->addAction("&Quit", this, &QWidget::close);
+
+  auto* dock = new QDockWidget("Log", this);
+  dock->setObjectName("log");
+  log_ = new QPlainTextEdit;
+  log_->setReadOnly(true);
+  dock->setWidget(log_);
+  addDockWidget(Qt::BottomDockWidgetArea, dock);
+  dock->setMaximumHeight(110);
+
+  message_ = new QLabel("ready");
+  progress_ = new QProgressBar;
+  progress_->setMaximumWidth(220);
+  progress_->setVisible(false);
+  cancel_ = new QPushButton("Cancel");
+  cancel_->setVisible(false);
+  connect(cancel_, &QPushButton::clicked, this, [this] {
+    if (ModuleWidget* m = currentModule()) m->cancel();
+  });
+  statusBar()->addWidget(message_, 1);
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancel_);
+
+  QSettings settings;
+  if (interactive_) {
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
+  }
+  const int last = selector_->findData(settings.value("module").toString());
+  if (last >= 0) selector_->setCurrentIndex(last);
+  rebuildRecentMenu();
+}
+
+ModuleWidget* MainWindow::currentModule() const {
+  return widgets_.isEmpty() ? nullptr : widgets_[std::max(0, selector_->currentIndex())];
+}
+
+void MainWindow::selectModule(int index) {
+  stack_->setCurrentIndex(index);
+  QSettings().setValue("module", selector_->itemData(index));
+}
+
+void MainWindow::log(const QString& line) { log_->appendPlainText(QTime::currentTime().toString("HH:mm:ss ") + line); }
+
+void MainWindow::openStudy(const QString& folder, const QString& transforms) {
+  ModuleWidget* m = currentModule();
+  if (!m) {
+    emit studyFailed("no module loaded (see --list-modules)");
+    return;
+  }
+  if (!QFileInfo(folder + "/study.json").exists()) {
+    const QString text = folder + ": not a study folder (no study.json); Tumor comparison needs a two-time-point study";
+    message_->setText(text);
+    log("error: " + text);
+    if (interactive_) QMessageBox::warning(this, "Tumorvis", text);
+    emit studyFailed(text);
+    return;
+  }
+  log("opening " + folder + (transforms.isEmpty() ? " (registering every series)" : " with transforms " + transforms));
+  m->openStudy(folder, transforms);
+}
+
+void MainWindow::openSample() {
+  const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/sample-study";
+  if (QFileInfo(folder + "/study.json").exists()) {
+    openStudy(folder);
+    return;
+  }
+  log("generating the sample study in " + folder);
+  message_->setText("generating the sample study");
+  QDir().mkpath(QFileInfo(folder).path());
+  auto* watcher = new QFutureWatcher<QString>(this);
+  connect(watcher, &QFutureWatcher<QString>::finished, this, [this, watcher, folder] {
+    const QString error = watcher->result();
+    watcher->deleteLater();
+    if (!error.isEmpty()) {
+      log("error: " + error);
+      emit studyFailed(error);
+      return;
+    }
+    openStudy(folder);
+  });
+  watcher->setFuture(QtConcurrent::run([folder]() -> QString {
+    try {
+      sample::generateSampleStudy(folder.toStdString(), {TUMORVIS_CH2_PATH});
+      return {};
+    } catch (const std::exception& e) {
+      return QString::fromStdString(e.what());
+    }
+  }));
+}
+
+void MainWindow::chooseFolder(bool dicom) {
+  const QString folder = QFileDialog::getExistingDirectory(this, dicom ? "Open DICOM folder" : "Open study");
+  if (!folder.isEmpty()) openStudy(folder);
+}
+
+void MainWindow::addRecent(const QString& folder) {
+  QSettings settings;
+  QStringList recent = settings.value("recent").toStringList();
+  recent.removeAll(folder);
+  recent.prepend(folder);
+  while (recent.size() > 8) recent.removeLast();
+  settings.setValue("recent", recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recent_->clear();
+  for (const QString& folder : QSettings().value("recent").toStringList())
+    recent_->addAction(folder, this, [this, folder] { openStudy(folder); });
+  recent_->setEnabled(!recent_->isEmpty());
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (interactive_) {
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+  }
+  e->accept();
+}
+
+} // namespace tv

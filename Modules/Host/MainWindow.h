@@ -1,0 +1,62 @@
+#pragma once
+/// The workstation's main window: module selector, the module's panel, a log dock, a status
+/// bar with progress and cancel, File menu (open DICOM folder / study / sample study,
+/// recent studies); window layout, recent studies and the module are kept between runs.
+#include "ModuleInterface.h"
+
+#include <QMainWindow>
+#include <QVector>
+
+class QComboBox;
+class QLabel;
+class QMenu;
+class QPlainTextEdit;
+class QProgressBar;
+class QPushButton;
+class QStackedWidget;
+
+namespace tv {
+
+struct LoadedModule {
+  ModuleInterface* plugin = nullptr;
+  QString file;
+};
+
+/// Plugins from the plugin folders: $TUMORVIS_PLUGIN_PATH, then next to the executable.
+QVector<LoadedModule> loadModules(QStringList* errors = nullptr);
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+public:
+  MainWindow(const QVector<LoadedModule>& modules, bool interactive);
+  ModuleWidget* currentModule() const;
+  void openStudy(const QString& folder, const QString& transforms = QString());
+  void openSample();
+  void log(const QString& line);
+
+signals:
+  void studyReady();
+  void studyFailed(const QString& message);
+
+protected:
+  void closeEvent(QCloseEvent*) override;
+
+private:
+  void selectModule(int index);
+  void addRecent(const QString& folder);
+  void rebuildRecentMenu();
+  void chooseFolder(bool dicom);
+
+  QVector<LoadedModule> modules_;
+  QVector<ModuleWidget*> widgets_;
+  bool interactive_;
+  QComboBox* selector_;
+  QStackedWidget* stack_;
+  QPlainTextEdit* log_;
+  QLabel* message_;
+  QProgressBar* progress_;
+  QPushButton* cancel_;
+  QMenu* recent_;
+};
+
+} // namespace tv

@@ -1,0 +1,2 @@
+// The moc output of ModuleWidget (its signals), in the library host and plugins share.
+#include "ModuleInterface.h"

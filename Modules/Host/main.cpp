@@ -1,0 +1,65 @@
+// tumorvis-workstation: the Qt host. Loads the module plugins and shows the main window.
+//   --list-modules           print the loaded modules (id, title, file) and exit
+//   --sample                 open the sample study (generating it if needed)
+//   --study DIR              open a study folder; --transforms DIR uses its transforms
+//   --screenshot FILE        after loading and the first full render, save the window, exit
+#include "MainWindow.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QFileInfo>
+#include <QTimer>
+
+#include <cstdio>
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("Tumorvis");
+  QApplication::setApplicationName("workstation");
+  QApplication::setApplicationVersion(TUMORVIS_VERSION);
+  QCommandLineParser parser;
+  parser.setApplicationDescription("Tumorvis workstation: compare brain-tumor segmentations of T1, T2 and PET at two time points");
+  parser.addHelpOption();
+  parser.addVersionOption();
+  const QCommandLineOption list("list-modules", "Print the loaded modules and exit.");
+  const QCommandLineOption sample("sample", "Open the sample study, generating it if needed.");
+  const QCommandLineOption study("study", "Open the study folder DIR.", "DIR");
+  const QCommandLineOption transforms("transforms", "Reference-to-series transforms for --study (else: register).", "DIR");
+  const QCommandLineOption screenshot("screenshot", "After loading and the first full render, save the window to FILE and exit.", "FILE");
+  parser.addOptions({list, sample, study, transforms, screenshot});
+  parser.process(app);
+
+  QStringList errors;
+  const QVector<tv::LoadedModule> modules = tv::loadModules(&errors);
+  for (const QString& e : errors) std::fprintf(stderr, "tumorvis-workstation: %s\n", qPrintable(e));
+  if (parser.isSet(list)) {
+    for (const tv::LoadedModule& m : modules) std::printf("%s\t%s\t%s\n", qPrintable(m.plugin->id()), qPrintable(m.plugin->title()), qPrintable(m.file));
+    return modules.isEmpty() ? 1 : 0;
+  }
+  const bool shot = parser.isSet(screenshot);
+  tv::MainWindow window(modules, !shot);
+  window.show();
+  int status = 0;
+  auto takeScreenshot = [&] {
+    if (tv::ModuleWidget* m = window.currentModule()) m->finishRendering();
+    QApplication::processEvents();
+    const QString file = parser.value(screenshot);
+    if (!window.grab().save(file)) {
+      std::fprintf(stderr, "tumorvis-workstation: %s: cannot write the screenshot\n", qPrintable(file));
+      status = 2;
+    }
+    QApplication::exit(status);
+  };
+  if (shot) {
+    QObject::connect(&window, &tv::MainWindow::studyReady, &app, takeScreenshot);
+    QObject::connect(&window, &tv::MainWindow::studyFailed, &app, [&](const QString& message) {
+      std::fprintf(stderr, "tumorvis-workstation: %s\n", qPrintable(message));
+      QApplication::exit(2);
+    });
+  }
+  if (parser.isSet(study)) window.openStudy(QFileInfo(parser.value(study)).absoluteFilePath(), parser.value(transforms));
+  else if (parser.isSet(sample)) window.openSample();
+  else if (shot) QTimer::singleShot(0, &app, takeScreenshot);
+  const int result = app.exec();
+  return status ? status : result;
+}

@@ -1,0 +1,136 @@
+#include "TumorComparisonPanel.h"
+
+#include "Core/Error.h"
+
+#include <QCheckBox>
+#include <QGridLayout>
+#include <QLabel>
+#include <QMetaObject>
+#include <QSplitter>
+#include <QVBoxLayout>
+#include <QtConcurrent>
+
+namespace tv {
+
+struct TumorComparisonPanel::Loaded {
+  std::optional<TumorComparison::StudyData> data;
+  QString error;
+  bool cancelled = false;
+};
+
+namespace {
+/// Progress of the loading worker, delivered to the panel's signal on the UI thread.
+class PanelProgress final : public ProgressReporter {
+public:
+  explicit PanelProgress(ModuleWidget* panel) : panel_(panel) {}
+  void report(double fraction, const std::string& stage) override {
+    const QString text = QString::fromStdString(stage);
+    QMetaObject::invokeMethod(panel_, [panel = panel_, fraction, text] { emit panel->progress(fraction, text); }, Qt::QueuedConnection);
+  }
+
+private:
+  ModuleWidget* panel_;
+};
+
+QWidget* titled(const QString& title, QWidget* view) {
+  auto* box = new QWidget;
+  auto* layout = new QVBoxLayout(box);
+  layout->setContentsMargins(2, 2, 2, 2);
+  layout->setSpacing(2);
+  layout->addWidget(new QLabel(title));
+  layout->addWidget(view, 1);
+  return box;
+}
+} // namespace
+
+TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(parent) {
+  tcv_ = new RenderView(model_, RenderView::Kind::Context);
+  tic_ = new RenderView(model_, RenderView::Kind::Closeup);
+  ring_ = new RingDiagramWidget(model_);
+  for (int a = 0; a < 3; ++a) slices_[std::size_t(a)] = new SliceView(model_, SliceAxis(a));
+  auto* overlap = new QCheckBox("overlap regions");
+  overlap->setChecked(true);
+  connect(overlap, &QCheckBox::toggled, &model_, &ComparisonStateModel::setOverlapMode);
+
+  auto* grid = new QGridLayout(this);
+  grid->setContentsMargins(4, 4, 4, 4);
+  grid->addWidget(titled("Tumor context view", tcv_), 0, 0, 1, 3);
+  grid->addWidget(titled("Tumor intersection closeup", tic_), 0, 3, 1, 3);
+  grid->addWidget(titled("Axial", slices_[2]), 1, 0, 1, 2);
+  grid->addWidget(titled("Coronal", slices_[1]), 1, 2, 1, 2);
+  grid->addWidget(titled("Sagittal", slices_[0]), 1, 4, 1, 2);
+  auto* side = new QWidget;
+  auto* sideLayout = new QVBoxLayout(side);
+  sideLayout->addWidget(new QLabel("Overlap ring"));
+  sideLayout->addWidget(ring_, 1);
+  sideLayout->addWidget(overlap);
+  grid->addWidget(side, 0, 6, 2, 1);
+  grid->setRowStretch(0, 3);
+  grid->setRowStretch(1, 2);
+
+  connect(&loading_, &QFutureWatcher<std::shared_ptr<Loaded>>::finished, this, [this] {
+    const std::shared_ptr<Loaded> result = loading_.result();
+    if (!result || result->cancelled) {
+      emit failed("loading " + loadingFolder_ + " cancelled; the previous study stays");
+      return;
+    }
+    if (!result->data) {
+      emit failed(result->error);
+      return;
+    }
+    // The views hold pointers into the old study: stop their renders before replacing it.
+    tcv_->cancelRender();
+    tic_->cancelRender();
+    module_.load(std::move(result->data->context), std::move(result->data->index));
+    model_.studyLoaded();
+    emit studyOpened(loadingFolder_);
+  });
+}
+
+TumorComparisonPanel::~TumorComparisonPanel() {
+  cancel();
+  loading_.waitForFinished();
+}
+
+void TumorComparisonPanel::openStudy(const QString& folder, const QString& transforms) {
+  if (loading_.isRunning()) {
+    emit failed("a study is still loading");
+    return;
+  }
+  loadingFolder_ = folder;
+  loadProgress_ = std::make_unique<PanelProgress>(this);
+  ProgressReporter* progress = loadProgress_.get();
+  const std::string f = folder.toStdString(), t = transforms.toStdString();
+  loading_.setFuture(QtConcurrent::run([f, t, progress] {
+    auto result = std::make_shared<Loaded>();
+    try {
+      result->data = TumorComparison::readStudy(f, t, *progress);
+    } catch (const Cancelled&) {
+      result->cancelled = true;
+    } catch (const std::exception& e) {
+      result->error = QString::fromStdString(e.what());
+    }
+    return result;
+  }));
+}
+
+void TumorComparisonPanel::cancel() {
+  if (loadProgress_) loadProgress_->requestCancel();
+}
+
+void TumorComparisonPanel::finishRendering() {
+  loading_.waitForFinished();
+  QCoreApplication::processEvents(); // deliver the loaded study
+  tcv_->renderNow();
+  tic_->renderNow();
+}
+
+QString TumorComparisonPanel::status() const {
+  return QString("TCV %1 ms (dragging %2 ms) | TIC %3 ms (dragging %4 ms)")
+      .arg(tcv_->lastFrameMs(false), 0, 'f', 0)
+      .arg(tcv_->lastFrameMs(true), 0, 'f', 0)
+      .arg(tic_->lastFrameMs(false), 0, 'f', 0)
+      .arg(tic_->lastFrameMs(true), 0, 'f', 0);
+}
+
+} // namespace tv

@@ -1,0 +1,49 @@
+#pragma once
+/// The TumorComparison panel (thesis figure 7.1): TCV and TIC side by side, the axial,
+/// coronal and sagittal slices beneath, the ring diagram at the side. Glue only: the views
+/// are Widgets, the behaviour is Logic's TumorComparison.
+#include "ModuleInterface.h"
+
+#include "ComparisonStateModel.h"
+#include "RenderView.h"
+#include "RingDiagramWidget.h"
+#include "SliceView.h"
+
+#include <QFutureWatcher>
+
+#include <array>
+#include <memory>
+
+namespace tv {
+
+class TumorComparisonPanel : public ModuleWidget {
+  Q_OBJECT
+public:
+  explicit TumorComparisonPanel(QWidget* parent = nullptr);
+  ~TumorComparisonPanel() override;
+  void openStudy(const QString& folder, const QString& transforms) override;
+  void cancel() override;
+  void finishRendering() override;
+  QString status() const override;
+
+  TumorComparison& module() { return module_; }
+  ComparisonStateModel& model() { return model_; }
+  RenderView& contextView() { return *tcv_; }
+  RenderView& closeupView() { return *tic_; }
+  RingDiagramWidget& ring() { return *ring_; }
+  SliceView& slice(SliceAxis axis) { return *slices_[std::size_t(int(axis))]; }
+
+private:
+  TumorComparison module_;
+  ComparisonStateModel model_{module_};
+  RenderView* tcv_;
+  RenderView* tic_;
+  RingDiagramWidget* ring_;
+  std::array<SliceView*, 3> slices_{};
+  struct Loaded;
+  QFutureWatcher<std::shared_ptr<Loaded>> loading_;
+  std::unique_ptr<ProgressReporter> loadProgress_;
+  QString loadingFolder_;
+};
+
+} // namespace tv

@@ -1,0 +1,39 @@
+#include "ComparisonStateModel.h"
+
+#include <algorithm>
+
+namespace tv {
+
+void ComparisonStateModel::toggleRegion(int code) {
+  module_.toggleRegion(code);
+  emit selectionChanged();
+}
+
+void ComparisonStateModel::setLens(const glm::dvec3& centre, double radiusMm) {
+  module_.setLens(centre, std::max(radiusMm, 1.0));
+  emit lensChanged();
+}
+
+void ComparisonStateModel::setCursor(const glm::dvec3& world) {
+  module_.state().cursor = world;
+  module_.state().cursorValid = true;
+  emit cursorChanged();
+}
+
+void ComparisonStateModel::setOrbit(double azimuthDeg, double elevationDeg) {
+  module_.state().azimuthDeg = azimuthDeg;
+  module_.state().elevationDeg = std::clamp(elevationDeg, -89.0, 89.0);
+  emit cameraChanged();
+}
+
+void ComparisonStateModel::setOverlapMode(bool overlaps) {
+  module_.state().overlapMode = overlaps;
+  emit modeChanged();
+}
+
+void ComparisonStateModel::setTimePoint(int timePoint) {
+  module_.state().timePoint = std::clamp(timePoint, 0, 1);
+  emit studyChanged();
+}
+
+} // namespace tv

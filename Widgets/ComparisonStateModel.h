@@ -1,0 +1,39 @@
+#pragma once
+/// The linked state of the TumorComparison views as a QObject: every view edits the state
+/// through these setters and redraws on the signals; the state itself (and every rule
+/// about it) is Logic's TumorComparison.
+#include "Comparison/TumorComparison.h"
+
+#include <QObject>
+
+namespace tv {
+
+class ComparisonStateModel : public QObject {
+  Q_OBJECT
+public:
+  explicit ComparisonStateModel(TumorComparison& module, QObject* parent = nullptr) : QObject(parent), module_(module) {}
+  TumorComparison& module() { return module_; }
+  const ComparisonState& state() const { return module_.state(); }
+
+  void toggleRegion(int code);
+  void setLens(const glm::dvec3& centre, double radiusMm);
+  void setCursor(const glm::dvec3& world);
+  void setOrbit(double azimuthDeg, double elevationDeg);
+  void setOverlapMode(bool overlaps);
+  void setTimePoint(int timePoint);
+  /// After TumorComparison::load / loadStudy.
+  void studyLoaded() { emit studyChanged(); }
+
+signals:
+  void studyChanged();
+  void selectionChanged();
+  void lensChanged();
+  void cursorChanged();
+  void cameraChanged();
+  void modeChanged();
+
+private:
+  TumorComparison& module_;
+};
+
+} // namespace tv

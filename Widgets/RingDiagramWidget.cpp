@@ -1,0 +1,112 @@
+#include "RingDiagramWidget.h"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QToolTip>
+
+#include <cmath>
+
+namespace tv {
+
+namespace {
+constexpr int kBarHeight = 60;
+QColor colourOf(int mask, bool selected) {
+  const glm::vec3 c = mask == 7 ? glm::vec3(1.f) : overlapColour(mask);
+  QColor q = QColor::fromRgbF(c.r, c.g, c.b);
+  return selected ? q : q.darker(300);
+}
+} // namespace
+
+RingDiagramWidget::RingDiagramWidget(ComparisonStateModel& model, QWidget* parent) : QWidget(parent), model_(model) {
+  setMouseTracking(true);
+  setMinimumSize(180, 220);
+  auto refresh = [this] {
+    if (model_.module().loaded()) inLens_ = model_.module().regionsInLens();
+    update();
+  };
+  for (auto signal : {&ComparisonStateModel::studyChanged, &ComparisonStateModel::selectionChanged, &ComparisonStateModel::lensChanged,
+                      &ComparisonStateModel::modeChanged})
+    connect(&model_, signal, this, refresh);
+}
+
+double RingDiagramWidget::scale() const { return 0.5 * std::min(width(), height() - kBarHeight) - 8; }
+QPointF RingDiagramWidget::centre() const { return QPointF(0.5 * width(), 0.5 * (height() - kBarHeight)); }
+QPointF RingDiagramWidget::toWidget(double x, double y) const { return centre() + QPointF(x, -y) * scale(); }
+
+int RingDiagramWidget::codeAt(const QPointF& p) const {
+  if (!model_.module().loaded() || scale() <= 0) return 0;
+  const QPointF d = (p - centre()) / scale();
+  return model_.module().ring().codeAt(d.x(), -d.y()).value_or(0);
+}
+
+void RingDiagramWidget::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.fillRect(rect(), QColor(32, 32, 32));
+  if (!model_.module().loaded()) return;
+  const RingDiagram ring = model_.module().ring();
+  const ComparisonState& state = model_.state();
+  const double s = scale();
+  for (const RingBand& b : ring.bands) {
+    QPainterPath path;
+    const double start = b.startRad * 180 / M_PI, sweep = (b.endRad - b.startRad) * 180 / M_PI;
+    const QPointF c = centre();
+    const QRectF outer(c.x() - b.outerRadius * s, c.y() - b.outerRadius * s, 2 * b.outerRadius * s, 2 * b.outerRadius * s);
+    const QRectF inner(c.x() - b.innerRadius * s, c.y() - b.innerRadius * s, 2 * b.innerRadius * s, 2 * b.innerRadius * s);
+    path.arcMoveTo(outer, start);
+    path.arcTo(outer, start, sweep);
+    if (b.innerRadius > 0) path.arcTo(inner, start + sweep, -sweep);
+    else path.lineTo(c);
+    path.closeSubpath();
+    const bool selected = state.overlapMode ? state.selected[std::size_t(b.code)] : true;
+    painter.fillPath(path, colourOf(b.mask, selected));
+    const bool outlined = state.overlapMode && inLens_[std::size_t(b.code)];
+    painter.strokePath(path, QPen(outlined ? Qt::white : QColor(32, 32, 32), outlined ? 2.0 : 1.0));
+  }
+  // The bar of mask sizes beneath, in mL.
+  const TimePointOverlap& stats = model_.module().statistics().timePoints[std::size_t(state.timePoint)];
+  double largest = 0;
+  for (const RegionSize& m : stats.masks) largest = std::max(largest, m.ml);
+  const char* names[3] = {"T1", "T2", "PET"};
+  for (int m = 0; m < 3; ++m) {
+    const int y = height() - kBarHeight + 4 + m * 18;
+    const double w = largest > 0 ? (width() - 110) * stats.masks[std::size_t(m)].ml / largest : 0;
+    painter.fillRect(QRectF(40, y, w, 14), colourOf(1 << m, true));
+    painter.setPen(Qt::white);
+    painter.drawText(QPointF(4, y + 12), names[m]);
+    painter.drawText(QPointF(44 + w, y + 12), QString::number(stats.masks[std::size_t(m)].ml, 'f', 1) + " mL");
+  }
+}
+
+void RingDiagramWidget::mousePressEvent(QMouseEvent* e) {
+  const int code = codeAt(e->pos());
+  if (!code) return;
+  if (model_.state().overlapMode) {
+    model_.toggleRegion(code);
+    return;
+  }
+  // Mask mode: a mask's segment switches every region of that mask to the opposite of its
+  // single region's state.
+  const bool select = !model_.state().selected[std::size_t(code)];
+  for (int c = 1; c < 8; ++c)
+    if ((c & code) && model_.state().selected[std::size_t(c)] != select) model_.toggleRegion(c);
+}
+
+void RingDiagramWidget::mouseMoveEvent(QMouseEvent* e) {
+  const int code = codeAt(e->pos());
+  if (!code) {
+    hoverText_.clear();
+    QToolTip::hideText();
+    return;
+  }
+  const TimePointOverlap& stats = model_.module().statistics().timePoints[std::size_t(model_.state().timePoint)];
+  const RegionSize size = model_.state().overlapMode ? stats.regions[std::size_t(code)] : stats.masks[std::size_t(code == 1 ? 0 : code == 2 ? 1 : 2)];
+  hoverText_ = QString("%1: %2 mL, %3 voxels")
+                   .arg(model_.state().overlapMode ? overlapRegionName(code) : overlapRegionName(code))
+                   .arg(size.ml, 0, 'f', 2)
+                   .arg(size.voxels);
+  QToolTip::showText(e->globalPos(), hoverText_, this);
+}
+
+} // namespace tv
