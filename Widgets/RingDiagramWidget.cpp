@@ -71,7 +71,7 @@ void RingDiagramWidget::paintEvent(QPaintEvent*) {
   const char* names[3] = {"T1", "T2", "PET"};
   for (int m = 0; m < 3; ++m) {
     const int y = height() - kBarHeight + 4 + m * 18;
-    const double w = largest > 0 ? (width() - 110) * stats.masks[std::size_t(m)].ml / largest : 0;
+    const double w = largest > 0 ? (width() - 125) * stats.masks[std::size_t(m)].ml / largest : 0;
     painter.fillRect(QRectF(40, y, w, 14), colourOf(1 << m, true));
     painter.setPen(Qt::white);
     painter.drawText(QPointF(4, y + 12), names[m]);

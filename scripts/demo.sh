@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Command 1 of the README: install, build, and run the main job on the sample study.
-# Until the workstation exists this is what the CLI can do with the study: generate it,
-# describe every series, convert the baseline series to NIfTI, register every series to
-# the baseline T1 and build the tumor index, its overlap statistics and the ellipsoids of
-# its components, and render the baseline T1 headless, all under out/.
+# Command 1 of the README: install, build, and run the main job on the sample study:
+# generate it, describe every series, convert the baseline series to NIfTI, register every
+# series to the baseline T1 (saving the transforms) and build the tumor index, its overlap
+# statistics and the ellipsoids of its components, render the baseline T1 and the
+# TumorComparison views headless, all under out/. Then, with a display, the workstation opens
+# the study; without one, a screenshot of it (offscreen Qt) joins the report.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -22,4 +23,17 @@ for s in T1 T2 PET; do "$tumorvis" convert "out/sample-study/tp1/$s" -o "out/tp1
   -o out/render_t1_face.png --json > out/render_t1_face.json
 "$tumorvis" render --volume out/sample-study/tp1/T1 --tf t1-brain --view 90,0 --depth-darkening \
   -o out/render_t1_side.png --json > out/render_t1_side.json
-echo "demo: sample study in out/sample-study; NIfTI, transforms, tumor index, statistics, ellipsoids and renders in out/"
+"$tumorvis" render --volume out/sample-study/tp1/T1 --tf t1-skin --view 30,15 --light -40,30 --model auto \
+  -o out/render_t1_auto.png --json > out/render_t1_auto.json
+"$tumorvis" compare --study out/sample-study --transforms out/transforms -o out/compare_ --json > out/compare.json
+workstation=build/bin/tumorvis-workstation
+if [ -n "${DISPLAY:-}" ] && [ -z "${TUMORVIS_HEADLESS:-}" ]; then
+  echo "demo: opening the workstation on $DISPLAY (the study registered above, transforms in out/transforms)"
+  "$workstation" --study out/sample-study --transforms out/transforms
+else
+  QT_QPA_PLATFORM=offscreen "$workstation" --study out/sample-study --transforms out/transforms \
+    --screenshot out/workstation.png
+  echo "demo: no display: the workstation's window is in out/workstation.png"
+fi
+echo "demo: sample study in out/sample-study; NIfTI, transforms, tumor index, statistics, ellipsoids, renders,"
+echo "      TumorComparison views (out/compare_*.png, out/compare.json) and out/workstation.png in out/"

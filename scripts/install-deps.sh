@@ -4,7 +4,8 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
-  qtbase5-dev libqt5opengl5-dev            # Qt 5.15 (widgets, OpenGL)
+  qtbase5-dev libqt5opengl5-dev            # Qt 5.15 (widgets, OpenGL, Qt Test)
+  fonts-dejavu-core                        # the fonts the screenshot baselines were drawn with
   libvtk9-dev libvtk9-qt-dev               # VTK 9.1 (+ Qt support, built on Qt 5)
   libinsighttoolkit5-dev                   # ITK 5.2
   libdcmtk-dev                             # DCMTK 3.6.7

@@ -63,6 +63,35 @@ void checkSameGrid(const Geometry& a, const Geometry& b) {
   if (a.size != b.size) throw InputError("tumor views", "the tumor index is not on the context volume's grid");
 }
 
+/// One pixel's ray in the volume's index space, for the per-pixel kernels below.
+struct PixelRay {
+  Ray ray;
+  glm::dvec3 qo, qd; ///< index-space origin and direction (t stays mm)
+  RaySpan volume;    ///< inside the volume's box
+  std::size_t n;     ///< pixel index
+};
+
+/// Calls `kernel(PixelRay)` for every pixel whose ray meets the volume, rows in parallel;
+/// throws Cancelled (after the rows in flight) when asked.
+template <typename Kernel>
+void forEachPixelRay(const Camera& camera, int width, int height, const IndexSpace& space, ProgressReporter& progress,
+                     const Kernel& kernel) {
+  const Camera::PixelRays rays = camera.pixelRays(width, height);
+  tbb::parallel_for(0, height, [&](int y) {
+    if (progress.cancelRequested()) return;
+    for (int x = 0; x < width; ++x) {
+      PixelRay p;
+      p.ray = rays(x, y);
+      p.qo = space.point(p.ray.origin);
+      p.qd = space.vector(p.ray.direction);
+      p.volume = intersectBox(p.qo, p.qd, glm::dvec3(0.0), space.boxHi);
+      p.n = std::size_t(y) * std::size_t(width) + std::size_t(x);
+      if (!p.volume.empty()) kernel(p);
+    }
+  });
+  if (progress.cancelRequested()) throw Cancelled();
+}
+
 } // namespace
 
 RenderResult renderContextView(const ContextViewRequest& r, EffectGraph& graph, ProgressReporter& progress) {
@@ -81,56 +110,50 @@ RenderResult renderContextView(const ContextViewRequest& r, EffectGraph& graph, 
   const VolumeSampler<float> sampler(*r.context);
   const CodeSampler codes{*r.index, 3 * r.timePoint};
   const std::vector<ShadingLight> lights = worldLights({RenderLight{}}, r.camera);
-  const Camera::PixelRays rays = r.camera.pixelRays(r.width, r.height);
   const glm::dvec3 boxLo = glm::dvec3(r.box.lo[0], r.box.lo[1], r.box.lo[2]) - 0.5,
                    boxHi = glm::dvec3(r.box.hi[0], r.box.hi[1], r.box.hi[2]) + 0.5;
   const double step = r.stepMm;
-  tbb::parallel_for(0, r.height, [&](int y) {
-    if (progress.cancelRequested()) return;
-    for (int x = 0; x < r.width; ++x) {
-      const Ray ray = rays(x, y);
-      const glm::dvec3 qo = space.point(ray.origin), qd = space.vector(ray.direction);
-      const RaySpan volume = intersectBox(qo, qd, glm::dvec3(0.0), space.boxHi);
-      if (volume.empty()) continue;
-      const std::size_t n = result.index(x, y);
-      glm::vec4& c = result.color[n];
-      const glm::vec3 toEye(-ray.direction);
-      double contextFrom = volume.enter;
-      const RaySpan box = r.box.empty() ? RaySpan{} : intersectBox(qo, qd, boxLo, boxHi);
-      if (!box.empty()) {
-        // Inside the box only tumor, opaque: the first voxel with a code ends the ray.
-        bool hit = false;
-        for (double t = box.enter + 0.5 * step; t < box.exit; t += step) {
-          const glm::vec3 q(qo + qd * t);
-          const int code = codes.code(q);
-          if (!code) continue;
-          c = glm::vec4(shadeTumor(code, space.indexGradientToWorld * codes.normal(q), toEye), 1.f);
-          result.depth[n] = float(t);
-          result.firstHit[n] = glm::vec3(ray.origin + ray.direction * t);
-          hit = true;
-          break;
-        }
-        if (hit) continue;
-        contextFrom = box.exit; // the context in front of the box is skipped
+  forEachPixelRay(r.camera, r.width, r.height, space, progress, [&](const PixelRay& p) {
+    const Ray& ray = p.ray;
+    const glm::dvec3 &qo = p.qo, &qd = p.qd;
+    const RaySpan& volume = p.volume;
+    const std::size_t n = p.n;
+    glm::vec4& c = result.color[n];
+    const glm::vec3 toEye(-ray.direction);
+    double contextFrom = volume.enter;
+    const RaySpan box = r.box.empty() ? RaySpan{} : intersectBox(qo, qd, boxLo, boxHi);
+    if (!box.empty()) {
+      // Inside the box only tumor, opaque: the first voxel with a code ends the ray.
+      bool hit = false;
+      for (double t = box.enter + 0.5 * step; t < box.exit; t += step) {
+        const glm::vec3 q(qo + qd * t);
+        const int code = codes.code(q);
+        if (!code) continue;
+        c = glm::vec4(shadeTumor(code, space.indexGradientToWorld * codes.normal(q), toEye), 1.f);
+        result.depth[n] = float(t);
+        result.firstHit[n] = glm::vec3(ray.origin + ray.direction * t);
+        hit = true;
+        break;
       }
-      for (double t = contextFrom; t < volume.exit; t += step) {
-        const double length = std::min(step, volume.exit - t);
-        const glm::vec3 q(qo + qd * (t + 0.5 * length));
-        const glm::vec4 classified = table.lookup(sampler.trilinear(q));
-        const float alpha = correctedOpacity(classified.a, float(length));
-        if (!(alpha > 0.f)) continue;
-        const glm::vec3 g = gradients ? gradients->trilinear(q) : opacityGradient(sampler, table, q, Interpolation::Trilinear);
-        const float before = c.a;
-        compositeFrontToBack(c, shadeBlinnPhong(glm::vec3(classified), space.indexGradientToWorld * g, toEye, lights, r.phong), alpha);
-        if (before < 0.5f && c.a >= 0.5f) {
-          result.depth[n] = float(t);
-          result.firstHit[n] = glm::vec3(ray.origin + ray.direction * t);
-        }
-        if (c.a >= 0.99f) break;
+      if (hit) return;
+      contextFrom = box.exit; // the context in front of the box is skipped
+    }
+    for (double t = contextFrom; t < volume.exit; t += step) {
+      const double length = std::min(step, volume.exit - t);
+      const glm::vec3 q(qo + qd * (t + 0.5 * length));
+      const glm::vec4 classified = table.lookup(sampler.trilinear(q));
+      const float alpha = correctedOpacity(classified.a, float(length));
+      if (!(alpha > 0.f)) continue;
+      const glm::vec3 g = gradients ? gradients->trilinear(q) : opacityGradient(sampler, table, q, Interpolation::Trilinear);
+      const float before = c.a;
+      compositeFrontToBack(c, shadeBlinnPhong(glm::vec3(classified), space.indexGradientToWorld * g, toEye, lights, r.phong), alpha);
+      if (before < 0.5f && c.a >= 0.5f) {
+        result.depth[n] = float(t);
+        result.firstHit[n] = glm::vec3(ray.origin + ray.direction * t);
       }
+      if (c.a >= 0.99f) break;
     }
   });
-  if (progress.cancelRequested()) throw Cancelled();
   result.model = "tumor-context-view";
   return result;
 }
@@ -143,39 +166,33 @@ CloseupResult renderCloseup(const CloseupRequest& r, ProgressReporter& progress)
   out.outerDepth.assign(result.color.size(), RenderResult::noDepth());
   const IndexSpace space = IndexSpace::of(r.index->geometry);
   const CodeSampler codes{*r.index, 3 * r.timePoint};
-  const Camera::PixelRays rays = r.camera.pixelRays(r.width, r.height);
   const float outside = correctedOpacity(float(r.outsideOpacityPerMm), float(r.stepMm));
   const double radius2 = r.lensRadiusMm * r.lensRadiusMm;
-  tbb::parallel_for(0, r.height, [&](int y) {
-    if (progress.cancelRequested()) return;
-    for (int x = 0; x < r.width; ++x) {
-      const Ray ray = rays(x, y);
-      const glm::dvec3 qo = space.point(ray.origin), qd = space.vector(ray.direction);
-      const RaySpan volume = intersectBox(qo, qd, glm::dvec3(0.0), space.boxHi);
-      if (volume.empty()) continue;
-      const std::size_t n = result.index(x, y);
-      const glm::vec3 toEye(-ray.direction);
-      glm::vec4 outer(0.f); // what the ray gathers from transparent tumor
-      for (double t = volume.enter + 0.5 * r.stepMm; t < volume.exit && outer.a < 0.99f; t += r.stepMm) {
-        const glm::vec3 q(qo + qd * t);
-        const int code = codes.code(q);
-        if (!code) continue;
-        const glm::dvec3 world = ray.origin + ray.direction * t;
-        const bool inLens = glm::dot(world - r.lensCentre, world - r.lensCentre) <= radius2;
-        if (inLens && r.selected[std::size_t(code)]) {
-          // Selected tumor in the lens: opaque, and what lay in front of it is discarded.
-          outer = glm::vec4(shadeTumor(code, space.indexGradientToWorld * codes.normal(q), toEye), 1.f);
-          result.depth[n] = float(t);
-          result.firstHit[n] = glm::vec3(world);
-          break;
-        }
-        if (!std::isfinite(out.outerDepth[n])) out.outerDepth[n] = float(t);
-        compositeFrontToBack(outer, overlapColour(code), outside);
+  forEachPixelRay(r.camera, r.width, r.height, space, progress, [&](const PixelRay& p) {
+    const Ray& ray = p.ray;
+    const glm::dvec3 &qo = p.qo, &qd = p.qd;
+    const RaySpan& volume = p.volume;
+    const std::size_t n = p.n;
+    const glm::vec3 toEye(-ray.direction);
+    glm::vec4 outer(0.f); // what the ray gathers from transparent tumor
+    for (double t = volume.enter + 0.5 * r.stepMm; t < volume.exit && outer.a < 0.99f; t += r.stepMm) {
+      const glm::vec3 q(qo + qd * t);
+      const int code = codes.code(q);
+      if (!code) continue;
+      const glm::dvec3 world = ray.origin + ray.direction * t;
+      const bool inLens = glm::dot(world - r.lensCentre, world - r.lensCentre) <= radius2;
+      if (inLens && r.selected[std::size_t(code)]) {
+        // Selected tumor in the lens: opaque, and what lay in front of it is discarded.
+        outer = glm::vec4(shadeTumor(code, space.indexGradientToWorld * codes.normal(q), toEye), 1.f);
+        result.depth[n] = float(t);
+        result.firstHit[n] = glm::vec3(world);
+        break;
       }
-      result.color[n] = outer;
+      if (!std::isfinite(out.outerDepth[n])) out.outerDepth[n] = float(t);
+      compositeFrontToBack(outer, overlapColour(code), outside);
     }
+    result.color[n] = outer;
   });
-  if (progress.cancelRequested()) throw Cancelled();
   ScreenSpaceSettings s;
   s.ssao = r.ssao;
   s.ssaoColorBleeding = true;

@@ -163,20 +163,20 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
   const int tilesX = (r.width + kTile - 1) / kTile, tilesY = (r.height + kTile - 1) / kTile;
   std::vector<std::uint64_t> tileSamples(std::size_t(tilesX * tilesY), 0);
   tbb::parallel_for(0, tilesX * tilesY, [&](int tile) {
-      if (progress.cancelRequested()) return; // the remaining tiles are skipped
-      const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
-      std::uint64_t samples = 0;
-      for (int y = y0; y < std::min(y0 + kTile, r.height); ++y)
-        for (int x = x0; x < std::min(x0 + kTile, r.width); ++x) {
-          const PixelOutput p = castOne(r, in, frame, sampler, rays(x, y));
-          const std::size_t n = result.index(x, y);
-          result.color[n] = p.color;
-          result.depth[n] = p.depth;
-          result.firstHit[n] = p.hit;
-          samples += p.samples;
-        }
-      tileSamples[std::size_t(tile)] = samples;
-    });
+    if (progress.cancelRequested()) return; // the remaining tiles are skipped
+    const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
+    std::uint64_t samples = 0;
+    for (int y = y0; y < std::min(y0 + kTile, r.height); ++y)
+      for (int x = x0; x < std::min(x0 + kTile, r.width); ++x) {
+        const PixelOutput p = castOne(r, in, frame, sampler, rays(x, y));
+        const std::size_t n = result.index(x, y);
+        result.color[n] = p.color;
+        result.depth[n] = p.depth;
+        result.firstHit[n] = p.hit;
+        samples += p.samples;
+      }
+    tileSamples[std::size_t(tile)] = samples;
+  });
   if (progress.cancelRequested()) throw Cancelled();
   result.samples = 0;
   for (std::uint64_t s : tileSamples) result.samples += s;

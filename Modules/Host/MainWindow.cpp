@@ -75,7 +75,7 @@ MainWindow::MainWindow(const QVector<LoadedModule>& modules, bool interactive) :
     connect(w, &ModuleWidget::studyOpened, this, [this, w](const QString& folder) {
       progress_->setVisible(false);
       cancel_->setVisible(false);
-      message_->setText("opened " + folder);
+      message_->setText("opened " + QFileInfo(folder).fileName());
       log("opened " + folder);
       addRecent(folder);
       emit studyReady();
@@ -106,6 +106,8 @@ MainWindow::MainWindow(const QVector<LoadedModule>& modules, bool interactive) :
   dock->setWidget(log_);
   addDockWidget(Qt::BottomDockWidgetArea, dock);
   dock->setMaximumHeight(110);
+  // Screenshots (tests, README) show no clock times or machine paths.
+  if (!interactive_) dock->hide();
 
   message_ = new QLabel("ready");
   progress_ = new QProgressBar;

@@ -90,6 +90,11 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
 TumorComparisonPanel::~TumorComparisonPanel() {
   cancel();
   loading_.waitForFinished();
+  // The views' renders read the module: stop them and delete the views while it exists
+  // (children would otherwise die in ~QWidget, after the members).
+  tcv_->cancelRender();
+  tic_->cancelRender();
+  qDeleteAll(findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly));
 }
 
 void TumorComparisonPanel::openStudy(const QString& folder, const QString& transforms) {

@@ -1,0 +1,168 @@
+// TumorComparison's widgets under the offscreen Qt platform, driven with QTest mouse events:
+// the ring diagram selects what the TIC shows, the lens ring drags, hovering moves the 2D
+// views, the ruler measures a known distance; and a screenshot regression of the main window.
+#include "Fixtures/TestFixtures.h"
+
+#include "IO/PngIO.h"
+#include "SampleStudyGenerator.h"
+#include "TumorComparisonPanel.h"
+
+#include <QApplication>
+#include <QTest>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using namespace tv;
+
+namespace {
+
+/// A T1 cube (and a T1+T2 block inside it) in a faint context, 48^3 voxels of 1 mm.
+void loadCube(TumorComparison& module) {
+  const Geometry g = test::makeGeometry(48, 48, 48, {1, 1, 1});
+  ImageF context = test::makeVolume(g, [](std::size_t, std::size_t, std::size_t) { return 10.f; });
+  ImageU8 index(g, 0);
+  for (std::size_t k = 14; k < 34; ++k)
+    for (std::size_t j = 14; j < 34; ++j)
+      for (std::size_t i = 14; i < 34; ++i) index.at(i, j, k) = (i >= 20 && i < 28 && j >= 20 && k >= 20 && k < 28) ? 3 : 1;
+  module.load(std::move(context), std::move(index));
+}
+
+struct Panel {
+  TumorComparisonPanel panel;
+  Panel() {
+    loadCube(panel.module());
+    panel.model().studyLoaded();
+    panel.resize(1200, 800);
+    panel.show();
+    QTest::qWait(50);
+    panel.closeupView().cancelRender();
+    panel.contextView().cancelRender();
+  }
+};
+
+} // namespace
+
+TEST(Widgets, Clicking_a_ring_segment_toggles_its_region_in_the_closeup_selection) {
+  Panel p;
+  RingDiagramWidget& ring = p.panel.ring();
+  const RingDiagram geometry = p.panel.module().ring();
+  ASSERT_FALSE(geometry.bands.empty());
+  // The widget draws the statistics' ring: each band's middle maps back to its region.
+  for (const RingBand& b : geometry.bands) {
+    const double a = 0.5 * (b.startRad + b.endRad), r = 0.5 * (b.innerRadius + b.outerRadius);
+    const QPointF at = ring.toWidget(r * std::cos(a), r * std::sin(a));
+    ASSERT_EQ(ring.codeAt(at), b.code);
+  }
+  const RingBand& t1 = geometry.bands.front();
+  const double a = 0.5 * (t1.startRad + t1.endRad), r = 0.5 * (t1.innerRadius + t1.outerRadius);
+  const QPoint click = ring.toWidget(r * std::cos(a), r * std::sin(a)).toPoint();
+  ASSERT_TRUE(p.panel.model().state().selected[std::size_t(t1.code)]);
+  QTest::mouseClick(&ring, Qt::LeftButton, Qt::NoModifier, click);
+  EXPECT_FALSE(p.panel.model().state().selected[std::size_t(t1.code)]);
+  EXPECT_FALSE(p.panel.module().closeupRequest(8, 8).selected[std::size_t(t1.code)]); // what the TIC renders
+  QTest::mouseMove(&ring, click);
+  EXPECT_TRUE(ring.hoverText().contains("voxels"));
+  QTest::mouseClick(&ring, Qt::LeftButton, Qt::NoModifier, click);
+  EXPECT_TRUE(p.panel.model().state().selected[std::size_t(t1.code)]);
+}
+
+TEST(Widgets, Dragging_the_lens_ring_in_the_closeup_changes_the_lens_radius) {
+  Panel p;
+  RenderView& tic = p.panel.closeupView();
+  tic.renderNow();
+  const double before = p.panel.model().state().lensRadiusMm;
+  const glm::dvec3 ring = tic.lensRing();
+  ASSERT_GT(ring.z, 10);
+  const QPoint on(int(std::lround(ring.x + ring.z)), int(std::lround(ring.y)));
+  const QPoint out(int(std::lround(ring.x + 1.5 * ring.z)), int(std::lround(ring.y)));
+  QTest::mousePress(&tic, Qt::LeftButton, Qt::NoModifier, on);
+  QTest::mouseMove(&tic, out);
+  QTest::mouseRelease(&tic, Qt::LeftButton, Qt::NoModifier, out);
+  tic.cancelRender();
+  EXPECT_NEAR(p.panel.model().state().lensRadiusMm, 1.5 * before, 0.05 * before);
+}
+
+TEST(Widgets, Hovering_the_closeup_moves_the_slice_views_to_the_hit_point) {
+  Panel p;
+  RenderView& tic = p.panel.closeupView();
+  tic.renderNow();
+  // The centre of the view looks at the cube.
+  const QPoint centre(tic.width() / 2, tic.height() / 2);
+  const auto hit = tic.hitAt(centre);
+  ASSERT_TRUE(hit.has_value());
+  QTest::mouseMove(&tic, centre);
+  EXPECT_TRUE(p.panel.model().state().cursorValid);
+  EXPECT_LT(glm::length(p.panel.model().state().cursor - *hit), 1e-9);
+  const glm::ivec3 expected = slicesThrough(p.panel.module().context().geometry, *hit);
+  EXPECT_EQ(p.panel.slice(SliceAxis::Axial).slice(), expected.z);
+  EXPECT_EQ(p.panel.slice(SliceAxis::Coronal).slice(), expected.y);
+  EXPECT_EQ(p.panel.slice(SliceAxis::Sagittal).slice(), expected.x);
+}
+
+TEST(Widgets, The_ruler_reports_the_distance_between_two_points_of_a_known_face) {
+  Panel p;
+  // Look from anterior (-y) at the cube: its front face is the plane y = 13.5 mm.
+  p.panel.model().setOrbit(0, 0);
+  RenderView& tic = p.panel.closeupView();
+  tic.renderNow();
+  const QPoint a(tic.width() / 2 - 40, tic.height() / 2), b(tic.width() / 2 + 40, tic.height() / 2 + 30);
+  QTest::mousePress(&tic, Qt::RightButton, Qt::NoModifier, a);
+  QTest::mouseMove(&tic, b);
+  QTest::mouseRelease(&tic, Qt::RightButton, Qt::NoModifier, b);
+  ASSERT_TRUE(tic.rulerMm().has_value());
+  // The analytic distance: each end's pixel ray meets the plane y = 13.5.
+  const Camera camera = p.panel.module().closeupCamera();
+  const RenderResult& image = tic.lastResult();
+  auto onFace = [&](const QPoint& w) {
+    const double x = double(w.x()) * image.width / tic.width(), y = double(w.y()) * image.height / tic.height();
+    const Ray ray = camera.pixelRays(image.width, image.height)(std::floor(x), std::floor(y));
+    return ray.origin + ray.direction * ((13.5 - ray.origin.y) / ray.direction.y);
+  };
+  const double expected = glm::length(onFace(b) - onFace(a));
+  EXPECT_GT(expected, 5);
+  // Hits are the first samples inside the face (0.5 mm steps): within half a step in depth.
+  EXPECT_NEAR(*tic.rulerMm(), expected, 0.6);
+}
+
+TEST(Workstation, Main_window_screenshot_matches_its_baseline) {
+  test::TempFolder folder;
+  const std::string study = folder / "sample-study";
+  sample::generateSampleStudy(study, {TUMORVIS_CH2_PATH});
+  const std::string shot = folder / "workstation.png";
+  const auto run = test::runCommand(std::string("QT_QPA_PLATFORM=offscreen XDG_CONFIG_HOME=") + (folder / "config") + " " +
+                                    TUMORVIS_WORKSTATION + " --study " + study + " --transforms " + study + "/truth --screenshot " + shot);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const RgbImage actual = readPng(shot);
+  const std::string baselinePath = std::string(TUMORVIS_BASELINE_DIR) + "/workstation-sample-study.png";
+  nlohmann::json tolerance;
+  std::ifstream(std::string(TUMORVIS_BASELINE_DIR) + "/workstation-sample-study.json") >> tolerance;
+  if (std::getenv("TUMORVIS_UPDATE_BASELINES")) writePng(actual, baselinePath);
+  const RgbImage expected = readPng(baselinePath);
+  ASSERT_EQ(actual.width, expected.width);
+  ASSERT_EQ(actual.height, expected.height);
+  double sum = 0;
+  std::size_t differing = 0;
+  for (std::size_t n = 0; n < actual.rgb.size(); ++n) {
+    const int d = std::abs(int(actual.rgb[n]) - int(expected.rgb[n]));
+    sum += d;
+    differing += d > tolerance["channel_difference"].get<int>();
+  }
+  EXPECT_LE(sum / double(actual.rgb.size()), tolerance["mean_difference"].get<double>());
+  EXPECT_LE(double(differing) / double(actual.rgb.size()), tolerance["differing_fraction"].get<double>());
+}
+
+int main(int argc, char** argv) {
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
+    static test::TempFolder runtime; // Qt wants a private runtime folder
+    std::filesystem::permissions(runtime.path(), std::filesystem::perms::owner_all);
+    qputenv("XDG_RUNTIME_DIR", runtime.path().c_str());
+  }
+  QApplication app(argc, argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
