@@ -17,6 +17,7 @@ add_library(tv_logic STATIC
   IO/StudyManifest.cpp
   IO/VolumeSource.cpp
   Registration/RigidRegistration.cpp
+  Lab/IlluminationLab.cpp
   Comparison/RingDiagram.cpp
   Comparison/SliceImage.cpp
   Comparison/TumorComparison.cpp

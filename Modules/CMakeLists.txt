@@ -1,3 +1,4 @@
 add_subdirectory(Cli)
 add_subdirectory(Host)
 add_subdirectory(TumorComparison)
+add_subdirectory(IlluminationLab)

@@ -89,7 +89,7 @@ MainWindow::MainWindow(const QVector<LoadedModule>& modules, bool interactive) :
       emit studyFailed(text);
     });
   }
-  connect(selector_, qOverload<int>(&QComboBox::currentIndexChanged), this, &MainWindow::selectModule);
+  connect(selector_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int index) { selectModule(index); });
 
   auto* file = menuBar()->addMenu("&File");
   file->addAction("Open &DICOM folder…", this, [this] { chooseFolder(true); });
@@ -127,13 +127,19 @@ MainWindow::MainWindow(const QVector<LoadedModule>& modules, bool interactive) :
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
   }
-  const int last = selector_->findData(settings.value("module").toString());
+  const int last = selector_->findData(settings.value("module", "TumorComparison").toString());
   if (last >= 0) selector_->setCurrentIndex(last);
   rebuildRecentMenu();
 }
 
 ModuleWidget* MainWindow::currentModule() const {
   return widgets_.isEmpty() ? nullptr : widgets_[std::max(0, selector_->currentIndex())];
+}
+
+bool MainWindow::selectModule(const QString& id) {
+  const int index = selector_->findData(id);
+  if (index >= 0) selector_->setCurrentIndex(index);
+  return index >= 0;
 }
 
 void MainWindow::selectModule(int index) {
@@ -147,14 +153,6 @@ void MainWindow::openStudy(const QString& folder, const QString& transforms) {
   ModuleWidget* m = currentModule();
   if (!m) {
     emit studyFailed("no module loaded (see --list-modules)");
-    return;
-  }
-  if (!QFileInfo(folder + "/study.json").exists()) {
-    const QString text = folder + ": not a study folder (no study.json); Tumor comparison needs a two-time-point study";
-    message_->setText(text);
-    log("error: " + text);
-    if (interactive_) QMessageBox::warning(this, "Tumorvis", text);
-    emit studyFailed(text);
     return;
   }
   log("opening " + folder + (transforms.isEmpty() ? " (registering every series)" : " with transforms " + transforms));

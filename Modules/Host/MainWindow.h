@@ -33,6 +33,8 @@ public:
   void openStudy(const QString& folder, const QString& transforms = QString());
   void openSample();
   void log(const QString& line);
+  /// Shows the module with this id; false when no such module is loaded.
+  bool selectModule(const QString& id);
 
 signals:
   void studyReady();

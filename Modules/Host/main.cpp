@@ -3,6 +3,7 @@
 //   --sample                 open the sample study (generating it if needed)
 //   --study DIR              open a study folder; --transforms DIR uses its transforms
 //   --screenshot FILE        after loading and the first full render, save the window, exit
+//   --module ID              show that module (TumorComparison, IlluminationLab)
 #include "MainWindow.h"
 
 #include <QApplication>
@@ -26,7 +27,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption study("study", "Open the study folder DIR.", "DIR");
   const QCommandLineOption transforms("transforms", "Reference-to-series transforms for --study (else: register).", "DIR");
   const QCommandLineOption screenshot("screenshot", "After loading and the first full render, save the window to FILE and exit.", "FILE");
-  parser.addOptions({list, sample, study, transforms, screenshot});
+  const QCommandLineOption module("module", "Show the module ID (see --list-modules).", "ID");
+  parser.addOptions({list, sample, study, transforms, screenshot, module});
   parser.process(app);
 
   QStringList errors;
@@ -38,6 +40,10 @@ int main(int argc, char** argv) {
   }
   const bool shot = parser.isSet(screenshot);
   tv::MainWindow window(modules, !shot);
+  if (parser.isSet(module) && !window.selectModule(parser.value(module))) {
+    std::fprintf(stderr, "tumorvis-workstation: %s: no such module (see --list-modules)\n", qPrintable(parser.value(module)));
+    return 2;
+  }
   window.show();
   int status = 0;
   auto takeScreenshot = [&] {

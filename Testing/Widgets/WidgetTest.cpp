@@ -5,6 +5,7 @@
 
 #include "IO/PngIO.h"
 #include "SampleStudyGenerator.h"
+#include "IlluminationLabPanel.h"
 #include "TumorComparisonPanel.h"
 
 #include <QApplication>
@@ -126,6 +127,25 @@ TEST(Widgets, The_ruler_reports_the_distance_between_two_points_of_a_known_face)
   EXPECT_GT(expected, 5);
   // Hits are the first samples inside the face (0.5 mm steps): within half a step in depth.
   EXPECT_NEAR(*tic.rulerMm(), expected, 0.6);
+}
+
+TEST(Widgets, The_illumination_lab_renders_its_four_models_under_one_camera_and_an_orbit_rebuilds_nothing) {
+  IlluminationLabPanel panel;
+  panel.lab().load(test::makeVolume(test::makeGeometry(32, 32, 32, {1, 1, 1}), [](std::size_t i, std::size_t j, std::size_t k) {
+    return std::hypot(double(i) - 15.5, double(j) - 15.5, double(k) - 15.5) < 9 ? 200.f : 0.f;
+  }));
+  panel.lab().transferFunction = "t1-skin";
+  panel.setSlotModel(3, IlluminationModel::AmbientOcclusion);
+  panel.resize(900, 700);
+  panel.show();
+  panel.renderNow();
+  EXPECT_EQ(panel.lab().graph(IlluminationModel::ShadowVolume).counters().lightVolumeBuilds, 1);
+  EXPECT_EQ(panel.lab().graph(IlluminationModel::AmbientOcclusion).counters().aoHistogramBuilds, 1);
+  panel.lab().azimuthDeg += 40; // an orbit: every model reuses what it built
+  panel.renderNow();
+  EXPECT_EQ(panel.lab().graph(IlluminationModel::ShadowVolume).counters().lightVolumeBuilds, 1);
+  EXPECT_EQ(panel.lab().graph(IlluminationModel::AmbientOcclusion).counters().aoHistogramBuilds, 1);
+  EXPECT_TRUE(panel.status().contains("ambient-occlusion"));
 }
 
 TEST(Workstation, Main_window_screenshot_matches_its_baseline) {

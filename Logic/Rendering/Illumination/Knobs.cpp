@@ -3,14 +3,17 @@
 #include "Core/Error.h"
 #include "Rendering/Illumination/Models.h"
 
+#include <cmath>
 #include <sstream>
+#include <type_traits>
 
 namespace tv {
 
 #define TV_KNOB(MODEL, NAME, MEANING, FIELD, LO, HI)                                              \
   ModelKnob {                                                                                     \
     IlluminationModel::MODEL, NAME, MEANING, [](const RenderRequest& r) { return double(r.FIELD); }, \
-        [](RenderRequest& r, double v) { r.FIELD = decltype(r.FIELD)(v); }, LO, HI                  \
+        [](RenderRequest& r, double v) { r.FIELD = decltype(r.FIELD)(v); }, LO, HI,                 \
+        std::is_integral<std::decay_t<decltype(RenderRequest{}.FIELD)>>::value                        \
   }
 
 const std::vector<ModelKnob>& modelKnobs() {
@@ -83,6 +86,7 @@ void applyKnobs(RenderRequest& r, const std::string& assignments) {
     } catch (const std::exception&) {
       value = NAN;
     }
+    if (knob->integral && value != std::floor(value)) value = NAN;
     if (!(value >= knob->lo && value <= knob->hi))
       throw InputError(name, "needs a number in " + std::to_string(knob->lo) + " .. " + std::to_string(knob->hi));
     knob->set(r, value);

@@ -15,6 +15,7 @@ struct ModelKnob {
   double (*get)(const RenderRequest&);
   void (*set)(RenderRequest&, double);
   double lo, hi;            ///< accepted range
+  bool integral;            ///< a count (slices, samples, bins): whole numbers only
 };
 
 const std::vector<ModelKnob>& modelKnobs();

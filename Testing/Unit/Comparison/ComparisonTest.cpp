@@ -3,6 +3,7 @@
 #include "Fixtures/TestFixtures.h"
 
 #include "Comparison/TumorComparison.h"
+#include "Lab/IlluminationLab.h"
 #include "SampleStudyGenerator.h"
 
 #include <gtest/gtest.h>
@@ -198,4 +199,20 @@ TEST(TumorComparisonModule, Scripted_session_on_the_sample_study) {
   EXPECT_THROW(module.setLens(glm::dvec3(0.0), -1), InputError);
   EXPECT_THROW(module.loadStudy((folder / "nothing")), InputError);
   EXPECT_TRUE(module.loaded()); // the failed load kept the study
+}
+
+TEST(IlluminationLabModule, Reads_a_study_s_reference_T1_and_renders_every_model_under_one_camera) {
+  test::TempFolder folder;
+  const std::string study = (folder / "study");
+  sample::generateSampleStudy(study, {TUMORVIS_CH2_PATH});
+  IlluminationLab lab;
+  lab.load(IlluminationLab::readVolume(study));
+  EXPECT_EQ(lab.volume().geometry.size[2], 181u); // the Colin27 T1
+  lab.settings(IlluminationModel::HalfAngle).halfAngle.slices = 64;
+  const RenderResult a = lab.render(IlluminationModel::HalfAngle, 32, 32);
+  const RenderResult b = lab.render(IlluminationModel::Phong, 32, 32);
+  EXPECT_EQ(a.model, "half-angle");
+  EXPECT_EQ(b.model, "phong");
+  EXPECT_FALSE(lab.render(IlluminationModel::Phong, 32, 32).built.size()); // its own graph: nothing rebuilt
+  EXPECT_THROW(IlluminationLab::readVolume(folder / "missing"), InputError);
 }

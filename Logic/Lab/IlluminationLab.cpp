@@ -1,0 +1,77 @@
+#include "Lab/IlluminationLab.h"
+
+#include "Core/Error.h"
+#include "IO/StudyManifest.h"
+#include "IO/VolumeSource.h"
+#include "Rendering/Illumination/Models.h"
+#include "Rendering/Shading/BlinnPhong.h"
+#include "Rendering/VolumeRenderer.h"
+
+#include <filesystem>
+
+namespace tv {
+
+ImageF IlluminationLab::readVolume(const std::string& path, ProgressReporter& progress) {
+  if (std::filesystem::exists(std::filesystem::path(path) / "study.json")) {
+    const StudyManifest study = readStudyManifest(path);
+    const StudySeriesEntry& t1 = study.timePoints[0].series[SeriesT1];
+    return loadVolume(describeVolumes(t1.folder, progress), t1.uid, progress);
+  }
+  return loadVolume(describeVolumes(path, progress), "", progress);
+}
+
+void IlluminationLab::load(ImageF volume) {
+  volume_ = std::make_unique<ImageF>(std::move(volume));
+  graphs_.clear();
+}
+
+RenderRequest& IlluminationLab::settings(IlluminationModel model) {
+  auto it = settings_.find(model);
+  if (it == settings_.end()) {
+    RenderRequest r;
+    r.model = model;
+    it = settings_.emplace(model, r).first;
+  }
+  return it->second;
+}
+
+RenderRequest IlluminationLab::request(IlluminationModel model, int width, int height) const {
+  if (!volume_) throw InputError("illumination lab", "no volume loaded");
+  auto it = settings_.find(model);
+  RenderRequest r = it != settings_.end() ? it->second : RenderRequest{};
+  r.model = model;
+  r.volume = volume_.get();
+  r.transferFunction = TransferFunction::load(transferFunction);
+  const Geometry& g = volume_->geometry;
+  const glm::dvec3 centre = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
+  r.camera = Camera::orbit(centre, 0.5 * glm::length(g.extent()) / std::sin(glm::radians(15.0)), azimuthDeg, elevationDeg);
+  // The light belongs to the scene (as a shadow volume needs): placed relative to the
+  // default view, so orbiting the camera moves no light.
+  RenderLight light{lightAzimuthDeg, lightElevationDeg, glm::dvec3(1.0), 1.0};
+  light.worldToLight = glm::dvec3(worldLights({light}, Camera::orbit(centre, 1.0, 30, 15)).at(0).toLight);
+  light.fixedInWorld = true;
+  r.lights = {light};
+  r.width = width;
+  r.height = height;
+  return r;
+}
+
+EffectGraph& IlluminationLab::graph(IlluminationModel model) {
+  auto& graph = graphs_[model];
+  if (!graph) graph = std::make_unique<EffectGraph>();
+  return *graph;
+}
+
+RenderResult IlluminationLab::render(IlluminationModel model, int width, int height, ProgressReporter& progress) {
+  return renderVolume(request(model, width, height), graph(model), progress);
+}
+
+std::vector<bench::AccuracyRow> IlluminationLab::measure(IlluminationModel model, ProgressReporter& progress) const {
+  if (!volume_) throw InputError("illumination lab", "no volume loaded");
+  bench::AccuracySettings s;
+  s.models = {modelInfo(model).name};
+  progress.step(0.0, std::string("measuring ") + modelInfo(model).name);
+  return bench::runAccuracyBench(*volume_, s);
+}
+
+} // namespace tv

@@ -1,0 +1,288 @@
+#include "IlluminationLabPanel.h"
+
+#include "ImageConversion.h"
+#include "Rendering/Illumination/Knobs.h"
+#include "Rendering/Illumination/Models.h"
+#include "Rendering/VolumeRenderer.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <QtConcurrent>
+
+namespace tv {
+
+namespace {
+class Token final : public ProgressReporter {
+public:
+  void report(double, const std::string&) override {}
+};
+} // namespace
+
+IlluminationLabPanel::IlluminationLabPanel(QWidget* parent) : ModuleWidget(parent) {
+  auto* grid = new QGridLayout(this);
+  for (int s = 0; s < kSlots; ++s) {
+    auto* box = new QWidget;
+    auto* layout = new QVBoxLayout(box);
+    layout->setContentsMargins(2, 2, 2, 2);
+    selectors_[std::size_t(s)] = new QComboBox;
+    for (const ModelInfo& m : illuminationModels())
+      if (m.model != IlluminationModel::Auto) selectors_[std::size_t(s)]->addItem(m.name, int(m.model));
+    selectors_[std::size_t(s)]->setCurrentIndex(selectors_[std::size_t(s)]->findData(int(models_[std::size_t(s)])));
+    connect(selectors_[std::size_t(s)], qOverload<int>(&QComboBox::currentIndexChanged), this,
+            [this, s](int) { setSlotModel(s, IlluminationModel(selectors_[std::size_t(s)]->currentData().toInt())); });
+    views_[std::size_t(s)] = new QLabel;
+    views_[std::size_t(s)]->setMinimumSize(200, 200);
+    views_[std::size_t(s)]->setAlignment(Qt::AlignCenter);
+    views_[std::size_t(s)]->setStyleSheet("background: black");
+    views_[std::size_t(s)]->installEventFilter(this);
+    captions_[std::size_t(s)] = new QLabel("-");
+    layout->addWidget(selectors_[std::size_t(s)]);
+    layout->addWidget(views_[std::size_t(s)], 1);
+    layout->addWidget(captions_[std::size_t(s)]);
+    grid->addWidget(box, s / 2, s % 2);
+  }
+  auto* side = new QWidget;
+  auto* sideLayout = new QVBoxLayout(side);
+  sideLayout->addWidget(new QLabel("Knobs of the active view (click a view)"));
+  knobBox_ = new QWidget;
+  knobs_ = new QFormLayout(knobBox_);
+  sideLayout->addWidget(knobBox_);
+  measureButton_ = new QPushButton("Measure its knobs (accuracy bench)");
+  connect(measureButton_, &QPushButton::clicked, this, &IlluminationLabPanel::measure);
+  sideLayout->addWidget(measureButton_);
+  table_ = new QTableWidget(0, 7);
+  table_->setHorizontalHeaderLabels({"knob", "value", "frame ms", "build ms", "MB", "RMSE", "PSNR"});
+  table_->verticalHeader()->hide();
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  sideLayout->addWidget(table_, 1);
+  grid->addWidget(side, 0, 2, 2, 1);
+  grid->setColumnStretch(0, 2);
+  grid->setColumnStretch(1, 2);
+  grid->setColumnStretch(2, 1);
+
+  connect(&rendering_, &QFutureWatcher<std::shared_ptr<Frames>>::finished, this, [this] {
+    if (auto frames = rendering_.result()) display(*frames);
+    if (pending_) {
+      pending_ = false;
+      schedule(dragging_);
+    } else if (!dragging_ && rendering_.result() && rendering_.result()->images[0].width() < views_[0]->width() / 2 + 2) {
+      schedule(false); // the coarse frame of a drag: now the full one
+    }
+  });
+  connect(&loading_, &QFutureWatcher<QString>::finished, this, [this] {
+    const QString error = loading_.result();
+    if (!error.isEmpty()) {
+      emit failed(error);
+      return;
+    }
+    if (token_) token_->requestCancel();
+    rendering_.waitForFinished();
+    lab_.load(std::move(*loaded_));
+    loaded_.reset();
+    rebuildKnobs();
+    schedule();
+    emit studyOpened(loadingFolder_);
+  });
+  connect(&measuring_, &QFutureWatcher<QString>::finished, this, [this] {
+    measureButton_->setEnabled(true);
+    if (!measuring_.result().isEmpty()) {
+      emit failed(measuring_.result());
+      return;
+    }
+    table_->setRowCount(int(measured_.size()));
+    for (int row = 0; row < int(measured_.size()); ++row) {
+      const bench::AccuracyRow& r = measured_[std::size_t(row)];
+      const QStringList cells = {QString::fromStdString(r.knob), QString::number(r.value), QString::number(r.timeMs, 'f', 1),
+                                 QString::number(r.buildMs, 'f', 0), QString::number(r.memoryMb, 'f', 1), QString::number(r.rmse, 'e', 2),
+                                 QString::number(r.psnr, 'f', 1)};
+      for (int c = 0; c < cells.size(); ++c) table_->setItem(row, c, new QTableWidgetItem(cells[c]));
+    }
+    emit progress(1.0, "measured");
+  });
+  rebuildKnobs();
+}
+
+IlluminationLabPanel::~IlluminationLabPanel() {
+  if (token_) token_->requestCancel();
+  rendering_.waitForFinished();
+  loading_.waitForFinished();
+  measuring_.waitForFinished();
+}
+
+void IlluminationLabPanel::openStudy(const QString& folder, const QString&) {
+  if (loading_.isRunning()) return;
+  loadingFolder_ = folder;
+  const std::string path = folder.toStdString();
+  loading_.setFuture(QtConcurrent::run([this, path]() -> QString {
+    try {
+      loaded_ = std::make_unique<ImageF>(IlluminationLab::readVolume(path));
+      return {};
+    } catch (const std::exception& e) {
+      return QString::fromStdString(e.what());
+    }
+  }));
+}
+
+void IlluminationLabPanel::cancel() {
+  if (token_) token_->requestCancel();
+}
+
+std::function<IlluminationLabPanel::Frames(ProgressReporter&)> IlluminationLabPanel::job(int width, int height) {
+  std::array<RenderRequest, kSlots> requests;
+  std::array<EffectGraph*, kSlots> graphs{};
+  for (int s = 0; s < kSlots; ++s) {
+    requests[std::size_t(s)] = lab_.request(models_[std::size_t(s)], width, height);
+    graphs[std::size_t(s)] = &lab_.graph(models_[std::size_t(s)]);
+  }
+  return [requests, graphs](ProgressReporter& progress) { return renderFrames(requests, graphs, progress); };
+}
+
+IlluminationLabPanel::Frames IlluminationLabPanel::renderFrames(const std::array<RenderRequest, kSlots>& requests,
+                                                                 const std::array<EffectGraph*, kSlots>& graphs,
+                                                                 ProgressReporter& progress) {
+  Frames f;
+  for (int s = 0; s < kSlots; ++s) {
+    const RenderResult r = renderVolume(requests[std::size_t(s)], *graphs[std::size_t(s)], progress);
+    f.images[std::size_t(s)] = toQImage(r);
+    f.ms[std::size_t(s)] = r.passMs.count("raycast") ? r.passMs.at("raycast") : r.passMs.count("slicing") ? r.passMs.at("slicing") : 0;
+    f.built[std::size_t(s)] = r.built.empty() ? QString() : QString(" +build %1 ms").arg(r.passMs.at("auxiliary"), 0, 'f', 0);
+  }
+  return f;
+}
+
+void IlluminationLabPanel::schedule(bool coarse) {
+  if (!lab_.loaded()) return;
+  if (rendering_.isRunning()) {
+    pending_ = true;
+    return;
+  }
+  // Settings are copied for the worker; the lab's graphs are used by one render at a time.
+  const int size = std::max(64, std::min(views_[0]->width(), views_[0]->height()));
+  const int w = coarse ? size / 4 : size;
+  token_ = std::make_unique<Token>();
+  ProgressReporter* token = token_.get();
+  auto work = job(w, w);
+  rendering_.setFuture(QtConcurrent::run([work, token]() -> std::shared_ptr<Frames> {
+    try {
+      return std::make_shared<Frames>(work(*token));
+    } catch (const Cancelled&) {
+      return nullptr;
+    } catch (const std::exception&) {
+      return nullptr;
+    }
+  }));
+}
+
+void IlluminationLabPanel::display(const Frames& f) {
+  for (int s = 0; s < kSlots; ++s) {
+    QLabel* view = views_[std::size_t(s)];
+    view->setPixmap(QPixmap::fromImage(f.images[std::size_t(s)]).scaled(view->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation));
+    frameMs_[std::size_t(s)] = f.ms[std::size_t(s)];
+    captions_[std::size_t(s)]->setText(QString("%1%2: frame %3 ms%4")
+                                           .arg(s == active_ ? "▶ " : "")
+                                           .arg(modelInfo(models_[std::size_t(s)]).name)
+                                           .arg(f.ms[std::size_t(s)], 0, 'f', 0)
+                                           .arg(f.built[std::size_t(s)]));
+  }
+}
+
+void IlluminationLabPanel::renderNow() {
+  if (!lab_.loaded()) return;
+  rendering_.waitForFinished();
+  Token token;
+  const int size = std::max(64, std::min(views_[0]->width(), views_[0]->height()));
+  display(job(size, size)(token));
+}
+
+void IlluminationLabPanel::finishRendering() {
+  loading_.waitForFinished();
+  QCoreApplication::processEvents();
+  renderNow();
+}
+
+QString IlluminationLabPanel::status() const {
+  QStringList parts;
+  for (int s = 0; s < kSlots; ++s) parts << QString("%1 %2 ms").arg(modelInfo(models_[std::size_t(s)]).name).arg(frameMs_[std::size_t(s)], 0, 'f', 0);
+  return parts.join(" | ");
+}
+
+void IlluminationLabPanel::setSlotModel(int slot, IlluminationModel model) {
+  models_[std::size_t(slot)] = model;
+  if (slot == active_) rebuildKnobs();
+  schedule();
+}
+
+void IlluminationLabPanel::setActiveSlot(int slot) {
+  active_ = slot;
+  rebuildKnobs();
+  table_->setRowCount(0);
+}
+
+void IlluminationLabPanel::rebuildKnobs() {
+  while (knobs_->rowCount() > 0) knobs_->removeRow(0);
+  const IlluminationModel model = models_[std::size_t(active_)];
+  RenderRequest& settings = lab_.settings(model);
+  for (const ModelKnob* k : knobsOf(model)) {
+    auto* spin = new QDoubleSpinBox;
+    spin->setRange(k->lo, k->hi);
+    spin->setDecimals(k->integral ? 0 : 3);
+    spin->setSingleStep(k->integral ? 1.0 : 0.05);
+    spin->setValue(k->get(settings));
+    spin->setToolTip(k->meaning);
+    connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, k, model](double v) {
+      k->set(lab_.settings(model), v);
+      schedule();
+    });
+    knobs_->addRow(k->name, spin);
+  }
+}
+
+void IlluminationLabPanel::measure() {
+  if (!lab_.loaded() || measuring_.isRunning()) return;
+  measureButton_->setEnabled(false);
+  emit progress(0.0, QString("measuring %1 (accuracy bench)").arg(modelInfo(models_[std::size_t(active_)]).name));
+  const IlluminationModel model = models_[std::size_t(active_)];
+  measuring_.setFuture(QtConcurrent::run([this, model]() -> QString {
+    try {
+      measured_ = lab_.measure(model);
+      return {};
+    } catch (const std::exception& e) {
+      return QString::fromStdString(e.what());
+    }
+  }));
+}
+
+bool IlluminationLabPanel::eventFilter(QObject* watched, QEvent* event) {
+  for (int s = 0; s < kSlots; ++s) {
+    if (watched != views_[std::size_t(s)]) continue;
+    auto* mouse = dynamic_cast<QMouseEvent*>(event);
+    if (!mouse) return false;
+    if (event->type() == QEvent::MouseButtonPress) {
+      setActiveSlot(s);
+      pressed_ = mouse->pos();
+      pressAzimuth_ = lab_.azimuthDeg;
+      pressElevation_ = lab_.elevationDeg;
+      dragging_ = true;
+    } else if (event->type() == QEvent::MouseMove && dragging_) {
+      lab_.azimuthDeg = pressAzimuth_ - 0.5 * (mouse->x() - pressed_.x());
+      lab_.elevationDeg = std::clamp(pressElevation_ + 0.5 * (mouse->y() - pressed_.y()), -89.0, 89.0);
+      schedule(true);
+    } else if (event->type() == QEvent::MouseButtonRelease) {
+      dragging_ = false;
+      schedule(false);
+    }
+    return false;
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
+} // namespace tv
