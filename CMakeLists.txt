@@ -37,7 +37,8 @@ find_package(DCMTK REQUIRED CONFIG)
 # later, tv_widgets. One find_package for all: Debian's VTK config resolves its X11 and
 # GLEW dependencies only for the components of the first call.
 find_package(VTK 9.1 REQUIRED COMPONENTS IOImage ImagingCore CommonDataModel CommonCore
-  RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2 RenderingCore)
+  RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2 RenderingCore FiltersSources FiltersGeneral
+  CommonTransforms)
 find_package(glm REQUIRED CONFIG)
 find_package(TBB REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)

@@ -3,6 +3,7 @@
 #include "Core/Error.h"
 #include "IO/StudyManifest.h"
 #include "IO/VolumeSource.h"
+#include "Tumor/Components.h"
 #include "Tumor/StudyTumorIndex.h"
 
 #include <algorithm>
@@ -33,6 +34,7 @@ void TumorComparison::load(ImageF context, ImageU8 index) {
   index_ = std::make_unique<ImageU8>(std::move(index));
   statistics_ = computeOverlapStatistics(*index_);
   for (int tp = 0; tp < 2; ++tp) boxes_[std::size_t(tp)] = boundingBoxOf(*index_, std::uint8_t(7 << (3 * tp)));
+  ellipsoids_ = {};
   graph_ = EffectGraph();
   const ValueRange range = valueRange(*context_);
   // Window and TF from the data's range: the T1 presets are for 0..255 data, so scale them.
@@ -78,6 +80,26 @@ glm::dvec3 TumorComparison::unionCentre() const {
         }
   const glm::dvec3 centre = count > 0 ? sum / count : glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5;
   return g.indexToWorld(centre);
+}
+
+std::vector<TumorComparison::ComponentEllipsoid> TumorComparison::activeEllipsoids() {
+  auto& cached = ellipsoids_[std::size_t(state_.timePoint)];
+  if (!cached) {
+    cached.emplace();
+    for (int m = 0; m < 3; ++m) {
+      ImageU8 mask(index_->geometry, 0);
+      const int bit = 1 << (m + 3 * state_.timePoint);
+      for (std::size_t n = 0; n < mask.voxels.size(); ++n) mask.voxels[n] = (index_->voxels[n] & bit) ? 1 : 0;
+      for (const Component& c : connectedComponents(mask)) cached->push_back({componentEllipsoid(c.voxels, index_->geometry), 1 << m});
+    }
+  }
+  std::vector<ComponentEllipsoid> active;
+  for (const ComponentEllipsoid& e : *cached) {
+    bool selected = false;
+    for (int code = 1; code < 8; ++code) selected |= (code & e.mask) && state_.selected[std::size_t(code)];
+    if (selected) active.push_back(e);
+  }
+  return active;
 }
 
 std::array<bool, 8> TumorComparison::regionsInLens() const {

@@ -9,7 +9,11 @@
 #include "Core/Image.h"
 #include "Core/Progress.h"
 #include "Rendering/EffectGraph.h"
+#include "Tumor/MinimumVolumeEllipsoid.h"
 #include "Tumor/OverlapStatistics.h"
+
+#include <optional>
+#include <vector>
 
 #include <memory>
 #include <string>
@@ -46,6 +50,14 @@ public:
   void setLens(const glm::dvec3& centre, double radiusMm);
   /// Which overlap regions (by code) have voxels inside the lens, for the shown time point.
   std::array<bool, 8> regionsInLens() const;
+  struct ComponentEllipsoid {
+    Ellipsoid ellipsoid;
+    int mask = 1; ///< 1 T1, 2 T2, 4 PET
+  };
+  /// Minimum-volume ellipsoids of the 26-connected components of each mask of the shown
+  /// time point whose regions are (partly) selected: the ellipsoid diagram's content.
+  /// Computed once per time point.
+  std::vector<ComponentEllipsoid> activeEllipsoids();
   /// Centre of mass of the union of the shown time point's masks (the initial lens centre).
   glm::dvec3 unionCentre() const;
 
@@ -71,7 +83,8 @@ private:
   std::unique_ptr<ImageF> context_;
   std::unique_ptr<ImageU8> index_;
   OverlapStatistics statistics_;
-  std::array<IndexBox, 2> boxes_; ///< around the union of each time point's masks
+  std::array<IndexBox, 2> boxes_;
+  std::array<std::optional<std::vector<ComponentEllipsoid>>, 2> ellipsoids_; ///< around the union of each time point's masks
   ComparisonState state_ = ComparisonState::allSelected();
   EffectGraph graph_;
   TransferFunction contextTf_;

@@ -4,6 +4,7 @@
 
 #include <QCheckBox>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QMetaObject>
 #include <QSplitter>
@@ -48,6 +49,7 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
   tic_ = new RenderView(model_, RenderView::Kind::Closeup);
   ring_ = new RingDiagramWidget(model_);
   for (int a = 0; a < 3; ++a) slices_[std::size_t(a)] = new SliceView(model_, SliceAxis(a));
+  ellipsoids_ = new EllipsoidDiagramView(model_);
   auto* overlap = new QCheckBox("overlap regions");
   overlap->setChecked(true);
   connect(overlap, &QCheckBox::toggled, &model_, &ComparisonStateModel::setOverlapMode);
@@ -56,9 +58,14 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
   grid->setContentsMargins(4, 4, 4, 4);
   grid->addWidget(titled("Tumor context view", tcv_), 0, 0, 1, 3);
   grid->addWidget(titled("Tumor intersection closeup", tic_), 0, 3, 1, 3);
-  grid->addWidget(titled("Axial", slices_[2]), 1, 0, 1, 2);
-  grid->addWidget(titled("Coronal", slices_[1]), 1, 2, 1, 2);
-  grid->addWidget(titled("Sagittal", slices_[0]), 1, 4, 1, 2);
+  auto* bottom = new QWidget;
+  auto* row = new QHBoxLayout(bottom);
+  row->setContentsMargins(0, 0, 0, 0);
+  row->addWidget(titled("Axial", slices_[2]), 1);
+  row->addWidget(titled("Coronal", slices_[1]), 1);
+  row->addWidget(titled("Sagittal", slices_[0]), 1);
+  row->addWidget(titled("Ellipsoids", ellipsoids_), 1);
+  grid->addWidget(bottom, 1, 0, 1, 6);
   auto* side = new QWidget;
   auto* sideLayout = new QVBoxLayout(side);
   sideLayout->addWidget(new QLabel("Overlap ring"));
@@ -128,6 +135,7 @@ void TumorComparisonPanel::finishRendering() {
   QCoreApplication::processEvents(); // deliver the loaded study
   tcv_->renderNow();
   tic_->renderNow();
+  ellipsoids_->renderNow();
 }
 
 QString TumorComparisonPanel::status() const {

@@ -1,10 +1,12 @@
 #pragma once
 /// The TumorComparison panel (thesis figure 7.1): TCV and TIC side by side, the axial,
-/// coronal and sagittal slices beneath, the ring diagram at the side. Glue only: the views
+/// coronal and sagittal slices and the ellipsoid diagram beneath, the ring diagram at the
+/// side. Glue only: the views
 /// are Widgets, the behaviour is Logic's TumorComparison.
 #include "ModuleInterface.h"
 
 #include "ComparisonStateModel.h"
+#include "EllipsoidDiagramView.h"
 #include "RenderView.h"
 #include "RingDiagramWidget.h"
 #include "SliceView.h"
@@ -32,6 +34,7 @@ public:
   RenderView& closeupView() { return *tic_; }
   RingDiagramWidget& ring() { return *ring_; }
   SliceView& slice(SliceAxis axis) { return *slices_[std::size_t(int(axis))]; }
+  EllipsoidDiagramView& ellipsoids() { return *ellipsoids_; }
 
 private:
   TumorComparison module_;
@@ -40,6 +43,7 @@ private:
   RenderView* tic_;
   RingDiagramWidget* ring_;
   std::array<SliceView*, 3> slices_{};
+  EllipsoidDiagramView* ellipsoids_;
   struct Loaded;
   QFutureWatcher<std::shared_ptr<Loaded>> loading_;
   std::unique_ptr<ProgressReporter> loadProgress_;

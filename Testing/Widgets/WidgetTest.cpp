@@ -153,7 +153,8 @@ TEST(Workstation, Main_window_screenshot_matches_its_baseline) {
   const std::string study = folder / "sample-study";
   sample::generateSampleStudy(study, {TUMORVIS_CH2_PATH});
   const std::string shot = folder / "workstation.png";
-  const auto run = test::runCommand(std::string("QT_QPA_PLATFORM=offscreen XDG_CONFIG_HOME=") + (folder / "config") + " " +
+  // No display: the ellipsoid diagram (OpenGL) shows its notice, the rest is all CPU.
+  const auto run = test::runCommand(std::string("env -u DISPLAY QT_QPA_PLATFORM=offscreen XDG_CONFIG_HOME=") + (folder / "config") + " " +
                                     TUMORVIS_WORKSTATION + " --study " + study + " --transforms " + study + "/truth --screenshot " + shot);
   ASSERT_EQ(run.status, 0) << run.err;
   const RgbImage actual = readPng(shot);
