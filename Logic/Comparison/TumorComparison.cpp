@@ -157,6 +157,7 @@ CloseupRequest TumorComparison::closeupRequest(int width, int height, double ste
   r.selected = state_.selected;
   r.lensCentre = state_.lensCentre;
   r.lensRadiusMm = state_.lensRadiusMm;
+  r.box = boxes_[std::size_t(state_.timePoint)];
   r.camera = closeupCamera();
   r.width = width;
   r.height = height;

@@ -105,6 +105,7 @@ RenderResult renderContextView(const ContextViewRequest& r, EffectGraph& graph, 
   RenderResult result;
   const TransferFunctionTable& table = graph.table(context, result.built);
   const GradientVolume* gradients = graph.useCachedGradients(context) ? &graph.gradients(context, result.built) : nullptr;
+  const BrickLookup bricks(&graph.bricks(context, result.built), &graph.brickClasses(context, result.built));
   result.allocate(r.width, r.height);
   const IndexSpace space = IndexSpace::of(r.context->geometry);
   const VolumeSampler<float> sampler(*r.context);
@@ -141,6 +142,7 @@ RenderResult renderContextView(const ContextViewRequest& r, EffectGraph& graph, 
     for (double t = contextFrom; t < volume.exit; t += step) {
       const double length = std::min(step, volume.exit - t);
       const glm::vec3 q(qo + qd * (t + 0.5 * length));
+      if (bricks.empty(q)) continue; // air: no sample needed
       const glm::vec4 classified = table.lookup(sampler.trilinear(q));
       const float alpha = correctedOpacity(classified.a, float(length));
       if (!(alpha > 0.f)) continue;
@@ -168,11 +170,22 @@ CloseupResult renderCloseup(const CloseupRequest& r, ProgressReporter& progress)
   const CodeSampler codes{*r.index, 3 * r.timePoint};
   const float outside = correctedOpacity(float(r.outsideOpacityPerMm), float(r.stepMm));
   const double radius2 = r.lensRadiusMm * r.lensRadiusMm;
+  const glm::dvec3 boxLo = glm::dvec3(r.box.lo[0], r.box.lo[1], r.box.lo[2]) - 1.0,
+                   boxHi = glm::dvec3(r.box.hi[0], r.box.hi[1], r.box.hi[2]) + 1.0;
   forEachPixelRay(r.camera, r.width, r.height, space, progress, [&](const PixelRay& p) {
     const Ray& ray = p.ray;
     const glm::dvec3 &qo = p.qo, &qd = p.qd;
-    const RaySpan& volume = p.volume;
     const std::size_t n = p.n;
+    // Nothing but tumor is drawn: march only through the box around it. Samples stay on the
+    // grid of steps from the volume's entry, so the box changes no sample.
+    RaySpan volume = p.volume;
+    if (!r.box.empty()) {
+      const RaySpan box = intersectBox(qo, qd, boxLo, boxHi);
+      if (box.empty()) return;
+      const double skipped = std::floor(std::max(0.0, box.enter - volume.enter) / r.stepMm);
+      volume.enter += skipped * r.stepMm;
+      volume.exit = std::min(volume.exit, box.exit);
+    }
     const glm::vec3 toEye(-ray.direction);
     glm::vec4 outer(0.f); // what the ray gathers from transparent tumor
     for (double t = volume.enter + 0.5 * r.stepMm; t < volume.exit && outer.a < 0.99f; t += r.stepMm) {

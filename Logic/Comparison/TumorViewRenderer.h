@@ -47,6 +47,7 @@ struct CloseupRequest {
   glm::dvec3 lensCentre{0.0};
   double lensRadiusMm = 20;
   double outsideOpacityPerMm = 0.03; ///< tumor outside the lens (and unselected inside)
+  IndexBox box;                      ///< around all tumor of the time point (empty: no limit)
   Camera camera;
   int width = 256, height = 256;
   double stepMm = 0.5;

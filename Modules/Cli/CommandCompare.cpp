@@ -9,18 +9,27 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <vector>
 #include <iostream>
 
 namespace tv::cli {
 
 int runCompare(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {"--study", "--transforms", "--size", "--timepoint", "--lens", "-o"}, {"--json"});
+  Arguments args(argc, argv, 2, {"--study", "--transforms", "--size", "--timepoint", "--lens", "--repeat", "-o"}, {"--json"});
   const auto study = args.value("--study");
   const auto prefix = args.value("-o");
   if (!study || !prefix) throw UsageError{"compare needs --study DIR and -o PREFIX"};
-  const int size = args.value("--size") ? int(parseNumber(*args.value("--size"), "--size")) : 384;
-  if (size < 16 || size > 4096) throw UsageError{"--size takes 16..4096"};
+  int width = 384, height = 384;
+  if (auto size = args.value("--size")) {
+    const std::size_t x = size->find('x');
+    width = int(parseNumber(size->substr(0, x), "--size"));
+    height = x == std::string::npos ? width : int(parseNumber(size->substr(x + 1), "--size"));
+  }
+  if (width < 16 || height < 16 || width > 4096 || height > 4096) throw UsageError{"--size takes N or WxH within 16..4096"};
+  const int repeat = args.value("--repeat") ? int(parseNumber(*args.value("--repeat"), "--repeat")) : 1;
+  if (repeat < 1 || repeat > 100) throw UsageError{"--repeat takes 1..100"};
   TerminalProgress progress;
   TumorComparison module;
   module.loadStudy(*study, args.value("--transforms").value_or(""), progress);
@@ -35,13 +44,26 @@ int runCompare(int argc, char** argv) {
     module.setLens(glm::dvec3(v[0], v[1], v[2]), v[3]);
   }
   nlohmann::json report;
-  auto timed = [&](const char* name, auto&& render) {
-    const auto start = std::chrono::steady_clock::now();
-    render();
-    report["frame_ms"][name] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  // Median of `repeat` frames, idle (full) and as while dragging (2 mm steps, half size,
+  // what the workstation's views render during a drag).
+  auto median = [&](auto&& render) {
+    std::vector<double> ms;
+    for (int i = 0; i < repeat; ++i) {
+      const auto start = std::chrono::steady_clock::now();
+      render();
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    std::sort(ms.begin(), ms.end());
+    return ms[ms.size() / 2];
   };
-  timed("tcv", [&] { writePng({size, size, toSrgb8(module.renderContextView(size, size, 0, progress))}, *prefix + "tcv.png"); });
-  timed("tic", [&] { writePng({size, size, toSrgb8(module.renderCloseup(size, size, 0, progress).image)}, *prefix + "tic.png"); });
+  RenderResult tcv;
+  CloseupResult tic;
+  report["frame_ms"]["tcv"]["idle"] = median([&] { tcv = module.renderContextView(width, height, 0, progress); });
+  report["frame_ms"]["tcv"]["dragging"] = median([&] { module.renderContextView(width / 2, height / 2, 2.0, progress); });
+  report["frame_ms"]["tic"]["idle"] = median([&] { tic = module.renderCloseup(width, height, 0, progress); });
+  report["frame_ms"]["tic"]["dragging"] = median([&] { module.renderCloseup(width / 2, height / 2, 2.0, progress); });
+  writePng({width, height, toSrgb8(tcv)}, *prefix + "tcv.png");
+  writePng({width, height, toSrgb8(tic.image)}, *prefix + "tic.png");
   const char* names[3] = {"sagittal", "coronal", "axial"};
   for (int a = 0; a < 3; ++a) writePng(module.renderSlice(SliceAxis(a)), *prefix + names[a] + ".png");
   const TimePointOverlap& s = module.statistics().timePoints[std::size_t(module.state().timePoint)];
@@ -51,8 +73,10 @@ int runCompare(int argc, char** argv) {
   report["lens"] = {{"centre", {c.x, c.y, c.z}}, {"radius_mm", module.state().lensRadiusMm}};
   if (args.flag("--json")) std::cout << report.dump(2) << std::endl;
   else
-    std::cout << "compare: " << *prefix << "{tcv,tic,axial,coronal,sagittal}.png; TCV " << report["frame_ms"]["tcv"].get<double>()
-              << " ms, TIC " << report["frame_ms"]["tic"].get<double>() << " ms\n";
+    std::cout << "compare: " << *prefix << "{tcv,tic,axial,coronal,sagittal}.png; TCV " << report["frame_ms"]["tcv"]["idle"].get<double>()
+              << " ms (dragging " << report["frame_ms"]["tcv"]["dragging"].get<double>() << " ms), TIC "
+              << report["frame_ms"]["tic"]["idle"].get<double>() << " ms (dragging " << report["frame_ms"]["tic"]["dragging"].get<double>()
+              << " ms)\n";
   return 0;
 }
 
