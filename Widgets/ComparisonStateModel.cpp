@@ -31,6 +31,11 @@ void ComparisonStateModel::setOverlapMode(bool overlaps) {
   emit modeChanged();
 }
 
+void ComparisonStateModel::setShowAxialPlane(bool show) {
+  module_.state().showAxialPlane = show;
+  emit planeChanged();
+}
+
 void ComparisonStateModel::setTimePoint(int timePoint) {
   module_.state().timePoint = std::clamp(timePoint, 0, 1);
   emit studyChanged();

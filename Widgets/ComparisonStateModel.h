@@ -21,6 +21,7 @@ public:
   void setOrbit(double azimuthDeg, double elevationDeg);
   void setOverlapMode(bool overlaps);
   void setTimePoint(int timePoint);
+  void setShowAxialPlane(bool show);
   /// After TumorComparison::load / loadStudy.
   void studyLoaded() { emit studyChanged(); }
 
@@ -31,6 +32,7 @@ signals:
   void cursorChanged();
   void cameraChanged();
   void modeChanged();
+  void planeChanged();
 
 private:
   TumorComparison& module_;

@@ -28,7 +28,14 @@ RenderView::RenderView(ComparisonStateModel& model, Kind kind, QWidget* parent) 
   connect(&model_, &ComparisonStateModel::studyChanged, this, full);
   connect(&model_, &ComparisonStateModel::lensChanged, this, full);
   connect(&model_, &ComparisonStateModel::cameraChanged, this, full);
-  if (kind_ == Kind::Closeup) connect(&model_, &ComparisonStateModel::selectionChanged, this, full);
+  if (kind_ == Kind::Closeup) {
+    connect(&model_, &ComparisonStateModel::selectionChanged, this, full);
+    connect(&model_, &ComparisonStateModel::planeChanged, this, full);
+    // The axial plane follows the cursor: only then does the cursor change the closeup.
+    connect(&model_, &ComparisonStateModel::cursorChanged, this, [this] {
+      if (model_.state().showAxialPlane) schedule(true);
+    });
+  }
 }
 
 RenderView::~RenderView() {

@@ -158,6 +158,12 @@ CloseupRequest TumorComparison::closeupRequest(int width, int height, double ste
   r.lensCentre = state_.lensCentre;
   r.lensRadiusMm = state_.lensRadiusMm;
   r.box = boxes_[std::size_t(state_.timePoint)];
+  if (state_.showAxialPlane) {
+    r.axialPlane = slices().z;
+    r.context = context_.get();
+    r.windowLo = windowLo_;
+    r.windowHi = windowHi_;
+  }
   r.camera = closeupCamera();
   r.width = width;
   r.height = height;

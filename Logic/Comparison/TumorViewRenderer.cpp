@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace tv {
 
@@ -172,6 +173,9 @@ CloseupResult renderCloseup(const CloseupRequest& r, ProgressReporter& progress)
   const double radius2 = r.lensRadiusMm * r.lensRadiusMm;
   const glm::dvec3 boxLo = glm::dvec3(r.box.lo[0], r.box.lo[1], r.box.lo[2]) - 1.0,
                    boxHi = glm::dvec3(r.box.hi[0], r.box.hi[1], r.box.hi[2]) + 1.0;
+  std::optional<VolumeSampler<float>> plane;
+  if (r.axialPlane >= 0 && r.context && r.context->geometry.size == r.index->geometry.size) plane.emplace(*r.context);
+  const double window = std::max(1e-12, r.windowHi - r.windowLo);
   forEachPixelRay(r.camera, r.width, r.height, space, progress, [&](const PixelRay& p) {
     const Ray& ray = p.ray;
     const glm::dvec3 &qo = p.qo, &qd = p.qd;
@@ -181,7 +185,7 @@ CloseupResult renderCloseup(const CloseupRequest& r, ProgressReporter& progress)
     RaySpan volume = p.volume;
     if (!r.box.empty()) {
       const RaySpan box = intersectBox(qo, qd, boxLo, boxHi);
-      if (box.empty()) return;
+      if (box.empty() && !plane) return;
       const double skipped = std::floor(std::max(0.0, box.enter - volume.enter) / r.stepMm);
       volume.enter += skipped * r.stepMm;
       volume.exit = std::min(volume.exit, box.exit);
@@ -203,6 +207,17 @@ CloseupResult renderCloseup(const CloseupRequest& r, ProgressReporter& progress)
       }
       if (!std::isfinite(out.outerDepth[n])) out.outerDepth[n] = float(t);
       compositeFrontToBack(outer, overlapColour(code), outside);
+    }
+    if (plane && qd.z != 0.0) {
+      // The axial plane, inside the lens, in front of whatever the ray ended on.
+      const double t = (double(r.axialPlane) - qo.z) / qd.z;
+      const glm::dvec3 world = ray.origin + ray.direction * t;
+      const bool inFront = !std::isfinite(result.depth[n]) || t < double(result.depth[n]);
+      if (t > p.volume.enter && t < p.volume.exit && inFront && glm::dot(world - r.lensCentre, world - r.lensCentre) <= radius2) {
+        const float grey = float(std::clamp((double(plane->trilinear(glm::vec3(qo + qd * t))) - r.windowLo) / window, 0.0, 1.0));
+        const float a = float(r.planeOpacity);
+        outer = glm::vec4(glm::vec3(grey * a) + (1.f - a) * glm::vec3(outer), a + (1.f - a) * outer.a);
+      }
     }
     result.color[n] = outer;
   });

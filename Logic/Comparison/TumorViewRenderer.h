@@ -48,6 +48,11 @@ struct CloseupRequest {
   double lensRadiusMm = 20;
   double outsideOpacityPerMm = 0.03; ///< tumor outside the lens (and unselected inside)
   IndexBox box;                      ///< around all tumor of the time point (empty: no limit)
+  /// The current axial slice as a semi-transparent plane within the lens (thesis 7.3):
+  /// its voxel index k, or -1 for none; grey values of `context` windowed to [lo, hi].
+  int axialPlane = -1;
+  const ImageF* context = nullptr;
+  double windowLo = 0, windowHi = 1, planeOpacity = 0.45;
   Camera camera;
   int width = 256, height = 256;
   double stepMm = 0.5;

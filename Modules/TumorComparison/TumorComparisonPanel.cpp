@@ -53,6 +53,8 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
   auto* overlap = new QCheckBox("overlap regions");
   overlap->setChecked(true);
   connect(overlap, &QCheckBox::toggled, &model_, &ComparisonStateModel::setOverlapMode);
+  auto* plane = new QCheckBox("axial slice in the closeup");
+  connect(plane, &QCheckBox::toggled, &model_, &ComparisonStateModel::setShowAxialPlane);
 
   auto* grid = new QGridLayout(this);
   grid->setContentsMargins(4, 4, 4, 4);
@@ -71,6 +73,7 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
   sideLayout->addWidget(new QLabel("Overlap ring"));
   sideLayout->addWidget(ring_, 1);
   sideLayout->addWidget(overlap);
+  sideLayout->addWidget(plane);
   grid->addWidget(side, 0, 6, 2, 1);
   grid->setRowStretch(0, 3);
   grid->setRowStretch(1, 2);

@@ -153,6 +153,20 @@ TEST(TumorIntersectionCloseup, Selected_regions_in_the_lens_are_opaque_and_disca
   CloseupResult none = renderCloseup(r);
   EXPECT_LT(none.image.color[0].a, 0.5f);
   EXPECT_FALSE(std::isfinite(none.image.depth[0]));
+  // The axial plane (k = 22, inside the lens) seen from above: with every region deselected
+  // it is the nearest thing the ray meets, and lays the context's grey over the faint tumor.
+  r.axialPlane = 22;
+  r.context = &scene.context;
+  r.windowLo = 0;
+  r.windowHi = 20; // the faint context (10) is mid-grey
+  r.camera.eye = glm::dvec3(20, 20, 200);
+  r.camera.target = glm::dvec3(20, 20, 0);
+  r.camera.up = glm::dvec3(0, 1, 0);
+  const CloseupResult withPlane = renderCloseup(r);
+  r.axialPlane = -1;
+  const CloseupResult without = renderCloseup(r);
+  EXPECT_GT(withPlane.image.color[0].g, without.image.color[0].g + 0.1f); // grey over red adds green
+  EXPECT_NEAR(withPlane.image.color[0].g, 0.45f * 0.5f, 0.05f);
   // Outside the lens the same region is not opaque even when selected.
   r.selected[1] = true;
   r.lensCentre = glm::dvec3(20, 20, 40);
