@@ -16,3 +16,4 @@ add_executable(tumorvis
 )
 target_link_libraries(tumorvis PRIVATE tv_logic tv_sampledata)
 target_compile_definitions(tumorvis PRIVATE TUMORVIS_VERSION="${PROJECT_VERSION}")
+install(TARGETS tumorvis RUNTIME DESTINATION bin)

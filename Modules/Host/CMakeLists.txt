@@ -15,3 +15,8 @@ target_compile_definitions(tumorvis-workstation PRIVATE TUMORVIS_VERSION="${PROJ
   TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")
 set_target_properties(tumorvis-workstation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
   BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")
+# Installed: bin/tumorvis-workstation, lib/libtv_module_widget.so, lib/tumorvis/plugins/*.so
+# (the host looks in <exe>/../lib/tumorvis/plugins).
+set_target_properties(tumorvis-workstation PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
+install(TARGETS tumorvis-workstation RUNTIME DESTINATION bin)
+install(TARGETS tv_module_widget LIBRARY DESTINATION lib)

@@ -9,3 +9,5 @@ target_link_libraries(IlluminationLab PRIVATE tv_illumination_lab_panel)
 set_target_properties(IlluminationLab PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins PREFIX ""
   BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")
 add_dependencies(tumorvis-workstation IlluminationLab)
+set_target_properties(IlluminationLab PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
+install(TARGETS IlluminationLab LIBRARY DESTINATION lib/tumorvis/plugins)

@@ -10,3 +10,5 @@ target_link_libraries(TumorComparison PRIVATE tv_tumor_comparison_panel)
 set_target_properties(TumorComparison PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins PREFIX ""
   BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")
 add_dependencies(tumorvis-workstation TumorComparison)
+set_target_properties(TumorComparison PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
+install(TARGETS TumorComparison LIBRARY DESTINATION lib/tumorvis/plugins)
