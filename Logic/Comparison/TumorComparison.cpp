@@ -12,11 +12,14 @@
 namespace tv {
 
 TumorComparison::StudyData TumorComparison::readStudy(const std::string& folder, const std::string& transformsFolder,
-                                                      ProgressReporter& progress) {
+                                                      ProgressReporter& progress, const std::string& cacheFolder) {
   const StudyManifest study = readStudyManifest(folder);
   StudyTumorIndexOptions options;
   options.transformsFolder = transformsFolder;
+  const bool cached = transformsFolder.empty() && hasStudyTransforms(study, cacheFolder);
+  if (cached) options.transformsFolder = cacheFolder;
   StudyTumorIndex built = buildStudyTumorIndex(study, options, progress);
+  if (transformsFolder.empty() && !cached && !cacheFolder.empty()) writeStudyTransforms(study, built, cacheFolder);
   const StudySeriesEntry& t1 = study.timePoints[0].series[SeriesT1];
   ImageF context = loadVolume(describeVolumes(t1.folder, progress), t1.uid, progress);
   return {std::move(context), std::move(built.index)};

@@ -28,8 +28,10 @@ public:
   };
   /// The reference T1 and the tumor index of a study folder (study.json); see loadStudy.
   /// Touches no module: a worker thread may read while the views keep showing the old one.
+  /// `cacheFolder`: where registered transforms are kept; when it already holds a complete
+  /// set (and no `transformsFolder` is given) they are used instead of registering again.
   static StudyData readStudy(const std::string& folder, const std::string& transformsFolder = "",
-                             ProgressReporter& progress = silentProgress());
+                             ProgressReporter& progress = silentProgress(), const std::string& cacheFolder = "");
   /// Builds the tumor index of a study folder (study.json) and loads its reference T1.
   /// `transformsFolder`: reference-to-series transforms (e.g. from `tumorvis index
   /// --transforms-out`, or the sample study's truth/); empty: register every series.

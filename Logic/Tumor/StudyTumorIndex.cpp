@@ -48,4 +48,26 @@ StudyTumorIndex buildStudyTumorIndex(const StudyManifest& study, const StudyTumo
   return out;
 }
 
+namespace {
+std::string transformFile(const StudyManifest& study, int tp, int kind, const std::string& folder) {
+  return (std::filesystem::path(folder) / (study.timePoints[std::size_t(tp)].name + "_" + seriesKindName(kind) + "_from_reference.tfm"))
+      .string();
+}
+} // namespace
+
+void writeStudyTransforms(const StudyManifest& study, const StudyTumorIndex& index, const std::string& folder) {
+  std::filesystem::create_directories(folder);
+  for (int tp = 0; tp < 2; ++tp)
+    for (int kind = 0; kind < 3; ++kind)
+      writeItkTransform(index.referenceToSeries[std::size_t(tumorIndexBit(kind, tp))], transformFile(study, tp, kind, folder));
+}
+
+bool hasStudyTransforms(const StudyManifest& study, const std::string& folder) {
+  if (folder.empty()) return false;
+  for (int tp = 0; tp < 2; ++tp)
+    for (int kind = 0; kind < 3; ++kind)
+      if (!std::filesystem::exists(transformFile(study, tp, kind, folder))) return false;
+  return true;
+}
+
 } // namespace tv

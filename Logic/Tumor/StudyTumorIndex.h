@@ -30,6 +30,12 @@ struct StudyTumorIndex {
   std::array<RigidRegistrationResult, kTumorIndexBits> registrations; ///< empty for given or identity transforms
 };
 
+/// Writes the reference-to-series transforms as "<tp>_<series>_from_reference.tfm" (what
+/// StudyTumorIndexOptions::transformsFolder reads back); creates the folder.
+void writeStudyTransforms(const StudyManifest& study, const StudyTumorIndex& index, const std::string& folder);
+/// Whether a folder holds every transform a study needs.
+bool hasStudyTransforms(const StudyManifest& study, const std::string& folder);
+
 StudyTumorIndex buildStudyTumorIndex(const StudyManifest& study, const StudyTumorIndexOptions& options = {},
                                      ProgressReporter& progress = silentProgress());
 

@@ -40,15 +40,7 @@ int runIndex(int argc, char** argv) {
     options.transformsFolder = args.value("--transforms").value_or("");
     const StudyManifest manifest = readStudyManifest(*study);
     const StudyTumorIndex result = buildStudyTumorIndex(manifest, options, progress);
-    if (auto out = args.value("--transforms-out")) {
-      fs::create_directories(*out);
-      for (int tp = 0; tp < 2; ++tp)
-        for (int kind = 0; kind < 3; ++kind)
-          writeItkTransform(result.referenceToSeries[std::size_t(tumorIndexBit(kind, tp))],
-                            (fs::path(*out) / (manifest.timePoints[std::size_t(tp)].name + "_" + seriesKindName(kind) +
-                                               "_from_reference.tfm"))
-                                .string());
-    }
+    if (auto out = args.value("--transforms-out")) writeStudyTransforms(manifest, result, *out);
     for (int bit = 1; bit < kTumorIndexBits; ++bit)
       if (!result.registrations[std::size_t(bit)].log.empty())
         std::fprintf(stderr, "registered %s: metric %.4f, %u iterations, %.1f s\n", kMaskOptions[bit] + 2,

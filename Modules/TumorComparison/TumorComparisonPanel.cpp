@@ -3,6 +3,10 @@
 #include "Core/Error.h"
 
 #include <QCheckBox>
+#include <QComboBox>
+#include <QDateTime>
+#include <QFileInfo>
+#include <QStandardPaths>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -53,6 +57,9 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
   auto* overlap = new QCheckBox("overlap regions");
   overlap->setChecked(true);
   connect(overlap, &QCheckBox::toggled, &model_, &ComparisonStateModel::setOverlapMode);
+  auto* timePoint = new QComboBox;
+  timePoint->addItems({"time point 1", "time point 2"});
+  connect(timePoint, qOverload<int>(&QComboBox::currentIndexChanged), &model_, &ComparisonStateModel::setTimePoint);
   auto* plane = new QCheckBox("axial slice in the closeup");
   connect(plane, &QCheckBox::toggled, &model_, &ComparisonStateModel::setShowAxialPlane);
 
@@ -70,6 +77,7 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
   grid->addWidget(bottom, 1, 0, 1, 6);
   auto* side = new QWidget;
   auto* sideLayout = new QVBoxLayout(side);
+  sideLayout->addWidget(timePoint);
   sideLayout->addWidget(new QLabel("Overlap ring"));
   sideLayout->addWidget(ring_, 1);
   sideLayout->addWidget(overlap);
@@ -116,10 +124,15 @@ void TumorComparisonPanel::openStudy(const QString& folder, const QString& trans
   loadProgress_ = std::make_unique<PanelProgress>(this);
   ProgressReporter* progress = loadProgress_.get();
   const std::string f = folder.toStdString(), t = transforms.toStdString();
-  loading_.setFuture(QtConcurrent::run([f, t, progress] {
+  // Registered transforms are kept per study (path and study.json time), so a study opens
+  // without registering the second time.
+  const QFileInfo manifest(folder + "/study.json");
+  const QString key = QString::number(qHash(manifest.absoluteFilePath() + manifest.lastModified().toString(Qt::ISODate)), 16);
+  const std::string cache = (QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/transforms/" + key).toStdString();
+  loading_.setFuture(QtConcurrent::run([f, t, cache, progress] {
     auto result = std::make_shared<Loaded>();
     try {
-      result->data = TumorComparison::readStudy(f, t, *progress);
+      result->data = TumorComparison::readStudy(f, t, *progress, cache);
     } catch (const Cancelled&) {
       result->cancelled = true;
     } catch (const std::exception& e) {
