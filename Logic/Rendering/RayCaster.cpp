@@ -88,14 +88,16 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   }
   // Sample k covers [enter + k step, ...): positions come from k, so skipping bricks leaves
   // the remaining samples exactly where they would be without skipping.
+  // Full-step sample positions as start + k * stride in float (one multiply-add per axis,
+  // no accumulated error); only the shortened last segment is placed in double.
+  const glm::vec3 firstSample(qOrigin + qDirection * (span.enter + 0.5 * step)), stride(qDirection * step);
   for (std::int64_t k = 0;; ) {
     const double t = span.enter + double(k) * step;
     if (!(t < span.exit)) break;
     // Each sample stands for the segment [t, t + length] and is taken at its middle; the
     // last segment is shortened to the exit so slabs integrate exactly for any step.
     const double length = std::min(step, span.exit - t);
-    const glm::dvec3 qd = qOrigin + qDirection * (t + 0.5 * length);
-    const glm::vec3 q(qd);
+    const glm::vec3 q = length == step ? firstSample + stride * float(k) : glm::vec3(qOrigin + qDirection * (t + 0.5 * length));
     if (bricks.classes) {
       const glm::ivec3 b = bricks.brickOf(q);
       if (bricks.emptyBrick(b)) {
