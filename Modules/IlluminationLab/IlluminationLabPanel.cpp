@@ -86,6 +86,7 @@ IlluminationLabPanel::IlluminationLabPanel(QWidget* parent) : ModuleWidget(paren
     }
     if (token_) token_->requestCancel();
     rendering_.waitForFinished();
+    measuring_.waitForFinished(); // a measurement reads the volume being replaced
     lab_.load(std::move(*loaded_));
     loaded_.reset();
     rebuildKnobs();
