@@ -36,8 +36,9 @@ target_compile_definitions(tv_widget_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAK
   TUMORVIS_WORKSTATION="$<TARGET_FILE:tumorvis-workstation>")
 add_dependencies(tv_widget_tests tumorvis-workstation TumorComparison IlluminationLab)
 # OpenGL (VTK) under Xvfb + Mesa: one CTest entry that starts its own X server.
-add_executable(tv_gl_tests Widgets/EllipsoidGlTest.cpp)
-target_link_libraries(tv_gl_tests PRIVATE tv_test_fixtures tv_widgets)
+add_executable(tv_gl_tests Widgets/EllipsoidGlTest.cpp Widgets/WaitForDisplay.cpp)
+find_package(X11 REQUIRED)
+target_link_libraries(tv_gl_tests PRIVATE tv_test_fixtures tv_widgets X11::X11)
 target_compile_options(tv_gl_tests PRIVATE -UNDEBUG)
 add_test(NAME EllipsoidDiagram_under_Xvfb COMMAND xvfb-run -a -s "-screen 0 1024x768x24" $<TARGET_FILE:tv_gl_tests>)
 set_tests_properties(EllipsoidDiagram_under_Xvfb PROPERTIES TIMEOUT 300)

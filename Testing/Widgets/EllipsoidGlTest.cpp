@@ -10,6 +10,8 @@
 
 using namespace tv;
 
+bool waitForXDisplay(double seconds); // WaitForDisplay.cpp (Xlib's macros stay out of here)
+
 namespace {
 
 TumorComparison::ComponentEllipsoid ellipsoidAt(const glm::dvec3& centre, const glm::dvec3& radii, int mask) {
@@ -67,6 +69,9 @@ TEST(EllipsoidDiagram, A_far_ellipsoid_shows_through_a_transparent_near_one) {
 }
 
 int main(int argc, char** argv) {
+  // Under load the X server xvfb-run starts may not accept connections yet (seen once in
+  // CI: "bad X server connection"); wait up to 20 s for it before VTK opens its window.
+  waitForXDisplay(20.0);
   qputenv("QT_QPA_PLATFORM", "offscreen");
   QApplication app(argc, argv);
   ::testing::InitGoogleTest(&argc, argv);
