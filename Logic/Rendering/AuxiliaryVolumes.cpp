@@ -30,15 +30,7 @@ GradientVolume GradientVolume::build(const Image<T>& volume, const TransferFunct
 }
 
 glm::vec3 GradientVolume::trilinear(const glm::vec3& p) const {
-  const int nx = int(size[0]), ny = int(size[1]), nz = int(size[2]);
-  const float x = std::clamp(p.x, 0.f, float(nx - 1)), y = std::clamp(p.y, 0.f, float(ny - 1)), z = std::clamp(p.z, 0.f, float(nz - 1));
-  const int i = std::min(int(x), std::max(nx - 2, 0)), j = std::min(int(y), std::max(ny - 2, 0)), k = std::min(int(z), std::max(nz - 2, 0));
-  const int i1 = std::min(i + 1, nx - 1), j1 = std::min(j + 1, ny - 1), k1 = std::min(k + 1, nz - 1);
-  const float fx = x - float(i), fy = y - float(j), fz = z - float(k);
-  auto at = [&](int a, int b, int c) { return gradients[std::size_t(a) + std::size_t(nx) * (std::size_t(b) + std::size_t(ny) * std::size_t(c))]; };
-  const glm::vec3 c00 = glm::mix(at(i, j, k), at(i1, j, k), fx), c10 = glm::mix(at(i, j1, k), at(i1, j1, k), fx);
-  const glm::vec3 c01 = glm::mix(at(i, j, k1), at(i1, j, k1), fx), c11 = glm::mix(at(i, j1, k1), at(i1, j1, k1), fx);
-  return glm::mix(glm::mix(c00, c10, fy), glm::mix(c01, c11, fy), fz);
+  return trilinearAt(gridCell(p, int(size[0]), int(size[1]), int(size[2])));
 }
 
 template <typename T>
@@ -85,16 +77,39 @@ TV_INSTANTIATE(std::int16_t)
 std::vector<std::uint8_t> classifyBricks(const BrickMinMax& bricks, const TransferFunctionTable& table) {
   // Per table cell the largest alpha of the cell and its neighbour, so that the check
   // matches the table's own linear lookup exactly.
-  std::vector<std::uint8_t> visible(bricks.minimum.size());
+  constexpr int kFar = 255;
+  std::vector<std::uint8_t> distance(bricks.minimum.size());
   const int last = int(table.entries.size()) - 1;
-  for (std::size_t n = 0; n < visible.size(); ++n) {
+  for (std::size_t n = 0; n < distance.size(); ++n) {
     const int a = std::clamp(int(std::floor((bricks.minimum[n] - table.lo) * table.scale)), 0, last);
     const int b = std::clamp(int(std::ceil((bricks.maximum[n] - table.lo) * table.scale)), 0, last);
     float best = 0.f;
     for (int i = a; i <= b; ++i) best = std::max(best, table.entries[std::size_t(i)].a);
-    visible[n] = best > 0.f;
+    distance[n] = best > 0.f ? 0 : kFar;
   }
-  return visible;
+  // Chessboard distance to the nearest visible brick: a forward and a backward raster pass,
+  // each over the 13 already visited of the 26 neighbours (exact for this metric). Written
+  // here because ITK's distance maps are Euclidean, and the brick grid has only thousands of cells.
+  const int nx = bricks.bricks[0], ny = bricks.bricks[1], nz = bricks.bricks[2];
+  auto pass = [&](int sign) {
+    for (int c = 0; c < nx * ny * nz; ++c) {
+      const int n = sign > 0 ? c : nx * ny * nz - 1 - c;
+      const int i = n % nx, j = (n / nx) % ny, k = n / (nx * ny);
+      int best = distance[std::size_t(n)];
+      for (int dk = -1; dk <= 0; ++dk)
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di) {
+            if (dk == 0 && (dj > 0 || (dj == 0 && di >= 0))) continue; // not visited yet in this pass
+            const int ii = i + sign * di, jj = j + sign * dj, kk = k + sign * dk;
+            if (ii < 0 || jj < 0 || kk < 0 || ii >= nx || jj >= ny || kk >= nz) continue;
+            best = std::min(best, distance[bricks.index(ii, jj, kk)] + 1);
+          }
+      distance[std::size_t(n)] = std::uint8_t(std::min(best, kFar));
+    }
+  };
+  pass(+1);
+  pass(-1);
+  return distance;
 }
 
 } // namespace tv

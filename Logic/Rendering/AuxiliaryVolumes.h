@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace tv {
@@ -18,6 +19,8 @@ struct GradientVolume {
   template <typename T>
   static GradientVolume build(const Image<T>& volume, const TransferFunctionTable& table);
   glm::vec3 trilinear(const glm::vec3& p) const;
+  /// At a cell of the scalar volume's sampler (same grid).
+  glm::vec3 trilinearAt(const GridCell& c) const { return interpolateCell(gradients.data(), c); }
 };
 
 /// Min and max of the voxels each brick's samples can interpolate from.
@@ -30,7 +33,9 @@ struct BrickMinMax {
   std::size_t index(int bi, int bj, int bk) const { return std::size_t(bi + bricks[0] * (bj + bricks[1] * bk)); }
 };
 
-/// Per brick: can any sample in it have non-zero opacity under the table?
+/// Per brick: 0 when a sample in it can have non-zero opacity under the table; otherwise
+/// the brick is empty and the value is its chessboard distance (in bricks, at most 255) to
+/// the nearest brick that is not, so every brick closer than that is empty too.
 std::vector<std::uint8_t> classifyBricks(const BrickMinMax& bricks, const TransferFunctionTable& table);
 
 /// Which brick a sample falls in and whether that brick can be skipped, for every pass
@@ -49,8 +54,49 @@ struct BrickLookup {
     auto one = [&](float c, int count) { return std::min(shift >= 0 ? int(c) >> shift : int(c) / bricks->brickSize, count - 1); };
     return {one(q.x, bricks->bricks[0]), one(q.y, bricks->bricks[1]), one(q.z, bricks->bricks[2])};
   }
-  bool emptyBrick(const glm::ivec3& b) const { return classes && !(*classes)[bricks->index(b.x, b.y, b.z)]; }
+  /// 0: may be visible; d > 0: empty, and so is every brick within chessboard distance d - 1.
+  int emptyDistance(const glm::ivec3& b) const { return classes ? (*classes)[bricks->index(b.x, b.y, b.z)] : 0; }
+  bool emptyBrick(const glm::ivec3& b) const { return emptyDistance(b) != 0; }
   bool empty(const glm::vec3& q) const { return classes && emptyBrick(brickOf(q)); }
+};
+
+/// Empty-space leaping along one ray q(t) = origin + t direction (index space, t in mm).
+/// For a point of the ray, `region` gives the parameter at which the ray leaves the empty
+/// cube of bricks around the point's brick (the brick and every brick within its empty
+/// distance - 1), or leaves the point's brick when that brick may be visible: one box exit
+/// per region instead of a brick test per sample.
+struct BrickRay {
+  struct Region {
+    bool empty = false;
+    double leave = 0; ///< ray parameter where the region ends
+  };
+  const BrickLookup& lookup;
+  glm::dvec3 origin, inverse;
+  bool moves[3];
+
+  BrickRay(const BrickLookup& l, const glm::dvec3& o, const glm::dvec3& direction) : lookup(l), origin(o) {
+    for (int a = 0; a < 3; ++a) {
+      moves[a] = direction[a] != 0.0;
+      inverse[a] = moves[a] ? 1.0 / direction[a] : 0.0;
+    }
+  }
+  /// q must lie inside the volume's box.
+  Region region(const glm::vec3& q) const {
+    const glm::ivec3 b = lookup.brickOf(q);
+    const int d = lookup.emptyDistance(b);
+    const double size = double(lookup.bricks->brickSize), grow = d > 0 ? double(d - 1) : 0.0;
+    // An empty cube is shrunk by a hundredth of a voxel, so rounding of sample positions can
+    // never carry a leap into a visible brick; a visible brick's end may be off by rounding
+    // (a sample more or less is tested again).
+    const double margin = d > 0 ? 0.01 : 0.0;
+    Region r{d > 0, std::numeric_limits<double>::infinity()};
+    for (int a = 0; a < 3; ++a) {
+      if (!moves[a]) continue;
+      const double face = inverse[a] > 0.0 ? (double(b[a]) + 1.0 + grow) * size - margin : (double(b[a]) - grow) * size + margin;
+      r.leave = std::min(r.leave, (face - origin[a]) * inverse[a]);
+    }
+    return r;
+  }
 };
 
 /// Opacity gradient (index space) at p from six TF-classified samples, when no gradient

@@ -29,6 +29,9 @@ struct FrameSetup {
   std::array<float, sh::kCoefficients> shLight{}; ///< the frame's light in SH (spherical-harmonics model)
   glm::vec3 shLightColor{1.f};
   float gridLookupDistance = 0.f; ///< mm, one spacing of the SH or AO grid
+  bool phong = false;             ///< Blinn-Phong per sample (else unshaded, or SH / AO grids)
+  double step = 0, inverseStep = 0;
+  float surface = 0, termination = 1;
 };
 
 FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table) {
@@ -52,6 +55,12 @@ FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table
   f.gridLookupDistance = float(std::min({g.spacing[0], g.spacing[1], g.spacing[2]}) / std::clamp(gridScale, 0.01, 1.0));
   f.stepTable = std::make_shared<TransferFunctionTable>(table);
   for (glm::vec4& e : f.stepTable->entries) e.a = correctedOpacity(e.a, float(r.rayCast.stepMm));
+  f.phong = modelInfo(r.model).gradients && r.model != IlluminationModel::SphericalHarmonics &&
+            r.model != IlluminationModel::AmbientOcclusion;
+  f.step = r.rayCast.stepMm;
+  f.inverseStep = 1.0 / f.step;
+  f.surface = float(r.rayCast.surfaceOpacity);
+  f.termination = float(r.rayCast.earlyTerminationOpacity);
   return f;
 }
 
@@ -64,93 +73,103 @@ struct PixelOutput {
 
 template <typename T>
 PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const FrameSetup& f, const VolumeSampler<T>& sampler,
-                    const Ray& ray) {
+                    const BrickLookup& bricks, const Ray& ray) {
   PixelOutput out;
   // The ray in continuous index coordinates: q(t) = A (o + t d - origin), t in mm.
   const glm::dvec3 qOrigin = f.space.point(ray.origin);
   const glm::dvec3 qDirection = f.space.vector(ray.direction);
   const RaySpan span = intersectBox(qOrigin, qDirection, glm::dvec3(0.0), f.space.boxHi);
   if (span.empty()) return out;
-  const double step = r.rayCast.stepMm;
-  const float surface = float(r.rayCast.surfaceOpacity);
-  const float termination = float(r.rayCast.earlyTerminationOpacity);
+  const double step = f.step;
   const glm::vec3 toEye = glm::vec3(-ray.direction);
   const TransferFunctionTable& stepTable = *f.stepTable;
-  const bool phong = modelInfo(r.model).gradients && r.model != IlluminationModel::SphericalHarmonics &&
-                     r.model != IlluminationModel::AmbientOcclusion;
-  const int brick = in.bricks ? in.bricks->brickSize : 0;
-  const BrickLookup bricks(in.bricks, in.brickClasses);
-  // For leaving a brick: per axis the parameter at which the ray reaches a plane.
-  glm::dvec3 inverse, ahead;
-  for (int a = 0; a < 3; ++a) {
-    inverse[a] = qDirection[a] != 0.0 ? 1.0 / qDirection[a] : std::numeric_limits<double>::infinity();
-    ahead[a] = qDirection[a] > 0.0 ? double(brick) : 0.0; // the face the ray leaves through
-  }
-  // Sample k covers [enter + k step, ...): positions come from k, so skipping bricks leaves
-  // the remaining samples exactly where they would be without skipping.
-  // Full-step sample positions as start + k * stride in float (one multiply-add per axis,
-  // no accumulated error); only the shortened last segment is placed in double.
+  const bool trilinear = r.rayCast.interpolation == Interpolation::Trilinear;
+  const BrickRay leap(bricks, qOrigin, qDirection);
+
+  // Sample k stands for the segment [enter + k step, + step) and is taken at its middle.
+  // Samples 0 .. whole-1 are whole steps; sample `whole`, when it starts before the exit, is
+  // shortened to the exit so slabs integrate exactly for any step.
+  auto isWhole = [&](std::int64_t k) { return span.exit - (span.enter + double(k) * step) >= step; };
+  std::int64_t whole = std::int64_t((span.exit - span.enter) * f.inverseStep);
+  while (whole > 0 && !isWhole(whole - 1)) --whole;
+  while (isWhole(whole)) ++whole;
+  const bool shortened = span.enter + double(whole) * step < span.exit;
+  // Whole-step positions as start + k * stride in float (one multiply-add per axis, no
+  // accumulated error); positions come from k, so leaping over empty space leaves the
+  // remaining samples exactly where they would be without it.
   const glm::vec3 firstSample(qOrigin + qDirection * (span.enter + 0.5 * step)), stride(qDirection * step);
-  for (std::int64_t k = 0;; ) {
-    const double t = span.enter + double(k) * step;
-    if (!(t < span.exit)) break;
-    // Each sample stands for the segment [t, t + length] and is taken at its middle; the
-    // last segment is shortened to the exit so slabs integrate exactly for any step.
-    const double length = std::min(step, span.exit - t);
-    const glm::vec3 q = length == step ? firstSample + stride * float(k) : glm::vec3(qOrigin + qDirection * (t + 0.5 * length));
-    if (bricks.classes) {
-      const glm::ivec3 b = bricks.brickOf(q);
-      if (bricks.emptyBrick(b)) {
-        // Skip to the brick's exit, in whole steps so the remaining samples fall where
-        // they would without skipping.
-        const glm::dvec3 exitFace = glm::dvec3(b * brick) + ahead;
-        double skipTo = std::numeric_limits<double>::infinity();
-        for (int a = 0; a < 3; ++a)
-          if (qDirection[a] != 0.0) skipTo = std::min(skipTo, (exitFace[a] - qOrigin[a]) * inverse[a]);
-        // Whole steps (truncation is floor here: the difference is positive or we take one).
-        const double steps = (skipTo - t) / step;
-        k += steps >= 1.0 ? std::int64_t(steps) : 1;
-        continue;
-      }
+  // The first sample whose (whole-step) middle lies at or beyond parameter t.
+  auto firstSampleFrom = [&](double t) {
+    const double x = (std::min(t, span.exit + step) - span.enter) * f.inverseStep - 0.5;
+    if (!(x > 0.0)) return std::int64_t(0);
+    const std::int64_t k = std::int64_t(x);
+    return double(k) < x ? k + 1 : k;
+  };
+  std::int64_t testFrom = 0; // samples before this one lie in a brick already found visible
+  // True when sample k lies in empty space; then k is moved to the first sample after it.
+  auto leapOver = [&](std::int64_t& k, const glm::vec3& q) {
+    if (!bricks.classes || k < testFrom) return false;
+    const BrickRay::Region region = leap.region(q);
+    const std::int64_t next = std::max(k + 1, firstSampleFrom(region.leave));
+    if (region.empty) {
+      k = next; // every sample before `next` lies in empty bricks
+      return true;
     }
-    const float value = sampler.sample(q, r.rayCast.interpolation);
+    testFrom = next;
+    return false;
+  };
+  // Classifies, shades and composites one sample; true when the ray is done.
+  auto sampleAt = [&](const glm::vec3& q, double t, double length, bool wholeStep) {
+    const GridCell cell = sampler.cell(q);
+    const float value = trilinear ? sampler.trilinearAt(cell) : sampler.nearest(q);
     ++out.samples;
-    // Full steps read opacity already corrected for the step; only the last, shortened
+    // Whole steps read opacity already corrected for the step; only the last, shortened
     // segment pays for the exact correction.
     glm::vec4 classified;
     float alpha;
-    if (length == step) {
+    if (wholeStep) {
       classified = stepTable.lookup(value);
       alpha = classified.a;
     } else {
       classified = in.table->lookup(value);
       alpha = correctedOpacity(classified.a, float(length));
     }
-    if (alpha > 0.f) {
-      glm::vec3 rgb(classified);
-      if (phong) {
-        const glm::vec3 g = in.gradients ? in.gradients->trilinear(q) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
-        const glm::vec3 reaching = in.lightVolume ? in.lightVolume->at(q + f.lightLookupOffset) : glm::vec3(1.f);
-        rgb = shadeBlinnPhong(rgb, f.space.indexGradientToWorld * g, toEye, f.lights, r.phong, reaching);
-      } else if (in.shVolume || in.aoHistograms) {
-        // Read the coarse grid one grid spacing outside the surface: a grid point inside the
-        // material sees no light, and would darken the surface between grid points.
-        const glm::vec3 g = in.gradients ? in.gradients->trilinear(q) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
-        const glm::vec3 world = f.space.indexGradientToWorld * g;
-        const float length = glm::length(world);
-        const glm::vec3 lookup = length > 1e-6f ? q - f.gridLookupDistance * glm::vec3(f.space.vector(glm::dvec3(world / length))) : q;
-        if (in.shVolume) rgb *= f.shLightColor * std::max(0.f, in.shVolume->dot(lookup, f.shLight.data()));
-        else rgb *= in.aoHistograms->visibility(lookup, *in.aoTable);
-      }
-      const float before = out.color.a;
-      compositeFrontToBack(out.color, rgb, alpha);
-      if (before < surface && out.color.a >= surface) {
-        out.depth = float(t + 0.5 * length);
-        out.hit = glm::vec3(ray.origin + ray.direction * (t + 0.5 * length));
-      }
-      if (out.color.a >= termination) break;
+    if (!(alpha > 0.f)) return false;
+    glm::vec3 rgb(classified);
+    if (f.phong) {
+      const glm::vec3 g = in.gradients ? in.gradients->trilinearAt(cell) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
+      const glm::vec3 reaching = in.lightVolume ? in.lightVolume->at(q + f.lightLookupOffset) : glm::vec3(1.f);
+      rgb = blinnPhong(rgb, f.space.indexGradientToWorld * g, toEye, f.lights.data(), f.lights.size(), r.phong, reaching);
+    } else if (in.shVolume || in.aoHistograms) {
+      // Read the coarse grid one grid spacing outside the surface: a grid point inside the
+      // material sees no light, and would darken the surface between grid points.
+      const glm::vec3 g = in.gradients ? in.gradients->trilinearAt(cell) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
+      const glm::vec3 world = f.space.indexGradientToWorld * g;
+      const float norm = glm::length(world);
+      const glm::vec3 lookup = norm > 1e-6f ? q - f.gridLookupDistance * glm::vec3(f.space.vector(glm::dvec3(world / norm))) : q;
+      if (in.shVolume) rgb *= f.shLightColor * std::max(0.f, in.shVolume->dot(lookup, f.shLight.data()));
+      else rgb *= in.aoHistograms->visibility(lookup, *in.aoTable);
     }
+    const float before = out.color.a;
+    compositeFrontToBack(out.color, rgb, alpha);
+    if (before < f.surface && out.color.a >= f.surface) {
+      out.depth = float(t + 0.5 * length);
+      out.hit = glm::vec3(ray.origin + ray.direction * (t + 0.5 * length));
+    }
+    return out.color.a >= f.termination;
+  };
+
+  std::int64_t k = 0;
+  while (k < whole) {
+    const glm::vec3 q = firstSample + stride * float(k);
+    if (leapOver(k, q)) continue;
+    if (sampleAt(q, span.enter + double(k) * step, step, true)) return out;
     ++k;
+  }
+  if (shortened && k == whole) {
+    const double t = span.enter + double(k) * step, length = span.exit - t;
+    const glm::vec3 q(qOrigin + qDirection * (t + 0.5 * length));
+    if (!leapOver(k, q)) sampleAt(q, t, length, false);
   }
   return out;
 }
@@ -162,6 +181,7 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
   const FrameSetup frame = setupFrame(r, *in.table);
   const Camera::PixelRays rays = r.camera.pixelRays(r.width, r.height);
   const VolumeSampler<T> sampler(volume);
+  const BrickLookup bricks(in.bricks, in.brickClasses);
   const int tilesX = (r.width + kTile - 1) / kTile, tilesY = (r.height + kTile - 1) / kTile;
   std::vector<std::uint64_t> tileSamples(std::size_t(tilesX * tilesY), 0);
   tbb::parallel_for(0, tilesX * tilesY, [&](int tile) {
@@ -170,7 +190,7 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
     std::uint64_t samples = 0;
     for (int y = y0; y < std::min(y0 + kTile, r.height); ++y)
       for (int x = x0; x < std::min(x0 + kTile, r.width); ++x) {
-        const PixelOutput p = castOne(r, in, frame, sampler, rays(x, y));
+        const PixelOutput p = castOne(r, in, frame, sampler, bricks, rays(x, y));
         const std::size_t n = result.index(x, y);
         result.color[n] = p.color;
         result.depth[n] = p.depth;

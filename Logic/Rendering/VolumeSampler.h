@@ -11,6 +11,41 @@ namespace tv {
 
 enum class Interpolation { Nearest, Trilinear };
 
+/// A point's grid cell and its place in it. Computed once per sample, it serves every
+/// per-voxel field on the same grid (the scalars and their cached gradients).
+struct GridCell {
+  std::size_t base = 0;               ///< voxel (i, j, k)
+  std::size_t dx = 0, dy = 0, dz = 0; ///< offsets to the next voxel along each axis (0 on a 1-voxel axis)
+  float fx = 0, fy = 0, fz = 0;
+};
+
+/// The cell of continuous index p on an nx x ny x nz grid (x fastest), p clamped to the grid.
+inline GridCell gridCell(const glm::vec3& p, int nx, int ny, int nz) {
+  const float x = std::clamp(p.x, 0.f, float(nx - 1)), y = std::clamp(p.y, 0.f, float(ny - 1)), z = std::clamp(p.z, 0.f, float(nz - 1));
+  const int i = std::min(int(x), std::max(nx - 2, 0)), j = std::min(int(y), std::max(ny - 2, 0)), k = std::min(int(z), std::max(nz - 2, 0));
+  const std::size_t strideY = std::size_t(nx), strideZ = std::size_t(nx) * std::size_t(ny);
+  GridCell c;
+  c.base = std::size_t(i) + strideY * std::size_t(j) + strideZ * std::size_t(k);
+  c.dx = nx > 1 ? 1 : 0;
+  c.dy = ny > 1 ? strideY : 0;
+  c.dz = nz > 1 ? strideZ : 0;
+  c.fx = x - float(i);
+  c.fy = y - float(j);
+  c.fz = z - float(k);
+  return c;
+}
+
+/// Trilinear interpolation of a per-voxel field (scalars, vectors) at a cell.
+template <typename Field>
+auto interpolateCell(const Field* field, const GridCell& c) {
+  const Field* v = field + c.base;
+  const auto c00 = v[0] * (1 - c.fx) + v[c.dx] * c.fx;
+  const auto c10 = v[c.dy] * (1 - c.fx) + v[c.dy + c.dx] * c.fx;
+  const auto c01 = v[c.dz] * (1 - c.fx) + v[c.dz + c.dx] * c.fx;
+  const auto c11 = v[c.dz + c.dy] * (1 - c.fx) + v[c.dz + c.dy + c.dx] * c.fx;
+  return (c00 * (1 - c.fy) + c10 * c.fy) * (1 - c.fz) + (c01 * (1 - c.fy) + c11 * c.fy) * c.fz;
+}
+
 template <typename T>
 struct VolumeSampler {
   const T* voxels = nullptr;
@@ -30,19 +65,9 @@ struct VolumeSampler {
     return at(i, j, k);
   }
 
-  float trilinear(const glm::vec3& p) const {
-    const float x = std::clamp(p.x, 0.f, float(nx - 1)), y = std::clamp(p.y, 0.f, float(ny - 1)),
-                z = std::clamp(p.z, 0.f, float(nz - 1));
-    const int i = std::min(int(x), std::max(nx - 2, 0)), j = std::min(int(y), std::max(ny - 2, 0)),
-              k = std::min(int(z), std::max(nz - 2, 0));
-    const int i1 = std::min(i + 1, nx - 1), j1 = std::min(j + 1, ny - 1), k1 = std::min(k + 1, nz - 1);
-    const float fx = x - float(i), fy = y - float(j), fz = z - float(k);
-    const float c00 = at(i, j, k) * (1 - fx) + at(i1, j, k) * fx;
-    const float c10 = at(i, j1, k) * (1 - fx) + at(i1, j1, k) * fx;
-    const float c01 = at(i, j, k1) * (1 - fx) + at(i1, j, k1) * fx;
-    const float c11 = at(i, j1, k1) * (1 - fx) + at(i1, j1, k1) * fx;
-    return (c00 * (1 - fy) + c10 * fy) * (1 - fz) + (c01 * (1 - fy) + c11 * fy) * fz;
-  }
+  GridCell cell(const glm::vec3& p) const { return gridCell(p, nx, ny, nz); }
+  float trilinearAt(const GridCell& c) const { return interpolateCell(voxels, c); }
+  float trilinear(const glm::vec3& p) const { return trilinearAt(cell(p)); }
 
   float sample(const glm::vec3& p, Interpolation mode) const {
     return mode == Interpolation::Nearest ? nearest(p) : trilinear(p);

@@ -15,3 +15,7 @@ endif()
 add_executable(tv_change_benchmark ChangeBenchmark.cpp)
 target_link_libraries(tv_change_benchmark PRIVATE tv_logic tv_sampledata benchmark::benchmark)
 target_compile_definitions(tv_change_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")
+
+add_executable(tv_raycast_benchmark RayCastBenchmark.cpp)
+target_link_libraries(tv_raycast_benchmark PRIVATE tv_logic benchmark::benchmark)
+target_compile_definitions(tv_raycast_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")

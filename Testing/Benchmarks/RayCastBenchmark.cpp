@@ -1,0 +1,54 @@
+// The ray-casting pass alone on the sample T1 (Colin27), 512x512, t1-skin, 0.5 mm, the four
+// views of the peer benchmark in turn (one frame per iteration), 2 threads, cached structures
+// warm: frame time unshaded and Blinn-Phong, per brick size (empty-space leaping). Run:
+//   build/Testing/Benchmarks/tv_raycast_benchmark --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include "IO/NiftiIO.h"
+#include "Rendering/VolumeRenderer.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+using namespace tv;
+
+namespace {
+
+const ImageF& colin() {
+  static const ImageF t1 = readNiftiFloat(TUMORVIS_CH2_PATH);
+  return t1;
+}
+
+void frames(benchmark::State& state, IlluminationModel model) {
+  const ImageF& t1 = colin();
+  const Geometry& g = t1.geometry;
+  RenderRequest r;
+  r.volume = &t1;
+  r.transferFunction = TransferFunction::load("t1-skin");
+  r.model = model;
+  r.width = r.height = 512;
+  r.threads = 2;
+  r.rayCast.stepMm = 0.5;
+  r.rayCast.earlyTerminationOpacity = 0.99;
+  r.rayCast.brickSize = int(state.range(0));
+  const glm::dvec3 center = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
+  const double distance = 0.5 * glm::length(g.extent()) / std::sin(glm::radians(15.0));
+  const double views[4][2] = {{0, 0}, {60, 15}, {150, -10}, {240, 30}};
+  EffectGraph graph;
+  renderVolume(r, graph); // builds the cached structures
+  std::uint64_t samples = 0, frame = 0;
+  for (auto _ : state) { // one frame per iteration, the views in turn
+    const auto& v = views[frame++ % 4];
+    r.camera = Camera::orbit(center, distance, v[0], v[1], 30.0);
+    samples += renderVolume(r, graph).samples;
+  }
+  state.counters["samples"] = double(samples) / double(frame);
+}
+
+void Unshaded(benchmark::State& state) { frames(state, IlluminationModel::None); }
+void BlinnPhong(benchmark::State& state) { frames(state, IlluminationModel::Phong); }
+
+} // namespace
+
+BENCHMARK(Unshaded)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BlinnPhong)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_MAIN();
