@@ -20,7 +20,7 @@ struct GradientVolume {
   static GradientVolume build(const Image<T>& volume, const TransferFunctionTable& table);
   glm::vec3 trilinear(const glm::vec3& p) const;
   /// At a cell of the scalar volume's sampler (same grid).
-  glm::vec3 trilinearAt(const GridCell& c) const { return interpolateCell(gradients.data(), c); }
+  TV_INLINE glm::vec3 trilinearAt(const GridCell& c) const { return interpolateCell(gradients.data(), c); }
 };
 
 /// Min and max of the voxels each brick's samples can interpolate from.
@@ -74,11 +74,9 @@ struct BrickRay {
   glm::dvec3 origin, inverse;
   bool moves[3];
 
-  BrickRay(const BrickLookup& l, const glm::dvec3& o, const glm::dvec3& direction) : lookup(l), origin(o) {
-    for (int a = 0; a < 3; ++a) {
-      moves[a] = direction[a] != 0.0;
-      inverse[a] = moves[a] ? 1.0 / direction[a] : 0.0;
-    }
+  /// `inverse`: 1 / direction per axis, 0 where the direction is 0 (RayBox.h's `reciprocal`).
+  BrickRay(const BrickLookup& l, const glm::dvec3& o, const glm::dvec3& inv) : lookup(l), origin(o), inverse(inv) {
+    for (int a = 0; a < 3; ++a) moves[a] = inverse[a] != 0.0;
   }
   /// q must lie inside the volume's box.
   Region region(const glm::vec3& q) const {

@@ -1,5 +1,7 @@
 #pragma once
 /// Opacity correction and front-to-back compositing (thesis eq. 2.7 and 2.9).
+#include "Core/Inline.h"
+
 #include <glm/glm.hpp>
 
 #include <cmath>
@@ -18,7 +20,7 @@ inline float correctedOpacity(float alphaPerMm, float stepMm) {
 
 /// Front-to-back: accumulated (premultiplied rgb, alpha) plus a sample of straight colour
 /// `rgb` and segment opacity `alpha`.
-inline void compositeFrontToBack(glm::vec4& accumulated, const glm::vec3& rgb, float alpha) {
+TV_INLINE void compositeFrontToBack(glm::vec4& accumulated, const glm::vec3& rgb, float alpha) {
   const float weight = (1.f - accumulated.a) * alpha;
   accumulated.r += weight * rgb.r;
   accumulated.g += weight * rgb.g;

@@ -13,7 +13,10 @@ struct RaySpan {
   bool empty() const { return !(exit >= enter); }
 };
 
-inline RaySpan intersectBox(const glm::dvec3& origin, const glm::dvec3& direction, const glm::dvec3& lo, const glm::dvec3& hi) {
+/// `inverse` holds 1 / direction per axis (any value where the direction is 0): ray setups
+/// that need the reciprocals anyway compute them once.
+inline RaySpan intersectBox(const glm::dvec3& origin, const glm::dvec3& direction, const glm::dvec3& inverse, const glm::dvec3& lo,
+                            const glm::dvec3& hi) {
   RaySpan span{0.0, std::numeric_limits<double>::infinity()};
   for (int a = 0; a < 3; ++a) {
     if (direction[a] == 0.0) {
@@ -21,14 +24,25 @@ inline RaySpan intersectBox(const glm::dvec3& origin, const glm::dvec3& directio
       if (origin[a] < lo[a] || origin[a] > hi[a]) return RaySpan{0.0, -1.0};
       continue;
     }
-    const double inv = 1.0 / direction[a];
-    double t0 = (lo[a] - origin[a]) * inv, t1 = (hi[a] - origin[a]) * inv;
+    double t0 = (lo[a] - origin[a]) * inverse[a], t1 = (hi[a] - origin[a]) * inverse[a];
     if (t0 > t1) std::swap(t0, t1);
     span.enter = std::max(span.enter, t0);
     span.exit = std::min(span.exit, t1);
     if (span.exit < span.enter) return RaySpan{0.0, -1.0};
   }
   return span;
+}
+
+/// 1 / direction per axis, 0 where the direction is 0.
+inline glm::dvec3 reciprocal(const glm::dvec3& direction) {
+  glm::dvec3 r(0.0);
+  for (int a = 0; a < 3; ++a)
+    if (direction[a] != 0.0) r[a] = 1.0 / direction[a];
+  return r;
+}
+
+inline RaySpan intersectBox(const glm::dvec3& origin, const glm::dvec3& direction, const glm::dvec3& lo, const glm::dvec3& hi) {
+  return intersectBox(origin, direction, reciprocal(direction), lo, hi);
 }
 
 } // namespace tv

@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <memory>
 #include <cmath>
@@ -71,20 +72,37 @@ struct PixelOutput {
   std::uint64_t samples = 0;
 };
 
+/// A pixel's ray, set up in index space: q(t) = qOrigin + t qDirection, t in mm.
+struct RaySetup {
+  Ray ray;
+  glm::dvec3 qDirection, inverse; ///< inverse: 1 / qDirection per axis (0 where 0)
+  RaySpan span;                   ///< inside the volume's box
+};
+
+/// Set up apart from the march, a tile's rays at a time: their divisions and square roots
+/// then overlap instead of stalling each march.
+RaySetup setupRay(const FrameSetup& f, const Ray& ray, const glm::dvec3& qOrigin) {
+  RaySetup s;
+  s.ray = ray;
+  s.qDirection = f.space.vector(ray.direction);
+  s.inverse = reciprocal(s.qDirection);
+  s.span = intersectBox(qOrigin, s.qDirection, s.inverse, glm::dvec3(0.0), f.space.boxHi);
+  return s;
+}
+
 template <typename T>
 PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const FrameSetup& f, const VolumeSampler<T>& sampler,
-                    const BrickLookup& bricks, const Ray& ray) {
+                    const BrickLookup& bricks, const glm::dvec3& qOrigin, const RaySetup& setup) {
   PixelOutput out;
-  // The ray in continuous index coordinates: q(t) = A (o + t d - origin), t in mm.
-  const glm::dvec3 qOrigin = f.space.point(ray.origin);
-  const glm::dvec3 qDirection = f.space.vector(ray.direction);
-  const RaySpan span = intersectBox(qOrigin, qDirection, glm::dvec3(0.0), f.space.boxHi);
+  const RaySpan& span = setup.span;
   if (span.empty()) return out;
+  const Ray& ray = setup.ray;
+  const glm::dvec3& qDirection = setup.qDirection;
   const double step = f.step;
   const glm::vec3 toEye = glm::vec3(-ray.direction);
   const TransferFunctionTable& stepTable = *f.stepTable;
   const bool trilinear = r.rayCast.interpolation == Interpolation::Trilinear;
-  const BrickRay leap(bricks, qOrigin, qDirection);
+  const BrickRay leap(bricks, qOrigin, setup.inverse);
 
   // Sample k stands for the segment [enter + k step, + step) and is taken at its middle.
   // Samples 0 .. whole-1 are whole steps; sample `whole`, when it starts before the exit, is
@@ -107,7 +125,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   };
   std::int64_t testFrom = 0; // samples before this one lie in a brick already found visible
   // True when sample k lies in empty space; then k is moved to the first sample after it.
-  auto leapOver = [&](std::int64_t& k, const glm::vec3& q) {
+  auto leapOver = [&](std::int64_t& k, const glm::vec3& q) TV_INLINE_LAMBDA {
     if (!bricks.classes || k < testFrom) return false;
     const BrickRay::Region region = leap.region(q);
     const std::int64_t next = std::max(k + 1, firstSampleFrom(region.leave));
@@ -119,7 +137,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
     return false;
   };
   // Classifies, shades and composites one sample; true when the ray is done.
-  auto sampleAt = [&](const glm::vec3& q, double t, double length, bool wholeStep) {
+  auto sampleAt = [&](const glm::vec3& q, double t, double length, bool wholeStep) TV_INLINE_LAMBDA {
     const GridCell cell = sampler.cell(q);
     const float value = trilinear ? sampler.trilinearAt(cell) : sampler.nearest(q);
     ++out.samples;
@@ -182,15 +200,20 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
   const Camera::PixelRays rays = r.camera.pixelRays(r.width, r.height);
   const VolumeSampler<T> sampler(volume);
   const BrickLookup bricks(in.bricks, in.brickClasses);
+  const glm::dvec3 qEye = frame.space.point(rays.eye); // every ray starts at the eye
   const int tilesX = (r.width + kTile - 1) / kTile, tilesY = (r.height + kTile - 1) / kTile;
   std::vector<std::uint64_t> tileSamples(std::size_t(tilesX * tilesY), 0);
   tbb::parallel_for(0, tilesX * tilesY, [&](int tile) {
     if (progress.cancelRequested()) return; // the remaining tiles are skipped
     const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
+    const int x1 = std::min(x0 + kTile, r.width), y1 = std::min(y0 + kTile, r.height);
+    std::array<RaySetup, kTile * kTile> setups;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) setups[std::size_t((y - y0) * kTile + (x - x0))] = setupRay(frame, rays(x, y), qEye);
     std::uint64_t samples = 0;
-    for (int y = y0; y < std::min(y0 + kTile, r.height); ++y)
-      for (int x = x0; x < std::min(x0 + kTile, r.width); ++x) {
-        const PixelOutput p = castOne(r, in, frame, sampler, bricks, rays(x, y));
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) {
+        const PixelOutput p = castOne(r, in, frame, sampler, bricks, qEye, setups[std::size_t((y - y0) * kTile + (x - x0))]);
         const std::size_t n = result.index(x, y);
         result.color[n] = p.color;
         result.depth[n] = p.depth;

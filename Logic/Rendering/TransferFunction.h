@@ -3,6 +3,8 @@
 /// value. Opacity is per 1 mm of ray (VTK's default scalar-opacity unit distance); the ray
 /// caster corrects it for its actual step (Compositing.h).
 /// JSON: {"color": [[x, r, g, b], ...], "opacity": [[x, a], ...]}
+#include "Core/Inline.h"
+
 #include <glm/glm.hpp>
 
 #include <cstdint>
@@ -40,7 +42,7 @@ struct TransferFunctionTable {
   float lo = 0, scale = 1; ///< index = (x - lo) * scale
   std::vector<glm::vec4> entries; ///< rgb, alpha per mm
   static TransferFunctionTable build(const TransferFunction& tf, double lo, double hi, int size = 4096);
-  glm::vec4 lookup(float x) const {
+  TV_INLINE glm::vec4 lookup(float x) const {
     float t = (x - lo) * scale;
     const float last = float(entries.size() - 1);
     t = t < 0.f ? 0.f : (t > last ? last : t);

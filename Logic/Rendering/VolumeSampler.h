@@ -3,6 +3,7 @@
 /// trilinear or nearest, clamped to the grid. Templated on the voxel type so 8/16-bit
 /// integer and float volumes share one kernel.
 #include "Core/Image.h"
+#include "Core/Inline.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +21,7 @@ struct GridCell {
 };
 
 /// The cell of continuous index p on an nx x ny x nz grid (x fastest), p clamped to the grid.
-inline GridCell gridCell(const glm::vec3& p, int nx, int ny, int nz) {
+TV_INLINE GridCell gridCell(const glm::vec3& p, int nx, int ny, int nz) {
   const float x = std::clamp(p.x, 0.f, float(nx - 1)), y = std::clamp(p.y, 0.f, float(ny - 1)), z = std::clamp(p.z, 0.f, float(nz - 1));
   const int i = std::min(int(x), std::max(nx - 2, 0)), j = std::min(int(y), std::max(ny - 2, 0)), k = std::min(int(z), std::max(nz - 2, 0));
   const std::size_t strideY = std::size_t(nx), strideZ = std::size_t(nx) * std::size_t(ny);
@@ -37,7 +38,7 @@ inline GridCell gridCell(const glm::vec3& p, int nx, int ny, int nz) {
 
 /// Trilinear interpolation of a per-voxel field (scalars, vectors) at a cell.
 template <typename Field>
-auto interpolateCell(const Field* field, const GridCell& c) {
+TV_INLINE auto interpolateCell(const Field* field, const GridCell& c) {
   const Field* v = field + c.base;
   const auto c00 = v[0] * (1 - c.fx) + v[c.dx] * c.fx;
   const auto c10 = v[c.dy] * (1 - c.fx) + v[c.dy + c.dx] * c.fx;
@@ -65,8 +66,8 @@ struct VolumeSampler {
     return at(i, j, k);
   }
 
-  GridCell cell(const glm::vec3& p) const { return gridCell(p, nx, ny, nz); }
-  float trilinearAt(const GridCell& c) const { return interpolateCell(voxels, c); }
+  TV_INLINE GridCell cell(const glm::vec3& p) const { return gridCell(p, nx, ny, nz); }
+  TV_INLINE float trilinearAt(const GridCell& c) const { return interpolateCell(voxels, c); }
   float trilinear(const glm::vec3& p) const { return trilinearAt(cell(p)); }
 
   float sample(const glm::vec3& p, Interpolation mode) const {

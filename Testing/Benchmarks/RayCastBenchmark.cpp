@@ -18,12 +18,23 @@ const ImageF& colin() {
   return t1;
 }
 
-void frames(benchmark::State& state, IlluminationModel model) {
-  const ImageF& t1 = colin();
+/// The same voxels as 16-bit integers (Colin27's are whole numbers 0..255): half the bytes.
+const Image<std::uint16_t>& colin16() {
+  static const Image<std::uint16_t> t1 = [] {
+    Image<std::uint16_t> out(colin().geometry, 0);
+    for (std::size_t n = 0; n < out.voxels.size(); ++n) out.voxels[n] = std::uint16_t(std::lround(colin().voxels[n]));
+    return out;
+  }();
+  return t1;
+}
+
+template <typename T>
+void frames(benchmark::State& state, const Image<T>& t1, IlluminationModel model, bool transparent = false) {
   const Geometry& g = t1.geometry;
   RenderRequest r;
   r.volume = &t1;
   r.transferFunction = TransferFunction::load("t1-skin");
+  if (transparent) r.transferFunction.opacity = {{0, 0.0}, {255, 0.0}};
   r.model = model;
   r.width = r.height = 512;
   r.threads = 2;
@@ -44,11 +55,18 @@ void frames(benchmark::State& state, IlluminationModel model) {
   state.counters["samples"] = double(samples) / double(frame);
 }
 
-void Unshaded(benchmark::State& state) { frames(state, IlluminationModel::None); }
-void BlinnPhong(benchmark::State& state) { frames(state, IlluminationModel::Phong); }
+void Unshaded(benchmark::State& state) { frames(state, colin(), IlluminationModel::None); }
+void BlinnPhong(benchmark::State& state) { frames(state, colin(), IlluminationModel::Phong); }
+/// Every brick empty: the per-frame cost without samples (rays, leaving the box, the image).
+void Transparent(benchmark::State& state) { frames(state, colin(), IlluminationModel::None, true); }
+void Unshaded16(benchmark::State& state) { frames(state, colin16(), IlluminationModel::None); }
+void BlinnPhong16(benchmark::State& state) { frames(state, colin16(), IlluminationModel::Phong); }
 
 } // namespace
 
-BENCHMARK(Unshaded)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BlinnPhong)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(Unshaded)->Arg(2)->Arg(3)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BlinnPhong)->Arg(2)->Arg(3)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(Transparent)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(Unshaded16)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BlinnPhong16)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

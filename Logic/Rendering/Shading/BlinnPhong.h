@@ -1,6 +1,7 @@
 #pragma once
 /// Blinn-Phong shading of a volume sample (thesis 3.1). The normal is the negated,
 /// normalised opacity gradient; a zero gradient gives ambient light only (never NaN).
+#include "Core/Inline.h"
 #include "Rendering/RenderRequest.h"
 
 #include <glm/glm.hpp>
@@ -20,7 +21,7 @@ struct ShadingLight {
 std::vector<ShadingLight> worldLights(const std::vector<RenderLight>& lights, const Camera& camera);
 
 /// x^e for e >= 0: by squaring when e is a whole number up to 1024 (the usual case), else std::pow.
-inline float shininessPower(float x, double e) {
+TV_INLINE float shininessPower(float x, double e) {
   const int n = int(e);
   if (double(n) != e || n < 0 || n > 1024) return std::pow(x, float(e));
   float result = 1.f;
@@ -31,7 +32,7 @@ inline float shininessPower(float x, double e) {
 
 /// The shading of one sample, inline for the per-sample loops. `lightReaching` scales the
 /// direct (diffuse and specular) light per channel.
-inline glm::vec3 blinnPhong(const glm::vec3& albedo, const glm::vec3& gradient, const glm::vec3& toEye, const ShadingLight* lights,
+TV_INLINE glm::vec3 blinnPhong(const glm::vec3& albedo, const glm::vec3& gradient, const glm::vec3& toEye, const ShadingLight* lights,
                             std::size_t lightCount, const BlinnPhongSettings& s, const glm::vec3& lightReaching) {
   glm::vec3 result = albedo * float(s.ambient);
   const float length2 = glm::dot(gradient, gradient);
