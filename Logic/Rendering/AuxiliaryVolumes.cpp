@@ -65,7 +65,39 @@ BrickMinMax BrickMinMax::build(const Image<T>& volume, int brickSize) {
   return b;
 }
 
+template <typename T>
+CellOccupancy CellOccupancy::build(const Image<T>& volume, const TransferFunctionTable& table) {
+  // visibleFrom[i]: the first table entry at or after i with non-zero alpha. A cell is
+  // visible when that entry lies within the entries its value range can interpolate
+  // between (the same rule as classifyBricks, in O(1) per cell).
+  const int entries = int(table.entries.size());
+  std::vector<int> visibleFrom(std::size_t(entries) + 1, entries);
+  for (int i = entries - 1; i >= 0; --i) visibleFrom[std::size_t(i)] = table.entries[std::size_t(i)].a > 0.f ? i : visibleFrom[std::size_t(i) + 1];
+  const auto& size = volume.geometry.size;
+  const std::size_t nx = size[0], ny = size[1], nz = size[2], count = nx * ny * nz;
+  CellOccupancy c;
+  c.bits.assign((count + 63) / 64, 0);
+  const T* v = volume.voxels.data();
+  // Words of 64 cells in x order: each task writes whole words, so no two share one.
+  tbb::parallel_for(std::size_t(0), c.bits.size(), [&](std::size_t word) {
+    std::uint64_t bits = 0;
+    for (std::size_t n = word * 64; n < std::min(count, word * 64 + 64); ++n) {
+      const std::size_t i = n % nx, j = (n / nx) % ny, k = n / (nx * ny);
+      const std::size_t dx = i + 1 < nx ? 1 : 0, dy = j + 1 < ny ? nx : 0, dz = k + 1 < nz ? nx * ny : 0;
+      const T* p = v + n;
+      const T corners[8] = {p[0], p[dx], p[dy], p[dy + dx], p[dz], p[dz + dx], p[dz + dy], p[dz + dy + dx]};
+      const T lo = *std::min_element(corners, corners + 8), hi = *std::max_element(corners, corners + 8);
+      const int a = std::clamp(int(std::floor((float(lo) - table.lo) * table.scale)), 0, entries - 1);
+      const int b = std::clamp(int(std::ceil((float(hi) - table.lo) * table.scale)), 0, entries - 1);
+      if (visibleFrom[std::size_t(a)] <= b) bits |= std::uint64_t(1) << (n - word * 64);
+    }
+    c.bits[word] = bits;
+  });
+  return c;
+}
+
 #define TV_INSTANTIATE(T)                                                                      \
+  template CellOccupancy CellOccupancy::build<T>(const Image<T>&, const TransferFunctionTable&); \
   template GradientVolume GradientVolume::build<T>(const Image<T>&, const TransferFunctionTable&); \
   template BrickMinMax BrickMinMax::build<T>(const Image<T>&, int);
 TV_INSTANTIATE(float)

@@ -38,6 +38,17 @@ struct BrickMinMax {
 /// the nearest brick that is not, so every brick closer than that is empty too.
 std::vector<std::uint8_t> classifyBricks(const BrickMinMax& bricks, const TransferFunctionTable& table);
 
+/// Per voxel cell (the 8 voxels a trilinear or nearest sample in it reads, named by its
+/// lowest corner): can a sample there have non-zero opacity under the table? One bit per
+/// voxel, so the test costs a load from a structure 1/32 the size of a float volume: inside
+/// bricks that may be visible, samples in air need neither interpolation nor lookup.
+struct CellOccupancy {
+  std::vector<std::uint64_t> bits;
+  template <typename T>
+  static CellOccupancy build(const Image<T>& volume, const TransferFunctionTable& table);
+  TV_INLINE bool visible(std::size_t cell) const { return (bits[cell >> 6] >> (cell & 63)) & 1u; }
+};
+
 /// Which brick a sample falls in and whether that brick can be skipped, for every pass
 /// that samples the volume (ray casting, slicing, light propagation).
 struct BrickLookup {

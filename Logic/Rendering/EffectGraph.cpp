@@ -76,6 +76,21 @@ const std::vector<std::uint8_t>& EffectGraph::brickClasses(const RenderRequest& 
   return *brickClasses_.value;
 }
 
+const CellOccupancy& EffectGraph::cellOccupancy(const RenderRequest& r, std::vector<std::string>& built) {
+  const VolumeKey key = keyOf(r);
+  const std::uint64_t tf = r.transferFunction.fingerprint();
+  if (!cellOccupancy_.value || !(cellOccupancy_.volume == key) || cellOccupancy_.tf != tf) {
+    const TransferFunctionTable& t = table(r, built);
+    cellOccupancy_.value =
+        std::make_unique<CellOccupancy>(std::visit([&](auto* image) { return CellOccupancy::build(*image, t); }, r.volume));
+    cellOccupancy_.volume = key;
+    cellOccupancy_.tf = tf;
+    ++counters_.cellOccupancyBuilds;
+    built.push_back("cell-occupancy");
+  }
+  return *cellOccupancy_.value;
+}
+
 const LightVolume& EffectGraph::lightVolume(const RenderRequest& r, std::vector<std::string>& built) {
   const VolumeKey key = keyOf(r);
   const std::uint64_t tf = r.transferFunction.fingerprint();
@@ -170,6 +185,7 @@ std::size_t EffectGraph::cachedBytes() const {
   if (gradients_.value) bytes += gradients_.value->gradients.size() * sizeof(glm::vec3);
   if (bricks_.value) bytes += 2 * bricks_.value->minimum.size() * sizeof(float);
   if (brickClasses_.value) bytes += brickClasses_.value->size();
+  if (cellOccupancy_.value) bytes += cellOccupancy_.value->bits.size() * sizeof(std::uint64_t);
   if (lightVolume_.value) bytes += lightVolume_.value->light.size() * sizeof(glm::vec3);
   if (shVolume_.value) bytes += shVolume_.value->bytes();
   if (aoHistograms_.value) bytes += aoHistograms_.value->bytes();

@@ -19,7 +19,7 @@ namespace tv {
 class EffectGraph {
 public:
   struct Counters {
-    int tableBuilds = 0, gradientBuilds = 0, brickBuilds = 0, brickClassBuilds = 0, lightVolumeBuilds = 0, shVolumeBuilds = 0, aoHistogramBuilds = 0,
+    int tableBuilds = 0, gradientBuilds = 0, brickBuilds = 0, brickClassBuilds = 0, cellOccupancyBuilds = 0, lightVolumeBuilds = 0, shVolumeBuilds = 0, aoHistogramBuilds = 0,
         aoTableBuilds = 0;
   };
 
@@ -27,6 +27,8 @@ public:
   const GradientVolume& gradients(const RenderRequest& r, std::vector<std::string>& built);
   const BrickMinMax& bricks(const RenderRequest& r, std::vector<std::string>& built);
   const std::vector<std::uint8_t>& brickClasses(const RenderRequest& r, std::vector<std::string>& built);
+  /// Depends on (volume, TF).
+  const CellOccupancy& cellOccupancy(const RenderRequest& r, std::vector<std::string>& built);
   /// Depends on (volume, TF, the first light's direction in the scene, settings).
   const LightVolume& lightVolume(const RenderRequest& r, std::vector<std::string>& built);
   /// Depends on (volume, TF, bands, samples, scale, ray length); never on the light.
@@ -64,6 +66,7 @@ private:
   Slot<GradientVolume> gradients_;
   Slot<BrickMinMax> bricks_;
   Slot<std::vector<std::uint8_t>> brickClasses_;
+  Slot<CellOccupancy> cellOccupancy_;
   Slot<LightVolume> lightVolume_;
   Slot<ShVolume> shVolume_;
   SphericalHarmonicsSettings shSettings_;

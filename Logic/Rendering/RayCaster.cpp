@@ -139,6 +139,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   // Classifies, shades and composites one sample; true when the ray is done.
   auto sampleAt = [&](const glm::vec3& q, double t, double length, bool wholeStep) TV_INLINE_LAMBDA {
     const GridCell cell = sampler.cell(q);
+    if (in.cells && !in.cells->visible(cell.base)) return false; // air: zero opacity for certain
     const float value = trilinear ? sampler.trilinearAt(cell) : sampler.nearest(q);
     ++out.samples;
     // Whole steps read opacity already corrected for the step; only the last, shortened

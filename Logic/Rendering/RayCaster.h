@@ -21,6 +21,7 @@ struct RayCastInputs {
   const GradientVolume* gradients = nullptr;        ///< null: gradients on the fly
   const BrickMinMax* bricks = nullptr;              ///< null: no empty-space skipping
   const std::vector<std::uint8_t>* brickClasses = nullptr;
+  const CellOccupancy* cells = nullptr;              ///< null: every cell is sampled
   const LightVolume* lightVolume = nullptr;          ///< shadow-volume model only
   const ShVolume* shVolume = nullptr;                ///< spherical-harmonics model only
   const LocalHistograms* aoHistograms = nullptr;     ///< ambient-occlusion model only

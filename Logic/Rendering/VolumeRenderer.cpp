@@ -50,6 +50,7 @@ RenderResult renderResolved(const RenderRequest& r, EffectGraph& graph, Progress
     if (r.rayCast.emptySpaceSkipping) {
       inputs.bricks = &graph.bricks(r, result.built);
       inputs.brickClasses = &graph.brickClasses(r, result.built);
+      if (!info.slicing) inputs.cells = &graph.cellOccupancy(r, result.built);
     }
   }
   if (info.slicing) {
