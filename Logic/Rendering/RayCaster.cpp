@@ -103,6 +103,12 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   const TransferFunctionTable& stepTable = *f.stepTable;
   const bool trilinear = r.rayCast.interpolation == Interpolation::Trilinear;
   const BrickRay leap(bricks, qOrigin, setup.inverse);
+  // Half vectors are constant along the ray (up to kRayLights lights; more are computed per sample).
+  constexpr std::size_t kRayLights = 8;
+  std::array<glm::vec3, kRayLights> halves;
+  const bool rayHalves = f.phong && f.lights.size() <= kRayLights;
+  if (rayHalves)
+    for (std::size_t i = 0; i < f.lights.size(); ++i) halves[i] = glm::normalize(f.lights[i].toLight + toEye);
 
   // Sample k stands for the segment [enter + k step, + step) and is taken at its middle.
   // Samples 0 .. whole-1 are whole steps; sample `whole`, when it starts before the exit, is
@@ -158,7 +164,8 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
     if (f.phong) {
       const glm::vec3 g = in.gradients ? in.gradients->trilinearAt(cell) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
       const glm::vec3 reaching = in.lightVolume ? in.lightVolume->at(q + f.lightLookupOffset) : glm::vec3(1.f);
-      rgb = blinnPhong(rgb, f.space.indexGradientToWorld * g, toEye, f.lights.data(), f.lights.size(), r.phong, reaching);
+      rgb = blinnPhong(rgb, f.space.indexGradientToWorld * g, toEye, f.lights.data(), f.lights.size(), r.phong, reaching,
+                       rayHalves ? halves.data() : nullptr);
     } else if (in.shVolume || in.aoHistograms) {
       // Read the coarse grid one grid spacing outside the surface: a grid point inside the
       // material sees no light, and would darken the surface between grid points.

@@ -100,7 +100,7 @@ struct RayCastSettings {
   double stepMm = 0.5;
   double earlyTerminationOpacity = 0.99; ///< stop a ray once this much is accumulated (1 = never)
   bool emptySpaceSkipping = true;
-  int brickSize = 8;
+  int brickSize = 4; // voxels per brick edge (measured best of 2..16 with leaping: tv_raycast_benchmark)
   Interpolation interpolation = Interpolation::Trilinear;
   /// Accumulated opacity at which a ray records its depth and first-hit position.
   double surfaceOpacity = 0.5;
