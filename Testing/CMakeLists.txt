@@ -23,7 +23,7 @@ tv_add_test(tv_sampledata_tests SOURCES Unit/SampleData/SampleStudyTest.cpp LIBS
 tv_add_test(tv_tumor_tests SOURCES Unit/Tumor/TumorIndexTest.cpp Unit/Tumor/EllipsoidTest.cpp
   Unit/Tumor/SkeletonChangeTest.cpp LIBS tv_sampledata)
 tv_add_test(tv_registration_tests SOURCES Unit/Registration/RigidRegistrationTest.cpp LIBS tv_sampledata)
-tv_add_test(tv_rendering_tests SOURCES Unit/Rendering/RenderingTest.cpp Unit/Rendering/ScreenSpaceTest.cpp
+tv_add_test(tv_rendering_tests SOURCES Unit/Rendering/RenderingTest.cpp Unit/Rendering/EmptySpaceTest.cpp Unit/Rendering/ScreenSpaceTest.cpp
   Unit/Rendering/EffectGraphTest.cpp Unit/Rendering/RegressionTest.cpp Unit/Rendering/SphericalHarmonicsTest.cpp
   Unit/Rendering/IlluminationTest.cpp Unit/Rendering/SlicingTest.cpp
   Unit/Rendering/AmbientOcclusionTest.cpp Unit/Rendering/AutoModelTest.cpp)

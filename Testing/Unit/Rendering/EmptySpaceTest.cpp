@@ -1,0 +1,119 @@
+// Empty-space structures against independent ground truth: brick distances against the
+// chessboard distance computed directly, cell occupancy against sampling every cell, and
+// leaping against marching every sample (bitwise) on rays that run along brick faces, graze
+// edges and start inside the volume.
+#include "Fixtures/TestFixtures.h"
+
+#include "Rendering/AuxiliaryVolumes.h"
+#include "Rendering/VolumeRenderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <random>
+
+using namespace tv;
+
+namespace {
+
+TransferFunctionTable thresholdTable(float from) {
+  TransferFunction tf;
+  tf.color = {{0, glm::dvec3(1.0)}, {100, glm::dvec3(1.0)}};
+  tf.opacity = {{0, 0.0}, {double(from), 0.0}, {100, 0.8}};
+  return TransferFunctionTable::build(tf, 0, 100);
+}
+
+} // namespace
+
+TEST(EmptySpace, Brick_distances_are_the_chessboard_distance_to_the_nearest_visible_brick) {
+  // Bricks of 4 on a 40 x 28 x 20 grid: 10 x 7 x 5 bricks, two of them visible.
+  const Geometry g = test::makeGeometry(40, 28, 20);
+  const ImageF v = test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) {
+    return (i == 5 && j == 5 && k == 5) || (i == 37 && j == 2 && k == 17) ? 100.f : 0.f;
+  });
+  const BrickMinMax bricks = BrickMinMax::build(v, 4);
+  const std::vector<std::uint8_t> d = classifyBricks(bricks, thresholdTable(10));
+  // Voxel (5,5,5) is read by brick (1,1,1) and, through the one-voxel overlap, by (1,1,1)
+  // only (5 is not a brick start); voxel (37,2,17) by brick (9,0,4).
+  const glm::ivec3 visible[2] = {{1, 1, 1}, {9, 0, 4}};
+  for (int bk = 0; bk < bricks.bricks[2]; ++bk)
+    for (int bj = 0; bj < bricks.bricks[1]; ++bj)
+      for (int bi = 0; bi < bricks.bricks[0]; ++bi) {
+        int expected = 255;
+        for (const glm::ivec3& b : visible)
+          expected = std::min(expected, std::max({std::abs(bi - b.x), std::abs(bj - b.y), std::abs(bk - b.z)}));
+        ASSERT_EQ(expected, int(d[bricks.index(bi, bj, bk)])) << bi << "," << bj << "," << bk;
+      }
+}
+
+TEST(EmptySpace, A_volume_with_nothing_visible_is_empty_everywhere) {
+  const ImageF v(test::makeGeometry(9, 9, 9), 0.f);
+  const BrickMinMax bricks = BrickMinMax::build(v, 4);
+  for (std::uint8_t d : classifyBricks(bricks, thresholdTable(10))) EXPECT_EQ(255, int(d));
+}
+
+TEST(EmptySpace, Every_sample_with_opacity_lies_in_a_cell_marked_visible) {
+  // Random values, then random sample points: wherever the table gives alpha > 0 the cell
+  // must be marked (exactness), and a cell whose corners all classify to zero must not.
+  const Geometry g = test::makeGeometry(13, 11, 7);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> value(0.f, 30.f);
+  ImageF v(g, 0.f);
+  for (float& x : v.voxels) x = value(random) < 24.f ? 0.f : value(random);
+  const TransferFunctionTable table = thresholdTable(20);
+  const CellOccupancy cells = CellOccupancy::build(v, table);
+  const VolumeSampler<float> sampler(v);
+  std::uniform_real_distribution<float> x(0.f, 12.f), y(0.f, 10.f), z(0.f, 6.f);
+  int visibleSamples = 0;
+  for (int n = 0; n < 200000; ++n) {
+    const glm::vec3 q(x(random), y(random), z(random));
+    const GridCell c = sampler.cell(q);
+    if (table.lookup(sampler.trilinearAt(c)).a > 0.f || table.lookup(sampler.nearest(q)).a > 0.f) {
+      ++visibleSamples;
+      ASSERT_TRUE(cells.visible(c.base)) << q.x << "," << q.y << "," << q.z;
+    }
+  }
+  EXPECT_GT(visibleSamples, 1000);
+  int marked = 0;
+  for (std::size_t n = 0; n < v.voxels.size(); ++n) marked += cells.visible(n);
+  EXPECT_LT(marked, int(v.voxels.size())); // some cells are air
+}
+
+TEST(EmptySpace, Leaping_is_exact_for_rays_along_brick_faces_grazing_edges_and_from_inside) {
+  // Sparse blobs; views straight along the axes (direction components exactly 0, rays on
+  // brick faces), a diagonal one through brick edges and corners, and a camera inside.
+  const Geometry g = test::makeGeometry(48, 40, 36);
+  const ImageF v = test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) {
+    const bool a = i >= 8 && i <= 12 && j >= 8 && j <= 16 && k >= 4 && k <= 9;
+    const bool b = (i - 30) * (i - 30) + (j - 25) * (j - 25) + (k - 20) * (k - 20) < 40;
+    return a || b ? 100.f : (i + j + k) % 7 == 0 ? 15.f : 0.f;
+  });
+  RenderRequest r;
+  r.volume = &v;
+  r.transferFunction.color = {{0, glm::dvec3(0.9, 0.7, 0.6)}, {100, glm::dvec3(1.0)}};
+  r.transferFunction.opacity = {{0, 0.0}, {20, 0.0}, {100, 0.7}};
+  r.width = r.height = 40;
+  const glm::dvec3 centre(23.5, 19.5, 17.5);
+  const Camera cameras[] = {Camera::orbit(centre, 150, 0, 0, 30), Camera::orbit(centre, 150, 90, 0, 30),
+                            Camera::orbit(centre, 150, 0, 90, 30), Camera::orbit(centre, 150, 45, 35.26, 30),
+                            Camera::orbit(centre, 6, 30, 20, 80)};
+  for (IlluminationModel model : {IlluminationModel::None, IlluminationModel::Phong}) {
+    r.model = model;
+    for (const Camera& c : cameras) {
+      r.camera = c;
+      EffectGraph graph;
+      r.rayCast.emptySpaceSkipping = false;
+      const RenderResult full = renderVolume(r, graph);
+      r.rayCast.emptySpaceSkipping = true;
+      for (int brick : {2, 4, 8}) {
+        r.rayCast.brickSize = brick;
+        const RenderResult leaped = renderVolume(r, graph);
+        EXPECT_LT(leaped.samples, full.samples);
+        for (std::size_t n = 0; n < full.color.size(); ++n) {
+          ASSERT_EQ(full.color[n], leaped.color[n]) << "pixel " << n << " brick " << brick;
+          ASSERT_EQ(full.depth[n], leaped.depth[n]) << "pixel " << n << " brick " << brick;
+        }
+      }
+    }
+  }
+}
