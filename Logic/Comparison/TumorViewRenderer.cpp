@@ -107,6 +107,7 @@ RenderResult renderContextView(const ContextViewRequest& r, EffectGraph& graph, 
   const TransferFunctionTable& table = graph.table(context, result.built);
   const GradientVolume* gradients = graph.useCachedGradients(context) ? &graph.gradients(context, result.built) : nullptr;
   const BrickLookup bricks(&graph.bricks(context, result.built), &graph.brickClasses(context, result.built));
+  const CellOccupancy& cells = graph.cellOccupancy(context, result.built);
   result.allocate(r.width, r.height);
   const IndexSpace space = IndexSpace::of(r.context->geometry);
   const VolumeSampler<float> sampler(*r.context);
@@ -140,14 +141,21 @@ RenderResult renderContextView(const ContextViewRequest& r, EffectGraph& graph, 
       if (hit) return;
       contextFrom = box.exit; // the context in front of the box is skipped
     }
-    for (double t = contextFrom; t < volume.exit; t += step) {
+    // Sample k covers [contextFrom + k step, + step); air is leaped over as in the ray caster.
+    SampleLeaper leap(bricks, qo, reciprocal(qd), contextFrom, volume.exit, step);
+    for (std::int64_t k = 0;;) {
+      const double t = contextFrom + double(k) * step;
+      if (!(t < volume.exit)) break;
       const double length = std::min(step, volume.exit - t);
       const glm::vec3 q(qo + qd * (t + 0.5 * length));
-      if (bricks.empty(q)) continue; // air: no sample needed
-      const glm::vec4 classified = table.lookup(sampler.trilinear(q));
+      if (leap.skip(k, q)) continue; // k now past the air
+      ++k;
+      const GridCell cell = sampler.cell(q);
+      if (!cells.visible(cell.base)) continue; // air inside a visible brick
+      const glm::vec4 classified = table.lookup(sampler.trilinearAt(cell));
       const float alpha = correctedOpacity(classified.a, float(length));
       if (!(alpha > 0.f)) continue;
-      const glm::vec3 g = gradients ? gradients->trilinear(q) : opacityGradient(sampler, table, q, Interpolation::Trilinear);
+      const glm::vec3 g = gradients ? gradients->trilinearAt(cell) : opacityGradient(sampler, table, q, Interpolation::Trilinear);
       const float before = c.a;
       compositeFrontToBack(c, shadeBlinnPhong(glm::vec3(classified), space.indexGradientToWorld * g, toEye, lights, r.phong), alpha);
       if (before < 0.5f && c.a >= 0.5f) {

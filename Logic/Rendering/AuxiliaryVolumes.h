@@ -108,6 +108,37 @@ struct BrickRay {
   }
 };
 
+/// Leaping for a march whose sample k stands for [enter + k step, + step) and is taken at
+/// its middle: `skip` says whether sample k (at q) lies in empty space and then moves k to
+/// the first sample after that space. Samples keep their places, so leaping changes no image.
+struct SampleLeaper {
+  BrickRay ray;
+  double enter, exit, step, inverseStep;
+  std::int64_t testFrom = 0; ///< samples before this one lie in a brick already found visible
+
+  SampleLeaper(const BrickLookup& l, const glm::dvec3& origin, const glm::dvec3& inverse, double enterT, double exitT, double stepMm)
+      : ray(l, origin, inverse), enter(enterT), exit(exitT), step(stepMm), inverseStep(1.0 / stepMm) {}
+
+  /// The first sample whose (whole-step) middle lies at or beyond parameter t.
+  std::int64_t firstSampleFrom(double t) const {
+    const double x = (std::min(t, exit + step) - enter) * inverseStep - 0.5;
+    if (!(x > 0.0)) return 0;
+    const std::int64_t k = std::int64_t(x);
+    return double(k) < x ? k + 1 : k;
+  }
+  TV_INLINE bool skip(std::int64_t& k, const glm::vec3& q) {
+    if (!ray.lookup.classes || k < testFrom) return false;
+    const BrickRay::Region region = ray.region(q);
+    const std::int64_t next = std::max(k + 1, firstSampleFrom(region.leave));
+    if (region.empty) {
+      k = next; // every sample before `next` lies in empty bricks
+      return true;
+    }
+    testFrom = next;
+    return false;
+  }
+};
+
 /// Opacity gradient (index space) at p from six TF-classified samples, when no gradient
 /// volume is cached.
 template <typename T>

@@ -102,7 +102,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   const glm::vec3 toEye = glm::vec3(-ray.direction);
   const TransferFunctionTable& stepTable = *f.stepTable;
   const bool trilinear = r.rayCast.interpolation == Interpolation::Trilinear;
-  const BrickRay leap(bricks, qOrigin, setup.inverse);
+  SampleLeaper leap(bricks, qOrigin, setup.inverse, span.enter, span.exit, step);
   // Half vectors are constant along the ray (up to kRayLights lights; more are computed per sample).
   constexpr std::size_t kRayLights = 8;
   std::array<glm::vec3, kRayLights> halves;
@@ -122,26 +122,6 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   // accumulated error); positions come from k, so leaping over empty space leaves the
   // remaining samples exactly where they would be without it.
   const glm::vec3 firstSample(qOrigin + qDirection * (span.enter + 0.5 * step)), stride(qDirection * step);
-  // The first sample whose (whole-step) middle lies at or beyond parameter t.
-  auto firstSampleFrom = [&](double t) {
-    const double x = (std::min(t, span.exit + step) - span.enter) * f.inverseStep - 0.5;
-    if (!(x > 0.0)) return std::int64_t(0);
-    const std::int64_t k = std::int64_t(x);
-    return double(k) < x ? k + 1 : k;
-  };
-  std::int64_t testFrom = 0; // samples before this one lie in a brick already found visible
-  // True when sample k lies in empty space; then k is moved to the first sample after it.
-  auto leapOver = [&](std::int64_t& k, const glm::vec3& q) TV_INLINE_LAMBDA {
-    if (!bricks.classes || k < testFrom) return false;
-    const BrickRay::Region region = leap.region(q);
-    const std::int64_t next = std::max(k + 1, firstSampleFrom(region.leave));
-    if (region.empty) {
-      k = next; // every sample before `next` lies in empty bricks
-      return true;
-    }
-    testFrom = next;
-    return false;
-  };
   // Classifies, shades and composites one sample; true when the ray is done.
   auto sampleAt = [&](const glm::vec3& q, double t, double length, bool wholeStep) TV_INLINE_LAMBDA {
     const GridCell cell = sampler.cell(q);
@@ -188,14 +168,14 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   std::int64_t k = 0;
   while (k < whole) {
     const glm::vec3 q = firstSample + stride * float(k);
-    if (leapOver(k, q)) continue;
+    if (leap.skip(k, q)) continue;
     if (sampleAt(q, span.enter + double(k) * step, step, true)) return out;
     ++k;
   }
   if (shortened && k == whole) {
     const double t = span.enter + double(k) * step, length = span.exit - t;
     const glm::vec3 q(qOrigin + qDirection * (t + 0.5 * length));
-    if (!leapOver(k, q)) sampleAt(q, t, length, false);
+    if (!leap.skip(k, q)) sampleAt(q, t, length, false);
   }
   return out;
 }
