@@ -9,6 +9,27 @@
 
 namespace tv {
 
+namespace {
+
+/// Can a value in [lo, hi] classify to non-zero opacity under the table? The entries the
+/// table's linear lookup can read for such values run from floor to ceil of the range's
+/// table positions; `next[i]` (the first entry at or after i with alpha > 0) answers in O(1).
+struct VisibleRange {
+  const TransferFunctionTable& table;
+  std::vector<int> next;
+  explicit VisibleRange(const TransferFunctionTable& t) : table(t), next(t.entries.size() + 1, int(t.entries.size())) {
+    for (std::size_t i = t.entries.size(); i-- > 0;) next[i] = t.entries[i].a > 0.f ? int(i) : next[i + 1];
+  }
+  bool operator()(float lo, float hi) const {
+    const int last = int(table.entries.size()) - 1;
+    const int a = std::clamp(int(std::floor((lo - table.lo) * table.scale)), 0, last);
+    const int b = std::clamp(int(std::ceil((hi - table.lo) * table.scale)), 0, last);
+    return next[std::size_t(a)] <= b;
+  }
+};
+
+} // namespace
+
 template <typename T>
 GradientVolume GradientVolume::build(const Image<T>& volume, const TransferFunctionTable& table) {
   GradientVolume g;
@@ -67,12 +88,7 @@ BrickMinMax BrickMinMax::build(const Image<T>& volume, int brickSize) {
 
 template <typename T>
 CellOccupancy CellOccupancy::build(const Image<T>& volume, const TransferFunctionTable& table) {
-  // visibleFrom[i]: the first table entry at or after i with non-zero alpha. A cell is
-  // visible when that entry lies within the entries its value range can interpolate
-  // between (the same rule as classifyBricks, in O(1) per cell).
-  const int entries = int(table.entries.size());
-  std::vector<int> visibleFrom(std::size_t(entries) + 1, entries);
-  for (int i = entries - 1; i >= 0; --i) visibleFrom[std::size_t(i)] = table.entries[std::size_t(i)].a > 0.f ? i : visibleFrom[std::size_t(i) + 1];
+  const VisibleRange visible(table);
   const auto& size = volume.geometry.size;
   const std::size_t nx = size[0], ny = size[1], nz = size[2], count = nx * ny * nz;
   CellOccupancy c;
@@ -87,9 +103,7 @@ CellOccupancy CellOccupancy::build(const Image<T>& volume, const TransferFunctio
       const T* p = v + n;
       const T corners[8] = {p[0], p[dx], p[dy], p[dy + dx], p[dz], p[dz + dx], p[dz + dy], p[dz + dy + dx]};
       const T lo = *std::min_element(corners, corners + 8), hi = *std::max_element(corners, corners + 8);
-      const int a = std::clamp(int(std::floor((float(lo) - table.lo) * table.scale)), 0, entries - 1);
-      const int b = std::clamp(int(std::ceil((float(hi) - table.lo) * table.scale)), 0, entries - 1);
-      if (visibleFrom[std::size_t(a)] <= b) bits |= std::uint64_t(1) << (n - word * 64);
+      if (visible(float(lo), float(hi))) bits |= std::uint64_t(1) << (n - word * 64);
     }
     c.bits[word] = bits;
   });
@@ -107,18 +121,10 @@ TV_INSTANTIATE(std::int16_t)
 #undef TV_INSTANTIATE
 
 std::vector<std::uint8_t> classifyBricks(const BrickMinMax& bricks, const TransferFunctionTable& table) {
-  // Per table cell the largest alpha of the cell and its neighbour, so that the check
-  // matches the table's own linear lookup exactly.
   constexpr int kFar = 255;
   std::vector<std::uint8_t> distance(bricks.minimum.size());
-  const int last = int(table.entries.size()) - 1;
-  for (std::size_t n = 0; n < distance.size(); ++n) {
-    const int a = std::clamp(int(std::floor((bricks.minimum[n] - table.lo) * table.scale)), 0, last);
-    const int b = std::clamp(int(std::ceil((bricks.maximum[n] - table.lo) * table.scale)), 0, last);
-    float best = 0.f;
-    for (int i = a; i <= b; ++i) best = std::max(best, table.entries[std::size_t(i)].a);
-    distance[n] = best > 0.f ? 0 : kFar;
-  }
+  const VisibleRange visible(table);
+  for (std::size_t n = 0; n < distance.size(); ++n) distance[n] = visible(bricks.minimum[n], bricks.maximum[n]) ? 0 : kFar;
   // Chessboard distance to the nearest visible brick: a forward and a backward raster pass,
   // each over the 13 already visited of the 26 neighbours (exact for this metric). Written
   // here because ITK's distance maps are Euclidean, and the brick grid has only thousands of cells.

@@ -1,6 +1,7 @@
 // The ray-casting pass alone on the sample T1 (Colin27), 512x512, t1-skin, 0.5 mm, the four
 // views of the peer benchmark in turn (one frame per iteration), 2 threads, cached structures
-// warm: frame time unshaded and Blinn-Phong, per brick size (empty-space leaping). Run:
+// warm: frame time unshaded and Blinn-Phong, per brick size (empty-space leaping); and what a TF
+// change costs the empty-space structures. Run:
 //   build/Testing/Benchmarks/tv_raycast_benchmark --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "IO/NiftiIO.h"
 #include "Rendering/VolumeRenderer.h"
@@ -62,8 +63,21 @@ void Transparent(benchmark::State& state) { frames(state, colin(), IlluminationM
 void Unshaded16(benchmark::State& state) { frames(state, colin16(), IlluminationModel::None); }
 void BlinnPhong16(benchmark::State& state) { frames(state, colin16(), IlluminationModel::Phong); }
 
+/// What a TF change costs the empty-space structures: brick distances (bricks of 4) and cell bits.
+void BrickClasses(benchmark::State& state) {
+  const TransferFunctionTable table = TransferFunctionTable::build(TransferFunction::load("t1-skin"), 0, 255);
+  const BrickMinMax bricks = BrickMinMax::build(colin(), 4);
+  for (auto _ : state) benchmark::DoNotOptimize(classifyBricks(bricks, table));
+}
+void CellBits(benchmark::State& state) {
+  const TransferFunctionTable table = TransferFunctionTable::build(TransferFunction::load("t1-skin"), 0, 255);
+  for (auto _ : state) benchmark::DoNotOptimize(CellOccupancy::build(colin(), table));
+}
+
 } // namespace
 
+BENCHMARK(BrickClasses)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(CellBits)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Unshaded)->Arg(2)->Arg(3)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BlinnPhong)->Arg(2)->Arg(3)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Transparent)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
