@@ -97,13 +97,21 @@ CellOccupancy CellOccupancy::build(const Image<T>& volume, const TransferFunctio
   // Words of 64 cells in x order: each task writes whole words, so no two share one.
   tbb::parallel_for(std::size_t(0), c.bits.size(), [&](std::size_t word) {
     std::uint64_t bits = 0;
+    // (i, j, k) of the word's first cell, then stepped along with n (no division per cell).
+    std::size_t i = (word * 64) % nx, j = (word * 64 / nx) % ny, k = word * 64 / (nx * ny);
     for (std::size_t n = word * 64; n < std::min(count, word * 64 + 64); ++n) {
-      const std::size_t i = n % nx, j = (n / nx) % ny, k = n / (nx * ny);
       const std::size_t dx = i + 1 < nx ? 1 : 0, dy = j + 1 < ny ? nx : 0, dz = k + 1 < nz ? nx * ny : 0;
       const T* p = v + n;
       const T corners[8] = {p[0], p[dx], p[dy], p[dy + dx], p[dz], p[dz + dx], p[dz + dy], p[dz + dy + dx]};
       const T lo = *std::min_element(corners, corners + 8), hi = *std::max_element(corners, corners + 8);
       if (visible(float(lo), float(hi))) bits |= std::uint64_t(1) << (n - word * 64);
+      if (++i == nx) {
+        i = 0;
+        if (++j == ny) {
+          j = 0;
+          ++k;
+        }
+      }
     }
     c.bits[word] = bits;
   });
