@@ -47,6 +47,7 @@ add_library(tv_logic STATIC
   Rendering/Illumination/Slicing/SliceRenderer.cpp
   Rendering/Illumination/SphericalHarmonicLighting/ShVolume.cpp
   Rendering/Shading/BlinnPhong.cpp
+  Rendering/Shading/NormalShading.cpp
   Rendering/SphericalHarmonics/SphericalHarmonics.cpp
   Rendering/TransferFunction.cpp
   Rendering/VolumeRenderer.cpp

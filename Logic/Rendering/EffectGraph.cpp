@@ -47,6 +47,17 @@ const GradientVolume& EffectGraph::gradients(const RenderRequest& r, std::vector
   return *gradients_.value;
 }
 
+const NormalVolume& EffectGraph::normals(const RenderRequest& r, std::vector<std::string>& built) {
+  const VolumeKey key = keyOf(r);
+  if (!normals_.value || !(normals_.volume == key)) {
+    normals_.value = std::make_unique<NormalVolume>(std::visit([&](auto* image) { return NormalVolume::build(*image); }, r.volume));
+    normals_.volume = key;
+    ++counters_.normalBuilds;
+    built.push_back("normal-volume");
+  }
+  return *normals_.value;
+}
+
 const BrickMinMax& EffectGraph::bricks(const RenderRequest& r, std::vector<std::string>& built) {
   const VolumeKey key = keyOf(r);
   if (!bricks_.value || !(bricks_.volume == key) || bricks_.parameter != r.rayCast.brickSize) {
@@ -183,6 +194,7 @@ std::size_t EffectGraph::cachedBytes() const {
   std::size_t bytes = 0;
   if (table_.value) bytes += table_.value->entries.size() * sizeof(glm::vec4);
   if (gradients_.value) bytes += gradients_.value->gradients.size() * sizeof(glm::vec3);
+  if (normals_.value) bytes += normals_.value->codes.size() * sizeof(std::uint16_t);
   if (bricks_.value) bytes += 2 * bricks_.value->minimum.size() * sizeof(float);
   if (brickClasses_.value) bytes += brickClasses_.value->size();
   if (cellOccupancy_.value) bytes += cellOccupancy_.value->bits.size() * sizeof(std::uint64_t);
@@ -193,11 +205,17 @@ std::size_t EffectGraph::cachedBytes() const {
   return bytes;
 }
 
-bool EffectGraph::useCachedGradients(const RenderRequest& r) const {
-  // 12 bytes per voxel; cache when that is under a quarter of the memory available.
-  const std::size_t bytes = volumeVoxelCount(r.volume) * sizeof(glm::vec3);
+namespace {
+/// Cache a per-voxel structure when it takes under a quarter of the memory available.
+bool affordable(const RenderRequest& r, std::size_t bytesPerVoxel) {
+  const std::size_t bytes = volumeVoxelCount(r.volume) * bytesPerVoxel;
   const std::size_t available = availableMemoryBytes();
   return available == 0 || bytes < available / 4;
 }
+} // namespace
+
+bool EffectGraph::useCachedGradients(const RenderRequest& r) const { return affordable(r, sizeof(glm::vec3)); }
+
+bool EffectGraph::useCachedNormals(const RenderRequest& r) const { return affordable(r, sizeof(std::uint16_t)); }
 
 } // namespace tv

@@ -1,7 +1,8 @@
 #pragma once
 /// Builds auxiliary structures only when a requested effect needs them, and keeps each
 /// until one of the inputs it depends on changes: the TF table and gradient volume depend on
-/// (volume, transfer function); brick min/max on the volume; brick classes on both. Moving
+/// (volume, transfer function); the normal volume and brick min/max on the volume; brick
+/// classes on both. Moving
 /// the camera builds nothing. Counters tell tests and the bench what was built.
 #include "Rendering/AuxiliaryVolumes.h"
 #include "Rendering/Illumination/AmbientOcclusion/LocalHistograms.h"
@@ -9,6 +10,7 @@
 #include "Rendering/Illumination/ShadowVolume/LightVolume.h"
 #include "Rendering/Illumination/SphericalHarmonicLighting/ShVolume.h"
 #include "Rendering/RenderRequest.h"
+#include "Rendering/Shading/NormalShading.h"
 
 #include <memory>
 #include <string>
@@ -19,12 +21,14 @@ namespace tv {
 class EffectGraph {
 public:
   struct Counters {
-    int tableBuilds = 0, gradientBuilds = 0, brickBuilds = 0, brickClassBuilds = 0, cellOccupancyBuilds = 0, lightVolumeBuilds = 0, shVolumeBuilds = 0, aoHistogramBuilds = 0,
+    int tableBuilds = 0, gradientBuilds = 0, normalBuilds = 0, brickBuilds = 0, brickClassBuilds = 0, cellOccupancyBuilds = 0, lightVolumeBuilds = 0, shVolumeBuilds = 0, aoHistogramBuilds = 0,
         aoTableBuilds = 0;
   };
 
   const TransferFunctionTable& table(const RenderRequest& r, std::vector<std::string>& built);
   const GradientVolume& gradients(const RenderRequest& r, std::vector<std::string>& built);
+  /// Depends on the volume only: a TF change keeps it.
+  const NormalVolume& normals(const RenderRequest& r, std::vector<std::string>& built);
   const BrickMinMax& bricks(const RenderRequest& r, std::vector<std::string>& built);
   const std::vector<std::uint8_t>& brickClasses(const RenderRequest& r, std::vector<std::string>& built);
   /// Depends on (volume, TF).
@@ -43,6 +47,8 @@ public:
   std::size_t cachedBytes() const;
   /// Whether the caster should read cached gradients (memory permitting) or compute them.
   bool useCachedGradients(const RenderRequest& r) const;
+  /// The same for the normal volume (2 bytes per voxel).
+  bool useCachedNormals(const RenderRequest& r) const;
 
   const Counters& counters() const { return counters_; }
 
@@ -64,6 +70,7 @@ private:
   };
   Slot<TransferFunctionTable> table_;
   Slot<GradientVolume> gradients_;
+  Slot<NormalVolume> normals_;
   Slot<BrickMinMax> bricks_;
   Slot<std::vector<std::uint8_t>> brickClasses_;
   Slot<CellOccupancy> cellOccupancy_;

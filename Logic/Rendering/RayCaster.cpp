@@ -56,8 +56,7 @@ FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table
   f.gridLookupDistance = float(std::min({g.spacing[0], g.spacing[1], g.spacing[2]}) / std::clamp(gridScale, 0.01, 1.0));
   f.stepTable = std::make_shared<TransferFunctionTable>(table);
   for (glm::vec4& e : f.stepTable->entries) e.a = correctedOpacity(e.a, float(r.rayCast.stepMm));
-  f.phong = modelInfo(r.model).gradients && r.model != IlluminationModel::SphericalHarmonics &&
-            r.model != IlluminationModel::AmbientOcclusion;
+  f.phong = modelInfo(r.model).normals;
   f.step = r.rayCast.stepMm;
   f.inverseStep = 1.0 / f.step;
   f.surface = float(r.rayCast.surfaceOpacity);
@@ -99,16 +98,9 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   const Ray& ray = setup.ray;
   const glm::dvec3& qDirection = setup.qDirection;
   const double step = f.step;
-  const glm::vec3 toEye = glm::vec3(-ray.direction);
   const TransferFunctionTable& stepTable = *f.stepTable;
   const bool trilinear = r.rayCast.interpolation == Interpolation::Trilinear;
   SampleLeaper leap(bricks, qOrigin, setup.inverse, span.enter, span.exit, step);
-  // Half vectors are constant along the ray (up to kRayLights lights; more are computed per sample).
-  constexpr std::size_t kRayLights = 8;
-  std::array<glm::vec3, kRayLights> halves;
-  const bool rayHalves = f.phong && f.lights.size() <= kRayLights;
-  if (rayHalves)
-    for (std::size_t i = 0; i < f.lights.size(); ++i) halves[i] = glm::normalize(f.lights[i].toLight + toEye);
 
   // Sample k stands for the segment [enter + k step, + step) and is taken at its middle.
   // Samples 0 .. whole-1 are whole steps; sample `whole`, when it starts before the exit, is
@@ -142,10 +134,14 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
     if (!(alpha > 0.f)) return false;
     glm::vec3 rgb(classified);
     if (f.phong) {
-      const glm::vec3 g = in.gradients ? in.gradients->trilinearAt(cell) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
       const glm::vec3 reaching = in.lightVolume ? in.lightVolume->at(q + f.lightLookupOffset) : glm::vec3(1.f);
-      rgb = blinnPhong(rgb, f.space.indexGradientToWorld * g, toEye, f.lights.data(), f.lights.size(), r.phong, reaching,
-                       rayHalves ? halves.data() : nullptr);
+      if (in.normals) {
+        const std::uint16_t* codes = in.normals->codes.data() + cell.base;
+        rgb = in.shading->shade(rgb, cell, [codes](std::size_t offset) { return codes[offset]; }, reaching);
+      } else { // no normal volume (memory): the same codes, computed per corner
+        rgb = in.shading->shade(rgb, cell, [&](std::size_t offset) { return voxelNormalCode(sampler, f.space.indexGradientToWorld, cell.base + offset); },
+                                reaching);
+      }
     } else if (in.shVolume || in.aoHistograms) {
       // Read the coarse grid one grid spacing outside the surface: a grid point inside the
       // material sees no light, and would darken the surface between grid points.

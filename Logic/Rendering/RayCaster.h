@@ -10,6 +10,7 @@
 #include "Rendering/Illumination/SphericalHarmonicLighting/ShVolume.h"
 #include "Rendering/RenderRequest.h"
 #include "Rendering/RenderResult.h"
+#include "Rendering/Shading/NormalShading.h"
 
 #include <cstdint>
 #include <vector>
@@ -19,6 +20,8 @@ namespace tv {
 struct RayCastInputs {
   const TransferFunctionTable* table = nullptr;
   const GradientVolume* gradients = nullptr;        ///< null: gradients on the fly
+  const NormalVolume* normals = nullptr;            ///< null: normal codes on the fly (Blinn-Phong)
+  const ShadingTable* shading = nullptr;            ///< Blinn-Phong models: this frame's shading of every normal
   const BrickMinMax* bricks = nullptr;              ///< null: no empty-space skipping
   const std::vector<std::uint8_t>* brickClasses = nullptr;
   const CellOccupancy* cells = nullptr;              ///< null: every cell is sampled

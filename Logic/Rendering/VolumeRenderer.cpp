@@ -41,6 +41,7 @@ RenderResult renderResolved(const RenderRequest& r, EffectGraph& graph, Progress
     PassTimer timer(result, "auxiliary");
     inputs.table = &graph.table(r, result.built);
     if (info.gradients && graph.useCachedGradients(r)) inputs.gradients = &graph.gradients(r, result.built);
+    if (info.normals && graph.useCachedNormals(r)) inputs.normals = &graph.normals(r, result.built);
     if (r.model == IlluminationModel::ShadowVolume) inputs.lightVolume = &graph.lightVolume(r, result.built);
     if (r.model == IlluminationModel::SphericalHarmonics) inputs.shVolume = &graph.shVolume(r, result.built);
     if (r.model == IlluminationModel::AmbientOcclusion) {
@@ -52,6 +53,12 @@ RenderResult renderResolved(const RenderRequest& r, EffectGraph& graph, Progress
       inputs.brickClasses = &graph.brickClasses(r, result.built);
       if (!info.slicing) inputs.cells = &graph.cellOccupancy(r, result.built);
     }
+  }
+  ShadingTable shading; // depends on the camera: every frame
+  if (info.normals) {
+    PassTimer timer(result, "shading-table");
+    shading = ShadingTable::build(worldLights(r.lights, r.camera), glm::vec3(-r.camera.forward()), r.phong);
+    inputs.shading = &shading;
   }
   if (info.slicing) {
     PassTimer timer(result, "slicing");

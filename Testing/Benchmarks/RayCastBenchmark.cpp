@@ -1,7 +1,8 @@
 // The ray-casting pass alone on the sample T1 (Colin27), 512x512, t1-skin, 0.5 mm, the four
 // views of the peer benchmark in turn (one frame per iteration), 2 threads, cached structures
 // warm: frame time unshaded and Blinn-Phong, per brick size (empty-space leaping); and what a TF
-// change costs the empty-space structures. Run:
+// change costs the empty-space structures; what a new volume and each frame cost Blinn-Phong's
+// normals. Run:
 //   build/Testing/Benchmarks/tv_raycast_benchmark --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "IO/NiftiIO.h"
 #include "Rendering/VolumeRenderer.h"
@@ -76,6 +77,19 @@ void CellBits(benchmark::State& state) {
 
 } // namespace
 
+/// What a new volume costs ray-cast Blinn-Phong: the normal volume (a TF change keeps it), and
+/// what every frame costs: the shading table of all normal codes.
+void NormalVolumeBuild(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(NormalVolume::build(colin()));
+}
+void ShadingTableBuild(benchmark::State& state) {
+  const Camera camera = Camera::orbit(glm::dvec3(0.0), 500, 60, 15, 30.0);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(ShadingTable::build(worldLights({RenderLight{}}, camera), glm::vec3(-camera.forward()), BlinnPhongSettings{}));
+}
+
+BENCHMARK(NormalVolumeBuild)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(ShadingTableBuild)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BrickClasses)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(CellBits)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Unshaded)->Arg(2)->Arg(3)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();

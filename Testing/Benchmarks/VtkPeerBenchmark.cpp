@@ -2,8 +2,11 @@
 // sample T1 (Colin27): same transfer function, 512x512, sample distance 0.5 mm, same views,
 // shaded and unshaded. Reports the median frame time of each and the ratio, and each
 // renderer's RMSE against its own converged reference (sample distance 0.05 mm).
-// Run under a display: xvfb-run -a build/Testing/Benchmarks/tv_vtk_peer_benchmark
+// Run under a display: xvfb-run -a build/Testing/Benchmarks/tv_vtk_peer_benchmark [DUMP_DIR]
+// With DUMP_DIR, each view's images and their error against the reference (|difference|
+// times 16) are written there as PNG, to see where each renderer's error lies.
 #include "IO/NiftiIO.h"
+#include "IO/PngIO.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include <vtkCamera.h>
@@ -11,6 +14,7 @@
 #include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
+#include <vtkLight.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
@@ -24,6 +28,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 using namespace tv;
 
@@ -78,6 +83,7 @@ struct VtkScene {
   vtkNew<vtkFixedPointVolumeRayCastMapper> mapper;
   vtkNew<vtkVolume> volume;
   vtkNew<vtkVolumeProperty> property;
+  vtkNew<vtkLight> light;
 
   VtkScene(vtkImageData* data, const TransferFunction& tf, bool shaded, const BlinnPhongSettings& phong) {
     vtkNew<vtkColorTransferFunction> color;
@@ -101,6 +107,16 @@ struct VtkScene {
     volume->SetProperty(property);
     renderer->AddVolume(volume);
     renderer->SetBackground(0, 0, 0);
+    // The headlight VTK would create has ambient colour 0, and its fixed-point mapper scales
+    // the material's ambient coefficient by the light's ambient colour: without this, VTK's
+    // images lack the ambient term ours have (a third darker, so smaller errors in absolute
+    // terms). With it, both renderers evaluate the same Blinn-Phong formula.
+    light->SetLightTypeToHeadlight();
+    light->SetAmbientColor(1, 1, 1);
+    light->SetDiffuseColor(1, 1, 1);
+    light->SetSpecularColor(1, 1, 1);
+    light->SetIntensity(1);
+    renderer->AddLight(light);
     window->SetOffScreenRendering(1);
     window->AddRenderer(renderer);
     window->SetSize(kSize, kSize);
@@ -144,9 +160,20 @@ std::vector<glm::vec3> ours(RenderRequest r, double step, EffectGraph& graph, do
   return out;
 }
 
+/// Writes `image`, or with `reference` the amplified error |image - reference| x 16.
+void dump(const std::string& path, const std::vector<glm::vec3>& image, const std::vector<glm::vec3>* reference = nullptr) {
+  RgbImage out{kSize, kSize, std::vector<std::uint8_t>(image.size() * 3)};
+  for (std::size_t n = 0; n < image.size(); ++n) {
+    const glm::vec3 v = reference ? glm::abs(image[n] - (*reference)[n]) * 16.f : image[n];
+    for (int c = 0; c < 3; ++c) out.rgb[n * 3 + std::size_t(c)] = std::uint8_t(std::lround(std::clamp(v[c], 0.f, 1.f) * 255.f));
+  }
+  writePng(out, path);
+}
+
 } // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  const std::string dumpDir = argc > 1 ? argv[1] : "";
   const ImageF t1 = readNiftiFloat(TUMORVIS_CH2_PATH);
   const TransferFunction tf = TransferFunction::load("t1-skin");
   const Geometry& g = t1.geometry;
@@ -180,6 +207,13 @@ int main() {
         imageVtk = vtk.render(request.camera, 0.5, vms);
         t.push_back(ms);
         vt.push_back(vms);
+      }
+      if (!dumpDir.empty()) {
+        const std::string stem = dumpDir + "/" + (shaded ? "shaded" : "unshaded") + "-view" + std::to_string(v);
+        dump(stem + "-tumorvis.png", imageOurs);
+        dump(stem + "-vtk.png", imageVtk);
+        dump(stem + "-tumorvis-error.png", imageOurs, &referenceOurs);
+        dump(stem + "-vtk-error.png", imageVtk, &referenceVtk);
       }
       ourTimes.push_back(median(t));
       vtkTimes.push_back(median(vt));

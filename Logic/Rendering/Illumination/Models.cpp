@@ -4,15 +4,15 @@ namespace tv {
 
 const std::vector<ModelInfo>& illuminationModels() {
   static const std::vector<ModelInfo> all = {
-      {IlluminationModel::None, "none", false, false},
-      {IlluminationModel::Phong, "phong", true, false},
-      {IlluminationModel::HalfAngle, "half-angle", true, true},
-      {IlluminationModel::DirectionalOcclusion, "directional-occlusion", false, true},
-      {IlluminationModel::MultidirectionalOcclusion, "multidirectional-occlusion", false, true},
-      {IlluminationModel::ShadowVolume, "shadow-volume", true, false},
-      {IlluminationModel::SphericalHarmonics, "spherical-harmonics", true, false},
-      {IlluminationModel::AmbientOcclusion, "ambient-occlusion", true, false},
-      {IlluminationModel::Auto, "auto", false, false},
+      {IlluminationModel::None, "none", false, false, false},
+      {IlluminationModel::Phong, "phong", false, true, false},
+      {IlluminationModel::HalfAngle, "half-angle", true, false, true},
+      {IlluminationModel::DirectionalOcclusion, "directional-occlusion", false, false, true},
+      {IlluminationModel::MultidirectionalOcclusion, "multidirectional-occlusion", false, false, true},
+      {IlluminationModel::ShadowVolume, "shadow-volume", false, true, false},
+      {IlluminationModel::SphericalHarmonics, "spherical-harmonics", true, false, false},
+      {IlluminationModel::AmbientOcclusion, "ambient-occlusion", true, false, false},
+      {IlluminationModel::Auto, "auto", false, false, false},
   };
   return all;
 }

@@ -12,7 +12,8 @@ namespace tv {
 struct ModelInfo {
   IlluminationModel model;
   const char* name;
-  bool gradients;  ///< needs opacity gradients (Blinn-Phong, or SH's lookup along the normal)
+  bool gradients;  ///< needs opacity gradients (the slices' Blinn-Phong, or SH's and AO's lookup along the normal)
+  bool normals;    ///< ray-cast Blinn-Phong: per-voxel normals shaded through a per-frame table
   bool slicing;    ///< rendered by the slice renderer instead of the ray caster
 };
 

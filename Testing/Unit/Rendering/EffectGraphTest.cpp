@@ -8,16 +8,30 @@
 
 using namespace tv;
 
-TEST(EffectGraph, The_gradient_volume_is_built_once_across_an_orbit_and_again_after_the_TF_changes) {
+namespace {
+ImageF ballVolume() {
   const Geometry g = test::makeGeometry(32, 32, 32);
-  const ImageF ball = test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) {
+  return test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) {
     return std::hypot(double(i) - 16, double(j) - 16, double(k) - 16) < 10 ? 100.f : 0.f;
   });
+}
+
+RenderRequest ballRequest(const ImageF& ball, IlluminationModel model) {
   RenderRequest r;
   r.volume = &ball;
+  r.model = model;
   r.transferFunction.color = {{0, glm::dvec3(1.0)}};
   r.transferFunction.opacity = {{0, 0.0}, {50, 0.0}, {100, 0.8}};
   r.width = r.height = 24;
+  if (model == IlluminationModel::HalfAngle) r.lights = {RenderLight{}};
+  return r;
+}
+} // namespace
+
+TEST(EffectGraph, The_gradient_volume_is_built_once_across_an_orbit_and_again_after_the_TF_changes) {
+  // Half-angle slicing shades with opacity gradients, which depend on the TF.
+  const ImageF ball = ballVolume();
+  RenderRequest r = ballRequest(ball, IlluminationModel::HalfAngle);
   EffectGraph graph;
   ASSERT_TRUE(graph.useCachedGradients(r));
   for (int frame = 0; frame < 8; ++frame) {
@@ -29,6 +43,7 @@ TEST(EffectGraph, The_gradient_volume_is_built_once_across_an_orbit_and_again_af
   }
   EXPECT_EQ(graph.counters().gradientBuilds, 1);
   EXPECT_EQ(graph.counters().brickBuilds, 1);
+  EXPECT_EQ(graph.counters().normalBuilds, 0); // the slices do not read normals
   r.transferFunction.opacity = {{0, 0.0}, {30, 0.0}, {100, 0.5}};
   renderVolume(r, graph);
   EXPECT_EQ(graph.counters().gradientBuilds, 2);
@@ -40,6 +55,33 @@ TEST(EffectGraph, The_gradient_volume_is_built_once_across_an_orbit_and_again_af
   r.model = IlluminationModel::None;
   renderVolume(r, graph);
   EXPECT_EQ(graph.counters().gradientBuilds, 2);
+}
+
+TEST(EffectGraph, The_normal_volume_is_built_once_across_an_orbit_kept_through_a_TF_change_and_rebuilt_for_new_voxels) {
+  // Ray-cast Blinn-Phong reads scalar-gradient normals: the TF is not among their inputs.
+  const ImageF ball = ballVolume();
+  RenderRequest r = ballRequest(ball, IlluminationModel::Phong);
+  EffectGraph graph;
+  ASSERT_TRUE(graph.useCachedNormals(r));
+  for (int frame = 0; frame < 8; ++frame) {
+    r.camera = Camera::orbit(glm::dvec3(16), 120, frame * 45.0, 15);
+    const RenderResult result = renderVolume(r, graph);
+    if (frame > 0) {
+      EXPECT_TRUE(result.built.empty()) << "frame " << frame;
+    }
+    EXPECT_EQ(result.passMs.count("shading-table"), 1u) << "the table follows the camera, so every frame builds it";
+  }
+  EXPECT_EQ(graph.counters().normalBuilds, 1);
+  EXPECT_EQ(graph.counters().gradientBuilds, 0);
+  r.transferFunction.opacity = {{0, 0.0}, {30, 0.0}, {100, 0.5}};
+  renderVolume(r, graph);
+  EXPECT_EQ(graph.counters().normalBuilds, 1);
+  EXPECT_EQ(graph.counters().brickClassBuilds, 2);
+  ImageF other = ball;
+  other.voxels[0] = 1.f;
+  r.volume = &other;
+  renderVolume(r, graph);
+  EXPECT_EQ(graph.counters().normalBuilds, 2);
 }
 
 #include "Bench/AccuracyBench.h"

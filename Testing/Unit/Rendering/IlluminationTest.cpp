@@ -223,7 +223,7 @@ TEST(Illumination, Orbiting_builds_no_light_volume_after_the_first_frame_and_a_l
   r.lights[0].worldToLight = glm::normalize(glm::dvec3(-1, 0.5, 1));
   renderVolume(r, graph);
   EXPECT_EQ(graph.counters().lightVolumeBuilds, 2);
-  EXPECT_EQ(graph.counters().gradientBuilds, 1); // the light does not touch the gradients
+  EXPECT_EQ(graph.counters().normalBuilds, 1); // the light does not touch the normals
 }
 
 TEST(Illumination, Light_exactly_along_an_axis_and_grazing_stays_finite) {

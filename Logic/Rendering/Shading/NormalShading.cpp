@@ -1,0 +1,114 @@
+#include "Rendering/Shading/NormalShading.h"
+
+#include "Rendering/IndexSpace.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tv {
+
+namespace {
+float signNotZero(float v) { return v < 0.f ? -1.f : 1.f; }
+constexpr float kLast = float(kNormalLevels - 1);
+} // namespace
+
+std::uint16_t encodeNormal(const glm::vec3& n) {
+  const float l1 = std::abs(n.x) + std::abs(n.y) + std::abs(n.z);
+  if (!(l1 > 0.f) || !std::isfinite(l1)) return kNoNormal;
+  float u = n.x / l1, v = n.y / l1;
+  if (n.z < 0.f) { // fold the lower hemisphere over the diagonals
+    const float fu = (1.f - std::abs(v)) * signNotZero(u), fv = (1.f - std::abs(u)) * signNotZero(v);
+    u = fu;
+    v = fv;
+  }
+  // The grid point nearest in the folded square is not always the nearest on the sphere
+  // (the fold stretches it up to 2x); of the four around it take the closest direction
+  // (Cigolle et al. 2014, "precise" octahedral encoding): worst error 0.95 -> 0.63 deg.
+  const glm::vec3 unit = n / std::sqrt(glm::dot(n, n));
+  const float x = (u * 0.5f + 0.5f) * kLast, y = (v * 0.5f + 0.5f) * kLast;
+  const int u0 = std::clamp(int(std::floor(x)), 0, kNormalLevels - 2), v0 = std::clamp(int(std::floor(y)), 0, kNormalLevels - 2);
+  std::uint16_t best = 0;
+  float bestDot = -2.f;
+  for (int dv = 0; dv < 2; ++dv)
+    for (int du = 0; du < 2; ++du) {
+      const std::uint16_t code = std::uint16_t(u0 + du + kNormalLevels * (v0 + dv));
+      const float d = glm::dot(decodeNormal(code), unit);
+      if (d > bestDot) {
+        bestDot = d;
+        best = code;
+      }
+    }
+  return best;
+}
+
+glm::vec3 decodeNormal(std::uint16_t code) {
+  if (code >= kNoNormal) return glm::vec3(0.f);
+  const float u = float(code % kNormalLevels) / kLast * 2.f - 1.f, v = float(code / kNormalLevels) / kLast * 2.f - 1.f;
+  glm::vec3 n(u, v, 1.f - std::abs(u) - std::abs(v));
+  if (n.z < 0.f) {
+    const float fu = (1.f - std::abs(v)) * signNotZero(u), fv = (1.f - std::abs(u)) * signNotZero(v);
+    n.x = fu;
+    n.y = fv;
+  }
+  return glm::normalize(n);
+}
+
+template <typename T>
+std::uint16_t voxelNormalCode(const VolumeSampler<T>& s, const glm::mat3& indexGradientToWorld, int i, int j, int k) {
+  auto at = [&](int a, int b, int c) { return s.at(std::clamp(a, 0, s.nx - 1), std::clamp(b, 0, s.ny - 1), std::clamp(c, 0, s.nz - 1)); };
+  const glm::vec3 g(0.5f * (at(i + 1, j, k) - at(i - 1, j, k)), 0.5f * (at(i, j + 1, k) - at(i, j - 1, k)),
+                    0.5f * (at(i, j, k + 1) - at(i, j, k - 1)));
+  const glm::vec3 world = indexGradientToWorld * g;
+  return glm::dot(world, world) > 1e-12f ? encodeNormal(-world) : kNoNormal;
+}
+
+template <typename T>
+NormalVolume NormalVolume::build(const Image<T>& volume) {
+  NormalVolume n;
+  n.size = volume.geometry.size;
+  n.codes.resize(volume.voxels.size());
+  const VolumeSampler<T> sampler(volume);
+  const glm::mat3 toWorld = IndexSpace::of(volume.geometry).indexGradientToWorld;
+  const int nx = sampler.nx, ny = sampler.ny;
+  tbb::parallel_for(0, sampler.nz, [&](int k) {
+    std::uint16_t* out = n.codes.data() + std::size_t(k) * std::size_t(nx) * std::size_t(ny);
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) *out++ = voxelNormalCode(sampler, toWorld, i, j, k);
+  });
+  return n;
+}
+
+ShadingTable ShadingTable::build(const std::vector<ShadingLight>& lights, const glm::vec3& toEye, const BlinnPhongSettings& s) {
+  ShadingTable t;
+  t.ambient = float(s.ambient);
+  t.entries.resize(kNormalCodes);
+  std::vector<glm::vec3> halves;
+  for (const ShadingLight& l : lights) halves.push_back(glm::normalize(l.toLight + toEye));
+  tbb::parallel_for(std::size_t(0), kNormalCodes - 1, [&](std::size_t code) {
+    glm::vec3 n = decodeNormal(std::uint16_t(code));
+    if (glm::dot(n, toEye) < 0.f) n = -n; // light the side facing the viewer
+    Entry e;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      const float diffuse = std::max(0.f, glm::dot(n, lights[i].toLight));
+      if (!(diffuse > 0.f)) continue; // the light is behind the surface: no diffuse, no specular
+      const float specular = shininessPower(std::max(0.f, glm::dot(n, halves[i])), s.shininess);
+      e.diffuse += float(s.diffuse) * diffuse * lights[i].color;
+      e.specular += float(s.specular) * specular * lights[i].color;
+    }
+    t.entries[code] = e;
+  });
+  return t; // the last entry, kNoNormal, stays zero: ambient only
+}
+
+#define TV_INSTANTIATE(T)                                                                                              \
+  template NormalVolume NormalVolume::build<T>(const Image<T>&);                                                     \
+  template std::uint16_t voxelNormalCode<T>(const VolumeSampler<T>&, const glm::mat3&, int, int, int);
+TV_INSTANTIATE(std::uint8_t)
+TV_INSTANTIATE(std::int16_t)
+TV_INSTANTIATE(std::uint16_t)
+TV_INSTANTIATE(float)
+#undef TV_INSTANTIATE
+
+} // namespace tv
