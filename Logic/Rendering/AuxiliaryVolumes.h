@@ -46,29 +46,45 @@ struct CellOccupancy {
   std::vector<std::uint64_t> bits;
   template <typename T>
   static CellOccupancy build(const Image<T>& volume, const TransferFunctionTable& table);
-  TV_INLINE bool visible(std::size_t cell) const { return (bits[cell >> 6] >> (cell & 63)) & 1u; }
+  TV_INLINE bool visible(std::size_t cell) const { return visible(bits.data(), cell); }
+  /// The same on the bits' array (a loop holds the pointer instead of reloading it).
+  TV_INLINE static bool visible(const std::uint64_t* bits, std::size_t cell) { return (bits[cell >> 6] >> (cell & 63)) & 1u; }
 };
 
 /// Which brick a sample falls in and whether that brick can be skipped, for every pass
-/// that samples the volume (ray casting, slicing, light propagation).
+/// that samples the volume (ray casting, slicing, light propagation). Keeps the brick grid's
+/// numbers itself, so the per-sample tests read no pointers but the classes.
 struct BrickLookup {
   const BrickMinMax* bricks = nullptr;
   const std::vector<std::uint8_t>* classes = nullptr; ///< null: nothing is skipped
   int shift = -1; ///< log2 of the brick size when it is a power of two
+  int size = 1, lastX = 0, lastY = 0, lastZ = 0;
+  std::size_t strideY = 0, strideZ = 0;
+  const std::uint8_t* classData = nullptr;
 
   BrickLookup(const BrickMinMax* b, const std::vector<std::uint8_t>* c) : bricks(b), classes(b ? c : nullptr) {
-    for (int s = 0; b && s < 16; ++s)
+    if (!b) return;
+    for (int s = 0; s < 16; ++s)
       if (b->brickSize == (1 << s)) shift = s;
+    size = b->brickSize;
+    lastX = b->bricks[0] - 1;
+    lastY = b->bricks[1] - 1;
+    lastZ = b->bricks[2] - 1;
+    strideY = std::size_t(b->bricks[0]);
+    strideZ = std::size_t(b->bricks[0]) * std::size_t(b->bricks[1]);
+    classData = classes ? classes->data() : nullptr;
   }
   /// Brick indices of an index-space point inside the box.
-  glm::ivec3 brickOf(const glm::vec3& q) const {
-    auto one = [&](float c, int count) { return std::min(shift >= 0 ? int(c) >> shift : int(c) / bricks->brickSize, count - 1); };
-    return {one(q.x, bricks->bricks[0]), one(q.y, bricks->bricks[1]), one(q.z, bricks->bricks[2])};
+  TV_INLINE glm::ivec3 brickOf(const glm::vec3& q) const {
+    auto one = [&](float c, int last) { return std::min(shift >= 0 ? int(c) >> shift : int(c) / size, last); };
+    return {one(q.x, lastX), one(q.y, lastY), one(q.z, lastZ)};
   }
   /// 0: may be visible; d > 0: empty, and so is every brick within chessboard distance d - 1.
-  int emptyDistance(const glm::ivec3& b) const { return classes ? (*classes)[bricks->index(b.x, b.y, b.z)] : 0; }
+  TV_INLINE int emptyDistance(const glm::ivec3& b) const {
+    return classData ? classData[std::size_t(b.x) + strideY * std::size_t(b.y) + strideZ * std::size_t(b.z)] : 0;
+  }
   bool emptyBrick(const glm::ivec3& b) const { return emptyDistance(b) != 0; }
-  bool empty(const glm::vec3& q) const { return classes && emptyBrick(brickOf(q)); }
+  bool empty(const glm::vec3& q) const { return classData && emptyBrick(brickOf(q)); }
 };
 
 /// Empty-space leaping along one ray q(t) = origin + t direction (index space, t in mm).
@@ -83,26 +99,32 @@ struct BrickRay {
   };
   const BrickLookup& lookup;
   glm::dvec3 origin, inverse;
+  glm::dvec3 side, sign; ///< per axis: the exit face's side (1 upper, 0 lower) and direction (+1, -1)
   bool moves[3];
 
   /// `inverse`: 1 / direction per axis, 0 where the direction is 0 (RayBox.h's `reciprocal`).
   BrickRay(const BrickLookup& l, const glm::dvec3& o, const glm::dvec3& inv) : lookup(l), origin(o), inverse(inv) {
-    for (int a = 0; a < 3; ++a) moves[a] = inverse[a] != 0.0;
+    for (int a = 0; a < 3; ++a) {
+      moves[a] = inverse[a] != 0.0;
+      side[a] = inverse[a] > 0.0 ? 1.0 : 0.0;
+      sign[a] = inverse[a] > 0.0 ? 1.0 : -1.0;
+    }
   }
   /// q must lie inside the volume's box.
-  Region region(const glm::vec3& q) const {
+  TV_INLINE Region region(const glm::vec3& q) const {
     const glm::ivec3 b = lookup.brickOf(q);
     const int d = lookup.emptyDistance(b);
-    const double size = double(lookup.bricks->brickSize), grow = d > 0 ? double(d - 1) : 0.0;
+    const double size = double(lookup.size), grow = d > 0 ? double(d - 1) : 0.0;
     // An empty cube is shrunk by a hundredth of a voxel, so rounding of sample positions can
     // never carry a leap into a visible brick; a visible brick's end may be off by rounding
     // (a sample more or less is tested again).
     const double margin = d > 0 ? 0.01 : 0.0;
     Region r{d > 0, std::numeric_limits<double>::infinity()};
     for (int a = 0; a < 3; ++a) {
-      if (!moves[a]) continue;
-      const double face = inverse[a] > 0.0 ? (double(b[a]) + 1.0 + grow) * size - margin : (double(b[a]) - grow) * size + margin;
-      r.leave = std::min(r.leave, (face - origin[a]) * inverse[a]);
+      // The face the ray leaves through: upper face + grow bricks, or lower face - grow.
+      const double face = (double(b[a]) + side[a] + sign[a] * grow) * size - sign[a] * margin;
+      const double t = (face - origin[a]) * inverse[a];
+      r.leave = moves[a] && t < r.leave ? t : r.leave;
     }
     return r;
   }
@@ -125,6 +147,19 @@ struct SampleLeaper {
     if (!(x > 0.0)) return 0;
     const std::int64_t k = std::int64_t(x);
     return double(k) < x ? k + 1 : k;
+  }
+  /// Region-at-a-time marching: for sample k (at q) not inside a region already found
+  /// visible, the first sample after k's region, and whether that region is empty (its
+  /// samples can be skipped) or visible (they must all be taken). Without bricks the whole
+  /// ray is one visible region.
+  struct Span {
+    bool empty;
+    std::int64_t next;
+  };
+  TV_INLINE Span span(std::int64_t k, const glm::vec3& q) const {
+    if (!ray.lookup.classes) return {false, std::numeric_limits<std::int64_t>::max()};
+    const BrickRay::Region region = ray.region(q);
+    return {region.empty, std::max(k + 1, firstSampleFrom(region.leave))};
   }
   TV_INLINE bool skip(std::int64_t& k, const glm::vec3& q) {
     if (!ray.lookup.classes || k < testFrom) return false;

@@ -90,7 +90,7 @@ RaySetup setupRay(const FrameSetup& f, const Ray& ray, const glm::dvec3& qOrigin
 }
 
 template <typename T>
-PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const FrameSetup& f, const VolumeSampler<T>& sampler,
+PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const FrameSetup& f, const VolumeSampler<T>& volumeSampler,
                     const BrickLookup& bricks, const glm::dvec3& qOrigin, const RaySetup& setup) {
   PixelOutput out;
   const RaySpan& span = setup.span;
@@ -98,7 +98,9 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   const Ray& ray = setup.ray;
   const glm::dvec3& qDirection = setup.qDirection;
   const double step = f.step;
-  const TransferFunctionTable& stepTable = *f.stepTable;
+  const TransferFunctionTable::View stepTable(*f.stepTable), table(*in.table);
+  const std::uint64_t* cellBits = in.cells ? in.cells->bits.data() : nullptr;
+  const VolumeSampler<T> sampler = volumeSampler; // by value: its numbers stay in registers
   const bool trilinear = r.rayCast.interpolation == Interpolation::Trilinear;
   SampleLeaper leap(bricks, qOrigin, setup.inverse, span.enter, span.exit, step);
 
@@ -116,8 +118,8 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   const glm::vec3 firstSample(qOrigin + qDirection * (span.enter + 0.5 * step)), stride(qDirection * step);
   // Classifies, shades and composites one sample; true when the ray is done.
   auto sampleAt = [&](const glm::vec3& q, double t, double length, bool wholeStep) TV_INLINE_LAMBDA {
-    const GridCell cell = sampler.cell(q);
-    if (in.cells && !in.cells->visible(cell.base)) return false; // air: zero opacity for certain
+    const GridCell cell = sampler.cellInside(q);
+    if (cellBits && !CellOccupancy::visible(cellBits, cell.base)) return false; // air: zero opacity for certain
     const float value = trilinear ? sampler.trilinearAt(cell) : sampler.nearest(q);
     ++out.samples;
     // Whole steps read opacity already corrected for the step; only the last, shortened
@@ -128,7 +130,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
       classified = stepTable.lookup(value);
       alpha = classified.a;
     } else {
-      classified = in.table->lookup(value);
+      classified = table.lookup(value);
       alpha = correctedOpacity(classified.a, float(length));
     }
     if (!(alpha > 0.f)) return false;
@@ -161,17 +163,23 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
     return out.color.a >= f.termination;
   };
 
-  std::int64_t k = 0;
+  // A region at a time: empty ones are leaped over, visible ones sampled in a tight loop.
+  std::int64_t k = 0, visibleUntil = 0;
   while (k < whole) {
-    const glm::vec3 q = firstSample + stride * float(k);
-    if (leap.skip(k, q)) continue;
-    if (sampleAt(q, span.enter + double(k) * step, step, true)) return out;
-    ++k;
+    const SampleLeaper::Span region = leap.span(k, firstSample + stride * float(k));
+    if (region.empty) {
+      k = region.next;
+      continue;
+    }
+    visibleUntil = region.next;
+    const std::int64_t end = std::min(region.next, whole);
+    for (; k < end; ++k)
+      if (sampleAt(firstSample + stride * float(k), span.enter + double(k) * step, step, true)) return out;
   }
   if (shortened && k == whole) {
     const double t = span.enter + double(k) * step, length = span.exit - t;
     const glm::vec3 q(qOrigin + qDirection * (t + 0.5 * length));
-    if (!leap.skip(k, q)) sampleAt(q, t, length, false);
+    if (k < visibleUntil || !leap.span(k, q).empty) sampleAt(q, t, length, false);
   }
   return out;
 }

@@ -42,15 +42,25 @@ struct TransferFunctionTable {
   float lo = 0, scale = 1; ///< index = (x - lo) * scale
   std::vector<glm::vec4> entries; ///< rgb, alpha per mm
   static TransferFunctionTable build(const TransferFunction& tf, double lo, double hi, int size = 4096);
-  TV_INLINE glm::vec4 lookup(float x) const {
-    float t = (x - lo) * scale;
-    const float last = float(entries.size() - 1);
-    t = t < 0.f ? 0.f : (t > last ? last : t);
-    const std::size_t i = std::size_t(t);
-    const float f = t - float(i);
-    const std::size_t j = i + 1 < entries.size() ? i + 1 : i;
-    return entries[i] * (1.f - f) + entries[j] * f;
-  }
+  TV_INLINE glm::vec4 lookup(float x) const { return View(*this).lookup(x); }
+
+  /// The table's numbers held by value, for loops that look up many samples (no reloads
+  /// through the vector).
+  struct View {
+    const glm::vec4* entries;
+    float lo, scale, last;
+    std::size_t count;
+    explicit View(const TransferFunctionTable& t)
+        : entries(t.entries.data()), lo(t.lo), scale(t.scale), last(float(t.entries.size() - 1)), count(t.entries.size()) {}
+    TV_INLINE glm::vec4 lookup(float x) const {
+      float t = (x - lo) * scale;
+      t = t < 0.f ? 0.f : (t > last ? last : t);
+      const std::size_t i = std::size_t(t);
+      const float f = t - float(i);
+      const std::size_t j = i + 1 < count ? i + 1 : i;
+      return entries[i] * (1.f - f) + entries[j] * f;
+    }
+  };
 };
 
 } // namespace tv

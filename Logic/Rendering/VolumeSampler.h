@@ -53,9 +53,14 @@ struct VolumeSampler {
   int nx = 0, ny = 0, nz = 0;
   std::size_t strideY = 0, strideZ = 0;
 
+  int lastCellX = 0, lastCellY = 0, lastCellZ = 0; ///< max(n - 2, 0): the last cell's lowest corner
+  std::size_t cellDx = 0, cellDy = 0, cellDz = 0;   ///< a cell's corner offsets (0 on a 1-voxel axis)
+
   explicit VolumeSampler(const Image<T>& image)
       : voxels(image.voxels.data()), nx(int(image.geometry.size[0])), ny(int(image.geometry.size[1])),
-        nz(int(image.geometry.size[2])), strideY(image.geometry.size[0]), strideZ(image.geometry.size[0] * image.geometry.size[1]) {}
+        nz(int(image.geometry.size[2])), strideY(image.geometry.size[0]), strideZ(image.geometry.size[0] * image.geometry.size[1]),
+        lastCellX(std::max(nx - 2, 0)), lastCellY(std::max(ny - 2, 0)), lastCellZ(std::max(nz - 2, 0)), cellDx(nx > 1 ? 1 : 0),
+        cellDy(ny > 1 ? strideY : 0), cellDz(nz > 1 ? strideZ : 0) {}
 
   float at(int i, int j, int k) const { return float(voxels[std::size_t(i) + strideY * std::size_t(j) + strideZ * std::size_t(k)]); }
 
@@ -67,6 +72,22 @@ struct VolumeSampler {
   }
 
   TV_INLINE GridCell cell(const glm::vec3& p) const { return gridCell(p, nx, ny, nz); }
+  /// The cell of a point inside the grid's box [0, n - 1]^3 up to rounding (ray samples):
+  /// the cell index is clamped, the point is not, so a fraction may leave [0, 1] by a
+  /// rounding error (a negligible extrapolation) — fewer operations than `cell`.
+  TV_INLINE GridCell cellInside(const glm::vec3& p) const {
+    const int i = std::min(std::max(int(p.x), 0), lastCellX), j = std::min(std::max(int(p.y), 0), lastCellY),
+              k = std::min(std::max(int(p.z), 0), lastCellZ);
+    GridCell c;
+    c.base = std::size_t(i) + strideY * std::size_t(j) + strideZ * std::size_t(k);
+    c.dx = cellDx;
+    c.dy = cellDy;
+    c.dz = cellDz;
+    c.fx = p.x - float(i);
+    c.fy = p.y - float(j);
+    c.fz = p.z - float(k);
+    return c;
+  }
   TV_INLINE float trilinearAt(const GridCell& c) const { return interpolateCell(voxels, c); }
   float trilinear(const glm::vec3& p) const { return trilinearAt(cell(p)); }
 

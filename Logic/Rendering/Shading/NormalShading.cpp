@@ -2,6 +2,7 @@
 
 #include "Rendering/IndexSpace.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -80,26 +81,41 @@ NormalVolume NormalVolume::build(const Image<T>& volume) {
   return n;
 }
 
+namespace {
+/// Every code's direction, decoded once per process (65026 x 12 bytes).
+const std::vector<glm::vec3>& decodedNormals() {
+  static const std::vector<glm::vec3> all = [] {
+    std::vector<glm::vec3> v(kNormalCodes);
+    for (std::size_t code = 0; code < kNormalCodes; ++code) v[code] = decodeNormal(std::uint16_t(code));
+    return v;
+  }();
+  return all;
+}
+} // namespace
+
 ShadingTable ShadingTable::build(const std::vector<ShadingLight>& lights, const glm::vec3& toEye, const BlinnPhongSettings& s) {
   ShadingTable t;
   t.ambient = float(s.ambient);
   t.entries.resize(kNormalCodes);
   std::vector<glm::vec3> halves;
   for (const ShadingLight& l : lights) halves.push_back(glm::normalize(l.toLight + toEye));
-  tbb::parallel_for(std::size_t(0), kNormalCodes - 1, [&](std::size_t code) {
-    glm::vec3 n = decodeNormal(std::uint16_t(code));
-    if (glm::dot(n, toEye) < 0.f) n = -n; // light the side facing the viewer
-    Entry e;
-    for (std::size_t i = 0; i < lights.size(); ++i) {
-      const float diffuse = std::max(0.f, glm::dot(n, lights[i].toLight));
-      if (!(diffuse > 0.f)) continue; // the light is behind the surface: no diffuse, no specular
-      const float specular = shininessPower(std::max(0.f, glm::dot(n, halves[i])), s.shininess);
-      e.diffuse += float(s.diffuse) * diffuse * lights[i].color;
-      e.specular += float(s.specular) * specular * lights[i].color;
+  const std::vector<glm::vec3>& normals = decodedNormals();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, kNormalCodes - 1, 4096), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t code = range.begin(); code != range.end(); ++code) {
+      glm::vec3 n = normals[code];
+      if (glm::dot(n, toEye) < 0.f) n = -n; // light the side facing the viewer
+      glm::vec3 diffuse(0.f), specular(0.f);
+      for (std::size_t i = 0; i < lights.size(); ++i) {
+        const float d = std::max(0.f, glm::dot(n, lights[i].toLight));
+        if (!(d > 0.f)) continue; // the light is behind the surface: no diffuse, no specular
+        const float sp = shininessPower(std::max(0.f, glm::dot(n, halves[i])), s.shininess);
+        diffuse += float(s.diffuse) * d * lights[i].color;
+        specular += float(s.specular) * sp * lights[i].color;
+      }
+      t.entries[code] = Entry{{diffuse.r, diffuse.g, diffuse.b, 1.f}, {specular.r, specular.g, specular.b, 0.f}};
     }
-    t.entries[code] = e;
   });
-  return t; // the last entry, kNoNormal, stays zero: ambient only
+  return t; // the last entry, kNoNormal, stays zero: ambient only, and no weight
 }
 
 #define TV_INSTANTIATE(T)                                                                                              \

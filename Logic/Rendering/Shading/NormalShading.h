@@ -62,8 +62,12 @@ std::uint16_t voxelNormalCode(const VolumeSampler<T>& s, const glm::mat3& indexG
 /// for the frame (the camera's; OpenGL's and VTK's "infinite viewer"), so the table does
 /// not depend on the pixel.
 struct ShadingTable {
+  /// Four floats per row so a corner's blend is one 4-wide multiply-add per row (GCC vector
+  /// extensions: SSE2 here, any width a GPU port maps them to).
+  typedef float Row __attribute__((vector_size(16)));
   struct Entry {
-    glm::vec3 diffuse{0.f}, specular{0.f};
+    Row diffuse{0.f, 0.f, 0.f, 0.f};  ///< rgb; w: 1 when the code has a normal, else 0
+    Row specular{0.f, 0.f, 0.f, 0.f}; ///< rgb; w: 0
   };
   std::vector<Entry> entries; ///< kNormalCodes
   float ambient = 0.f;
@@ -75,22 +79,23 @@ struct ShadingTable {
   template <typename CodeAt>
   TV_INLINE glm::vec3 shade(const glm::vec3& albedo, const GridCell& c, CodeAt&& corner, const glm::vec3& lightReaching) const {
     const float gx = 1.f - c.fx, gy = 1.f - c.fy, gz = 1.f - c.fz;
-    const float w[8] = {gx * gy * gz,       c.fx * gy * gz,       gx * c.fy * gz,       c.fx * c.fy * gz,
-                        gx * gy * c.fz,     c.fx * gy * c.fz,     gx * c.fy * c.fz,     c.fx * c.fy * c.fz};
-    const std::size_t offsets[8] = {0, c.dx, c.dy, c.dy + c.dx, c.dz, c.dz + c.dx, c.dz + c.dy, c.dz + c.dy + c.dx};
-    glm::vec3 diffuse(0.f), specular(0.f);
-    float weight = 0.f; // of the corners that have a normal
-    for (int n = 0; n < 8; ++n) {
-      const std::uint16_t code = corner(offsets[n]);
-      const Entry& e = entries[code];
-      diffuse += w[n] * e.diffuse;
-      specular += w[n] * e.specular;
-      weight += code != kNoNormal ? w[n] : 0.f;
+    const float wxy[4] = {gx * gy, c.fx * gy, gx * c.fy, c.fx * c.fy};
+    const std::size_t offsets[4] = {0, c.dx, c.dy, c.dy + c.dx};
+    Row diffuse{0.f, 0.f, 0.f, 0.f}, specular{0.f, 0.f, 0.f, 0.f};
+    const Entry* table = entries.data();
+    for (int n = 0; n < 4; ++n) {
+      const Entry& lower = table[corner(offsets[n])];
+      const Entry& upper = table[corner(offsets[n] + c.dz)];
+      const float wl = wxy[n] * gz, wu = wxy[n] * c.fz;
+      diffuse += wl * lower.diffuse + wu * upper.diffuse;
+      specular += wl * lower.specular + wu * upper.specular;
     }
-    // Corners without a normal (homogeneous voxels) do not count, so the shade near an edge
-    // of a homogeneous region stays that of the surface instead of fading toward ambient.
-    const float scale = weight > 0.f ? 1.f / weight : 0.f;
-    return albedo * ambient + (albedo * diffuse + specular) * (lightReaching * scale);
+    // Corners without a normal (homogeneous voxels) do not count (the w lane sums the weight
+    // of those that do), so the shade near an edge of a homogeneous region stays that of the
+    // surface instead of fading toward ambient.
+    const float scale = diffuse[3] > 0.f ? 1.f / diffuse[3] : 0.f;
+    const glm::vec3 d(diffuse[0], diffuse[1], diffuse[2]), sp(specular[0], specular[1], specular[2]);
+    return albedo * ambient + (albedo * d + sp) * (lightReaching * scale);
   }
 };
 

@@ -89,7 +89,7 @@ TEST(NormalShading, A_table_entry_is_the_Blinn_Phong_shade_of_its_direction) {
   const glm::vec3 flat = shadeUniform(table, albedo, kNoNormal, reaching);
   for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(flat[c], albedo[c] * float(s.ambient));
   for (const ShadingTable::Entry& e : table.entries)
-    ASSERT_TRUE(std::isfinite(e.diffuse.x + e.diffuse.y + e.diffuse.z + e.specular.x + e.specular.y + e.specular.z));
+    for (int c = 0; c < 4; ++c) ASSERT_TRUE(std::isfinite(e.diffuse[c]) && std::isfinite(e.specular[c]));
 }
 
 TEST(NormalShading, Corners_without_a_normal_leave_the_shade_of_the_others) {
