@@ -98,35 +98,32 @@ struct BrickRay {
     double leave = 0; ///< ray parameter where the region ends
   };
   const BrickLookup& lookup;
-  glm::dvec3 origin, inverse;
-  glm::dvec3 side, sign; ///< per axis: the exit face's side (1 upper, 0 lower) and direction (+1, -1)
-  bool moves[3];
+  /// Per axis, with the exit face at brick b: t = (b size + start) inverse + grow |inverse| + idle,
+  /// where grow widens an empty cube; idle is +inf on an axis the ray does not move along.
+  glm::dvec3 start, inverse, absInverse, idle;
 
   /// `inverse`: 1 / direction per axis, 0 where the direction is 0 (RayBox.h's `reciprocal`).
-  BrickRay(const BrickLookup& l, const glm::dvec3& o, const glm::dvec3& inv) : lookup(l), origin(o), inverse(inv) {
+  BrickRay(const BrickLookup& l, const glm::dvec3& origin, const glm::dvec3& inv) : lookup(l), inverse(inv) {
     for (int a = 0; a < 3; ++a) {
-      moves[a] = inverse[a] != 0.0;
-      side[a] = inverse[a] > 0.0 ? 1.0 : 0.0;
-      sign[a] = inverse[a] > 0.0 ? 1.0 : -1.0;
+      start[a] = (inverse[a] > 0.0 ? double(lookup.size) : 0.0) - origin[a]; // the upper face going up
+      absInverse[a] = std::abs(inverse[a]);
+      idle[a] = inverse[a] != 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
     }
   }
   /// q must lie inside the volume's box.
   TV_INLINE Region region(const glm::vec3& q) const {
     const glm::ivec3 b = lookup.brickOf(q);
     const int d = lookup.emptyDistance(b);
-    const double size = double(lookup.size), grow = d > 0 ? double(d - 1) : 0.0;
-    // An empty cube is shrunk by a hundredth of a voxel, so rounding of sample positions can
-    // never carry a leap into a visible brick; a visible brick's end may be off by rounding
-    // (a sample more or less is tested again).
-    const double margin = d > 0 ? 0.01 : 0.0;
-    Region r{d > 0, std::numeric_limits<double>::infinity()};
+    // An empty cube (the brick and d - 1 bricks around it) is shrunk by a hundredth of a
+    // voxel, so rounding of sample positions can never carry a leap into a visible brick; a
+    // visible brick's end may be off by rounding (a sample more or less is tested again).
+    const double grow = d > 0 ? double(d - 1) * double(lookup.size) - 0.01 : 0.0;
+    double leave = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a) {
-      // The face the ray leaves through: upper face + grow bricks, or lower face - grow.
-      const double face = (double(b[a]) + side[a] + sign[a] * grow) * size - sign[a] * margin;
-      const double t = (face - origin[a]) * inverse[a];
-      r.leave = moves[a] && t < r.leave ? t : r.leave;
+      const double t = (double(b[a] * lookup.size) + start[a]) * inverse[a] + grow * absInverse[a] + idle[a];
+      leave = t < leave ? t : leave;
     }
-    return r;
+    return {d > 0, leave};
   }
 };
 

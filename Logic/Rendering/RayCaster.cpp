@@ -120,7 +120,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   auto sampleAt = [&](const glm::vec3& q, double t, double length, bool wholeStep) TV_INLINE_LAMBDA {
     const GridCell cell = sampler.cellInside(q);
     if (cellBits && !CellOccupancy::visible(cellBits, cell.base)) return false; // air: zero opacity for certain
-    const float value = trilinear ? sampler.trilinearAt(cell) : sampler.nearest(q);
+    const float value = trilinear ? sampler.trilinearAt(cell) : sampler.nearestAt(cell);
     ++out.samples;
     // Whole steps read opacity already corrected for the step; only the last, shortened
     // segment pays for the exact correction.

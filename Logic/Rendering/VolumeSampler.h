@@ -89,6 +89,11 @@ struct VolumeSampler {
     return c;
   }
   TV_INLINE float trilinearAt(const GridCell& c) const { return interpolateCell(voxels, c); }
+  /// The cell's corner nearest to its point (what `nearest` reads, from the cell instead of
+  /// the point: a few operations where both are computed).
+  TV_INLINE float nearestAt(const GridCell& c) const {
+    return float(voxels[c.base + (c.fx >= 0.5f ? c.dx : 0) + (c.fy >= 0.5f ? c.dy : 0) + (c.fz >= 0.5f ? c.dz : 0)]);
+  }
   float trilinear(const glm::vec3& p) const { return trilinearAt(cell(p)); }
 
   float sample(const glm::vec3& p, Interpolation mode) const {
