@@ -96,7 +96,9 @@ const std::vector<glm::vec3>& decodedNormals() {
 ShadingTable ShadingTable::build(const std::vector<ShadingLight>& lights, const glm::vec3& toEye, const BlinnPhongSettings& s) {
   ShadingTable t;
   t.ambient = float(s.ambient);
-  t.entries.resize(kNormalCodes);
+  t.grey = std::all_of(lights.begin(), lights.end(), [](const ShadingLight& l) { return l.color.r == l.color.g && l.color.g == l.color.b; });
+  if (t.grey) t.greyRows.assign(kNormalCodes, Row{0.f, 0.f, 0.f, 0.f});
+  else t.entries.resize(kNormalCodes);
   std::vector<glm::vec3> halves;
   for (const ShadingLight& l : lights) halves.push_back(glm::normalize(l.toLight + toEye));
   const std::vector<glm::vec3>& normals = decodedNormals();
@@ -112,10 +114,11 @@ ShadingTable ShadingTable::build(const std::vector<ShadingLight>& lights, const 
         diffuse += float(s.diffuse) * d * lights[i].color;
         specular += float(s.specular) * sp * lights[i].color;
       }
-      t.entries[code] = Entry{{diffuse.r, diffuse.g, diffuse.b, 1.f}, {specular.r, specular.g, specular.b, 0.f}};
+      if (t.grey) t.greyRows[code] = Row{diffuse.r, specular.r, 1.f, 0.f};
+      else t.entries[code] = Entry{{diffuse.r, diffuse.g, diffuse.b, 1.f}, {specular.r, specular.g, specular.b, 0.f}};
     }
   });
-  return t; // the last entry, kNoNormal, stays zero: ambient only, and no weight
+  return t; // the last row, kNoNormal, stays zero: ambient only, and no weight
 }
 
 #define TV_INSTANTIATE(T)                                                                                              \

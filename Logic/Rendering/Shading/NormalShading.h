@@ -69,7 +69,11 @@ struct ShadingTable {
     Row diffuse{0.f, 0.f, 0.f, 0.f};  ///< rgb; w: 1 when the code has a normal, else 0
     Row specular{0.f, 0.f, 0.f, 0.f}; ///< rgb; w: 0
   };
-  std::vector<Entry> entries; ///< kNormalCodes
+  /// When every light is grey (the usual white lights), one row per code holds
+  /// (diffuse, specular, weight, 0): half the table and half the blend.
+  bool grey = false;
+  std::vector<Row> greyRows;  ///< kNormalCodes, when grey
+  std::vector<Entry> entries; ///< kNormalCodes, otherwise
   float ambient = 0.f;
   static ShadingTable build(const std::vector<ShadingLight>& lights, const glm::vec3& toEye, const BlinnPhongSettings& s);
 
@@ -81,6 +85,16 @@ struct ShadingTable {
     const float gx = 1.f - c.fx, gy = 1.f - c.fy, gz = 1.f - c.fz;
     const float wxy[4] = {gx * gy, c.fx * gy, gx * c.fy, c.fx * c.fy};
     const std::size_t offsets[4] = {0, c.dx, c.dy, c.dy + c.dx};
+    // Corners without a normal (homogeneous voxels) do not count (a lane sums the weight of
+    // those that do), so the shade near an edge of a homogeneous region stays that of the
+    // surface instead of fading toward ambient.
+    if (grey) {
+      Row sum{0.f, 0.f, 0.f, 0.f};
+      const Row* table = greyRows.data();
+      for (int n = 0; n < 4; ++n) sum += (wxy[n] * gz) * table[corner(offsets[n])] + (wxy[n] * c.fz) * table[corner(offsets[n] + c.dz)];
+      const float scale = sum[2] > 0.f ? 1.f / sum[2] : 0.f;
+      return albedo * ambient + (albedo * sum[0] + glm::vec3(sum[1])) * (lightReaching * scale);
+    }
     Row diffuse{0.f, 0.f, 0.f, 0.f}, specular{0.f, 0.f, 0.f, 0.f};
     const Entry* table = entries.data();
     for (int n = 0; n < 4; ++n) {
@@ -90,9 +104,6 @@ struct ShadingTable {
       diffuse += wl * lower.diffuse + wu * upper.diffuse;
       specular += wl * lower.specular + wu * upper.specular;
     }
-    // Corners without a normal (homogeneous voxels) do not count (the w lane sums the weight
-    // of those that do), so the shade near an edge of a homogeneous region stays that of the
-    // surface instead of fading toward ambient.
     const float scale = diffuse[3] > 0.f ? 1.f / diffuse[3] : 0.f;
     const glm::vec3 d(diffuse[0], diffuse[1], diffuse[2]), sp(specular[0], specular[1], specular[2]);
     return albedo * ambient + (albedo * d + sp) * (lightReaching * scale);

@@ -66,30 +66,36 @@ TEST(NormalShading, Encoding_keeps_every_direction_within_0_7_degrees_and_axes_e
 }
 
 TEST(NormalShading, A_table_entry_is_the_Blinn_Phong_shade_of_its_direction) {
-  // Two coloured lights, one grazing the view direction; the per-sample kernel is the
-  // reference (its half vector taken for the same view direction).
+  // Two lights, one grazing the view direction, coloured (three channels per row) and grey
+  // (one); the per-sample kernel is the reference (its half vector for the same view direction).
   const glm::vec3 toEye = glm::normalize(glm::vec3(0.2f, -1.f, 0.3f));
-  const std::vector<ShadingLight> lights = {{glm::normalize(glm::vec3(0.5f, -1.f, 0.8f)), glm::vec3(1.f, 0.9f, 0.8f)},
-                                            {glm::normalize(glm::cross(toEye, glm::vec3(0, 0, 1))), glm::vec3(0.2f, 0.3f, 0.9f)}};
-  BlinnPhongSettings s;
-  s.shininess = 24;
-  const ShadingTable table = ShadingTable::build(lights, toEye, s);
-  ASSERT_EQ(table.entries.size(), kNormalCodes);
-  const glm::vec3 albedo(0.8f, 0.5f, 0.3f), reaching(1.f, 0.7f, 0.4f);
-  std::mt19937 rng(3);
-  for (int n = 0; n < 5000; ++n) {
-    const std::uint16_t code = encodeNormal(randomUnit(rng));
-    const glm::vec3 normal = decodeNormal(code);
-    // blinnPhong takes a gradient: the normal is its negation.
-    const glm::vec3 expected = blinnPhong(albedo, -normal, toEye, lights.data(), lights.size(), s, reaching);
-    const glm::vec3 got = shadeUniform(table, albedo, code, reaching);
-    for (int c = 0; c < 3; ++c) ASSERT_NEAR(got[c], expected[c], 2e-5f) << "code " << code;
+  const glm::vec3 key = glm::normalize(glm::vec3(0.5f, -1.f, 0.8f)), grazing = glm::normalize(glm::cross(toEye, glm::vec3(0, 0, 1)));
+  for (bool grey : {false, true}) {
+    const std::vector<ShadingLight> lights = {{key, grey ? glm::vec3(0.9f) : glm::vec3(1.f, 0.9f, 0.8f)},
+                                              {grazing, grey ? glm::vec3(0.4f) : glm::vec3(0.2f, 0.3f, 0.9f)}};
+    BlinnPhongSettings s;
+    s.shininess = 24;
+    const ShadingTable table = ShadingTable::build(lights, toEye, s);
+    ASSERT_EQ(table.grey, grey);
+    ASSERT_EQ(grey ? table.greyRows.size() : table.entries.size(), kNormalCodes);
+    const glm::vec3 albedo(0.8f, 0.5f, 0.3f), reaching(1.f, 0.7f, 0.4f);
+    std::mt19937 rng(3);
+    for (int n = 0; n < 5000; ++n) {
+      const std::uint16_t code = encodeNormal(randomUnit(rng));
+      const glm::vec3 normal = decodeNormal(code);
+      // blinnPhong takes a gradient: the normal is its negation.
+      const glm::vec3 expected = blinnPhong(albedo, -normal, toEye, lights.data(), lights.size(), s, reaching);
+      const glm::vec3 got = shadeUniform(table, albedo, code, reaching);
+      for (int c = 0; c < 3; ++c) ASSERT_NEAR(got[c], expected[c], 2e-5f) << "code " << code << (grey ? " grey" : " colour");
+    }
+    // No normal: ambient only, as the kernel gives for a zero gradient.
+    const glm::vec3 flat = shadeUniform(table, albedo, kNoNormal, reaching);
+    for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(flat[c], albedo[c] * float(s.ambient));
+    for (const ShadingTable::Entry& e : table.entries)
+      for (int c = 0; c < 4; ++c) ASSERT_TRUE(std::isfinite(e.diffuse[c]) && std::isfinite(e.specular[c]));
+    for (const ShadingTable::Row& row : table.greyRows)
+      for (int c = 0; c < 4; ++c) ASSERT_TRUE(std::isfinite(row[c]));
   }
-  // No normal: ambient only, as the kernel gives for a zero gradient.
-  const glm::vec3 flat = shadeUniform(table, albedo, kNoNormal, reaching);
-  for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(flat[c], albedo[c] * float(s.ambient));
-  for (const ShadingTable::Entry& e : table.entries)
-    for (int c = 0; c < 4; ++c) ASSERT_TRUE(std::isfinite(e.diffuse[c]) && std::isfinite(e.specular[c]));
 }
 
 TEST(NormalShading, Corners_without_a_normal_leave_the_shade_of_the_others) {
@@ -144,8 +150,9 @@ TEST(NormalShading, Normals_computed_per_corner_give_the_cached_volumes_image_bi
   r.transferFunction.color = {{0, glm::dvec3(0.9, 0.7, 0.5)}};
   r.transferFunction.opacity = {{0, 0.0}, {40, 0.0}, {90, 0.9}};
   r.camera = Camera::orbit(glm::dvec3(14, 15, 10), 90, 40, 20);
-  r.lights = {RenderLight{}, RenderLight{30, 20, glm::dvec3(0.5, 0.6, 1.0), 0.7}};
   r.width = r.height = 40;
+  for (const glm::dvec3 colour : {glm::dvec3(0.5, 0.6, 1.0), glm::dvec3(0.6)}) {
+  r.lights = {RenderLight{}, RenderLight{30, 20, colour, 0.7}};
   EffectGraph graph;
   std::vector<std::string> built;
   RayCastInputs in;
@@ -162,4 +169,6 @@ TEST(NormalShading, Normals_computed_per_corner_give_the_cached_volumes_image_bi
     lit += cached.color[n].a > 0.5f;
   }
   EXPECT_GT(lit, 100u); // the ball is in view
+  EXPECT_EQ(shading.grey, colour.r == colour.b);
+  }
 }
