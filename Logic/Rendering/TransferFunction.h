@@ -46,19 +46,23 @@ struct TransferFunctionTable {
 
   /// The table's numbers held by value, for loops that look up many samples (no reloads
   /// through the vector).
+  /// The blend of two entries runs 4-wide (GCC vector extensions; glm's vec4 is scalar code).
   struct View {
-    const glm::vec4* entries;
+    typedef float Entry __attribute__((vector_size(16), aligned(4))); ///< a glm::vec4, unaligned
+    const Entry* entries;
     float lo, scale, last;
-    std::size_t count;
+    std::size_t lastLow, next; ///< the highest lower entry of a blend (count - 2, or 0), and 1 (0 for one entry)
     explicit View(const TransferFunctionTable& t)
-        : entries(t.entries.data()), lo(t.lo), scale(t.scale), last(float(t.entries.size() - 1)), count(t.entries.size()) {}
+        : entries(reinterpret_cast<const Entry*>(t.entries.data())), lo(t.lo), scale(t.scale), last(float(t.entries.size() - 1)),
+          lastLow(t.entries.size() > 1 ? t.entries.size() - 2 : 0), next(t.entries.size() > 1 ? 1 : 0) {}
     TV_INLINE glm::vec4 lookup(float x) const {
       float t = (x - lo) * scale;
       t = t < 0.f ? 0.f : (t > last ? last : t);
-      const std::size_t i = std::size_t(t);
+      // At the top end the blend is entries[last - 1] x 0 + entries[last] x 1: the last entry.
+      const std::size_t truncated = std::size_t(t), i = truncated < lastLow ? truncated : lastLow;
       const float f = t - float(i);
-      const std::size_t j = i + 1 < count ? i + 1 : i;
-      return entries[i] * (1.f - f) + entries[j] * f;
+      const Entry v = entries[i] * (1.f - f) + entries[i + next] * f;
+      return glm::vec4(v[0], v[1], v[2], v[3]);
     }
   };
 };

@@ -76,8 +76,10 @@ struct VolumeSampler {
   /// the cell index is clamped, the point is not, so a fraction may leave [0, 1] by a
   /// rounding error (a negligible extrapolation) — fewer operations than `cell`.
   TV_INLINE GridCell cellInside(const glm::vec3& p) const {
-    const int i = std::min(std::max(int(p.x), 0), lastCellX), j = std::min(std::max(int(p.y), 0), lastCellY),
-              k = std::min(std::max(int(p.z), 0), lastCellZ);
+    // A point a rounding error below 0 truncates to 0; one that could only come from a bug
+    // (below -1) wraps to a huge unsigned index and is clamped to the last cell: never outside.
+    auto index = [](float v, int last) { return int(std::min(unsigned(int(v)), unsigned(last))); };
+    const int i = index(p.x, lastCellX), j = index(p.y, lastCellY), k = index(p.z, lastCellZ);
     GridCell c;
     c.base = std::size_t(i) + strideY * std::size_t(j) + strideZ * std::size_t(k);
     c.dx = cellDx;
