@@ -89,7 +89,11 @@ RaySetup setupRay(const FrameSetup& f, const Ray& ray, const glm::dvec3& qOrigin
   return s;
 }
 
-template <typename T>
+/// What a frame's samples do, fixed per frame: the ray loop is instantiated per case so the
+/// per-sample code carries no tests of frame constants.
+enum class SampleKind { Unshaded, PhongCachedNormals, Other };
+
+template <typename T, SampleKind Kind>
 PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const FrameSetup& f, const VolumeSampler<T>& volumeSampler,
                     const BrickLookup& bricks, const glm::dvec3& qOrigin, const RaySetup& setup) {
   PixelOutput out;
@@ -120,7 +124,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   auto sampleAt = [&](const glm::vec3& q, double t, double length, bool wholeStep) TV_INLINE_LAMBDA {
     const GridCell cell = sampler.cellInside(q);
     if (cellBits && !CellOccupancy::visible(cellBits, cell.base)) return false; // air: zero opacity for certain
-    const float value = trilinear ? sampler.trilinearAt(cell) : sampler.nearestAt(cell);
+    const float value = Kind != SampleKind::Other || trilinear ? sampler.trilinearAt(cell) : sampler.nearestAt(cell);
     ++out.samples;
     // Whole steps read opacity already corrected for the step; only the last, shortened
     // segment pays for the exact correction.
@@ -135,7 +139,11 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
     }
     if (!(alpha > 0.f)) return false;
     glm::vec3 rgb(classified);
-    if (f.phong) {
+    if constexpr (Kind == SampleKind::Unshaded) {
+    } else if constexpr (Kind == SampleKind::PhongCachedNormals) {
+      const std::uint16_t* codes = in.normals->codes.data() + cell.base;
+      rgb = in.shading->shade(rgb, cell, [codes](std::size_t offset) { return codes[offset]; }, glm::vec3(1.f));
+    } else if (f.phong) {
       const glm::vec3 reaching = in.lightVolume ? in.lightVolume->at(q + f.lightLookupOffset) : glm::vec3(1.f);
       if (in.normals) {
         const std::uint16_t* codes = in.normals->codes.data() + cell.base;
@@ -193,6 +201,11 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
   const VolumeSampler<T> sampler(volume);
   const BrickLookup bricks(in.bricks, in.brickClasses);
   const glm::dvec3 qEye = frame.space.point(rays.eye); // every ray starts at the eye
+  const bool trilinear = r.rayCast.interpolation == Interpolation::Trilinear, plain = !in.lightVolume && !in.shVolume && !in.aoHistograms;
+  const SampleKind kind = !trilinear || !plain ? SampleKind::Other
+                          : !frame.phong       ? SampleKind::Unshaded
+                          : in.normals         ? SampleKind::PhongCachedNormals
+                                               : SampleKind::Other;
   const int tilesX = (r.width + kTile - 1) / kTile, tilesY = (r.height + kTile - 1) / kTile;
   std::vector<std::uint64_t> tileSamples(std::size_t(tilesX * tilesY), 0);
   tbb::parallel_for(0, tilesX * tilesY, [&](int tile) {
@@ -205,7 +218,11 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
     std::uint64_t samples = 0;
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
-        const PixelOutput p = castOne(r, in, frame, sampler, bricks, qEye, setups[std::size_t((y - y0) * kTile + (x - x0))]);
+        const RaySetup& setup = setups[std::size_t((y - y0) * kTile + (x - x0))];
+        const PixelOutput p = kind == SampleKind::Unshaded ? castOne<T, SampleKind::Unshaded>(r, in, frame, sampler, bricks, qEye, setup)
+                              : kind == SampleKind::PhongCachedNormals
+                                  ? castOne<T, SampleKind::PhongCachedNormals>(r, in, frame, sampler, bricks, qEye, setup)
+                                  : castOne<T, SampleKind::Other>(r, in, frame, sampler, bricks, qEye, setup);
         const std::size_t n = result.index(x, y);
         result.color[n] = p.color;
         result.depth[n] = p.depth;
