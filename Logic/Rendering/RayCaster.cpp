@@ -122,8 +122,9 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   const glm::vec3 firstSample(qOrigin + qDirection * (span.enter + 0.5 * step)), stride(qDirection * step);
   // Classifies, shades and composites one sample; true when the ray is done.
   auto sampleAt = [&](const glm::vec3& q, double t, double length, bool wholeStep) TV_INLINE_LAMBDA {
-    const GridCell cell = sampler.cellInside(q);
-    if (cellBits && !CellOccupancy::visible(cellBits, cell.base)) return false; // air: zero opacity for certain
+    const auto index = sampler.cellIndexInside(q);
+    if (cellBits && !CellOccupancy::visible(cellBits, index.base)) return false; // air: zero opacity for certain
+    const GridCell cell = sampler.cellAt(index, q);
     const float value = Kind != SampleKind::Other || trilinear ? sampler.trilinearAt(cell) : sampler.nearestAt(cell);
     ++out.samples;
     // Whole steps read opacity already corrected for the step; only the last, shortened
@@ -201,6 +202,12 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
   const VolumeSampler<T> sampler(volume);
   const BrickLookup bricks(in.bricks, in.brickClasses);
   const glm::dvec3 qEye = frame.space.point(rays.eye); // every ray starts at the eye
+  // Rays outside the box's projection miss it: they need no setup (their pixels stay empty).
+  std::array<glm::dvec3, 8> corners;
+  for (int c = 0; c < 8; ++c)
+    corners[std::size_t(c)] = volume.geometry.indexToWorld(
+        glm::dvec3(c & 1 ? frame.space.boxHi.x : 0.0, c & 2 ? frame.space.boxHi.y : 0.0, c & 4 ? frame.space.boxHi.z : 0.0));
+  const Camera::PixelRays::Rect boxPixels = rays.bounds(corners);
   const bool trilinear = r.rayCast.interpolation == Interpolation::Trilinear, plain = !in.lightVolume && !in.shVolume && !in.aoHistograms;
   const SampleKind kind = !trilinear || !plain ? SampleKind::Other
                           : !frame.phong       ? SampleKind::Unshaded
@@ -212,9 +219,11 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
     if (progress.cancelRequested()) return; // the remaining tiles are skipped
     const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
     const int x1 = std::min(x0 + kTile, r.width), y1 = std::min(y0 + kTile, r.height);
+    if (x1 <= boxPixels.x0 || x0 >= boxPixels.x1 || y1 <= boxPixels.y0 || y0 >= boxPixels.y1) return; // the tile stays empty
     std::array<RaySetup, kTile * kTile> setups;
     for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) setups[std::size_t((y - y0) * kTile + (x - x0))] = setupRay(frame, rays(x, y), qEye);
+      for (int x = x0; x < x1; ++x)
+        setups[std::size_t((y - y0) * kTile + (x - x0))] = boxPixels.contains(x, y) ? setupRay(frame, rays(x, y), qEye) : RaySetup{};
     std::uint64_t samples = 0;
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {

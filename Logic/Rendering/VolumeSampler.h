@@ -75,21 +75,30 @@ struct VolumeSampler {
   /// The cell of a point inside the grid's box [0, n - 1]^3 up to rounding (ray samples):
   /// the cell index is clamped, the point is not, so a fraction may leave [0, 1] by a
   /// rounding error (a negligible extrapolation) — fewer operations than `cell`.
-  TV_INLINE GridCell cellInside(const glm::vec3& p) const {
+  /// Split in two so a loop can test the cell (occupancy) before paying for the fractions.
+  struct CellIndex {
+    int i, j, k;
+    std::size_t base;
+  };
+  TV_INLINE CellIndex cellIndexInside(const glm::vec3& p) const {
     // A point a rounding error below 0 truncates to 0; one that could only come from a bug
     // (below -1) wraps to a huge unsigned index and is clamped to the last cell: never outside.
     auto index = [](float v, int last) { return int(std::min(unsigned(int(v)), unsigned(last))); };
     const int i = index(p.x, lastCellX), j = index(p.y, lastCellY), k = index(p.z, lastCellZ);
+    return {i, j, k, std::size_t(i) + strideY * std::size_t(j) + strideZ * std::size_t(k)};
+  }
+  TV_INLINE GridCell cellAt(const CellIndex& n, const glm::vec3& p) const {
     GridCell c;
-    c.base = std::size_t(i) + strideY * std::size_t(j) + strideZ * std::size_t(k);
+    c.base = n.base;
     c.dx = cellDx;
     c.dy = cellDy;
     c.dz = cellDz;
-    c.fx = p.x - float(i);
-    c.fy = p.y - float(j);
-    c.fz = p.z - float(k);
+    c.fx = p.x - float(n.i);
+    c.fy = p.y - float(n.j);
+    c.fz = p.z - float(n.k);
     return c;
   }
+  TV_INLINE GridCell cellInside(const glm::vec3& p) const { return cellAt(cellIndexInside(p), p); }
   TV_INLINE float trilinearAt(const GridCell& c) const { return interpolateCell(voxels, c); }
   /// The cell's corner nearest to its point (what `nearest` reads, from the cell instead of
   /// the point: a few operations where both are computed).

@@ -5,6 +5,8 @@
 #include "Fixtures/TestFixtures.h"
 
 #include "Rendering/AuxiliaryVolumes.h"
+#include "Rendering/IndexSpace.h"
+#include "Rendering/RayBox.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include <gtest/gtest.h>
@@ -116,4 +118,33 @@ TEST(EmptySpace, Leaping_is_exact_for_rays_along_brick_faces_grazing_edges_and_f
       }
     }
   }
+}
+
+TEST(EmptySpace, Rays_outside_the_projected_box_miss_it_and_a_camera_inside_keeps_every_pixel) {
+  // Every pixel outside the box's projected rectangle is checked against the slab test.
+  const Geometry g = test::makeGeometry(30, 20, 10, {1.0, 1.5, 2.0}, {-5, 3, 7});
+  const IndexSpace space = IndexSpace::of(g);
+  std::array<glm::dvec3, 8> corners;
+  for (int c = 0; c < 8; ++c)
+    corners[std::size_t(c)] = g.indexToWorld(glm::dvec3(c & 1 ? space.boxHi.x : 0.0, c & 2 ? space.boxHi.y : 0.0, c & 4 ? space.boxHi.z : 0.0));
+  const glm::dvec3 centre = g.indexToWorld(space.boxHi * 0.5);
+  int outside = 0;
+  for (const auto& [distance, azimuth, elevation] : std::vector<std::array<double, 3>>{{90, 0, 0}, {60, 37, 21}, {45, 200, -60}, {200, 90, 89}, {35, 10, 5}}) {
+    const Camera camera = Camera::orbit(centre, distance, azimuth, elevation, 30.0);
+    const Camera::PixelRays rays = camera.pixelRays(64, 48);
+    const Camera::PixelRays::Rect rect = rays.bounds(corners);
+    for (int y = 0; y < 48; ++y)
+      for (int x = 0; x < 64; ++x) {
+        if (rect.contains(x, y)) continue;
+        ++outside;
+        const Ray ray = rays(x, y);
+        ASSERT_TRUE(intersectBox(space.point(ray.origin), space.vector(ray.direction), glm::dvec3(0.0), space.boxHi).empty())
+            << "pixel " << x << "," << y << " at distance " << distance;
+      }
+  }
+  EXPECT_GT(outside, 1000); // the far views leave most pixels outside
+  // Inside the box no projection bounds it: every pixel is kept.
+  const Camera inside = Camera::orbit(centre, 3, 10, 10, 30.0);
+  const Camera::PixelRays::Rect all = inside.pixelRays(64, 48).bounds(corners);
+  EXPECT_TRUE(all.x0 == 0 && all.y0 == 0 && all.x1 == 64 && all.y1 == 48);
 }
