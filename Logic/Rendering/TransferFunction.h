@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -51,15 +52,15 @@ struct TransferFunctionTable {
     typedef float Entry __attribute__((vector_size(16), aligned(4))); ///< a glm::vec4, unaligned
     const Entry* entries;
     float lo, scale, last;
-    std::size_t lastLow, next; ///< the highest lower entry of a blend (count - 2, or 0), and 1 (0 for one entry)
+    int lastLow, next; ///< the highest lower entry of a blend (count - 2, or 0), and 1 (0 for one entry)
     explicit View(const TransferFunctionTable& t)
         : entries(reinterpret_cast<const Entry*>(t.entries.data())), lo(t.lo), scale(t.scale), last(float(t.entries.size() - 1)),
-          lastLow(t.entries.size() > 1 ? t.entries.size() - 2 : 0), next(t.entries.size() > 1 ? 1 : 0) {}
+          lastLow(t.entries.size() > 1 ? int(t.entries.size()) - 2 : 0), next(t.entries.size() > 1 ? 1 : 0) {}
     TV_INLINE glm::vec4 lookup(float x) const {
-      float t = (x - lo) * scale;
-      t = t < 0.f ? 0.f : (t > last ? last : t);
+      // Clamped with min/max (NaN goes to 0); int, not size_t, conversions: single instructions.
+      const float t = std::min(last, std::max(0.f, (x - lo) * scale));
       // At the top end the blend is entries[last - 1] x 0 + entries[last] x 1: the last entry.
-      const std::size_t truncated = std::size_t(t), i = truncated < lastLow ? truncated : lastLow;
+      const int i = std::min(int(t), lastLow);
       const float f = t - float(i);
       const Entry v = entries[i] * (1.f - f) + entries[i + next] * f;
       return glm::vec4(v[0], v[1], v[2], v[3]);
