@@ -1,7 +1,8 @@
 // Tumorvis against VTK 9.1's vtkFixedPointVolumeRayCastMapper (CPU, 2 threads) on the
 // sample T1 (Colin27): same transfer function, 512x512, sample distance 0.5 mm, same views,
-// shaded and unshaded. Reports the median frame time of each and the ratio, and each
-// renderer's RMSE against its own converged reference (sample distance 0.05 mm).
+// shaded and unshaded. Reports the median frame time of each, the median ratio of frames
+// rendered back to back (one of ours, one of VTK's), and each renderer's RMSE against its
+// own converged reference (sample distance 0.05 mm).
 // Run under a display: xvfb-run -a build/Testing/Benchmarks/tv_vtk_peer_benchmark [DUMP_DIR]
 // With DUMP_DIR, each view's images and their error against the reference (|difference|
 // times 16) are written there as PNG, to see where each renderer's error lies.
@@ -35,6 +36,7 @@ using namespace tv;
 namespace {
 
 constexpr int kSize = 512;
+constexpr int kRepeats = 7; ///< frames per view and renderer
 
 /// The same voxels on an identity-direction grid (VTK's fixed-point mapper ignores
 /// direction matrices): axes with negative direction are flipped, so world points match.
@@ -200,13 +202,17 @@ int main(int argc, char** argv) {
       if (v == 0) ours(request, 0.5, graph, ignore); // builds the cached structures once
       const auto referenceOurs = ours(request, 0.05, graph, ignore);
       const auto referenceVtk = vtk.render(request.camera, 0.05, ignore);
-      std::vector<double> t, vt;
+      std::vector<double> t, vt, pairRatios;
       std::vector<glm::vec3> imageOurs, imageVtk;
-      for (int repeat = 0; repeat < 3; ++repeat) {
+      // Frames alternate between the two renderers, so a change in the machine's load hits
+      // both; each pair gives a ratio, and the medians are reported.
+      for (int repeat = 0; repeat < kRepeats; ++repeat) {
         imageOurs = ours(request, 0.5, graph, ms);
         imageVtk = vtk.render(request.camera, 0.5, vms);
         t.push_back(ms);
         vt.push_back(vms);
+        pairRatios.push_back(ms / vms);
+        ratios.push_back(ms / vms);
       }
       if (!dumpDir.empty()) {
         const std::string stem = dumpDir + "/" + (shaded ? "shaded" : "unshaded") + "-view" + std::to_string(v);
@@ -218,10 +224,10 @@ int main(int argc, char** argv) {
       ourTimes.push_back(median(t));
       vtkTimes.push_back(median(vt));
       std::printf("%-9s %6zu %12.1f %12.1f %8.3f %12.3e %12.3e\n", shaded ? "shaded" : "unshaded", v, median(t), median(vt),
-                  median(t) / median(vt), rmse(imageOurs, referenceOurs), rmse(imageVtk, referenceVtk));
+                  median(pairRatios), rmse(imageOurs, referenceOurs), rmse(imageVtk, referenceVtk));
     }
-    std::printf("%-9s median frame: tumorvis %.1f ms, vtk %.1f ms, ratio %.3f\n", shaded ? "shaded" : "unshaded",
-                median(ourTimes), median(vtkTimes), median(ourTimes) / median(vtkTimes));
+    std::printf("%-9s median frame: tumorvis %.1f ms, vtk %.1f ms; median ratio of the %zu frame pairs %.3f\n",
+                shaded ? "shaded" : "unshaded", median(ourTimes), median(vtkTimes), ratios.size(), median(ratios));
   }
   return 0;
 }
