@@ -87,8 +87,12 @@ BrickMinMax BrickMinMax::build(const Image<T>& volume, int brickSize) {
 }
 
 template <typename T>
-CellOccupancy CellOccupancy::build(const Image<T>& volume, const TransferFunctionTable& table) {
+CellOccupancy CellOccupancy::build(const Image<T>& volume, const TransferFunctionTable& table, const BrickLookup* bricks) {
   const VisibleRange visible(table);
+  // A cell's 8 voxels lie in its brick's min/max range (the brick reads one voxel past its
+  // end), so a cell in an empty brick is empty: no corners to read.
+  const std::uint8_t* classes = bricks ? bricks->classData : nullptr;
+  const std::size_t brickSize = bricks ? std::size_t(bricks->size) : 1;
   const auto& size = volume.geometry.size;
   const std::size_t nx = size[0], ny = size[1], nz = size[2], count = nx * ny * nz;
   CellOccupancy c;
@@ -100,11 +104,15 @@ CellOccupancy CellOccupancy::build(const Image<T>& volume, const TransferFunctio
     // (i, j, k) of the word's first cell, then stepped along with n (no division per cell).
     std::size_t i = (word * 64) % nx, j = (word * 64 / nx) % ny, k = word * 64 / (nx * ny);
     for (std::size_t n = word * 64; n < std::min(count, word * 64 + 64); ++n) {
+      const bool emptyBrick =
+          classes && classes[i / brickSize + bricks->strideY * (j / brickSize) + bricks->strideZ * (k / brickSize)] != 0;
       const std::size_t dx = i + 1 < nx ? 1 : 0, dy = j + 1 < ny ? nx : 0, dz = k + 1 < nz ? nx * ny : 0;
       const T* p = v + n;
       const T corners[8] = {p[0], p[dx], p[dy], p[dy + dx], p[dz], p[dz + dx], p[dz + dy], p[dz + dy + dx]};
-      const T lo = *std::min_element(corners, corners + 8), hi = *std::max_element(corners, corners + 8);
-      if (visible(float(lo), float(hi))) bits |= std::uint64_t(1) << (n - word * 64);
+      if (!emptyBrick) {
+        const T lo = *std::min_element(corners, corners + 8), hi = *std::max_element(corners, corners + 8);
+        if (visible(float(lo), float(hi))) bits |= std::uint64_t(1) << (n - word * 64);
+      }
       if (++i == nx) {
         i = 0;
         if (++j == ny) {
@@ -119,7 +127,7 @@ CellOccupancy CellOccupancy::build(const Image<T>& volume, const TransferFunctio
 }
 
 #define TV_INSTANTIATE(T)                                                                      \
-  template CellOccupancy CellOccupancy::build<T>(const Image<T>&, const TransferFunctionTable&); \
+  template CellOccupancy CellOccupancy::build<T>(const Image<T>&, const TransferFunctionTable&, const BrickLookup*); \
   template GradientVolume GradientVolume::build<T>(const Image<T>&, const TransferFunctionTable&); \
   template BrickMinMax BrickMinMax::build<T>(const Image<T>&, int);
 TV_INSTANTIATE(float)

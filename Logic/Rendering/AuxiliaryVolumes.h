@@ -38,14 +38,17 @@ struct BrickMinMax {
 /// the nearest brick that is not, so every brick closer than that is empty too.
 std::vector<std::uint8_t> classifyBricks(const BrickMinMax& bricks, const TransferFunctionTable& table);
 
+struct BrickLookup;
+
 /// Per voxel cell (the 8 voxels a trilinear or nearest sample in it reads, named by its
 /// lowest corner): can a sample there have non-zero opacity under the table? One bit per
 /// voxel, so the test costs a load from a structure 1/32 the size of a float volume: inside
 /// bricks that may be visible, samples in air need neither interpolation nor lookup.
 struct CellOccupancy {
   std::vector<std::uint64_t> bits;
+  /// `bricks` (classified under the same table), when given, spares reading cells in empty bricks.
   template <typename T>
-  static CellOccupancy build(const Image<T>& volume, const TransferFunctionTable& table);
+  static CellOccupancy build(const Image<T>& volume, const TransferFunctionTable& table, const BrickLookup* bricks = nullptr);
   TV_INLINE bool visible(std::size_t cell) const { return visible(bits.data(), cell); }
   /// The same on the bits' array (a loop holds the pointer instead of reloading it).
   TV_INLINE static bool visible(const std::uint64_t* bits, std::size_t cell) { return (bits[cell >> 6] >> (cell & 63)) & 1u; }

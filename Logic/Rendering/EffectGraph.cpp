@@ -92,8 +92,9 @@ const CellOccupancy& EffectGraph::cellOccupancy(const RenderRequest& r, std::vec
   const std::uint64_t tf = r.transferFunction.fingerprint();
   if (!cellOccupancy_.value || !(cellOccupancy_.volume == key) || cellOccupancy_.tf != tf) {
     const TransferFunctionTable& t = table(r, built);
+    const BrickLookup lookup(&bricks(r, built), &brickClasses(r, built));
     cellOccupancy_.value =
-        std::make_unique<CellOccupancy>(std::visit([&](auto* image) { return CellOccupancy::build(*image, t); }, r.volume));
+        std::make_unique<CellOccupancy>(std::visit([&](auto* image) { return CellOccupancy::build(*image, t, &lookup); }, r.volume));
     cellOccupancy_.volume = key;
     cellOccupancy_.tf = tf;
     ++counters_.cellOccupancyBuilds;

@@ -72,7 +72,11 @@ void BrickClasses(benchmark::State& state) {
 }
 void CellBits(benchmark::State& state) {
   const TransferFunctionTable table = TransferFunctionTable::build(TransferFunction::load("t1-skin"), 0, 255);
-  for (auto _ : state) benchmark::DoNotOptimize(CellOccupancy::build(colin(), table));
+  // As the effect graph builds them: after the brick classes, whose empty bricks are skipped.
+  const BrickMinMax bricks = BrickMinMax::build(colin(), 4);
+  const std::vector<std::uint8_t> classes = classifyBricks(bricks, table);
+  const BrickLookup lookup(&bricks, &classes);
+  for (auto _ : state) benchmark::DoNotOptimize(CellOccupancy::build(colin(), table, &lookup));
 }
 
 } // namespace

@@ -81,6 +81,30 @@ TEST(EmptySpace, Every_sample_with_opacity_lies_in_a_cell_marked_visible) {
   EXPECT_LT(marked, int(v.voxels.size())); // some cells are air
 }
 
+TEST(EmptySpace, Cell_bits_built_past_empty_bricks_equal_those_built_from_every_cell) {
+  // Sparse random voxels on a grid not a multiple of any brick size: the build that skips
+  // cells in empty bricks must mark exactly the cells the full build marks.
+  const Geometry g = test::makeGeometry(37, 23, 17);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  ImageF v(g, 0.f);
+  for (float& x : v.voxels) x = u(random) < 0.01f ? 100.f * u(random) : 0.f;
+  const TransferFunctionTable table = thresholdTable(20);
+  const CellOccupancy all = CellOccupancy::build(v, table);
+  int marked = 0;
+  for (std::size_t n = 0; n < v.voxels.size(); ++n) marked += all.visible(n);
+  EXPECT_GT(marked, 100);
+  for (int size : {2, 3, 4, 8}) {
+    const BrickMinMax bricks = BrickMinMax::build(v, size);
+    const std::vector<std::uint8_t> classes = classifyBricks(bricks, table);
+    int empty = 0;
+    for (std::uint8_t c : classes) empty += c != 0;
+    EXPECT_GT(empty, 0) << size; // something is skipped
+    const BrickLookup lookup(&bricks, &classes);
+    EXPECT_EQ(CellOccupancy::build(v, table, &lookup).bits, all.bits) << "bricks of " << size;
+  }
+}
+
 TEST(EmptySpace, Leaping_is_exact_for_rays_along_brick_faces_grazing_edges_and_from_inside) {
   // Sparse blobs; views straight along the axes (direction components exactly 0, rays on
   // brick faces), a diagonal one through brick edges and corners, and a camera inside.
