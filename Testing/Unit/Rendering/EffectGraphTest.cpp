@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <string>
+#include <vector>
+
 using namespace tv;
 
 namespace {
@@ -26,6 +30,21 @@ RenderRequest ballRequest(const ImageF& ball, IlluminationModel model) {
   if (model == IlluminationModel::HalfAngle) r.lights = {RenderLight{}};
   return r;
 }
+
+/// Eight frames around the ball: after the first, none may build anything. Returns the
+/// passes each frame ran.
+std::vector<std::map<std::string, double>> orbit(RenderRequest& r, EffectGraph& graph) {
+  std::vector<std::map<std::string, double>> passes;
+  for (int frame = 0; frame < 8; ++frame) {
+    r.camera = Camera::orbit(glm::dvec3(16), 120, frame * 45.0, 15);
+    const RenderResult result = renderVolume(r, graph);
+    if (frame > 0) {
+      EXPECT_TRUE(result.built.empty()) << "frame " << frame;
+    }
+    passes.push_back(result.passMs);
+  }
+  return passes;
+}
 } // namespace
 
 TEST(EffectGraph, The_gradient_volume_is_built_once_across_an_orbit_and_again_after_the_TF_changes) {
@@ -34,13 +53,7 @@ TEST(EffectGraph, The_gradient_volume_is_built_once_across_an_orbit_and_again_af
   RenderRequest r = ballRequest(ball, IlluminationModel::HalfAngle);
   EffectGraph graph;
   ASSERT_TRUE(graph.useCachedGradients(r));
-  for (int frame = 0; frame < 8; ++frame) {
-    r.camera = Camera::orbit(glm::dvec3(16), 120, frame * 45.0, 15);
-    const RenderResult result = renderVolume(r, graph);
-    if (frame > 0) {
-      EXPECT_TRUE(result.built.empty()) << "frame " << frame;
-    }
-  }
+  orbit(r, graph);
   EXPECT_EQ(graph.counters().gradientBuilds, 1);
   EXPECT_EQ(graph.counters().brickBuilds, 1);
   EXPECT_EQ(graph.counters().normalBuilds, 0); // the slices do not read normals
@@ -63,14 +76,8 @@ TEST(EffectGraph, The_normal_volume_is_built_once_across_an_orbit_kept_through_a
   RenderRequest r = ballRequest(ball, IlluminationModel::Phong);
   EffectGraph graph;
   ASSERT_TRUE(graph.useCachedNormals(r));
-  for (int frame = 0; frame < 8; ++frame) {
-    r.camera = Camera::orbit(glm::dvec3(16), 120, frame * 45.0, 15);
-    const RenderResult result = renderVolume(r, graph);
-    if (frame > 0) {
-      EXPECT_TRUE(result.built.empty()) << "frame " << frame;
-    }
-    EXPECT_EQ(result.passMs.count("shading-table"), 1u) << "the table follows the camera, so every frame builds it";
-  }
+  for (const auto& passes : orbit(r, graph))
+    EXPECT_EQ(passes.count("shading-table"), 1u) << "the table follows the camera, so every frame builds it";
   EXPECT_EQ(graph.counters().normalBuilds, 1);
   EXPECT_EQ(graph.counters().gradientBuilds, 0);
   r.transferFunction.opacity = {{0, 0.0}, {30, 0.0}, {100, 0.5}};

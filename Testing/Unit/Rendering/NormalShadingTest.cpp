@@ -30,16 +30,21 @@ glm::vec3 randomUnit(std::mt19937& rng) {
   return glm::normalize(v);
 }
 
-/// A cell whose 8 corners all read `code`.
-glm::vec3 shadeUniform(const ShadingTable& t, const glm::vec3& albedo, std::uint16_t code, const glm::vec3& reaching) {
+/// A cell at base 0 whose corners sit at offsets 0..7 (x: 1, y: 2, z: 4).
+GridCell testCell(float fx, float fy, float fz) {
   GridCell c;
   c.dx = 1;
   c.dy = 2;
   c.dz = 4;
-  c.fx = 0.3f;
-  c.fy = 0.6f;
-  c.fz = 0.8f;
-  return t.shade(albedo, c, [code](std::size_t) { return code; }, reaching);
+  c.fx = fx;
+  c.fy = fy;
+  c.fz = fz;
+  return c;
+}
+
+/// A cell whose 8 corners all read `code`.
+glm::vec3 shadeUniform(const ShadingTable& t, const glm::vec3& albedo, std::uint16_t code, const glm::vec3& reaching) {
+  return t.shade(albedo, testCell(0.3f, 0.6f, 0.8f), [code](std::size_t) { return code; }, reaching);
 }
 
 } // namespace
@@ -103,13 +108,7 @@ TEST(NormalShading, Corners_without_a_normal_leave_the_shade_of_the_others) {
   const ShadingTable table = ShadingTable::build(lights, glm::vec3(0, 0, 1), BlinnPhongSettings{});
   const glm::vec3 albedo(0.5f), reaching(1.f);
   const std::uint16_t up = encodeNormal(glm::vec3(0.3f, 0.f, 1.f));
-  GridCell c;
-  c.dx = 1;
-  c.dy = 2;
-  c.dz = 4;
-  c.fx = 0.25f;
-  c.fy = 0.5f;
-  c.fz = 0.9f;
+  const GridCell c = testCell(0.25f, 0.5f, 0.9f);
   // The upper four corners (offset >= 4) have no normal: a homogeneous layer above a surface.
   const glm::vec3 half = table.shade(albedo, c, [&](std::size_t o) { return o >= 4 ? kNoNormal : up; }, reaching);
   const glm::vec3 full = shadeUniform(table, albedo, up, reaching);
