@@ -161,15 +161,15 @@ struct SampleLeaper {
     const BrickRay::Region region = ray.region(q);
     return {region.empty, std::max(k + 1, firstSampleFrom(region.leave))};
   }
+  /// Sample-at-a-time marching (the tumor context view): the same regions through `span`.
   TV_INLINE bool skip(std::int64_t& k, const glm::vec3& q) {
     if (!ray.lookup.classes || k < testFrom) return false;
-    const BrickRay::Region region = ray.region(q);
-    const std::int64_t next = std::max(k + 1, firstSampleFrom(region.leave));
+    const Span region = span(k, q);
     if (region.empty) {
-      k = next; // every sample before `next` lies in empty bricks
+      k = region.next; // every sample before `next` lies in empty bricks
       return true;
     }
-    testFrom = next;
+    testFrom = region.next;
     return false;
   }
 };
