@@ -31,11 +31,9 @@ TV_INLINE float shininessPower(float x, double e) {
 }
 
 /// The shading of one sample, inline for the per-sample loops. `lightReaching` scales the
-/// direct (diffuse and specular) light per channel. `halfVectors`, when given, holds
-/// normalize(toLight + toEye) per light (constant along a ray, so a ray caster computes it once).
+/// direct (diffuse and specular) light per channel.
 TV_INLINE glm::vec3 blinnPhong(const glm::vec3& albedo, const glm::vec3& gradient, const glm::vec3& toEye, const ShadingLight* lights,
-                               std::size_t lightCount, const BlinnPhongSettings& s, const glm::vec3& lightReaching,
-                               const glm::vec3* halfVectors = nullptr) {
+                               std::size_t lightCount, const BlinnPhongSettings& s, const glm::vec3& lightReaching) {
   glm::vec3 result = albedo * float(s.ambient);
   const float length2 = glm::dot(gradient, gradient);
   if (!(length2 > 1e-12f)) return result; // homogeneous: no surface to light
@@ -45,7 +43,7 @@ TV_INLINE glm::vec3 blinnPhong(const glm::vec3& albedo, const glm::vec3& gradien
     const ShadingLight& l = lights[i];
     const float diffuse = std::max(0.f, glm::dot(n, l.toLight));
     if (!(diffuse > 0.f)) continue; // the light is behind the surface: no diffuse, no specular
-    const glm::vec3 h = halfVectors ? halfVectors[i] : glm::normalize(l.toLight + toEye);
+    const glm::vec3 h = glm::normalize(l.toLight + toEye);
     const float specular = shininessPower(std::max(0.f, glm::dot(n, h)), s.shininess);
     result += (albedo * float(s.diffuse) * diffuse + glm::vec3(float(s.specular) * specular)) * l.color * lightReaching;
   }
