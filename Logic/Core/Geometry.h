@@ -27,6 +27,15 @@ struct Geometry {
   bool sameGrid(const Geometry& other, double tolerance = 1e-4) const;
   /// Physical extent of the grid along each axis, voxel centre to voxel centre (mm).
   glm::dvec3 extent() const;
+  /// World positions of the 8 corner voxels' centres; corner c takes the last index on axis a
+  /// when bit a of c is set.
+  std::array<glm::dvec3, 8> cornerCentres() const {
+    std::array<glm::dvec3, 8> corners;
+    for (int c = 0; c < 8; ++c)
+      corners[std::size_t(c)] = indexToWorld(glm::dvec3(c & 1 ? double(size[0] - 1) : 0.0, c & 2 ? double(size[1] - 1) : 0.0,
+                                                        c & 4 ? double(size[2] - 1) : 0.0));
+    return corners;
+  }
 };
 
 std::string describe(const Geometry& geometry);

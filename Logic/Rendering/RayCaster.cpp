@@ -203,11 +203,7 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
   const BrickLookup bricks(in.bricks, in.brickClasses);
   const glm::dvec3 qEye = frame.space.point(rays.eye); // every ray starts at the eye
   // Rays outside the box's projection miss it: they need no setup (their pixels stay empty).
-  std::array<glm::dvec3, 8> corners;
-  for (int c = 0; c < 8; ++c)
-    corners[std::size_t(c)] = volume.geometry.indexToWorld(
-        glm::dvec3(c & 1 ? frame.space.boxHi.x : 0.0, c & 2 ? frame.space.boxHi.y : 0.0, c & 4 ? frame.space.boxHi.z : 0.0));
-  const Camera::PixelRays::Rect boxPixels = rays.bounds(corners);
+  const Camera::PixelRays::Rect boxPixels = rays.bounds(volume.geometry.cornerCentres());
   const bool trilinear = r.rayCast.interpolation == Interpolation::Trilinear, plain = !in.lightVolume && !in.shVolume && !in.aoHistograms;
   const SampleKind kind = !trilinear || !plain ? SampleKind::Other
                           : !frame.phong       ? SampleKind::Unshaded

@@ -30,11 +30,8 @@ void checkMaskMatchesImage(const Geometry& mask, const Geometry& image, const st
   // Compare where the two grids put their corners: this folds origin, spacing and
   // direction into one physical distance.
   double worst = 0;
-  for (int c = 0; c < 8; ++c) {
-    const glm::dvec3 ijk((c & 1) ? double(mask.size[0] - 1) : 0.0, (c & 2) ? double(mask.size[1] - 1) : 0.0,
-                         (c & 4) ? double(mask.size[2] - 1) : 0.0);
-    worst = std::max(worst, glm::length(mask.indexToWorld(ijk) - image.indexToWorld(ijk)));
-  }
+  const auto maskCorners = mask.cornerCentres(), imageCorners = image.cornerCentres(); // same size, checked above
+  for (std::size_t c = 0; c < 8; ++c) worst = std::max(worst, glm::length(maskCorners[c] - imageCorners[c]));
   if (worst > toleranceMm) {
     std::ostringstream s;
     s << "mask grid is " << worst << " mm away from its image grid (tolerance " << toleranceMm << " mm)";

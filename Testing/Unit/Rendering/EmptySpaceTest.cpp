@@ -148,9 +148,7 @@ TEST(EmptySpace, Rays_outside_the_projected_box_miss_it_and_a_camera_inside_keep
   // Every pixel outside the box's projected rectangle is checked against the slab test.
   const Geometry g = test::makeGeometry(30, 20, 10, {1.0, 1.5, 2.0}, {-5, 3, 7});
   const IndexSpace space = IndexSpace::of(g);
-  std::array<glm::dvec3, 8> corners;
-  for (int c = 0; c < 8; ++c)
-    corners[std::size_t(c)] = g.indexToWorld(glm::dvec3(c & 1 ? space.boxHi.x : 0.0, c & 2 ? space.boxHi.y : 0.0, c & 4 ? space.boxHi.z : 0.0));
+  const std::array<glm::dvec3, 8> corners = g.cornerCentres();
   const glm::dvec3 centre = g.indexToWorld(space.boxHi * 0.5);
   int outside = 0;
   for (const auto& [distance, azimuth, elevation] : std::vector<std::array<double, 3>>{{90, 0, 0}, {60, 37, 21}, {45, 200, -60}, {200, 90, 89}, {35, 10, 5}}) {

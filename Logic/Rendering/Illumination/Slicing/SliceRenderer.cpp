@@ -120,8 +120,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
 
   // Extent of the box along the slice normal and on the light-buffer plane.
   double dLo = INFINITY, dHi = -INFINITY, uLo = INFINITY, uHi = -INFINITY, vLo = INFINITY, vHi = -INFINITY;
-  for (int c = 0; c < 8; ++c) {
-    const glm::dvec3 corner = g.indexToWorld(glm::dvec3(c & 1 ? space.boxHi.x : 0.0, c & 2 ? space.boxHi.y : 0.0, c & 4 ? space.boxHi.z : 0.0));
+  for (const glm::dvec3& corner : g.cornerCentres()) {
     dLo = std::min(dLo, glm::dot(corner, n)), dHi = std::max(dHi, glm::dot(corner, n));
     uLo = std::min(uLo, glm::dot(corner, U)), uHi = std::max(uHi, glm::dot(corner, U));
     vLo = std::min(vLo, glm::dot(corner, V)), vHi = std::max(vHi, glm::dot(corner, V));
