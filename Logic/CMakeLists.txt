@@ -3,6 +3,7 @@ add_library(tv_logic STATIC
   Core/Geometry.cpp
   Core/MemoryLimits.cpp
   Core/PendingFile.cpp
+  Core/PendingFolder.cpp
   Core/Resampling.cpp
   Core/RigidTransform.cpp
   IO/DicomAttributes.cpp

@@ -2,13 +2,14 @@
 
 #include "Core/Error.h"
 #include "Core/ItkBridge.h"
-#include "Core/PendingFile.h"
+#include "Core/PendingFolder.h"
 #include "Core/Resampling.h"
 #include "DeterministicRandom.h"
 #include "IO/DicomAttributes.h"
 #include "IO/DicomSeriesWriter.h"
 #include "IO/DicomUid.h"
 #include "IO/NiftiIO.h"
+#include "IO/StudyManifest.h"
 #include "SampleStudyDesign.h"
 #include "SampleTruth.h"
 #include "SyntheticContrast.h"
@@ -21,6 +22,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 namespace fs = std::filesystem;
 
@@ -143,17 +145,14 @@ void writeJson(const nlohmann::json& j, const fs::path& path) {
 } // namespace
 
 void generateSampleStudy(const std::string& outputFolder, const SampleStudyOptions& options, ProgressReporter& progress) {
-  std::error_code ec;
-  if (fs::exists(outputFolder, ec)) {
-    const bool emptyFolder = fs::is_directory(outputFolder, ec) && fs::is_empty(outputFolder, ec);
-    if (!emptyFolder && !fs::exists(fs::path(outputFolder) / kStudyManifest, ec))
-      throw InputError(outputFolder, "exists and is not a Tumorvis sample study; refusing to overwrite it");
-  }
+  // Refuse before any work: only a folder holding nothing but a sample study's own files
+  // is regenerated, and only those files are removed.
+  const std::set<std::string> owned = replaceableStudyFiles(outputFolder, "tumorvis-sample-study");
   progress.step(0.0, "reading the Colin27 T1");
   const ImageF t1 = readNiftiFloat(options.t1Path);
   const SampleStudyDesign design = makeSampleStudyDesign(t1.geometry);
 
-  PendingFile pending(fs::absolute(outputFolder).lexically_normal().string());
+  PendingFolder pending(outputFolder);
   const fs::path root = pending.temporaryPath();
   fs::create_directories(root / "masks");
   fs::create_directories(root / "truth");
@@ -188,10 +187,16 @@ void generateSampleStudy(const std::string& outputFolder, const SampleStudyOptio
 
   progress.step(6.0 / 7.0, "computing the truth");
   nlohmann::json truth = computeSampleTruth(design, masks, t1.geometry, root);
-  writeJson(manifest, root / kStudyManifest);
   writeJson(truth, root / "truth.json");
-  pending.commit();
-  progress.step(1.0, "done");
+  // The generator's own files, so that a later run replaces exactly these and nothing a
+  // user added (see filesOfReplaceableSampleStudy).
+  nlohmann::json files = nlohmann::json::array({kStudyManifest});
+  for (const std::string& entry : listFolderEntries(root.string()))
+    if (!fs::is_directory(root / entry)) files.push_back(entry);
+  manifest["files"] = files;
+  writeJson(manifest, root / kStudyManifest);
+  const auto kept = pending.commit(owned);
+  progress.step(1.0, kept ? "done; files added during the run were kept in " + *kept : "done");
 }
 
 } // namespace tv::sample

@@ -7,7 +7,8 @@
 ///   OUTDIR/masks/tpN_M.nii.gz    tumor masks in the space of their own series
 ///   OUTDIR/truth/*.tfm           true fixed->moving transforms (ITK files)
 ///   OUTDIR/truth/index_reference.nii.gz  tumor index built with the true transforms
-/// The folder appears complete or not at all.
+/// The folder appears complete or not at all. study.json lists every file the generator
+/// wrote (`files`); an existing OUTDIR is regenerated only when it holds nothing else.
 #include "Core/Progress.h"
 
 #include <string>

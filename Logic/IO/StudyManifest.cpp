@@ -1,11 +1,13 @@
 #include "IO/StudyManifest.h"
 
 #include "Core/Error.h"
+#include "Core/PendingFolder.h"
 
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 namespace fs = std::filesystem;
 
@@ -46,6 +48,33 @@ StudyManifest readStudyManifest(const std::string& folder) {
     throw InputError(file.string(), std::string("missing or malformed field: ") + e.what());
   }
   return m;
+}
+
+std::set<std::string> replaceableStudyFiles(const std::string& folder, const std::string& format) {
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(folder, ec);
+  if (!fs::exists(status)) return {};
+  if (!fs::is_directory(status)) throw InputError(folder, "exists and is not a folder; refusing to overwrite it");
+  if (fs::is_empty(folder, ec)) return {};
+  const fs::path manifestPath = fs::path(folder) / "study.json";
+  nlohmann::json manifest;
+  std::ifstream in(manifestPath);
+  if (in) manifest = nlohmann::json::parse(in, nullptr, false);
+  if (!manifest.is_object() || manifest.value("format", "") != format)
+    throw InputError(folder, "exists and is not a folder Tumorvis wrote (" + format + "); refusing to overwrite it");
+  if (!manifest.contains("files") || !manifest["files"].is_array())
+    throw InputError(folder, "study folder without the list of its files (older version); remove it yourself to write it anew");
+  std::set<std::string> owned;
+  for (const auto& file : manifest["files"]) {
+    if (!file.is_string()) throw InputError(manifestPath.string(), "malformed files list");
+    const fs::path p = fs::path(file.get<std::string>()).lexically_normal();
+    // A listed path must stay inside the study: "../x" or "/x" would let a manifest name any file.
+    if (p.empty() || p.is_absolute() || *p.begin() == "..")
+      throw InputError(manifestPath.string(), "files list names " + file.get<std::string>() + ", outside the study");
+    owned.insert(p.generic_string());
+  }
+  checkFolderHoldsOnly(folder, owned);
+  return owned;
 }
 
 } // namespace tv

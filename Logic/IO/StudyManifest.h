@@ -3,6 +3,7 @@
 /// with T1, T2 and PET series folders and their tumor masks; the reference is the T1 of
 /// the first time point.
 #include <array>
+#include <set>
 #include <string>
 
 namespace tv {
@@ -29,6 +30,12 @@ struct StudyManifest {
   std::string patientName, patientId;
   std::array<StudyTimePoint, 2> timePoints;
 };
+
+/// The entries of the study folder at `folder` that a new run of its writer may replace: empty
+/// when the folder does not exist or is empty. Throws InputError when it is anything but a
+/// study of `format` (study.json "format": "tumorvis-sample-study", "tumorvis-study") holding
+/// only the files its study.json lists under "files" (a user's file is named in the message).
+std::set<std::string> replaceableStudyFiles(const std::string& folder, const std::string& format);
 
 /// Throws InputError naming study.json and the missing or malformed field.
 StudyManifest readStudyManifest(const std::string& folder);

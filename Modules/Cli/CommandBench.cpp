@@ -8,6 +8,7 @@
 
 #include "Bench/AccuracyBench.h"
 #include "Bench/RegistrationBench.h"
+#include "Core/PendingFile.h"
 #include "IO/PngIO.h"
 #include "Core/Error.h"
 #include "IO/NiftiIO.h"
@@ -84,6 +85,8 @@ namespace {
 
 int runAccuracy(int argc, char** argv) {
   Arguments args(argc, argv, 3, {"--csv", "--plot", "--volume", "--size", "--models"}, {"--json"});
+  if (auto csv = args.value("--csv")) checkOutputFile(*csv);
+  if (auto plot = args.value("--plot")) checkOutputFile(*plot);
   TerminalProgress progress;
   const ImageF volume = args.value("--volume") ? loadVolume(describeVolumes(*args.value("--volume"), progress), "", progress)
                                                : readNiftiFloat(TUMORVIS_CH2_PATH);
@@ -98,9 +101,13 @@ int runAccuracy(int argc, char** argv) {
   }
   const auto rows = bench::runAccuracyBench(volume, settings);
   if (auto csv = args.value("--csv")) {
-    std::ofstream out(*csv);
-    out << bench::accuracyCsv(rows);
-    if (!out) throw InputError(*csv, "cannot write");
+    PendingFile pending(*csv);
+    {
+      std::ofstream out(pending.temporaryPath());
+      out << bench::accuracyCsv(rows);
+      if (!out) throw InputError(*csv, "cannot write");
+    }
+    pending.commit();
   }
   if (auto plot = args.value("--plot")) {
     writePng(bench::accuracyPlot(rows), *plot);

@@ -42,6 +42,7 @@ nlohmann::json vec3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 int runSkeleton(int argc, char** argv) {
   Arguments args(argc, argv, 2, {"-o"}, {"--json"});
   if (args.positional().size() != 1 || !args.value("-o")) throw UsageError{"skeleton takes MASK -o SKELETON.nii.gz"};
+  checkOutputFile(*args.value("-o"));
   const ImageU8 mask = readNiftiMask(args.positional()[0]);
   const auto start = std::chrono::steady_clock::now();
   const ImageU8 skeleton = curveSkeleton(mask);
@@ -57,6 +58,7 @@ int runSkeleton(int argc, char** argv) {
 
 int runChange(int argc, char** argv) {
   Arguments args(argc, argv, 2, {"--before", "--after", "--study", "--region", "--transforms", "-o"}, {"--json"});
+  if (auto out = args.value("-o")) checkOutputFile(*out);
   TerminalProgress progress;
   ImageU8 before, after;
   if (auto study = args.value("--study")) {

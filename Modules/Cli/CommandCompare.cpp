@@ -5,6 +5,7 @@
 #include "TerminalProgress.h"
 
 #include "Comparison/TumorComparison.h"
+#include "Core/PendingFile.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include <nlohmann/json.hpp>
@@ -21,6 +22,7 @@ int runCompare(int argc, char** argv) {
   const auto study = args.value("--study");
   const auto prefix = args.value("-o");
   if (!study || !prefix) throw UsageError{"compare needs --study DIR and -o PREFIX"};
+  for (const char* name : {"tcv", "tic", "axial", "coronal", "sagittal"}) checkOutputFile(*prefix + name + ".png");
   int width = 384, height = 384;
   if (auto size = args.value("--size")) {
     const std::size_t x = size->find('x');

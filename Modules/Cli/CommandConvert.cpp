@@ -4,6 +4,7 @@
 #include "TerminalProgress.h"
 
 #include "Core/Error.h"
+#include "Core/PendingFile.h"
 #include "IO/NiftiIO.h"
 #include "IO/VolumeSource.h"
 
@@ -17,6 +18,7 @@ int runConvert(int argc, char** argv) {
   const auto output = args.value("-o");
   if (!output) throw UsageError{"convert needs -o OUT.nii.gz"};
   if (!isNiftiPath(*output)) throw InputError(*output, "output must end in .nii or .nii.gz");
+  checkOutputFile(*output);
   TerminalProgress progress;
   const VolumeListing listing = describeVolumes(args.positional()[0], progress);
   const std::string uid = args.value("--series").value_or("");

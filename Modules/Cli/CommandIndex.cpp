@@ -6,6 +6,7 @@
 #include "TerminalProgress.h"
 
 #include "Core/Error.h"
+#include "Core/PendingFile.h"
 #include "IO/NiftiIO.h"
 #include "IO/StudyManifest.h"
 #include "IO/VolumeSource.h"
@@ -33,6 +34,7 @@ int runIndex(int argc, char** argv) {
   const auto output = args.value("-o");
   if (!output) throw UsageError{"index needs -o INDEX.nii.gz"};
   if (!isNiftiPath(*output)) throw InputError(*output, "output must end in .nii or .nii.gz");
+  checkOutputFile(*output);
   TerminalProgress progress;
 
   if (auto study = args.value("--study")) {

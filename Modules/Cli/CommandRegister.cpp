@@ -4,6 +4,7 @@
 #include "TerminalProgress.h"
 
 #include "Core/Error.h"
+#include "Core/PendingFile.h"
 #include "Core/Resampling.h"
 #include "IO/NiftiIO.h"
 #include "IO/VolumeSource.h"
@@ -24,6 +25,8 @@ int runRegister(int argc, char** argv) {
   Arguments args(argc, argv, 2, {"--fixed", "--moving", "-o", "--resampled", "--samples"}, {"--json"});
   const auto fixedPath = args.value("--fixed"), movingPath = args.value("--moving"), output = args.value("-o");
   if (!fixedPath || !movingPath || !output) throw UsageError{"register needs --fixed F --moving M -o T.tfm"};
+  checkOutputFile(*output);
+  if (auto resampled = args.value("--resampled")) checkOutputFile(*resampled);
   TerminalProgress progress;
   const ImageF fixed = loadOneVolume(*fixedPath, progress);
   const ImageF moving = loadOneVolume(*movingPath, progress);

@@ -6,6 +6,7 @@
 #include "TerminalProgress.h"
 
 #include "Core/Error.h"
+#include "Core/PendingFile.h"
 #include "IO/PngIO.h"
 #include "IO/VolumeSource.h"
 #include "Rendering/Illumination/Knobs.h"
@@ -49,6 +50,7 @@ int runRender(int argc, char** argv) {
   const auto volumePath = args.value("--volume");
   const auto output = args.value("-o");
   if (!volumePath || !output) throw UsageError{"render needs --volume V and -o OUT.png"};
+  checkOutputFile(*output);
   TerminalProgress progress;
   const ImageF volume = loadVolume(describeVolumes(*volumePath, progress), "", progress);
 
