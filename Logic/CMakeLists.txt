@@ -15,6 +15,8 @@ add_library(tv_logic STATIC
   IO/NiftiIO.cpp
   IO/PetSuv.cpp
   IO/PngIO.cpp
+  IO/SeriesRole.cpp
+  IO/StudyImport.cpp
   IO/StudyManifest.cpp
   IO/VolumeSource.cpp
   Registration/RigidRegistration.cpp

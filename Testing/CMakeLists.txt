@@ -18,7 +18,7 @@ endfunction()
 
 tv_add_test(tv_core_tests SOURCES Unit/Core/CoreTest.cpp Unit/Core/OutputFilesTest.cpp)
 tv_add_test(tv_io_tests SOURCES Unit/IO/DicomLoadingTest.cpp Unit/IO/BadInputTest.cpp Unit/IO/NiftiTest.cpp
-  Unit/IO/PetSuvTest.cpp)
+  Unit/IO/PetSuvTest.cpp Unit/IO/StudyImportTest.cpp)
 tv_add_test(tv_sampledata_tests SOURCES Unit/SampleData/SampleStudyTest.cpp LIBS tv_sampledata)
 tv_add_test(tv_tumor_tests SOURCES Unit/Tumor/TumorIndexTest.cpp Unit/Tumor/EllipsoidTest.cpp
   Unit/Tumor/SkeletonChangeTest.cpp LIBS tv_sampledata)
@@ -42,7 +42,7 @@ target_link_libraries(tv_gl_tests PRIVATE tv_test_fixtures tv_widgets X11::X11)
 target_compile_options(tv_gl_tests PRIVATE -UNDEBUG)
 add_test(NAME EllipsoidDiagram_under_Xvfb COMMAND xvfb-run -a -s "-screen 0 1024x768x24 -noreset" $<TARGET_FILE:tv_gl_tests>)
 set_tests_properties(EllipsoidDiagram_under_Xvfb PROPERTIES TIMEOUT 300)
-tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp Cli/CliOutputSafetyTest.cpp)
+tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp Cli/CliOutputSafetyTest.cpp Cli/CliStudyImportTest.cpp)
 target_compile_definitions(tv_cli_tests PRIVATE TUMORVIS_EXECUTABLE="$<TARGET_FILE:tumorvis>")
 add_dependencies(tv_cli_tests tumorvis)
 

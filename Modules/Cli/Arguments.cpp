@@ -12,6 +12,7 @@ Arguments::Arguments(int argc, char** argv, int first, const std::set<std::strin
       if (valued.count(a)) {
         if (i + 1 >= argc) throw UsageError{"option " + a + " needs a value"};
         values_[a] = argv[++i];
+        repeated_[a].push_back(values_[a]);
       } else if (flags.count(a)) {
         flags_.insert(a);
       } else {
@@ -27,6 +28,11 @@ std::optional<std::string> Arguments::value(const std::string& name) const {
   auto it = values_.find(name);
   if (it == values_.end()) return std::nullopt;
   return it->second;
+}
+
+std::vector<std::string> Arguments::values(const std::string& name) const {
+  auto it = repeated_.find(name);
+  return it == repeated_.end() ? std::vector<std::string>{} : it->second;
 }
 
 double parseNumber(const std::string& text, const std::string& option) {

@@ -17,12 +17,16 @@ public:
   Arguments(int argc, char** argv, int first, const std::set<std::string>& valued, const std::set<std::string>& flags);
   const std::vector<std::string>& positional() const { return positional_; }
   bool flag(const std::string& name) const { return flags_.count(name) != 0; }
+  /// The last value given for `name` (an option given twice keeps the second).
   std::optional<std::string> value(const std::string& name) const;
+  /// Every value given for a repeatable option, in command-line order.
+  std::vector<std::string> values(const std::string& name) const;
 
 private:
   std::vector<std::string> positional_;
   std::set<std::string> flags_;
   std::map<std::string, std::string> values_;
+  std::map<std::string, std::vector<std::string>> repeated_;
 };
 
 /// A number option's value, or UsageError naming the option.

@@ -45,6 +45,9 @@ const char* kUsage =
     "  compare --study DIR [--transforms DIR] [--size N] [--timepoint 1|2] [--lens X,Y,Z,R] -o PREFIX [--json]\n"
     "                                             the TumorComparison views headless: TCV, TIC, axial, coronal,\n"
     "                                             sagittal PNGs and the ring diagram's regions\n"
+    "  study import DIR -o STUDY [--role UID=T1|T2|PET|none ...] [--mask UID=MASK.nii.gz ...]\n"
+    "        [--patient ID] [--reference-date YYYYMMDD] [--followup-date YYYYMMDD] [--json]\n"
+    "                                             an archive folder of DICOM files to a study folder (study.json)\n"
     "  bench accuracy [--volume V] [--size N] [--models M,...] [--csv F] [--plot F.png] [--json]\n"
     "                                             error against a converged reference and time, per model and knob\n"
     "  bench registration --study DIR [--elastix] [--json]\n"
@@ -86,6 +89,7 @@ int main(int argc, char** argv) {
     if (command == "render") return tv::cli::runRender(argc, argv);
     if (command == "skeleton") return tv::cli::runSkeleton(argc, argv);
     if (command == "change") return tv::cli::runChange(argc, argv);
+    if (command == "study") return tv::cli::runStudy(argc, argv);
     throw tv::cli::UsageError{"unknown command '" + command + "'"};
   } catch (const tv::cli::UsageError& e) {
     std::fprintf(stderr, "tumorvis: %s (see tumorvis --help)\n", e.message.c_str());

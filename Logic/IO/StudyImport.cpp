@@ -1,0 +1,320 @@
+#include "IO/StudyImport.h"
+
+#include "Core/Error.h"
+#include "Core/PendingFolder.h"
+#include "IO/DicomAttributes.h"
+#include "IO/NiftiIO.h"
+#include "IO/StudyManifest.h"
+
+#include <dcmtk/dcmdata/dcdeftag.h>
+#include <dcmtk/dcmdata/dcfilefo.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+namespace fs = std::filesystem;
+
+namespace tv {
+
+namespace {
+
+const char* kRoles[3] = {"T1", "T2", "PET"};
+
+int roleIndex(const std::string& role) {
+  for (int k = 0; k < 3; ++k)
+    if (role == kRoles[k]) return k;
+  return -1;
+}
+
+/// The attributes the scanner does not keep: sequence parameters and frame of reference.
+void readRoleAttributes(ImportSeries& s) {
+  DcmFileFormat file;
+  if (s.series.slices.empty() ||
+      file.loadFileUntilTag(s.series.slices.front().path.c_str(), EXS_Unknown, EGL_noChange, DCM_MaxReadLength,
+                            ERM_autoDetect, DCM_PixelData).bad())
+    return;
+  DcmDataset& ds = *file.getDataset();
+  MrSequenceParameters& p = s.parameters;
+  p.repetitionTimeMs = dicom::getDouble(ds, DCM_RepetitionTime);
+  p.echoTimeMs = dicom::getDouble(ds, DCM_EchoTime);
+  p.inversionTimeMs = dicom::getDouble(ds, DCM_InversionTime);
+  p.scanningSequence = dicom::getString(ds, DCM_ScanningSequence);
+  p.sequenceVariant = dicom::getString(ds, DCM_SequenceVariant);
+  p.contrastAgent = dicom::getString(ds, DCM_ContrastBolusAgent);
+  p.protocolName = dicom::getString(ds, DCM_ProtocolName);
+  s.frameOfReferenceUid = dicom::getString(ds, DCM_FrameOfReferenceUID);
+}
+
+std::string dateOf(const DicomSeries& s) { return !s.studyDate.empty() ? s.studyDate : s.seriesDate; }
+
+std::string sizeText(const Geometry& g) {
+  return std::to_string(g.size[0]) + "x" + std::to_string(g.size[1]) + "x" + std::to_string(g.size[2]);
+}
+
+/// One listing line: UID, modality, description, date, size, parameters, detected role.
+std::string listingLine(const ImportSeries& s) {
+  std::string line = "  " + s.series.uid + "  " + s.series.modality + "  \"" + s.series.description + "\"  " +
+                     dateOf(s.series) + "  " + sizeText(s.series.geometry);
+  if (s.series.modality == "MR") line += "  " + describeParameters(s.parameters);
+  line += "  -> " + (s.role.empty() ? std::string("no role") : s.role) + " (" + s.roleReason + ")";
+  return line;
+}
+
+bool matchesUid(const ImportSeries& s, const std::string& uid) {
+  return s.series.uid == uid || s.series.seriesInstanceUid == uid;
+}
+
+/// Throws when an option names a series that is not there (a typo must not be ignored).
+void checkOptionUids(const std::string& folder, const std::vector<ImportSeries>& all,
+                     const std::map<std::string, std::string>& byUid, const std::string& option) {
+  for (const auto& [uid, value] : byUid)
+    if (std::none_of(all.begin(), all.end(), [&](const ImportSeries& s) { return matchesUid(s, uid); }))
+      throw InputError(folder, option + " " + uid + "=" + value + ": no such series in the folder");
+}
+
+std::string chooseDates(const std::string& folder, const std::vector<std::string>& dates, const StudyImportOptions& o,
+                        std::string& followUp) {
+  auto listing = [&dates]() {
+    std::string text;
+    for (const auto& d : dates) text += (text.empty() ? "" : ", ") + (d.empty() ? std::string("(no date)") : d);
+    return text;
+  };
+  auto known = [&dates](const std::string& d) { return std::find(dates.begin(), dates.end(), d) != dates.end(); };
+  if (!o.referenceDate.empty() && !known(o.referenceDate))
+    throw InputError(folder, "--reference-date " + o.referenceDate + ": no study on that date (dates: " + listing() + ")");
+  if (!o.followUpDate.empty() && !known(o.followUpDate))
+    throw InputError(folder, "--followup-date " + o.followUpDate + ": no study on that date (dates: " + listing() + ")");
+  if (dates.size() < 2)
+    throw InputError(folder, "one study date only (" + listing() + "); a Tumorvis study compares two time points");
+  std::string reference = o.referenceDate;
+  if (reference.empty()) {
+    if (dates.size() > 2)
+      throw InputError(folder, std::to_string(dates.size()) + " study dates (" + listing() +
+                                   "); choose the time points with --reference-date YYYYMMDD [--followup-date YYYYMMDD]");
+    reference = dates[0];
+  }
+  followUp = o.followUpDate;
+  if (followUp.empty()) {
+    const auto after = std::upper_bound(dates.begin(), dates.end(), reference);
+    if (dates.size() == 2) followUp = dates[0] == reference ? dates[1] : dates[0];
+    else if (after != dates.end()) followUp = *after;
+    else throw InputError(folder, "no study after --reference-date " + reference + "; give --followup-date (dates: " + listing() + ")");
+  }
+  if (followUp == reference) throw InputError(folder, "--followup-date is the reference date " + reference);
+  return reference;
+}
+
+} // namespace
+
+ImportCandidates scanImportCandidates(const std::string& folder, ProgressReporter& progress) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) throw InputError(folder, "not a folder (study import reads an archive folder)");
+  DicomScanResult scan = scanDicom(folder, progress);
+  ImportCandidates candidates;
+  candidates.sourceFolder = fs::absolute(folder).lexically_normal().string();
+  candidates.skipped = std::move(scan.skipped);
+  for (DicomSeries& s : scan.series) {
+    ImportSeries entry;
+    entry.series = std::move(s);
+    readRoleAttributes(entry);
+    const SeriesRoleGuess guess = classifySeriesRole(entry.series.modality, entry.parameters, entry.series.description);
+    entry.role = guess.role;
+    entry.roleReason = guess.reason;
+    candidates.series.push_back(std::move(entry));
+  }
+  return candidates;
+}
+
+StudyImportPlan planStudyImport(const std::string& folder, const StudyImportOptions& options, ProgressReporter& progress) {
+  return planStudyImport(scanImportCandidates(folder, progress), options);
+}
+
+StudyImportPlan planStudyImport(const ImportCandidates& candidates, const StudyImportOptions& options) {
+  const std::string& folder = candidates.sourceFolder;
+  StudyImportPlan plan;
+  plan.sourceFolder = candidates.sourceFolder;
+  plan.skipped = candidates.skipped;
+
+  // Patients: one per PatientID (the name where the ID is empty).
+  std::map<std::string, std::vector<const ImportSeries*>> patients;
+  for (const auto& s : candidates.series)
+    patients[s.series.patientId.empty() ? s.series.patientName : s.series.patientId].push_back(&s);
+  std::string patient = options.patientId;
+  if (patient.empty()) {
+    if (patients.size() > 1) {
+      std::string message = std::to_string(patients.size()) + " patients in the folder; pick one with --patient ID:";
+      for (const auto& [id, list] : patients)
+        message += "\n  " + id + "  \"" + list.front()->series.patientName + "\"  " + std::to_string(list.size()) + " series";
+      throw InputError(folder, message);
+    }
+    patient = patients.begin()->first;
+  }
+  if (!patients.count(patient)) throw InputError(folder, "--patient " + patient + ": no such patient in the folder");
+  plan.patientId = patient;
+  plan.patientName = patients[patient].front()->series.patientName;
+  for (const ImportSeries* s : patients[patient]) plan.series.push_back(*s);
+  checkOptionUids(folder, plan.series, options.roles, "--role");
+  checkOptionUids(folder, plan.series, options.masks, "--mask");
+  for (const auto& [uid, role] : options.roles)
+    if (roleIndex(role) < 0 && role != "none")
+      throw InputError(folder, "--role " + uid + "=" + role + ": the role is T1, T2, PET or none");
+
+  for (ImportSeries& s : plan.series) {
+    std::string forced;
+    for (const auto& [uid, role] : options.roles)
+      if (matchesUid(s, uid)) forced = role;
+    if (!forced.empty()) {
+      s.role = forced == "none" ? "" : forced;
+      s.roleReason = "--role";
+    }
+    for (const auto& [uid, mask] : options.masks)
+      if (matchesUid(s, uid)) s.maskFile = mask;
+  }
+
+  std::vector<std::string> dates;
+  for (const auto& s : plan.series) dates.push_back(dateOf(s.series));
+  std::sort(dates.begin(), dates.end());
+  dates.erase(std::unique(dates.begin(), dates.end()), dates.end());
+  std::string followUp;
+  const std::string reference = chooseDates(folder, dates, options, followUp);
+  plan.timePoints[0].date = reference;
+  plan.timePoints[1].date = followUp;
+
+  // Roles: exactly one series per role and time point, and no series left without a role
+  // on those dates unless --role none says so.
+  std::vector<std::string> problems;
+  std::vector<const ImportSeries*> involved;
+  for (int t = 0; t < 2; ++t) {
+    ImportTimePoint& tp = plan.timePoints[std::size_t(t)];
+    std::array<std::vector<const ImportSeries*>, 3> candidates;
+    for (const ImportSeries& s : plan.series) {
+      if (dateOf(s.series) != tp.date) continue;
+      if (std::find(tp.studyUids.begin(), tp.studyUids.end(), s.series.studyInstanceUid) == tp.studyUids.end())
+        tp.studyUids.push_back(s.series.studyInstanceUid);
+      const int k = roleIndex(s.role);
+      if (k >= 0) candidates[std::size_t(k)].push_back(&s);
+      else if (s.roleReason != "--role") {
+        problems.push_back(tp.date + ": series " + s.series.uid + " fits no role");
+        involved.push_back(&s);
+      }
+    }
+    for (int k = 0; k < 3; ++k) {
+      const auto& c = candidates[std::size_t(k)];
+      if (c.size() == 1) tp.series[std::size_t(k)] = c.front();
+      else if (c.empty()) problems.push_back(tp.date + ": no " + kRoles[k] + " series");
+      else {
+        problems.push_back(tp.date + ": " + std::to_string(c.size()) + " " + kRoles[k] + " candidates");
+        involved.insert(involved.end(), c.begin(), c.end());
+      }
+    }
+  }
+  if (!problems.empty()) {
+    std::string message = "cannot assign the series roles without guessing (";
+    for (std::size_t n = 0; n < problems.size(); ++n) message += (n ? "; " : "") + problems[n];
+    message += "); settle them with --role SERIES_UID=T1|T2|PET|none. Series on those dates:";
+    for (const ImportSeries& s : plan.series)
+      if (dateOf(s.series) == plan.timePoints[0].date || dateOf(s.series) == plan.timePoints[1].date)
+        message += "\n" + listingLine(s);
+    throw InputError(folder, message);
+  }
+
+  // NIfTI masks must lie on their series' grid (resampling a mask is the user's decision).
+  for (int t = 0; t < 2; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const ImportSeries& s = *plan.timePoints[std::size_t(t)].series[std::size_t(k)];
+      if (s.maskFile.empty()) continue;
+      const Geometry mask = readNiftiGeometry(s.maskFile);
+      if (!mask.sameGrid(s.series.geometry, 1e-3))
+        throw InputError(s.maskFile, "mask grid " + describe(mask) + " differs from its series " + s.series.uid + " (" +
+                                         describe(s.series.geometry) + ")");
+    }
+  for (const ImportSeries& s : plan.series)
+    if (!s.maskFile.empty() && roleIndex(s.role) < 0)
+      throw InputError(s.maskFile, "--mask names series " + s.series.uid + ", which has no role in the study");
+
+  for (int t = 0; t < 2; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const ImportSeries& s = *plan.timePoints[std::size_t(t)].series[std::size_t(k)];
+      plan.notes.push_back("tp" + std::to_string(t + 1) + " " + plan.timePoints[std::size_t(t)].date + " " + kRoles[k] +
+                           ": " + s.series.uid + " \"" + s.series.description + "\" " + s.roleReason);
+    }
+  return plan;
+}
+
+namespace {
+
+/// A hard link keeps the import instant and costs no space; a copy where the file system
+/// refuses (another device, no link support). Either way the source stays untouched.
+void linkOrCopy(const std::string& from, const fs::path& to) {
+  std::error_code ec;
+  fs::create_hard_link(from, to, ec);
+  if (!ec) return;
+  fs::copy_file(from, to, ec);
+  if (ec) throw InputError(from, "cannot copy into the study (" + ec.message() + ")");
+}
+
+} // namespace
+
+nlohmann::json writeImportedStudy(const StudyImportPlan& plan, const std::string& outputFolder, ProgressReporter& progress) {
+  const std::set<std::string> owned = replaceableStudyFiles(outputFolder, "tumorvis-study");
+  PendingFolder pending(outputFolder);
+  const fs::path root = pending.temporaryPath();
+  nlohmann::json manifest;
+  manifest["format"] = "tumorvis-study";
+  manifest["version"] = 1;
+  manifest["patient"] = {{"name", plan.patientName}, {"id", plan.patientId}};
+  manifest["reference"] = {{"timepoint", "tp1"}, {"series", "T1"}};
+  manifest["source"] = plan.sourceFolder;
+  std::size_t total = 0, done = 0;
+  for (const auto& tp : plan.timePoints)
+    for (const ImportSeries* s : tp.series) total += s->series.slices.size();
+  for (int t = 0; t < 2; ++t) {
+    const ImportTimePoint& tp = plan.timePoints[std::size_t(t)];
+    const std::string name = "tp" + std::to_string(t + 1);
+    nlohmann::json tpJson = {{"name", name}, {"date", tp.date}, {"study_uid", tp.series[0]->series.studyInstanceUid},
+                             {"study_uids", tp.studyUids}};
+    for (int k = 0; k < 3; ++k) {
+      const ImportSeries& s = *tp.series[std::size_t(k)];
+      const std::string folder = name + "/" + kRoles[k];
+      fs::create_directories(root / folder);
+      std::vector<std::string> files;
+      for (const DicomSlice& slice : s.series.slices)
+        if (std::find(files.begin(), files.end(), slice.path) == files.end()) files.push_back(slice.path);
+      for (std::size_t n = 0; n < files.size(); ++n) {
+        char fileName[32];
+        std::snprintf(fileName, sizeof fileName, "%04zu.dcm", n + 1);
+        linkOrCopy(files[n], root / folder / fileName);
+        if (++done % 32 == 0) progress.step(double(done) / double(std::max<std::size_t>(total, 1)), "linking series files");
+      }
+      nlohmann::json entry = {{"folder", folder},       {"uid", s.series.uid},
+                              {"modality", s.series.modality}, {"description", s.series.description},
+                              {"role_reason", s.roleReason}};
+      if (!s.maskFile.empty()) {
+        const std::string mask = "masks/" + name + "_" + kRoles[k] + ".nii.gz";
+        fs::create_directories(root / "masks");
+        writeNifti(readNiftiMask(s.maskFile), (root / mask).string());
+        entry["mask"] = mask;
+        entry["mask_source"] = fs::absolute(s.maskFile).lexically_normal().string();
+      }
+      tpJson["series"][kRoles[k]] = entry;
+    }
+    manifest["timepoints"].push_back(tpJson);
+  }
+  nlohmann::json files = nlohmann::json::array({"study.json"});
+  for (const std::string& entry : listFolderEntries(root.string()))
+    if (!fs::is_directory(root / entry)) files.push_back(entry);
+  manifest["files"] = files;
+  {
+    std::ofstream out(root / "study.json");
+    out << manifest.dump(2) << "\n";
+    if (!out) throw InputError((root / "study.json").string(), "cannot write");
+  }
+  pending.commit(owned);
+  progress.step(1.0, "done");
+  return manifest;
+}
+
+} // namespace tv

@@ -1,0 +1,82 @@
+#pragma once
+/// `tumorvis study import`: an archive export — DICOM files in any folder layout, MR and PET
+/// series of two or more dates, segmentations — turned into a study folder with the manifest
+/// the sample study uses (study.json), so index, stats, change, compare and the workstation
+/// take it unchanged.
+///
+/// planStudyImport decides everything from headers: the patient, the two time points (study
+/// dates, earliest first), the role of every series (IO/SeriesRole.h) and the mask of each
+/// series. Nothing is guessed silently: an ambiguity (two patients, more than two dates, two
+/// T1 candidates, no T1, a series that fits no role, a NIfTI mask on another grid) throws
+/// InputError whose first line states the problem and whose further lines list the
+/// candidates with their UIDs, descriptions and parameters; the options settle it.
+/// writeImportedStudy then writes the folder atomically and never modifies the source.
+#include "Core/Progress.h"
+#include "IO/DicomSeriesScanner.h"
+#include "IO/SeriesRole.h"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace tv {
+
+struct StudyImportOptions {
+  std::map<std::string, std::string> roles;  ///< series UID -> "T1", "T2", "PET" or "none"
+  std::map<std::string, std::string> masks;  ///< series UID -> NIfTI mask on that series' grid
+  std::string patientId;                     ///< needed when the folder holds several patients
+  std::string referenceDate, followUpDate;   ///< YYYYMMDD; needed when there are more than two dates
+};
+
+/// One image series as import sees it: scanned headers plus what decides its role.
+struct ImportSeries {
+  DicomSeries series;
+  MrSequenceParameters parameters;
+  std::string frameOfReferenceUid;
+  std::string role;       ///< "T1", "T2", "PET" or "" (ignored)
+  std::string roleReason; ///< "by parameters (...)", "--role", ...
+  std::string maskFile;   ///< NIfTI mask given with --mask, empty if none
+};
+
+struct ImportTimePoint {
+  std::string date;
+  std::vector<std::string> studyUids;
+  std::array<const ImportSeries*, 3> series{}; ///< by SeriesKind
+};
+
+struct StudyImportPlan {
+  std::string sourceFolder;
+  std::string patientId, patientName;
+  std::vector<ImportSeries> series;   ///< every image series of the patient
+  std::array<ImportTimePoint, 2> timePoints;
+  std::vector<std::string> skipped;   ///< "FILE: reason", as `info` lists them
+  std::vector<std::string> notes;     ///< what was decided and why (one line each)
+};
+
+/// Every image series of an archive folder with its guessed role, before any decision: what a
+/// study browser shows and lets the user edit. Throws InputError only when the folder cannot
+/// be read or holds no DICOM image.
+struct ImportCandidates {
+  std::string sourceFolder;
+  std::vector<ImportSeries> series; ///< all patients, in scan order
+  std::vector<std::string> skipped; ///< "FILE: reason", as `info` lists them
+};
+ImportCandidates scanImportCandidates(const std::string& folder, ProgressReporter& progress = silentProgress());
+
+/// Decides the study from scanned candidates; throws InputError as described above.
+StudyImportPlan planStudyImport(const ImportCandidates& candidates, const StudyImportOptions& options);
+/// scanImportCandidates, then planStudyImport.
+StudyImportPlan planStudyImport(const std::string& folder, const StudyImportOptions& options,
+                                ProgressReporter& progress = silentProgress());
+
+/// Writes the study folder: tpN/ROLE/ with the series' files (hard links where the file
+/// system allows, else copies), masks/tpN_ROLE.nii.gz, study.json (format "tumorvis-study",
+/// with the list of its files). An existing `outputFolder` is replaced only when it is an
+/// imported study holding nothing but its own files. Returns the manifest as written.
+nlohmann::json writeImportedStudy(const StudyImportPlan& plan, const std::string& outputFolder,
+                               ProgressReporter& progress = silentProgress());
+
+} // namespace tv

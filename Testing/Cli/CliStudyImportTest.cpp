@@ -1,0 +1,102 @@
+// `tumorvis study import` as a clinician runs it on an archive export: the sample study's
+// series and masks come back as the same study (same UIDs per role, same tumor index).
+#include "Fixtures/TestFixtures.h"
+
+#include "IO/NiftiIO.h"
+#include "IO/StudyManifest.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+using namespace tv;
+
+namespace {
+
+const std::string kTumorvis = TUMORVIS_EXECUTABLE;
+
+/// Copies every DICOM file of the sample study into one flat folder under opaque names in an
+/// order unrelated to series or slices, as an archive export or a PACS download lays them out.
+void flattenSeries(const StudyManifest& sample, const std::string& archive) {
+  fs::create_directories(archive);
+  std::vector<fs::path> files;
+  for (const auto& tp : sample.timePoints)
+    for (const auto& s : tp.series)
+      for (const auto& entry : fs::directory_iterator(s.folder)) files.push_back(entry.path());
+  for (std::size_t n = 0; n < files.size(); ++n) {
+    const std::size_t shuffled = (n * 7919) % files.size(); // 7919 is prime, coprime to the count
+    fs::copy_file(files[n], fs::path(archive) / ("IMG" + std::to_string(shuffled)));
+  }
+}
+
+std::string maskOptions(const StudyManifest& sample) {
+  std::string options;
+  for (const auto& tp : sample.timePoints)
+    for (const auto& s : tp.series) options += " --mask " + s.uid + "=" + s.mask;
+  return options;
+}
+
+} // namespace
+
+TEST(CliStudyImport, A_flat_shuffled_export_of_the_sample_study_imports_back_to_the_same_study) {
+  test::TempFolder folder;
+  ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + folder / "sample").status, 0);
+  const StudyManifest sample = readStudyManifest(folder / "sample");
+  flattenSeries(sample, folder / "archive");
+  std::ofstream(folder / "archive/README.txt") << "exported by a PACS viewer\n";
+
+  const auto r = test::runCommand(kTumorvis + " study import " + folder / "archive" + " -o " + folder / "study" +
+                                  maskOptions(sample) + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("1 files skipped"), std::string::npos) << r.err; // the README, listed, not imported
+  EXPECT_EQ(nlohmann::json::parse(r.out).at("format"), "tumorvis-study");
+  const StudyManifest imported = readStudyManifest(folder / "study");
+  EXPECT_EQ(imported.patientId, sample.patientId);
+  for (int t = 0; t < 2; ++t) {
+    EXPECT_EQ(imported.timePoints[std::size_t(t)].date, sample.timePoints[std::size_t(t)].date);
+    for (int k = 0; k < 3; ++k) {
+      const auto& a = imported.timePoints[std::size_t(t)].series[std::size_t(k)];
+      const auto& b = sample.timePoints[std::size_t(t)].series[std::size_t(k)];
+      EXPECT_EQ(a.uid, b.uid) << t << " " << k;
+      EXPECT_EQ(readNiftiMask(a.mask).voxels, readNiftiMask(b.mask).voxels) << t << " " << k;
+    }
+  }
+  // The imported study is a study like the sample: the same tumor index through the true transforms.
+  for (const std::string name : {"sample", "study"})
+    ASSERT_EQ(test::runCommand(kTumorvis + " index --study " + folder / name + " --transforms " + folder / "sample/truth" +
+                               " -o " + folder / (name + "_index.nii.gz")).status, 0);
+  EXPECT_EQ(readNiftiMask(folder / "study_index.nii.gz").voxels, readNiftiMask(folder / "sample_index.nii.gz").voxels);
+}
+
+TEST(CliStudyImport, An_ambiguous_role_exits_2_listing_the_candidates_and_role_settles_it) {
+  test::TempFolder folder;
+  ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + folder / "sample").status, 0);
+  const StudyManifest sample = readStudyManifest(folder / "sample");
+  // Declare the baseline T2 a T1 as well: two T1 candidates on the first date.
+  const std::string t2 = sample.timePoints[0].series[SeriesT2].uid;
+  const auto r = test::runCommand(kTumorvis + " study import " + folder / "sample" + " -o " + folder / "study" +
+                                  " --role " + t2 + "=T1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("2 T1 candidates"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(sample.timePoints[0].series[SeriesT1].uid), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no T2 series"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(folder / "study"));
+  const auto settled = test::runCommand(kTumorvis + " study import " + folder / "sample" + " -o " + folder / "study" +
+                                        " --role " + t2 + "=T1 --role " + sample.timePoints[0].series[SeriesT1].uid + "=T2");
+  ASSERT_EQ(settled.status, 0) << settled.err;
+  EXPECT_EQ(readStudyManifest(folder / "study").timePoints[0].series[SeriesT1].uid, t2);
+}
+
+TEST(CliStudyImport, Bad_arguments_exit_2_before_any_work) {
+  test::TempFolder folder;
+  fs::create_directories(folder / "empty");
+  EXPECT_EQ(test::runCommand(kTumorvis + " study import " + folder / "empty" + " -o " + folder / "s").status, 2);
+  EXPECT_EQ(test::runCommand(kTumorvis + " study import " + folder / "missing" + " -o " + folder / "s").status, 2);
+  EXPECT_EQ(test::runCommand(kTumorvis + " study import " + folder / "empty" + " -o " + folder / "s --role X").status, 2);
+  EXPECT_EQ(test::runCommand(kTumorvis + " study import " + folder / "empty" + " -o " + folder / "s --reference-date 2024").status, 2);
+  EXPECT_EQ(test::runCommand(kTumorvis + " study frobnicate").status, 2);
+  EXPECT_FALSE(fs::exists(folder / "s"));
+}
