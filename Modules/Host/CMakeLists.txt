@@ -10,7 +10,7 @@ target_link_libraries(tv_module_widget PUBLIC tv_module_interface)
 set_target_properties(tv_module_widget PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_executable(tumorvis-workstation main.cpp MainWindow.cpp)
-target_link_libraries(tumorvis-workstation PRIVATE tv_module_widget tv_sampledata tv_logic Qt5::Widgets Qt5::Concurrent)
+target_link_libraries(tumorvis-workstation PRIVATE tv_module_widget tv_sampledata tv_widgets tv_logic Qt5::Widgets Qt5::Concurrent)
 target_compile_definitions(tumorvis-workstation PRIVATE TUMORVIS_VERSION="${PROJECT_VERSION}"
   TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")
 set_target_properties(tumorvis-workstation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin

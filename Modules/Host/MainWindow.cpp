@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "SampleStudyGenerator.h"
+#include "StudyBrowserDialog.h"
 
 #include <QApplication>
 #include <QCloseEvent>
@@ -92,6 +93,10 @@ MainWindow::MainWindow(const QVector<LoadedModule>& modules, bool interactive) :
   connect(selector_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int index) { selectModule(index); });
 
   auto* file = menuBar()->addMenu("&File");
+  file->addAction("&Import DICOM folder…", this, [this] {
+    const QString folder = QFileDialog::getExistingDirectory(this, "Import DICOM folder");
+    if (!folder.isEmpty()) importFolder(folder);
+  });
   file->addAction("Open &DICOM folder…", this, [this] { chooseFolder(true); });
   file->addAction("Open &study…", this, [this] { chooseFolder(false); });
   file->addAction("Open s&ample study", this, &MainWindow::openSample);
@@ -191,7 +196,80 @@ void MainWindow::openSample() {
 
 void MainWindow::chooseFolder(bool dicom) {
   const QString folder = QFileDialog::getExistingDirectory(this, dicom ? "Open DICOM folder" : "Open study");
-  if (!folder.isEmpty()) openStudy(folder);
+  if (folder.isEmpty()) return;
+  // A folder of DICOM files without a manifest is an archive export: import it first.
+  if (dicom && !QFileInfo(folder + "/study.json").exists()) importFolder(folder);
+  else openStudy(folder);
+}
+
+namespace {
+struct ScanOutcome {
+  ImportCandidates candidates;
+  QString error;
+};
+
+/// "TV-0001_20240105_20240406": a folder name from the patient and dates, nothing else.
+QString importFolderName(const StudyImportPlan& plan) {
+  QString name = QString::fromStdString(plan.patientId + "_" + plan.timePoints[0].date + "_" + plan.timePoints[1].date);
+  for (QChar& c : name)
+    if (!c.isLetterOrNumber() && c != '-' && c != '_' && c != '.') c = '_';
+  return name;
+}
+} // namespace
+
+void MainWindow::importFolder(const QString& folder) {
+  log("scanning " + folder + " for DICOM series");
+  message_->setText("scanning " + folder);
+  auto* scan = new QFutureWatcher<ScanOutcome>(this);
+  connect(scan, &QFutureWatcher<ScanOutcome>::finished, this, [this, scan] {
+    const ScanOutcome outcome = scan->result();
+    scan->deleteLater();
+    if (!outcome.error.isEmpty()) {
+      log("error: " + outcome.error);
+      message_->setText(outcome.error);
+      if (interactive_) QMessageBox::warning(this, "Tumorvis", outcome.error);
+      emit studyFailed(outcome.error);
+      return;
+    }
+    StudyBrowserDialog browser(outcome.candidates, this);
+    emit studyBrowserShown(&browser);
+    if (browser.exec() != QDialog::Accepted) {
+      message_->setText("import cancelled");
+      return;
+    }
+    const StudyImportPlan plan = browser.plan();
+    const QString target = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/imported/" +
+                           importFolderName(plan);
+    QDir().mkpath(QFileInfo(target).path());
+    log("importing into " + target);
+    auto* write = new QFutureWatcher<QString>(this);
+    connect(write, &QFutureWatcher<QString>::finished, this, [this, write, target] {
+      const QString error = write->result();
+      write->deleteLater();
+      if (!error.isEmpty()) {
+        log("error: " + error);
+        if (interactive_) QMessageBox::warning(this, "Tumorvis", error);
+        emit studyFailed(error);
+        return;
+      }
+      openStudy(target);
+    });
+    write->setFuture(QtConcurrent::run([plan, target]() -> QString {
+      try {
+        writeImportedStudy(plan, target.toStdString());
+        return {};
+      } catch (const std::exception& e) {
+        return QString::fromStdString(e.what());
+      }
+    }));
+  });
+  scan->setFuture(QtConcurrent::run([folder]() -> ScanOutcome {
+    try {
+      return {scanImportCandidates(folder.toStdString()), {}};
+    } catch (const std::exception& e) {
+      return {{}, QString::fromStdString(e.what())};
+    }
+  }));
 }
 
 void MainWindow::addRecent(const QString& folder) {

@@ -1,9 +1,11 @@
 #pragma once
 /// The workstation's main window: module selector, the module's panel, a log dock, a status
-/// bar with progress and cancel, File menu (open DICOM folder / study / sample study,
-/// recent studies); window layout, recent studies and the module are kept between runs.
+/// bar with progress and cancel, File menu (import or open a DICOM folder, open a study or the
+/// sample study, recent studies); window layout, recent studies and the module are kept
+/// between runs.
 #include "ModuleInterface.h"
 
+#include <QDialog>
 #include <QMainWindow>
 #include <QVector>
 
@@ -32,6 +34,9 @@ public:
   ModuleWidget* currentModule() const;
   void openStudy(const QString& folder, const QString& transforms = QString());
   void openSample();
+  /// Scans an archive folder, lets the user check the series' roles and the time points in
+  /// the study browser, imports the study into the application's data folder and opens it.
+  void importFolder(const QString& folder);
   void log(const QString& line);
   /// Shows the module with this id; false when no such module is loaded.
   bool selectModule(const QString& id);
@@ -39,6 +44,8 @@ public:
 signals:
   void studyReady();
   void studyFailed(const QString& message);
+  /// The study browser of importFolder is about to be shown (tests, screenshots).
+  void studyBrowserShown(QDialog* browser);
 
 protected:
   void closeEvent(QCloseEvent*) override;

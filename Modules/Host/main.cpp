@@ -2,12 +2,15 @@
 //   --list-modules           print the loaded modules (id, title, file) and exit
 //   --sample                 open the sample study (generating it if needed)
 //   --study DIR              open a study folder; --transforms DIR uses its transforms
+//   --import DIR             import an archive folder of DICOM files (study browser first);
+//                            with --screenshot, the study browser is saved instead
 //   --screenshot FILE        after loading and the first full render, save the window, exit
 //   --module ID              show that module (TumorComparison, IlluminationLab)
 #include "MainWindow.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDialog>
 #include <QFileInfo>
 #include <QTimer>
 
@@ -28,7 +31,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption transforms("transforms", "Reference-to-series transforms for --study (else: register).", "DIR");
   const QCommandLineOption screenshot("screenshot", "After loading and the first full render, save the window to FILE and exit.", "FILE");
   const QCommandLineOption module("module", "Show the module ID (see --list-modules).", "ID");
-  parser.addOptions({list, sample, study, transforms, screenshot, module});
+  const QCommandLineOption import("import", "Import the DICOM folder DIR (study browser first) and open it.", "DIR");
+  parser.addOptions({list, sample, study, transforms, screenshot, module, import});
   parser.process(app);
 
   QStringList errors;
@@ -63,7 +67,19 @@ int main(int argc, char** argv) {
       QApplication::exit(2);
     });
   }
-  if (parser.isSet(study)) window.openStudy(QFileInfo(parser.value(study)).absoluteFilePath(), parser.value(transforms));
+  if (shot && parser.isSet(import))
+    QObject::connect(&window, &tv::MainWindow::studyBrowserShown, &app, [&](QDialog* browser) {
+      QTimer::singleShot(200, browser, [&, browser] {
+        const QString file = parser.value(screenshot);
+        if (!browser->grab().save(file)) {
+          std::fprintf(stderr, "tumorvis-workstation: %s: cannot write the screenshot\n", qPrintable(file));
+          status = 2;
+        }
+        QApplication::exit(status);
+      });
+    });
+  if (parser.isSet(import)) window.importFolder(QFileInfo(parser.value(import)).absoluteFilePath());
+  else if (parser.isSet(study)) window.openStudy(QFileInfo(parser.value(study)).absoluteFilePath(), parser.value(transforms));
   else if (parser.isSet(sample)) window.openSample();
   else if (shot) QTimer::singleShot(0, &app, takeScreenshot);
   const int result = app.exec();
