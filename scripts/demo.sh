@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Command 1 of the README: install, build, and run the main job on the sample study:
-# generate it, describe every series, convert the baseline series to NIfTI, register every
+# generate it, describe every series, import it as an archive folder, convert the baseline series to NIfTI, register every
 # series to the baseline T1 (saving the transforms) and build the tumor index, its overlap
 # statistics and the ellipsoids of its components, render the baseline T1 and the
 # TumorComparison views headless, all under out/. Then, with a display, the workstation opens
@@ -13,6 +13,8 @@ tumorvis=build/Modules/Cli/tumorvis
 mkdir -p out
 "$tumorvis" sample-data out/sample-study
 for tp in tp1 tp2; do "$tumorvis" info "out/sample-study/$tp"; done
+# The way a real patient comes in: an archive folder of DICOM files to a study folder.
+"$tumorvis" study import out/sample-study -o out/imported-study
 for s in T1 T2 PET; do "$tumorvis" convert "out/sample-study/tp1/$s" -o "out/tp1_$s.nii.gz"; done
 "$tumorvis" convert out/sample-study/tp1/PET --suv -o out/tp1_PET_suv.nii.gz
 "$tumorvis" index --study out/sample-study --transforms-out out/transforms -o out/tumor_index.nii.gz
