@@ -7,6 +7,8 @@ add_library(tv_logic STATIC
   Core/RigidTransform.cpp
   IO/DicomAttributes.cpp
   IO/DicomCodecs.cpp
+  IO/DicomSegReader.cpp
+  IO/DicomSegWriter.cpp
   IO/DicomSeriesScanner.cpp
   IO/DicomSeriesWriter.cpp
   IO/DicomUid.cpp
@@ -14,7 +16,11 @@ add_library(tv_logic STATIC
   IO/NiftiIO.cpp
   IO/PetSuv.cpp
   IO/PngIO.cpp
+  IO/RtStructReader.cpp
+  IO/SegmentationInspect.cpp
+  IO/SlicePlacement.cpp
   IO/StudyManifest.cpp
+  IO/TumorIndexSeg.cpp
   IO/VolumeSource.cpp
   Registration/RigidRegistration.cpp
   Lab/IlluminationLab.cpp
@@ -54,7 +60,7 @@ add_library(tv_logic STATIC
 )
 target_include_directories(tv_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tv_logic SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
-target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls
+target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmseg DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmrt DCMTK::dcmjpeg DCMTK::dcmjpls
   DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json qhull_r
   VTK::IOImage VTK::ImagingCore VTK::CommonDataModel VTK::CommonCore)
 target_compile_definitions(tv_logic PUBLIC TUMORVIS_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/Resources")

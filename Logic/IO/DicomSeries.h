@@ -14,6 +14,7 @@ namespace tv {
 
 struct DicomSlice {
   std::string path;
+  std::string sopInstanceUid;  ///< of the file holding this slice
   int frame = 0;               ///< frame within a multi-frame file
   glm::dvec3 position{0.0};    ///< ImagePositionPatient of this slice (LPS mm)
   double rescaleSlope = 1.0;
@@ -26,6 +27,8 @@ struct DicomSeries {
   std::string uid;              ///< SeriesInstanceUID, with "#N" appended for split parts
   std::string seriesInstanceUid;
   std::string studyInstanceUid;
+  std::string frameOfReferenceUid;
+  std::string sopClassUid;
   std::string modality;
   std::string description;
   std::string studyDescription;

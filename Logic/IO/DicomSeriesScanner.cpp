@@ -79,8 +79,17 @@ void readRescale(DcmItem& item, FrameHeader& frame) {
   if (auto i = dicom::getDouble(item, DCM_RescaleIntercept)) frame.intercept = *i;
 }
 
-/// Reads one file's header; returns false with `reason` for files that are not DICOM images.
-bool readHeader(const std::string& path, FileHeader& out, std::string& reason) {
+/// SEG and RTSTRUCT objects, by SOP class (or Modality where the class is missing).
+bool isSegmentationObject(DcmItem& ds) {
+  const std::string sopClass = dicom::getString(ds, DCM_SOPClassUID);
+  const std::string modality = dicom::getString(ds, DCM_Modality);
+  return sopClass == kSegmentationStorageUid || sopClass == kRtStructureSetStorageUid ||
+         (sopClass.empty() && (modality == "SEG" || modality == "RTSTRUCT"));
+}
+
+/// Reads one file's header; returns false with `reason` for files that are not DICOM images
+/// (with `segmentation` set for SEG and RTSTRUCT objects, which go to the scan's segmentations).
+bool readHeader(const std::string& path, FileHeader& out, std::string& reason, bool& segmentation) {
   DcmFileFormat file;
   const OFCondition status =
       file.loadFileUntilTag(path.c_str(), EXS_Unknown, EGL_noChange, DCM_MaxReadLength,
@@ -94,6 +103,11 @@ bool readHeader(const std::string& path, FileHeader& out, std::string& reason) {
   const std::string mediaClass = dicom::getString(meta, DCM_MediaStorageSOPClassUID);
   if (mediaClass == UID_MediaStorageDirectoryStorage) {
     reason = "DICOMDIR (a directory, not an image)";
+    return false;
+  }
+  if (isSegmentationObject(ds)) {
+    segmentation = true;
+    reason = "segmentation object";
     return false;
   }
   const auto rows = dicom::getInt(ds, DCM_Rows);
@@ -123,6 +137,8 @@ bool readHeader(const std::string& path, FileHeader& out, std::string& reason) {
   c.seriesInstanceUid = dicom::getString(ds, DCM_SeriesInstanceUID, "(no SeriesInstanceUID)");
   c.uid = c.seriesInstanceUid;
   c.studyInstanceUid = dicom::getString(ds, DCM_StudyInstanceUID);
+  c.frameOfReferenceUid = dicom::getString(ds, DCM_FrameOfReferenceUID);
+  c.sopClassUid = dicom::getString(ds, DCM_SOPClassUID);
   c.modality = dicom::getString(ds, DCM_Modality);
   c.description = dicom::getString(ds, DCM_SeriesDescription);
   c.studyDescription = dicom::getString(ds, DCM_StudyDescription);
@@ -211,6 +227,7 @@ bool readHeader(const std::string& path, FileHeader& out, std::string& reason) {
   out.common.slices.push_back({});
   out.common.slices.back().acquisitionDate = dicom::getString(ds, DCM_AcquisitionDate);
   out.common.slices.back().acquisitionTime = dicom::getString(ds, DCM_AcquisitionTime);
+  out.common.slices.back().sopInstanceUid = dicom::getString(ds, DCM_SOPInstanceUID);
   if (!base.hasPosition && !perFramePositions) {
     const double instance = double(dicom::getInt(ds, DCM_InstanceNumber).value_or(0));
     const glm::dvec3 normal = glm::cross(out.rowDirection, out.columnDirection);
@@ -326,7 +343,14 @@ DicomScanResult scanDicom(const std::string& path, ProgressReporter& progress) {
     if (i % 16 == 0) progress.step(double(i) / double(files.size()), "scanning DICOM headers");
     FileHeader header;
     std::string reason;
-    if (!readHeader(files[i], header, reason)) {
+    bool segmentation = false;
+    if (!readHeader(files[i], header, reason, segmentation)) {
+      if (segmentation) {
+        if (auto object = inspectSegmentation(files[i])) {
+          result.segmentations.push_back(std::move(*object));
+          continue;
+        }
+      }
       if (files.size() == 1) throw InputError(files[i], reason);
       result.skipped.push_back(files[i] + ": " + reason);
       continue;
@@ -335,7 +359,7 @@ DicomScanResult scanDicom(const std::string& path, ProgressReporter& progress) {
     if (!groups.count(key)) encounterOrder.push_back(key);
     groups[key].push_back(std::move(header));
   }
-  if (groups.empty())
+  if (groups.empty() && result.segmentations.empty())
     throw InputError(path, "no DICOM image among " + std::to_string(files.size()) + " files (first: " +
                                result.skipped.front() + ")");
 

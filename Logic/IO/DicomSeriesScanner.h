@@ -6,6 +6,7 @@
 /// duplicate positions are reported as warnings, never interpolated away.
 #include "Core/Progress.h"
 #include "IO/DicomSeries.h"
+#include "IO/Segmentation.h"
 
 #include <string>
 #include <vector>
@@ -15,10 +16,12 @@ namespace tv {
 struct DicomScanResult {
   std::vector<DicomSeries> series;
   std::vector<std::string> skipped; ///< "FILE: reason" for files that are not DICOM images
+  std::vector<SegmentationObject> segmentations; ///< SEG and RTSTRUCT objects (see Segmentation.h)
 };
 
 /// Throws InputError when `path` does not exist, cannot be read, is an empty folder, or
-/// holds no DICOM image; a single non-DICOM file is an error naming that file.
+/// holds neither a DICOM image nor a segmentation object; a single non-DICOM file is an error
+/// naming that file, and so is a corrupt or truncated SEG/RTSTRUCT (inspectSegmentation).
 DicomScanResult scanDicom(const std::string& path, ProgressReporter& progress = silentProgress());
 
 /// Sorts slices along the normal and derives geometry and warnings (exposed for tests).

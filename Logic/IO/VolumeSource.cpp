@@ -24,6 +24,7 @@ VolumeListing describeVolumes(const std::string& path, ProgressReporter& progres
   }
   DicomScanResult scan = scanDicom(path, progress);
   listing.skipped = std::move(scan.skipped);
+  listing.segmentations = std::move(scan.segmentations);
   for (DicomSeries& s : scan.series) {
     VolumeDescription d;
     d.uid = s.uid;
@@ -42,6 +43,9 @@ VolumeListing describeVolumes(const std::string& path, ProgressReporter& progres
 
 ImageF loadVolume(const VolumeListing& listing, const std::string& uid, ProgressReporter& progress) {
   const VolumeDescription* chosen = nullptr;
+  if (listing.volumes.empty() && !listing.segmentations.empty())
+    throw InputError(listing.segmentations.front().path,
+                     "is a " + listing.segmentations.front().kind + " object, not an image series (see tumorvis seg import)");
   if (uid.empty()) {
     if (listing.volumes.size() != 1) {
       std::string uids;

@@ -5,6 +5,7 @@
 #include "Core/Progress.h"
 #include "IO/DicomSeries.h"
 #include "IO/PetSuv.h"
+#include "IO/Segmentation.h"
 
 #include <optional>
 #include <string>
@@ -27,6 +28,7 @@ struct VolumeDescription {
 struct VolumeListing {
   std::vector<VolumeDescription> volumes;
   std::vector<std::string> skipped; ///< files in a folder that were not DICOM images
+  std::vector<SegmentationObject> segmentations; ///< SEG and RTSTRUCT objects found
 };
 
 VolumeListing describeVolumes(const std::string& path, ProgressReporter& progress = silentProgress());

@@ -1,5 +1,7 @@
 #include "TestFixtures.h"
 
+#include "Core/Error.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -73,6 +75,15 @@ std::size_t lineCount(const std::string& text) {
   for (char c : text) n += c == '\n';
   if (!text.empty() && text.back() != '\n') ++n;
   return n;
+}
+
+std::string inputErrorOf(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 } // namespace tv::test

@@ -42,6 +42,9 @@ CommandResult runCommand(const std::string& command);
 
 std::size_t lineCount(const std::string& text);
 
+/// The message of the tv::InputError `action` throws, "" when it throws none.
+std::string inputErrorOf(const std::function<void()>& action);
+
 /// A reporter that asks to cancel from its `after`-th question on.
 class CancelAfter final : public ProgressReporter {
 public:
