@@ -15,6 +15,8 @@ packages=(
   mricron-data                             # the Colin27 T1 the sample study is built from
   libqhull-dev                             # convex hulls for minimum-volume ellipsoids
   dcm2niix elastix time bc                 # benchmark peers (loader, registration), timing
+  dicom3tools                              # dciodvfy: conformance test of the DICOM Tumorvis writes
+  python3-pydicom                          # real SEG and RTSTRUCT test files (pydicom/data/test_files)
 )
 missing=()
 for p in "${packages[@]}"; do

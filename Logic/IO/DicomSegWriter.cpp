@@ -110,7 +110,8 @@ void writeDicomSeg(const DicomSegDocument& document, const std::string& path) {
   PendingFile output(path);
 
   IODGeneralEquipmentModule::EquipmentInfo equipment("Tumorvis", "tumorvis", "1", "Tumorvis");
-  ContentIdentificationMacro content("1", "TUMORVIS", "Tumor masks from Tumorvis", "Tumorvis");
+  // ContentCreatorName is a PN: "Tumorvis^" (family name only), not the retired form without "^".
+  ContentIdentificationMacro content("1", "TUMORVIS", "Tumor masks from Tumorvis", "Tumorvis^");
   DcmSegmentation* created = nullptr;
   const auto rows = Uint16(document.rows), columns = Uint16(document.columns);
   if (document.fractional)

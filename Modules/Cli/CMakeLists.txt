@@ -13,6 +13,7 @@ add_executable(tumorvis
   CommandRender.cpp
   CommandChange.cpp
   CommandCompare.cpp
+  CommandSeg.cpp
 )
 target_link_libraries(tumorvis PRIVATE tv_logic tv_sampledata)
 target_compile_definitions(tumorvis PRIVATE TUMORVIS_VERSION="${PROJECT_VERSION}")

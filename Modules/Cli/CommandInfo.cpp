@@ -1,5 +1,5 @@
 // tumorvis info PATH [--json]: every series found, with geometry, pixel type, value range
-// and warnings.
+// and warnings, and every SEG / RTSTRUCT object with its segments and referenced series.
 #include "Arguments.h"
 #include "Commands.h"
 #include "TerminalProgress.h"
@@ -51,6 +51,31 @@ void printText(const VolumeDescription& v, const ValueRange& range) {
   for (const auto& w : v.warnings) std::printf("  warning: %s\n", w.c_str());
 }
 
+nlohmann::json segmentationJson(const SegmentationObject& o) {
+  nlohmann::json segments = nlohmann::json::array();
+  for (const auto& s : o.segments)
+    segments.push_back({{"number", s.number}, {"label", s.label}, {"algorithm_type", s.algorithmType}, {"frames", s.frameCount}});
+  nlohmann::json j = {{"path", o.path},
+                      {"kind", o.kind},
+                      {"referenced_series", o.referencedSeriesUid},
+                      {"frame_of_reference", o.frameOfReferenceUid},
+                      {"series_uid", o.seriesInstanceUid},
+                      {"segments", segments}};
+  if (o.kind == "SEG") j["segmentation_type"] = o.segmentationType;
+  return j;
+}
+
+void printSegmentation(const SegmentationObject& o) {
+  std::printf("%s %s\n", o.kind == "SEG" ? "Segmentation" : "Structure set", o.path.c_str());
+  std::printf("  kind         %s%s%s\n", o.kind.c_str(), o.segmentationType.empty() ? "" : " ", o.segmentationType.c_str());
+  std::printf("  references   series %s\n", o.referencedSeriesUid.empty() ? "(none named)" : o.referencedSeriesUid.c_str());
+  if (!o.frameOfReferenceUid.empty()) std::printf("               frame of reference %s\n", o.frameOfReferenceUid.c_str());
+  for (const auto& s : o.segments)
+    std::printf("  %s %3d  %s (%s, %zu %s)\n", o.kind == "SEG" ? "segment" : "ROI    ", s.number, s.label.c_str(),
+                s.algorithmType.empty() ? "-" : s.algorithmType.c_str(), s.frameCount,
+                o.kind == "SEG" ? "frames" : "closed contours");
+}
+
 } // namespace
 
 int runInfo(int argc, char** argv) {
@@ -65,6 +90,11 @@ int runInfo(int argc, char** argv) {
     const ValueRange range = valueRange(image);
     if (args.flag("--json")) out["series"].push_back(describeJson(v, range));
     else printText(v, range);
+  }
+  out["segmentations"] = nlohmann::json::array();
+  for (const SegmentationObject& o : listing.segmentations) {
+    if (args.flag("--json")) out["segmentations"].push_back(segmentationJson(o));
+    else printSegmentation(o);
   }
   if (args.flag("--json")) {
     out["skipped"] = listing.skipped;

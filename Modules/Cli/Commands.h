@@ -14,4 +14,5 @@ int runRender(int argc, char** argv);
 int runSkeleton(int argc, char** argv);
 int runChange(int argc, char** argv);
 int runCompare(int argc, char** argv);
+int runSeg(int argc, char** argv);
 } // namespace tv::cli

@@ -45,6 +45,10 @@ const char* kUsage =
     "  compare --study DIR [--transforms DIR] [--size N] [--timepoint 1|2] [--lens X,Y,Z,R] -o PREFIX [--json]\n"
     "                                             the TumorComparison views headless: TCV, TIC, axial, coronal,\n"
     "                                             sagittal PNGs and the ring diagram's regions\n"
+    "  seg import SEG_OR_RTSTRUCT.dcm --reference SERIES_DIR [--segment N|LABEL] -o MASK.nii.gz\n"
+    "                                             one segment (SEG) or ROI (RTSTRUCT) as a mask on the series' grid\n"
+    "  seg export INDEX.nii.gz --reference SERIES_DIR [--timepoint 1|2] [--regions] -o SEG.dcm\n"
+    "                                             a time point's masks (or the 7 overlap regions) as DICOM SEG\n"
     "  bench accuracy [--volume V] [--size N] [--models M,...] [--csv F] [--plot F.png] [--json]\n"
     "                                             error against a converged reference and time, per model and knob\n"
     "  bench registration --study DIR [--elastix] [--json]\n"
@@ -86,6 +90,7 @@ int main(int argc, char** argv) {
     if (command == "render") return tv::cli::runRender(argc, argv);
     if (command == "skeleton") return tv::cli::runSkeleton(argc, argv);
     if (command == "change") return tv::cli::runChange(argc, argv);
+    if (command == "seg") return tv::cli::runSeg(argc, argv);
     throw tv::cli::UsageError{"unknown command '" + command + "'"};
   } catch (const tv::cli::UsageError& e) {
     std::fprintf(stderr, "tumorvis: %s (see tumorvis --help)\n", e.message.c_str());
