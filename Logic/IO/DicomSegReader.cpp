@@ -76,6 +76,9 @@ ImageU8 readDicomSegMask(const SegmentationObject& object, int segmentNumber, co
   DcmFileFormat file;
   OFCondition status = file.loadFile(object.path.c_str());
   if (status.bad()) throw InputError(object.path, "DICOM SEG is corrupt or truncated (" + std::string(status.text()) + ")");
+  if (!file.getDataset()->tagExists(DCM_NumberOfFrames))
+    throw InputError(object.path, "DICOM SEG without NumberOfFrames (" + std::to_string(object.frameCount) +
+                                      " per-frame groups): its pixel data cannot be split into frames");
   DcmSegmentation* loaded = nullptr;
   status = DcmSegmentation::loadDataset(*file.getDataset(), loaded); // decompresses the dataset in place
   std::unique_ptr<DcmSegmentation> segmentation(loaded);

@@ -78,8 +78,15 @@ void inspectRtStruct(DcmItem& dataset, SegmentationObject& object) {
     Sint32 roi = 0;
     if (roiContours.getItem(c).getReferencedROINumber(roi).bad()) continue;
     auto& contours = roiContours.getItem(c).getContourSequence();
-    for (std::size_t k = 0; k < contours.getNumberOfItems(); ++k)
+    for (std::size_t k = 0; k < contours.getNumberOfItems(); ++k) {
       if (contours.getItem(k).getContourGeometricType(value).good() && value == "CLOSED_PLANAR") closedContours[roi]++;
+      auto& images = contours.getItem(k).getContourImageSequence();
+      for (std::size_t i = 0; i < images.getNumberOfItems(); ++i)
+        if (images.getItem(i).getReferencedSOPInstanceUID(value).good() && !value.empty() &&
+            std::find(object.referencedInstanceUids.begin(), object.referencedInstanceUids.end(), text(value)) ==
+                object.referencedInstanceUids.end())
+          object.referencedInstanceUids.push_back(text(value));
+    }
   }
   auto& rois = structureSet.getStructureSetROISequence();
   for (std::size_t r = 0; r < rois.getNumberOfItems(); ++r) {

@@ -34,6 +34,9 @@ struct SegmentationObject {
   std::string sopInstanceUid, seriesInstanceUid, studyInstanceUid, patientId, frameOfReferenceUid;
   std::string referencedSeriesUid;  ///< the image series it segments (may be empty when only FoR is known)
   std::vector<std::string> referencedSeriesUids; ///< all series referenced (the first is referencedSeriesUid)
+  /// SOP instances it names as its source: SEG ReferencedInstanceSequence and per-frame
+  /// SourceImageSequence, RTSTRUCT ContourImageSequence (for matching when no series is named).
+  std::vector<std::string> referencedInstanceUids;
   std::string segmentationType;     ///< SEG: BINARY / FRACTIONAL
   int maxFractionalValue = 0;       ///< SEG FRACTIONAL: MaximumFractionalValue (100 %)
   std::string seriesDescription;

@@ -27,6 +27,10 @@ std::string kindOf(DcmItem& ds) {
   return "";
 }
 
+void addUnique(std::vector<std::string>& list, const std::string& value) {
+  if (!value.empty() && std::find(list.begin(), list.end(), value) == list.end()) list.push_back(value);
+}
+
 /// SEG headers through dcmdata rather than DcmSegmentation: a listing must not fail on what only
 /// the pixel reader needs (e.g. a missing NumberOfFrames), and it reads no frames.
 void inspectSeg(DcmDataset& ds, SegmentationObject& object) {
@@ -39,6 +43,11 @@ void inspectSeg(DcmDataset& ds, SegmentationObject& object) {
     if (!series) break;
     const std::string uid = dicom::getString(*series, DCM_SeriesInstanceUID);
     if (!uid.empty()) object.referencedSeriesUids.push_back(uid);
+    for (unsigned long k = 0;; ++k) {
+      DcmItem* instance = dicom::itemAt(*series, DCM_ReferencedInstanceSequence, k);
+      if (!instance) break;
+      addUnique(object.referencedInstanceUids, dicom::getString(*instance, DCM_ReferencedSOPInstanceUID));
+    }
   }
   for (unsigned long i = 0;; ++i) {
     DcmItem* segment = dicom::itemAt(ds, DCM_SegmentSequence, i);
@@ -62,6 +71,12 @@ void inspectSeg(DcmDataset& ds, SegmentationObject& object) {
   for (unsigned long f = 0;; ++f, ++perFrameItems) {
     DcmItem* perFrame = dicom::itemAt(ds, DCM_PerFrameFunctionalGroupsSequence, f);
     if (!perFrame) break;
+    if (DcmItem* derivation = dicom::firstItem(*perFrame, DCM_DerivationImageSequence))
+      for (unsigned long k = 0;; ++k) {
+        DcmItem* source = dicom::itemAt(*derivation, DCM_SourceImageSequence, k);
+        if (!source) break;
+        addUnique(object.referencedInstanceUids, dicom::getString(*source, DCM_ReferencedSOPInstanceUID));
+      }
     DcmItem* id = dicom::firstItem(*perFrame, DCM_SegmentIdentificationSequence);
     if (!id) id = sharedId;
     if (id) framesPerSegment[int(dicom::getInt(*id, DCM_ReferencedSegmentNumber).value_or(0))]++;

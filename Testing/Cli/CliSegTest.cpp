@@ -174,3 +174,24 @@ TEST_F(CliSeg, Export_of_an_index_on_another_grid_exits_2_and_writes_nothing) {
   EXPECT_FALSE(fs::exists(folder / "seg.dcm"));
   EXPECT_EQ(run("seg export " + indexPath() + " --reference " + series() + " --timepoint 3 -o " + folder / "seg.dcm").status, 2);
 }
+
+TEST(CliSegRtStruct, Seg_import_accepts_an_RTSTRUCT_and_rasterises_the_named_ROI) {
+  // pydicom's rtstruct.dcm: ROI "patient" is the rectangle x -200..200, y -150..150 on z -200,
+  // -190, -180; a 10 mm grid with centres 5 mm inside it has 40 x 30 voxels inside per slice.
+  const std::string rtstruct = "/usr/lib/python3/dist-packages/pydicom/data/test_files/rtstruct.dcm";
+  test::TempFolder folder;
+  DicomWriteOptions options;
+  options.seriesInstanceUid = "1.2.826.0.1.3680043.8.498.2010020400001.2.1.1";
+  options.frameOfReferenceUid = "1.2.826.0.1.3680043.8.498.2010020400001.2";
+  const Geometry g = test::makeGeometry(42, 32, 3, glm::dvec3(10.0), {-205.0, -155.0, -200.0});
+  writeDicomSeries(test::makeVolume(g, [](std::size_t, std::size_t, std::size_t) { return 0.f; }), folder / "ct", options);
+  const auto r = test::runCommand(kTumorvis + " seg import " + rtstruct + " --reference " + folder / "ct" +
+                                  " --segment patient -o " + folder / "patient.nii.gz");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::size_t inside = 0;
+  for (auto v : readNiftiMask(folder / "patient.nii.gz").voxels) inside += v != 0;
+  EXPECT_EQ(inside, 3u * 40u * 30u);
+  expectOneLineError(test::runCommand(kTumorvis + " seg import " + rtstruct + " --reference " + folder / "ct" +
+                                      " --segment 'Isocenter 1' -o " + folder / "iso.nii.gz"),
+                     rtstruct, "no CLOSED_PLANAR contour");
+}

@@ -95,6 +95,10 @@ TEST(DicomSeg, Sparse_frames_in_shuffled_order_are_placed_by_position_and_give_b
   EXPECT_EQ(object.referencedSeriesUid, series.seriesInstanceUid);
   EXPECT_EQ(object.frameOfReferenceUid, series.frameOfReferenceUid);
   EXPECT_EQ(object.frameCount, 5u);
+  EXPECT_EQ(object.referencedInstanceUids.size(), 8u); // every instance of the series, the frames' among them
+  for (const auto& slice : series.slices)
+    EXPECT_NE(std::find(object.referencedInstanceUids.begin(), object.referencedInstanceUids.end(), slice.sopInstanceUid),
+              object.referencedInstanceUids.end());
   ASSERT_EQ(object.segments.size(), 1u);
   EXPECT_EQ(object.segments[0].label, "GTV");
   std::vector<std::string> warnings;
@@ -361,5 +365,24 @@ TEST(DicomSeg, Pydicom_liver_SEG_files_are_listed_as_their_tags_say) {
     EXPECT_EQ(object->segments[0].number, 1);
     EXPECT_EQ(object->segments[0].label, "Liver");
     EXPECT_EQ(object->segments[0].algorithmType, "SEMIAUTOMATIC");
+    EXPECT_EQ(object->referencedInstanceUids.size(), 3u);
+    EXPECT_EQ(object->referencedInstanceUids[0], "1.2.392.200103.20080913.113635.2.2009.6.22.21.43.10.23433.1");
   }
+}
+
+TEST(DicomSeg, Pydicom_liver_SEG_cut_to_one_frame_of_three_is_refused_on_its_series_without_a_crash) {
+  // liver_1frame.dcm describes three frames (per-frame groups at z -128.69, -127.69, -126.69) but
+  // holds the pixels of one: reading it onto a series built to its geometry must end in one line.
+  const auto object = inspectSegmentation(kPydicomFiles + "liver_1frame.dcm");
+  ASSERT_TRUE(object.has_value());
+  TempFolder folder;
+  DicomWriteOptions options;
+  options.seriesInstanceUid = object->referencedSeriesUid;
+  options.frameOfReferenceUid = object->frameOfReferenceUid;
+  const Geometry g = test::makeGeometry(512, 512, 3, {0.810547, 0.810547, 1.0}, {-235.2, -226.8, -128.69});
+  writeDicomSeries(test::makeVolume(g, [](std::size_t, std::size_t, std::size_t) { return 0.f; }), folder / "series", options);
+  const DicomSeries series = scanDicom(folder / "series").series.front();
+  const std::string message = test::inputErrorOf([&] { readSegmentationMask(*object, 1, series); });
+  EXPECT_EQ(message.rfind(kPydicomFiles + "liver_1frame.dcm: ", 0), 0u) << message;
+  EXPECT_NE(message.find("NumberOfFrames"), std::string::npos) << message;
 }
