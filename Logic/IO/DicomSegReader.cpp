@@ -13,6 +13,7 @@
 #include <dcmtk/dcmfg/fgseg.h>
 #include <dcmtk/dcmseg/segdoc.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -64,6 +65,69 @@ bool sameInPlaneGrid(const FramePlane& plane, const glm::dvec3& slicePosition, c
          std::abs(plane.spacing.y - g.spacing.y) < 1e-4 * g.spacing.y && glm::length(offset) < tolerance;
 }
 
+struct SegmentFrame {
+  FramePlane plane;
+  double along = 0.0;               // plane position along the reference's slice normal
+  std::vector<std::uint8_t> pixels; // 0/1, rows x columns
+};
+
+/// Set pixels of the frame, and how many of them have centres outside the reference grid in-plane.
+std::pair<std::size_t, std::size_t> pixelsOutside(const SegmentFrame& frame, const glm::dvec3& slicePosition,
+                                                  const Geometry& g, int rows, int columns) {
+  std::size_t set = 0, outside = 0;
+  for (int v = 0; v < rows; ++v)
+    for (int u = 0; u < columns; ++u) {
+      if (!frame.pixels[std::size_t(v) * std::size_t(columns) + std::size_t(u)]) continue;
+      ++set;
+      const glm::dvec3 p = frame.plane.position + frame.plane.row * (u * frame.plane.spacing.x) +
+                           frame.plane.column * (v * frame.plane.spacing.y);
+      const glm::dvec3 d = p - slicePosition;
+      const double i = glm::dot(d, g.direction[0]) / g.spacing.x, j = glm::dot(d, g.direction[1]) / g.spacing.y;
+      if (i < -0.5 || j < -0.5 || i >= double(g.size[0]) - 0.5 || j >= double(g.size[1]) - 0.5) ++outside;
+    }
+  return {set, outside};
+}
+
+/// The SEG's slice spacing: SpacingBetweenSlices (else SliceThickness) of its (first frame's)
+/// pixel measures, else the smallest step between its frames' planes, else the reference's.
+double segmentationSliceSpacing(FGInterface& groups, const std::vector<SegmentFrame>& frames, double referenceSpacing) {
+  if (auto* measures = static_cast<FGPixelMeasures*>(groups.get(0, DcmFGTypes::EFG_PIXELMEASURES))) {
+    Float64 value = 0;
+    if (measures->getSpacingBetweenSlices(value).good() && value > 0) return value;
+    if (measures->getSliceThickness(value).good() && value > 0) return value;
+  }
+  std::vector<double> planes;
+  for (const auto& f : frames) planes.push_back(f.along);
+  std::sort(planes.begin(), planes.end());
+  double step = 0;
+  for (std::size_t i = 1; i < planes.size(); ++i)
+    if (planes[i] - planes[i - 1] > 1e-3 && (step == 0 || planes[i] - planes[i - 1] < step)) step = planes[i] - planes[i - 1];
+  return step > 0 ? step : referenceSpacing;
+}
+
+/// Fills slice k of `mask` from the frame; false when the in-plane grids differ and it was
+/// resampled with nearest neighbour (from the reference side, so every voxel gets a value).
+bool sampleFrame(const SegmentFrame& frame, const glm::dvec3& slicePosition, std::size_t k, const DicomSeries& reference,
+                 int rows, int columns, ImageU8& mask) {
+  const Geometry& g = reference.geometry;
+  if (sameInPlaneGrid(frame.plane, slicePosition, reference, rows, columns)) {
+    for (std::size_t j = 0; j < g.size[1]; ++j)
+      for (std::size_t i = 0; i < g.size[0]; ++i)
+        if (frame.pixels[j * std::size_t(columns) + i]) mask.at(i, j, k) = 1;
+    return true;
+  }
+  for (std::size_t j = 0; j < g.size[1]; ++j)
+    for (std::size_t i = 0; i < g.size[0]; ++i) {
+      const glm::dvec3 p = slicePosition + g.direction[0] * (double(i) * g.spacing.x) + g.direction[1] * (double(j) * g.spacing.y);
+      const glm::dvec3 d = p - frame.plane.position;
+      const long u = std::lround(glm::dot(d, frame.plane.row) / frame.plane.spacing.x);
+      const long v = std::lround(glm::dot(d, frame.plane.column) / frame.plane.spacing.y);
+      if (u >= 0 && v >= 0 && u < columns && v < rows && frame.pixels[std::size_t(v) * std::size_t(columns) + std::size_t(u)])
+        mask.at(i, j, k) = 1;
+    }
+  return false;
+}
+
 } // namespace
 
 ImageU8 readDicomSegMask(const SegmentationObject& object, int segmentNumber, const DicomSeries& reference,
@@ -99,14 +163,15 @@ ImageU8 readDicomSegMask(const SegmentationObject& object, int segmentNumber, co
   if (rows <= 0 || columns <= 0) throw InputError(object.path, "SEG has no Rows/Columns");
 
   const Geometry& g = reference.geometry;
-  ImageU8 mask(g, 0);
   FGInterface& groups = segmentation->getFunctionalGroups();
   const std::size_t frames = segmentation->getNumberOfFrames();
   const glm::dvec3 normal = sliceNormal(reference);
-  std::size_t framesOfSegment = 0;
-  bool warnedResample = false;
-  std::size_t dropped = 0;
+  const std::size_t frameSize = std::size_t(rows) * std::size_t(columns);
+
+  // 1. The segment's frames: placed, checked and decoded.
+  std::vector<SegmentFrame> ours;
   double worstPlaneDistance = 0.0;
+  std::size_t dropped = 0;
   for (std::size_t f = 0; f < frames; ++f) {
     auto* identification = static_cast<FGSegmentation*>(groups.get(Uint32(f), DcmFGTypes::EFG_SEGMENTATION));
     Uint16 number = 0;
@@ -116,78 +181,68 @@ ImageU8 readDicomSegMask(const SegmentationObject& object, int segmentNumber, co
       number = Uint16(object.segments.front().number);
     }
     if (int(number) != segmentNumber) continue;
-    ++framesOfSegment;
-    const FramePlane plane = framePlane(groups, f, object.path);
-    if (std::abs(glm::dot(glm::cross(plane.row, plane.column), normal)) < 1 - 1e-4)
+    SegmentFrame frame;
+    frame.plane = framePlane(groups, f, object.path);
+    if (std::abs(glm::dot(glm::cross(frame.plane.row, frame.plane.column), normal)) < 1 - 1e-4)
       throw InputError(object.path, frameName(f) + " of " + segmentName + " is not parallel to the reference slices");
     double distance = 0;
-    const int k = nearestSlice(reference, plane.position, &distance);
+    const int k = nearestSlice(reference, frame.plane.position, &distance);
     if (k < 0)
       throw InputError(object.path, frameName(f) + " of " + segmentName + " lies off the reference slices (" +
                                         formatMillimetres(std::abs(distance)) +
                                         " from the nearest slice plane, more than half the slice spacing " +
                                         formatMillimetres(g.spacing.z) + ")");
     worstPlaneDistance = std::max(worstPlaneDistance, std::abs(distance));
-    const std::size_t frameSize = std::size_t(rows) * std::size_t(columns);
-    std::vector<std::uint8_t> pixels(frameSize, 0);
+    frame.along = glm::dot(frame.plane.position, normal);
+    frame.pixels.assign(frameSize, 0);
     if (fractional) {
       const DcmIODTypes::Frame* stored = segmentation->getFrame(f);
       if (!stored || !stored->pixData || stored->length < frameSize)
         throw InputError(object.path, frameName(f) + " is missing from the pixel data");
       for (std::size_t p = 0; p < frameSize; ++p)
-        pixels[p] = 2 * int(stored->pixData[p]) >= maxFractional && stored->pixData[p] > 0;
+        frame.pixels[p] = 2 * int(stored->pixData[p]) >= maxFractional && stored->pixData[p] > 0;
     } else {
       const std::size_t first = f * frameSize;
       if ((first + frameSize + 7) / 8 > bitBytes)
         throw InputError(object.path, frameName(f) + " is missing from the pixel data (truncated)");
-      for (std::size_t p = 0; p < frameSize; ++p) pixels[p] = (bits[(first + p) / 8] >> ((first + p) % 8)) & 1;
+      for (std::size_t p = 0; p < frameSize; ++p) frame.pixels[p] = (bits[(first + p) / 8] >> ((first + p) % 8)) & 1;
     }
-    auto inside = [&](std::size_t index) { return pixels[index] != 0; };
-    const glm::dvec3 slicePosition = reference.slices[std::size_t(k)].position;
-    if (sameInPlaneGrid(plane, slicePosition, reference, rows, columns)) {
-      for (std::size_t j = 0; j < g.size[1]; ++j)
-        for (std::size_t i = 0; i < g.size[0]; ++i)
-          if (inside(j * std::size_t(columns) + i)) mask.at(i, j, std::size_t(k)) = 1;
-      continue;
-    }
-    if (!warnedResample) {
-      warnings.push_back(object.path + ": SEG frames are on another in-plane grid than the reference series; " +
-                         "resampled with nearest neighbour");
-      warnedResample = true;
-    }
-    // Nearest neighbour from the reference side so that every reference voxel gets a value.
-    for (std::size_t j = 0; j < g.size[1]; ++j)
-      for (std::size_t i = 0; i < g.size[0]; ++i) {
-        const glm::dvec3 p = slicePosition + g.direction[0] * (double(i) * g.spacing.x) + g.direction[1] * (double(j) * g.spacing.y);
-        const glm::dvec3 d = p - plane.position;
-        const long u = std::lround(glm::dot(d, plane.row) / plane.spacing.x);
-        const long v = std::lround(glm::dot(d, plane.column) / plane.spacing.y);
-        if (u >= 0 && v >= 0 && u < columns && v < rows && inside(std::size_t(v) * std::size_t(columns) + std::size_t(u)))
-          mask.at(i, j, std::size_t(k)) = 1;
-      }
-    // Set pixels whose centres fall outside the reference slice are lost: say how many.
-    std::size_t set = 0, outside = 0;
-    for (int v = 0; v < rows; ++v)
-      for (int u = 0; u < columns; ++u) {
-        if (!inside(std::size_t(v) * std::size_t(columns) + std::size_t(u))) continue;
-        ++set;
-        const glm::dvec3 p = plane.position + plane.row * (u * plane.spacing.x) + plane.column * (v * plane.spacing.y);
-        const glm::dvec3 d = p - slicePosition;
-        const double i = glm::dot(d, g.direction[0]) / g.spacing.x, j = glm::dot(d, g.direction[1]) / g.spacing.y;
-        if (i < -0.5 || j < -0.5 || i >= double(g.size[0]) - 0.5 || j >= double(g.size[1]) - 0.5) ++outside;
-      }
+    const auto [set, outside] = pixelsOutside(frame, reference.slices[std::size_t(k)].position, g, rows, columns);
     if (set > 0 && outside == set)
       throw InputError(object.path, frameName(f) + " of " + segmentName + " lies outside the reference grid in-plane");
     dropped += outside;
+    ours.push_back(std::move(frame));
   }
-  // Placed, but not on the slice planes: the SEG was made on other slices than this series'.
-  if (worstPlaneDistance > 0.01 * g.spacing.z)
+  if (ours.empty()) throw InputError(object.path, segmentName + " is empty (no frame holds it)");
+
+  // 2. Every reference slice takes the frame whose plane is nearest, within half the SEG's own
+  // slice spacing: nearest neighbour along the normal, so a SEG on thicker or thinner slices
+  // than the reference's fills the slices it covers, and slices between sparse frames stay empty.
+  const double segSpacing = segmentationSliceSpacing(groups, ours, g.spacing.z);
+  ImageU8 mask(g, 0);
+  bool resampledInPlane = false;
+  for (std::size_t k = 0; k < reference.slices.size(); ++k) {
+    const glm::dvec3 slicePosition = reference.slices[k].position;
+    const double along = glm::dot(slicePosition, normal);
+    const SegmentFrame* best = nullptr;
+    for (const auto& frame : ours)
+      if (std::abs(frame.along - along) <= 0.5 * segSpacing * (1 + 1e-6) &&
+          (!best || std::abs(frame.along - along) < std::abs(best->along - along)))
+        best = &frame;
+    if (best) resampledInPlane = !sampleFrame(*best, slicePosition, k, reference, rows, columns, mask) || resampledInPlane;
+  }
+  if (resampledInPlane)
+    warnings.push_back(object.path + ": SEG frames are on another in-plane grid than the reference series; " +
+                       "resampled with nearest neighbour");
+  if (std::abs(segSpacing - g.spacing.z) > 0.01 * g.spacing.z)
+    warnings.push_back(object.path + ": SEG slice spacing " + formatMillimetres(segSpacing) + " differs from the reference's " +
+                       formatMillimetres(g.spacing.z) + "; resampled with nearest neighbour along the slice normal");
+  else if (worstPlaneDistance > 0.01 * g.spacing.z)
     warnings.push_back(object.path + ": frames of " + segmentName + " lie up to " + formatMillimetres(worstPlaneDistance) +
                        " from the reference slice planes; each was placed on the nearest slice");
   if (dropped > 0)
     warnings.push_back(object.path + ": " + std::to_string(dropped) + " pixels of " + segmentName +
                        " lie outside the reference grid and were dropped");
-  if (framesOfSegment == 0) throw InputError(object.path, segmentName + " is empty (no frame holds it)");
   std::size_t count = 0;
   for (auto v : mask.voxels) count += v;
   if (count == 0) throw InputError(object.path, segmentName + " is empty (no pixel set in its frames)");

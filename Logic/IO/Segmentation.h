@@ -8,7 +8,9 @@
 /// in LPS against the reference series' slices, never by frame number or instance order: it
 /// goes to the slice whose plane is nearest, which must be within half a slice spacing, else
 /// InputError ("off the grid"). SEG frames whose in-plane grid differs from the reference
-/// slice's are resampled with nearest neighbour, with a warning. FRACTIONAL SEG values count
+/// slice's are resampled with nearest neighbour, with a warning; along the normal each
+/// reference slice takes the segment's frame nearest to it within half the SEG's own slice
+/// spacing (nearest neighbour for a SEG on thicker or thinner slices, with a warning). FRACTIONAL SEG values count
 /// as inside from half the MaximumFractionalValue on (threshold 0.5). RTSTRUCT CLOSED_PLANAR
 /// contours are filled with the even-odd rule (a voxel is inside when its centre is inside
 /// the polygon; a contour inside another makes a hole).

@@ -197,6 +197,32 @@ TEST(DicomSeg, Frames_on_a_finer_in_plane_grid_are_resampled_with_nearest_neighb
   }
 }
 
+TEST(DicomSeg, A_SEG_on_thicker_slices_fills_the_slices_it_covers_by_nearest_neighbour_along_the_normal) {
+  TempFolder folder;
+  const DicomSeries series = writeSeries(folder / "series", test::makeGeometry(11, 9, 12, {1.0, 1.25, 1.0}, {-5, 3, 10}));
+  DicomSegDocument document = segDocumentFor(series);
+  document.sliceThickness = 3.0; // the SEG's slices are 3 mm apart: on reference slices 0, 3, 6, 9
+  document.segments.push_back(segment("GTV"));
+  for (const int k : {6, 3}) { // sparse: only two of its slices hold the segment
+    DicomSegFrame frame;
+    frame.position = series.slices[std::size_t(k)].position;
+    frame.pixels.assign(11 * 9, 0);
+    for (std::size_t p = 0; p < frame.pixels.size(); ++p) frame.pixels[p] = (p % std::size_t(k)) == 0;
+    document.frames.push_back(frame);
+  }
+  const SegmentationObject object = writeAndInspect(document, folder / "seg.dcm");
+  std::vector<std::string> warnings;
+  const ImageU8 read = readSegmentationMask(object, 1, series, &warnings);
+  ASSERT_FALSE(warnings.empty());
+  EXPECT_NE(warnings[0].find("along the slice normal"), std::string::npos) << warnings[0];
+  // Reference slice k takes the SEG slice nearest to it within 1.5 mm: 2-4 from 3, 5-7 from 6.
+  for (std::size_t k = 0; k < 12; ++k) {
+    const int source = k >= 2 && k <= 4 ? 3 : k >= 5 && k <= 7 ? 6 : 0;
+    for (std::size_t p = 0; p < 11 * 9; ++p)
+      EXPECT_EQ(read.at(p % 11, p / 11, k), source && p % std::size_t(source) == 0 ? 1 : 0) << "slice " << k << " pixel " << p;
+  }
+}
+
 TEST(DicomSeg, A_SEG_of_another_series_is_refused_naming_both_series) {
   TempFolder folder;
   const DicomSeries series = writeSeries(folder / "series", smallGeometry());
