@@ -14,6 +14,7 @@ add_executable(tumorvis
   CommandChange.cpp
   CommandCompare.cpp
   CommandStudy.cpp
+  CommandSeg.cpp
 )
 target_link_libraries(tumorvis PRIVATE tv_logic tv_sampledata)
 target_compile_definitions(tumorvis PRIVATE TUMORVIS_VERSION="${PROJECT_VERSION}")
