@@ -10,6 +10,7 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -86,6 +87,16 @@ void StudyBrowserDialog::showPatient(int index) {
                                                    QString("%1×%2×%3").arg(g.size[0]).arg(g.size[1]).arg(g.size[2]),
                                                    QString::fromStdString(s.roleReason), QString::fromStdString(s.series.uid)});
     item->setData(ColumnName, kUidRole, QString::fromStdString(s.series.uid));
+    // Segmentations under the series they reference: the masks the import will take.
+    for (const SegmentationObject& object : candidates_.segmentations) {
+      const auto& named = object.referencedSeriesUids;
+      if (std::find(named.begin(), named.end(), s.series.seriesInstanceUid) == named.end()) continue;
+      auto* segmentation = new QTreeWidgetItem(item, {QString::fromStdString(listSegments(object)), QString(),
+                                                      QString::fromStdString(object.kind), QString(),
+                                                      QString::fromStdString(object.path)});
+      segmentation->setData(ColumnName, kUidRole, QString()); // not a series: no role
+      segmentation->setData(ColumnModality, kUidRole, QString::fromStdString(s.series.uid));
+    }
   }
   // Dates in order, the first two checked: the default time points, as the CLI takes them.
   int n = 0;
@@ -96,12 +107,26 @@ void StudyBrowserDialog::showPatient(int index) {
     item->setExpanded(true);
     for (int c = 0; c < item->childCount(); ++c) {
       QTreeWidgetItem* child = item->child(c);
+      child->setExpanded(true);
       auto* box = new QComboBox;
       box->addItems({"T1", "T2", "PET", "none"});
       for (const ImportSeries& s : candidates_.series)
         if (QString::fromStdString(s.series.uid) == child->data(ColumnName, kUidRole).toString())
           box->setCurrentText(s.role.empty() ? "none" : QString::fromStdString(s.role));
       tree_->setItemWidget(child, ColumnRole, box);
+      // A segmentation with several segments: which one is this series' mask.
+      for (int g = 0; g < child->childCount(); ++g) {
+        QTreeWidgetItem* segmentation = child->child(g);
+        for (const SegmentationObject& object : candidates_.segmentations) {
+          if (QString::fromStdString(object.path) != segmentation->text(ColumnReason) || object.segments.size() < 2) continue;
+          auto* segments = new QComboBox;
+          segments->setObjectName("segment");
+          segments->addItem("—", QString());
+          for (const SegmentDescription& d : object.segments)
+            segments->addItem(QString::number(d.number) + " " + QString::fromStdString(d.label), QString::number(d.number));
+          tree_->setItemWidget(segmentation, ColumnRole, segments);
+        }
+      }
     }
   }
   for (int c = 0; c < ColumnUid; ++c) tree_->resizeColumnToContents(c);
@@ -119,9 +144,14 @@ StudyImportOptions StudyBrowserDialog::options() const {
   for (int d = 0; d < tree_->topLevelItemCount(); ++d) {
     QTreeWidgetItem* date = tree_->topLevelItem(d);
     if (date->checkState(ColumnName) == Qt::Checked) checked.push_back(date->data(ColumnName, kUidRole).toString().toStdString());
-    for (int c = 0; c < date->childCount(); ++c)
-      if (QComboBox* box = roleBox(date->child(c)))
-        o.roles[date->child(c)->data(ColumnName, kUidRole).toString().toStdString()] = box->currentText().toStdString();
+    for (int c = 0; c < date->childCount(); ++c) {
+      QTreeWidgetItem* series = date->child(c);
+      const std::string uid = series->data(ColumnName, kUidRole).toString().toStdString();
+      if (QComboBox* box = roleBox(series)) o.roles[uid] = box->currentText().toStdString();
+      for (int g = 0; g < series->childCount(); ++g)
+        if (QComboBox* segment = roleBox(series->child(g)))
+          if (!segment->currentData().toString().isEmpty()) o.segments[uid] = segment->currentData().toString().toStdString();
+    }
   }
   if (checked.size() == 2) {
     o.referenceDate = checked[0];

@@ -1,7 +1,9 @@
 #pragma once
 /// File → Import DICOM folder: the image series of an archive folder as dates → series, with
 /// the role each was given from its headers (editable: T1, T2, PET or none), modality,
-/// description, size and the reason; the two checked dates are the time points. Import plans
+/// description, size and the reason, and under it the SEG/RTSTRUCT objects that reference it
+/// (with a choice of segment where there are several); the two checked dates are the time
+/// points. Import plans
 /// the study with exactly what the dialog shows; a conflict left (two T1 on a date, no PET)
 /// is shown in the dialog, which stays open, so nothing is guessed silently.
 #include "IO/StudyImport.h"
@@ -20,7 +22,8 @@ class StudyBrowserDialog : public QDialog {
 public:
   explicit StudyBrowserDialog(ImportCandidates candidates, QWidget* parent = nullptr);
 
-  /// The choices as import options: patient, the two checked dates, every series' role.
+  /// The choices as import options: patient, the two checked dates, every series' role, the
+  /// segment chosen for a series whose segmentation has several.
   StudyImportOptions options() const;
   /// The plan of the last successful accept().
   const StudyImportPlan& plan() const { return plan_; }

@@ -29,7 +29,7 @@ int roleIndex(const std::string& role) {
   return -1;
 }
 
-/// The attributes the scanner does not keep: sequence parameters and frame of reference.
+/// The attributes the scanner does not keep: the sequence parameters.
 void readRoleAttributes(ImportSeries& s) {
   DcmFileFormat file;
   if (s.series.slices.empty() ||
@@ -45,7 +45,6 @@ void readRoleAttributes(ImportSeries& s) {
   p.sequenceVariant = dicom::getString(ds, DCM_SequenceVariant);
   p.contrastAgent = dicom::getString(ds, DCM_ContrastBolusAgent);
   p.protocolName = dicom::getString(ds, DCM_ProtocolName);
-  s.frameOfReferenceUid = dicom::getString(ds, DCM_FrameOfReferenceUID);
 }
 
 std::string dateOf(const DicomSeries& s) { return !s.studyDate.empty() ? s.studyDate : s.seriesDate; }
@@ -107,6 +106,71 @@ std::string chooseDates(const std::string& folder, const std::vector<std::string
   return reference;
 }
 
+/// The series of the plan a segmentation object belongs to: named by series UID, else by
+/// the SOP instances it names; nullptr when it names no series of the patient's.
+const ImportSeries* referencedSeries(const SegmentationObject& object, const std::vector<ImportSeries>& series) {
+  auto names = [&object](const DicomSlice& slice) {
+    return std::find(object.referencedInstanceUids.begin(), object.referencedInstanceUids.end(), slice.sopInstanceUid) !=
+           object.referencedInstanceUids.end();
+  };
+  std::vector<const ImportSeries*> found;
+  for (const ImportSeries& s : series)
+    if (std::find(object.referencedSeriesUids.begin(), object.referencedSeriesUids.end(), s.series.seriesInstanceUid) !=
+        object.referencedSeriesUids.end())
+      found.push_back(&s);
+  // A split series (UID#1, UID#2): the part holding the instances the object names.
+  for (const ImportSeries* s : found)
+    if (std::any_of(s->series.slices.begin(), s->series.slices.end(), names)) return s;
+  if (!found.empty()) return found.front();
+  for (const ImportSeries& s : series)
+    if (std::any_of(s.series.slices.begin(), s.series.slices.end(), names)) return &s;
+  return nullptr;
+}
+
+/// Every role series without a NIfTI mask takes the one segment of the one segmentation
+/// object that references it; --segment picks among several. A segmentation of this
+/// patient that references a series not in the folder is an error (the user expects it).
+void assignSegmentations(const ImportCandidates& candidates, const StudyImportOptions& options, StudyImportPlan& plan) {
+  const std::string& folder = candidates.sourceFolder;
+  plan.segmentations = candidates.segmentations;
+  std::map<const ImportSeries*, std::vector<int>> bySeries;
+  for (int n = 0; n < int(plan.segmentations.size()); ++n) {
+    const SegmentationObject& object = plan.segmentations[std::size_t(n)];
+    if (!object.patientId.empty() && object.patientId != plan.patientId) continue; // another patient's
+    const ImportSeries* s = referencedSeries(object, plan.series);
+    if (!s)
+      throw InputError(object.path, object.kind + " references series " +
+                                        (object.referencedSeriesUid.empty() ? std::string("(none named)") : object.referencedSeriesUid) +
+                                        ", which is not in " + folder);
+    bySeries[s].push_back(n);
+  }
+  for (ImportSeries& s : plan.series) {
+    if (roleIndex(s.role) < 0 || !s.maskFile.empty() || !bySeries.count(&s)) continue;
+    std::string selector;
+    for (const auto& [uid, value] : options.segments)
+      if (matchesUid(s, uid)) selector = value;
+    std::vector<std::pair<int, int>> choices; // (object, segment number)
+    std::string listing;
+    for (int n : bySeries[&s]) {
+      const SegmentationObject& object = plan.segmentations[std::size_t(n)];
+      listing += "\n  " + object.path + " (" + object.kind + "): " + listSegments(object);
+      try {
+        choices.push_back({n, selectSegment(object, selector)});
+      } catch (const InputError&) {
+        // this object has several segments, or none that fits: listed below if nothing fits
+      }
+    }
+    if (choices.size() != 1)
+      throw InputError(folder, "series " + s.series.uid + " (" + s.role + ") has " +
+                                   (choices.empty() ? "no single segment" + (selector.empty() ? std::string() : " matching '" + selector + "'")
+                                                    : std::to_string(choices.size()) + " segmentations") +
+                                   "; pick one with --segment " + s.series.uid + "=NUMBER_OR_LABEL:" + listing);
+    s.segmentation = choices.front().first;
+    s.segmentNumber = choices.front().second;
+  }
+}
+
+
 } // namespace
 
 ImportCandidates scanImportCandidates(const std::string& folder, ProgressReporter& progress) {
@@ -116,6 +180,7 @@ ImportCandidates scanImportCandidates(const std::string& folder, ProgressReporte
   ImportCandidates candidates;
   candidates.sourceFolder = fs::absolute(folder).lexically_normal().string();
   candidates.skipped = std::move(scan.skipped);
+  candidates.segmentations = std::move(scan.segmentations);
   for (DicomSeries& s : scan.series) {
     ImportSeries entry;
     entry.series = std::move(s);
@@ -158,6 +223,7 @@ StudyImportPlan planStudyImport(const ImportCandidates& candidates, const StudyI
   for (const ImportSeries* s : patients[patient]) plan.series.push_back(*s);
   checkOptionUids(folder, plan.series, options.roles, "--role");
   checkOptionUids(folder, plan.series, options.masks, "--mask");
+  checkOptionUids(folder, plan.series, options.segments, "--segment");
   for (const auto& [uid, role] : options.roles)
     if (roleIndex(role) < 0 && role != "none")
       throw InputError(folder, "--role " + uid + "=" + role + ": the role is T1, T2, PET or none");
@@ -221,6 +287,8 @@ StudyImportPlan planStudyImport(const ImportCandidates& candidates, const StudyI
     throw InputError(folder, message);
   }
 
+  assignSegmentations(candidates, options, plan);
+
   // NIfTI masks must lie on their series' grid (resampling a mask is the user's decision).
   for (int t = 0; t < 2; ++t)
     for (int k = 0; k < 3; ++k) {
@@ -238,8 +306,13 @@ StudyImportPlan planStudyImport(const ImportCandidates& candidates, const StudyI
   for (int t = 0; t < 2; ++t)
     for (int k = 0; k < 3; ++k) {
       const ImportSeries& s = *plan.timePoints[std::size_t(t)].series[std::size_t(k)];
+      std::string mask = "no mask";
+      if (!s.maskFile.empty()) mask = "mask " + s.maskFile;
+      else if (s.segmentation >= 0)
+        mask = "mask " + plan.segmentations[std::size_t(s.segmentation)].kind + " " +
+               plan.segmentations[std::size_t(s.segmentation)].path + " segment " + std::to_string(s.segmentNumber);
       plan.notes.push_back("tp" + std::to_string(t + 1) + " " + plan.timePoints[std::size_t(t)].date + " " + kRoles[k] +
-                           ": " + s.series.uid + " \"" + s.series.description + "\" " + s.roleReason);
+                           ": " + s.series.uid + " \"" + s.series.description + "\" " + s.roleReason + "; " + mask);
     }
   return plan;
 }
@@ -292,12 +365,26 @@ nlohmann::json writeImportedStudy(const StudyImportPlan& plan, const std::string
       nlohmann::json entry = {{"folder", folder},       {"uid", s.series.uid},
                               {"modality", s.series.modality}, {"description", s.series.description},
                               {"role_reason", s.roleReason}};
+      const std::string mask = "masks/" + name + "_" + kRoles[k] + ".nii.gz";
       if (!s.maskFile.empty()) {
-        const std::string mask = "masks/" + name + "_" + kRoles[k] + ".nii.gz";
         fs::create_directories(root / "masks");
         writeNifti(readNiftiMask(s.maskFile), (root / mask).string());
         entry["mask"] = mask;
-        entry["mask_source"] = fs::absolute(s.maskFile).lexically_normal().string();
+        entry["mask_source"] = {{"file", fs::absolute(s.maskFile).lexically_normal().string()}, {"kind", "NIfTI"}};
+      } else if (s.segmentation >= 0) {
+        const SegmentationObject& object = plan.segmentations[std::size_t(s.segmentation)];
+        progress.step(double(done) / double(std::max<std::size_t>(total, 1)), "reading " + object.kind);
+        std::vector<std::string> warnings;
+        const ImageU8 voxels = readSegmentationMask(object, s.segmentNumber, s.series, &warnings);
+        fs::create_directories(root / "masks");
+        writeNifti(voxels, (root / mask).string());
+        std::string label;
+        for (const auto& segment : object.segments)
+          if (segment.number == s.segmentNumber) label = segment.label;
+        entry["mask"] = mask;
+        entry["mask_source"] = {{"file", object.path},  {"kind", object.kind},
+                                {"sop_instance_uid", object.sopInstanceUid},
+                                {"segment", s.segmentNumber}, {"label", label}, {"warnings", warnings}};
       }
       tpJson["series"][kRoles[k]] = entry;
     }

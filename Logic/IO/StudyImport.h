@@ -6,8 +6,12 @@
 ///
 /// planStudyImport decides everything from headers: the patient, the two time points (study
 /// dates, earliest first), the role of every series (IO/SeriesRole.h) and the mask of each
-/// series. Nothing is guessed silently: an ambiguity (two patients, more than two dates, two
-/// T1 candidates, no T1, a series that fits no role, a NIfTI mask on another grid) throws
+/// series: a NIfTI file given for it, else the DICOM SEG or RTSTRUCT in the folder that
+/// references it (by series UID, else by the SOP instances it names; IO/Segmentation.h reads
+/// it onto the series' grid). Nothing is guessed silently: an ambiguity (two patients, more
+/// than two dates, two T1 candidates, no T1, a series that fits no role, a NIfTI mask on
+/// another grid, several segments or segmentation objects for one series, a segmentation
+/// that references a series not in the folder) throws
 /// InputError whose first line states the problem and whose further lines list the
 /// candidates with their UIDs, descriptions and parameters; the options settle it.
 /// writeImportedStudy then writes the folder atomically and never modifies the source.
@@ -27,6 +31,7 @@ namespace tv {
 struct StudyImportOptions {
   std::map<std::string, std::string> roles;  ///< series UID -> "T1", "T2", "PET" or "none"
   std::map<std::string, std::string> masks;  ///< series UID -> NIfTI mask on that series' grid
+  std::map<std::string, std::string> segments; ///< series UID -> segment number or label of its SEG/RTSTRUCT
   std::string patientId;                     ///< needed when the folder holds several patients
   std::string referenceDate, followUpDate;   ///< YYYYMMDD; needed when there are more than two dates
 };
@@ -35,10 +40,11 @@ struct StudyImportOptions {
 struct ImportSeries {
   DicomSeries series;
   MrSequenceParameters parameters;
-  std::string frameOfReferenceUid;
   std::string role;       ///< "T1", "T2", "PET" or "" (ignored)
   std::string roleReason; ///< "by parameters (...)", "--role", ...
   std::string maskFile;   ///< NIfTI mask given with --mask, empty if none
+  int segmentation = -1;  ///< else the SEG/RTSTRUCT chosen for it (index into StudyImportPlan::segmentations)
+  int segmentNumber = 0;
 };
 
 struct ImportTimePoint {
@@ -53,6 +59,7 @@ struct StudyImportPlan {
   std::vector<ImportSeries> series;   ///< every image series of the patient
   std::array<ImportTimePoint, 2> timePoints;
   std::vector<std::string> skipped;   ///< "FILE: reason", as `info` lists them
+  std::vector<SegmentationObject> segmentations; ///< every SEG/RTSTRUCT found (ImportSeries::segmentation)
   std::vector<std::string> notes;     ///< what was decided and why (one line each)
 };
 
@@ -63,6 +70,7 @@ struct ImportCandidates {
   std::string sourceFolder;
   std::vector<ImportSeries> series; ///< all patients, in scan order
   std::vector<std::string> skipped; ///< "FILE: reason", as `info` lists them
+  std::vector<SegmentationObject> segmentations; ///< SEG and RTSTRUCT objects found
 };
 ImportCandidates scanImportCandidates(const std::string& folder, ProgressReporter& progress = silentProgress());
 

@@ -1,4 +1,4 @@
-// tumorvis study import DIR -o STUDY [--role UID=T1|T2|PET|none ...] [--mask UID=FILE ...]
+// tumorvis study import DIR -o STUDY [--role UID=T1|T2|PET|none ...] [--mask UID=FILE ...] [--segment UID=N|LABEL ...]
 //   [--patient ID] [--reference-date YYYYMMDD] [--followup-date YYYYMMDD] [--json]
 // An archive export (any layout of DICOM files) to a study folder that index, stats,
 // change, compare and the workstation open unchanged.
@@ -42,11 +42,13 @@ bool isDate(const std::string& text) {
 }
 
 int runImport(int argc, char** argv) {
-  Arguments args(argc, argv, 3, {"-o", "--role", "--mask", "--patient", "--reference-date", "--followup-date"}, {"--json"});
+  Arguments args(argc, argv, 3, {"-o", "--role", "--mask", "--segment", "--patient", "--reference-date", "--followup-date"},
+                 {"--json"});
   if (args.positional().size() != 1 || !args.value("-o")) throw UsageError{"study import takes DIR -o STUDY"};
   StudyImportOptions options;
   options.roles = uidPairs(args, "--role");
   options.masks = uidPairs(args, "--mask");
+  options.segments = uidPairs(args, "--segment");
   options.patientId = args.value("--patient").value_or("");
   options.referenceDate = args.value("--reference-date").value_or("");
   options.followUpDate = args.value("--followup-date").value_or("");

@@ -46,7 +46,7 @@ const char* kUsage =
     "                                             the TumorComparison views headless: TCV, TIC, axial, coronal,\n"
     "                                             sagittal PNGs and the ring diagram's regions\n"
     "  study import DIR -o STUDY [--role UID=T1|T2|PET|none ...] [--mask UID=MASK.nii.gz ...]\n"
-    "        [--patient ID] [--reference-date YYYYMMDD] [--followup-date YYYYMMDD] [--json]\n"
+    "        [--segment UID=N|LABEL ...] [--patient ID] [--reference-date YYYYMMDD] [--followup-date YYYYMMDD] [--json]\n"
     "                                             an archive folder of DICOM files to a study folder (study.json)\n"
     "  seg import SEG_OR_RTSTRUCT.dcm --reference SERIES_DIR [--segment N|LABEL] -o MASK.nii.gz\n"
     "                                             one segment (SEG) or ROI (RTSTRUCT) as a mask on the series' grid\n"

@@ -1,7 +1,10 @@
 // `tumorvis study import` as a clinician runs it on an archive export: the sample study's
-// series and masks come back as the same study (same UIDs per role, same tumor index).
+// series and its masks as DICOM SEG objects, flat and shuffled, come back as the same study
+// (same UIDs per role, same masks voxel for voxel, same tumor index).
 #include "Fixtures/TestFixtures.h"
 
+#include "IO/DicomSegWriter.h"
+#include "IO/DicomSeriesScanner.h"
 #include "IO/NiftiIO.h"
 #include "IO/StudyManifest.h"
 
@@ -32,24 +35,31 @@ void flattenSeries(const StudyManifest& sample, const std::string& archive) {
   }
 }
 
-std::string maskOptions(const StudyManifest& sample) {
-  std::string options;
+/// Each series' mask as a DICOM SEG on that series' grid, as a segmentation tool exports it.
+void writeSegmentations(const StudyManifest& sample, const std::string& archive) {
+  int n = 0;
   for (const auto& tp : sample.timePoints)
-    for (const auto& s : tp.series) options += " --mask " + s.uid + "=" + s.mask;
-  return options;
+    for (const auto& s : tp.series) {
+      const DicomSeries series = scanDicom(s.folder).series.at(0);
+      DicomSegDocument document = segDocumentFor(series);
+      document.uidSeed = "cli-import-test/" + s.uid;
+      document.segments.push_back(DicomSegSegment{"tumor"});
+      addMaskFrames(document, 1, readNiftiMask(s.mask), series);
+      writeDicomSeg(document, archive + "/SEG" + std::to_string(n++));
+    }
 }
 
 } // namespace
 
-TEST(CliStudyImport, A_flat_shuffled_export_of_the_sample_study_imports_back_to_the_same_study) {
+TEST(CliStudyImport, A_flat_shuffled_export_with_SEG_objects_imports_back_to_the_same_study) {
   test::TempFolder folder;
   ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + folder / "sample").status, 0);
   const StudyManifest sample = readStudyManifest(folder / "sample");
   flattenSeries(sample, folder / "archive");
+  writeSegmentations(sample, folder / "archive");
   std::ofstream(folder / "archive/README.txt") << "exported by a PACS viewer\n";
 
-  const auto r = test::runCommand(kTumorvis + " study import " + folder / "archive" + " -o " + folder / "study" +
-                                  maskOptions(sample) + " --json");
+  const auto r = test::runCommand(kTumorvis + " study import " + folder / "archive" + " -o " + folder / "study" + " --json");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("1 files skipped"), std::string::npos) << r.err; // the README, listed, not imported
   EXPECT_EQ(nlohmann::json::parse(r.out).at("format"), "tumorvis-study");
@@ -61,6 +71,7 @@ TEST(CliStudyImport, A_flat_shuffled_export_of_the_sample_study_imports_back_to_
       const auto& a = imported.timePoints[std::size_t(t)].series[std::size_t(k)];
       const auto& b = sample.timePoints[std::size_t(t)].series[std::size_t(k)];
       EXPECT_EQ(a.uid, b.uid) << t << " " << k;
+      ASSERT_FALSE(a.mask.empty()) << t << " " << k;
       EXPECT_EQ(readNiftiMask(a.mask).voxels, readNiftiMask(b.mask).voxels) << t << " " << k;
     }
   }

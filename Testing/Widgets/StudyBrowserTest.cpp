@@ -3,6 +3,7 @@
 // instead of guessing.
 #include "Fixtures/TestFixtures.h"
 
+#include "IO/DicomSegWriter.h"
 #include "IO/DicomSeriesWriter.h"
 #include "IO/StudyManifest.h"
 #include "StudyBrowserDialog.h"
@@ -95,4 +96,42 @@ TEST(StudyBrowser, A_role_conflict_stays_in_the_dialog_until_the_user_settles_it
   browser.accept();
   EXPECT_EQ(browser.result(), QDialog::Accepted) << browser.problem().toStdString();
   EXPECT_EQ(browser.plan().timePoints[1].date, "20240601");
+}
+
+TEST(StudyBrowser, A_segmentation_shows_under_its_series_and_its_segment_is_chosen_there) {
+  test::TempFolder archive;
+  const std::string t1 = writeSeries(archive.path(), "MR", "sag", "20240101", 500, 15, 1);
+  writeSeries(archive.path(), "MR", "ax", "20240101", 5000, 100, 2);
+  writeSeries(archive.path(), "PT", "pet", "20240101", 0, 0, 3);
+  writeSeries(archive.path(), "MR", "sag", "20240601", 500, 15, 4);
+  writeSeries(archive.path(), "MR", "ax", "20240601", 5000, 100, 5);
+  writeSeries(archive.path(), "PT", "pet", "20240601", 0, 0, 6);
+  for (const DicomSeries& s : scanDicom(archive.path()).series) {
+    if (s.seriesInstanceUid != t1) continue;
+    DicomSegDocument document = segDocumentFor(s);
+    document.uidSeed = "browser-test/seg";
+    ImageU8 left(s.geometry, 0), right(s.geometry, 0);
+    for (std::size_t j = 0; j < 6; ++j) left.at(1, j, 1) = right.at(4, j, 2) = 1;
+    document.segments = {DicomSegSegment{"left"}, DicomSegSegment{"right"}};
+    addMaskFrames(document, 1, left, s);
+    addMaskFrames(document, 2, right, s);
+    writeDicomSeg(document, archive / "seg.dcm");
+  }
+  StudyBrowserDialog browser(scanImportCandidates(archive.path()));
+  QTreeWidgetItem* item = seriesItem(browser.tree(), t1);
+  ASSERT_NE(item, nullptr);
+  ASSERT_EQ(item->childCount(), 1);
+  EXPECT_EQ(item->child(0)->text(2), "SEG");
+  EXPECT_EQ(item->child(0)->text(0), "1 left, 2 right");
+  browser.accept();
+  EXPECT_NE(browser.result(), QDialog::Accepted);
+  EXPECT_NE(browser.problem().indexOf("--segment"), -1) << browser.problem().toStdString();
+  auto* segment = browser.findChild<QComboBox*>("segment");
+  ASSERT_NE(segment, nullptr);
+  segment->setCurrentIndex(segment->findData("2"));
+  browser.accept();
+  ASSERT_EQ(browser.result(), QDialog::Accepted) << browser.problem().toStdString();
+  const ImportSeries& chosen = *browser.plan().timePoints[0].series[SeriesT1];
+  EXPECT_EQ(chosen.segmentNumber, 2);
+  EXPECT_GE(chosen.segmentation, 0);
 }

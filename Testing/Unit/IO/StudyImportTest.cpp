@@ -3,6 +3,7 @@
 #include "Fixtures/TestFixtures.h"
 
 #include "Core/Error.h"
+#include "IO/DicomSegWriter.h"
 #include "IO/DicomSeriesWriter.h"
 #include "IO/NiftiIO.h"
 #include "IO/SeriesRole.h"
@@ -232,4 +233,74 @@ TEST(StudyImport, Importing_again_replaces_the_study_only_while_it_holds_nothing
   std::ofstream(out / "mine/a.txt") << "mine";
   EXPECT_THROW(writeImportedStudy(plan, out / "mine"), InputError);
   EXPECT_TRUE(fs::exists(out / "mine/a.txt"));
+}
+
+namespace {
+
+/// A DICOM SEG of `masks` (one segment each, labelled) on the grid of the scanned series `uid`.
+void writeSegFor(const std::string& archive, const std::string& uid, const std::vector<std::pair<std::string, ImageU8>>& masks,
+                 const std::string& file) {
+  const DicomScanResult scan = scanDicom(archive);
+  for (const DicomSeries& s : scan.series) {
+    if (s.seriesInstanceUid != uid) continue;
+    DicomSegDocument document = segDocumentFor(s);
+    document.uidSeed = "import-test/seg/" + file;
+    for (const auto& [label, mask] : masks) {
+      document.segments.push_back(DicomSegSegment{label});
+      addMaskFrames(document, int(document.segments.size()), mask, s);
+    }
+    writeDicomSeg(document, archive + "/" + file);
+    return;
+  }
+  FAIL() << "no series " << uid;
+}
+
+/// Voxels of a box inside the 8x6x4 test grid.
+ImageU8 boxMask(const Geometry& g, std::size_t i0, std::size_t i1) {
+  ImageU8 mask(g, 0);
+  for (std::size_t k = 1; k < 3; ++k)
+    for (std::size_t j = 1; j < 5; ++j)
+      for (std::size_t i = i0; i < i1; ++i) mask.at(i, j, k) = 1;
+  return mask;
+}
+
+} // namespace
+
+TEST(StudyImport, A_SEG_in_the_archive_becomes_the_mask_of_the_series_it_references) {
+  TempFolder archive, out;
+  const auto uids = writeTwoTimePoints(archive.path());
+  const Geometry g = planStudyImport(archive.path(), {}).timePoints[0].series[SeriesT2]->series.geometry;
+  const ImageU8 edema = boxMask(g, 2, 6);
+  writeSegFor(archive.path(), uids.at("20240915/T2"), {{"edema", edema}}, "seg_t2.dcm");
+  const StudyImportPlan plan = planStudyImport(archive.path(), {});
+  writeImportedStudy(plan, out / "study");
+  const StudyManifest m = readStudyManifest(out / "study");
+  ASSERT_FALSE(m.timePoints[0].series[SeriesT2].mask.empty());
+  EXPECT_EQ(readNiftiMask(m.timePoints[0].series[SeriesT2].mask).voxels, edema.voxels);
+  EXPECT_TRUE(m.timePoints[0].series[SeriesT1].mask.empty());
+  EXPECT_TRUE(m.timePoints[1].series[SeriesT2].mask.empty());
+}
+
+TEST(StudyImport, Several_segments_need_a_choice_and_a_SEG_of_a_missing_series_is_an_error) {
+  TempFolder archive, out;
+  const auto uids = writeTwoTimePoints(archive.path());
+  const Geometry g = planStudyImport(archive.path(), {}).timePoints[1].series[SeriesT1]->series.geometry;
+  const ImageU8 core = boxMask(g, 1, 3), rim = boxMask(g, 4, 7);
+  writeSegFor(archive.path(), uids.at("20250310/T1"), {{"core", core}, {"rim", rim}}, "seg_t1.dcm");
+  const std::string text = message([&] { planStudyImport(archive.path(), {}); });
+  EXPECT_NE(text.find("--segment " + uids.at("20250310/T1")), std::string::npos) << text;
+  EXPECT_NE(text.find("rim"), std::string::npos) << text;
+  StudyImportOptions options;
+  options.segments[uids.at("20250310/T1")] = "rim";
+  writeImportedStudy(planStudyImport(archive.path(), options), out / "study");
+  EXPECT_EQ(readNiftiMask(readStudyManifest(out / "study").timePoints[1].series[SeriesT1].mask).voxels, rim.voxels);
+
+  // The same SEG, but the series it segments was not exported with it.
+  TempFolder partial;
+  for (const auto& entry : fs::directory_iterator(archive.path()))
+    if (entry.path().filename().string().rfind("S1_", 0) != 0) fs::copy_file(entry.path(), partial / entry.path().filename().string());
+  writeSeries(partial.path(), {"MR", "other T1", "20250310", 2000, 3, 900}, 60);
+  const std::string missing = message([&] { planStudyImport(partial.path(), {}); });
+  EXPECT_NE(missing.find("seg_t1.dcm"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("not in"), std::string::npos) << missing;
 }
