@@ -20,17 +20,8 @@ namespace {
 
 const std::string kTumorvis = TUMORVIS_EXECUTABLE;
 
-void writeText(const std::string& path, const std::string& text) {
-  fs::create_directories(fs::path(path).parent_path());
-  std::ofstream(path) << text;
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::readText;
+using test::writeText;
 
 /// A 16^3 ball, enough for render and convert.
 std::string writeSmallVolume(const test::TempFolder& folder) {

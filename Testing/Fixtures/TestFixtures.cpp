@@ -77,6 +77,18 @@ std::size_t lineCount(const std::string& text) {
   return n;
 }
 
+void writeText(const std::string& path, const std::string& text) {
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  std::ofstream(path) << text;
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 std::string inputErrorOf(const std::function<void()>& action) {
   try {
     action();

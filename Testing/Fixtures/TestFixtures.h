@@ -42,6 +42,10 @@ CommandResult runCommand(const std::string& command);
 
 std::size_t lineCount(const std::string& text);
 
+/// Writes `text` to `path`, creating its folder; reads a whole file ("" when missing).
+void writeText(const std::string& path, const std::string& text);
+std::string readText(const std::string& path);
+
 /// The message of the tv::InputError `action` throws, "" when it throws none.
 std::string inputErrorOf(const std::function<void()>& action);
 

@@ -39,6 +39,18 @@ std::string writeSeries(const std::string& folder, const std::string& modality, 
   return o.seriesInstanceUid;
 }
 
+/// T1 (TR 500, TE 15), T2 (TR 5000, TE 100) and PET on 20240101 and on 20240601; their UIDs in that order.
+std::vector<std::string> writeTwoDates(const std::string& folder) {
+  std::vector<std::string> uids;
+  int number = 1;
+  for (const std::string date : {"20240101", "20240601"}) {
+    uids.push_back(writeSeries(folder, "MR", "sag", date, 500, 15, number++));
+    uids.push_back(writeSeries(folder, "MR", "ax", date, 5000, 100, number++));
+    uids.push_back(writeSeries(folder, "PT", "pet", date, 0, 0, number++));
+  }
+  return uids;
+}
+
 QTreeWidgetItem* seriesItem(QTreeWidget* tree, const std::string& uid) {
   for (int d = 0; d < tree->topLevelItemCount(); ++d)
     for (int c = 0; c < tree->topLevelItem(d)->childCount(); ++c)
@@ -50,12 +62,8 @@ QTreeWidgetItem* seriesItem(QTreeWidget* tree, const std::string& uid) {
 
 TEST(StudyBrowser, Shows_every_series_under_its_date_with_the_role_from_its_headers) {
   test::TempFolder archive;
-  const std::string t1 = writeSeries(archive.path(), "MR", "sag", "20240101", 500, 15, 1);
-  writeSeries(archive.path(), "MR", "ax", "20240101", 5000, 100, 2);
-  writeSeries(archive.path(), "PT", "pet", "20240101", 0, 0, 3);
-  writeSeries(archive.path(), "MR", "sag", "20240601", 500, 15, 4);
-  writeSeries(archive.path(), "MR", "ax", "20240601", 5000, 100, 5);
-  writeSeries(archive.path(), "PT", "pet", "20240601", 0, 0, 6);
+  const std::vector<std::string> uids = writeTwoDates(archive.path());
+  const std::string t1 = uids[0];
   StudyBrowserDialog browser(scanImportCandidates(archive.path()));
   QTreeWidget* tree = browser.tree();
   ASSERT_EQ(tree->topLevelItemCount(), 2);
@@ -76,12 +84,8 @@ TEST(StudyBrowser, Shows_every_series_under_its_date_with_the_role_from_its_head
 
 TEST(StudyBrowser, A_role_conflict_stays_in_the_dialog_until_the_user_settles_it) {
   test::TempFolder archive;
-  writeSeries(archive.path(), "MR", "sag", "20240101", 500, 15, 1);
-  const std::string t2 = writeSeries(archive.path(), "MR", "ax", "20240101", 5000, 100, 2);
-  writeSeries(archive.path(), "PT", "pet", "20240101", 0, 0, 3);
-  writeSeries(archive.path(), "MR", "sag", "20240601", 500, 15, 4);
-  writeSeries(archive.path(), "MR", "ax", "20240601", 5000, 100, 5);
-  writeSeries(archive.path(), "PT", "pet", "20240601", 0, 0, 6);
+  const std::vector<std::string> uids = writeTwoDates(archive.path());
+  const std::string t2 = uids[1];
   StudyBrowserDialog browser(scanImportCandidates(archive.path()));
   ASSERT_TRUE(browser.setRole(QString::fromStdString(t2), "T1"));
   browser.accept();
@@ -100,12 +104,8 @@ TEST(StudyBrowser, A_role_conflict_stays_in_the_dialog_until_the_user_settles_it
 
 TEST(StudyBrowser, A_segmentation_shows_under_its_series_and_its_segment_is_chosen_there) {
   test::TempFolder archive;
-  const std::string t1 = writeSeries(archive.path(), "MR", "sag", "20240101", 500, 15, 1);
-  writeSeries(archive.path(), "MR", "ax", "20240101", 5000, 100, 2);
-  writeSeries(archive.path(), "PT", "pet", "20240101", 0, 0, 3);
-  writeSeries(archive.path(), "MR", "sag", "20240601", 500, 15, 4);
-  writeSeries(archive.path(), "MR", "ax", "20240601", 5000, 100, 5);
-  writeSeries(archive.path(), "PT", "pet", "20240601", 0, 0, 6);
+  const std::vector<std::string> uids = writeTwoDates(archive.path());
+  const std::string t1 = uids[0];
   for (const DicomSeries& s : scanDicom(archive.path()).series) {
     if (s.seriesInstanceUid != t1) continue;
     DicomSegDocument document = segDocumentFor(s);

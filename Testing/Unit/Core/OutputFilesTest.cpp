@@ -16,17 +16,8 @@ using namespace tv;
 
 namespace {
 
-void writeText(const std::string& path, const std::string& text) {
-  fs::create_directories(fs::path(path).parent_path());
-  std::ofstream(path) << text;
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::readText;
+using test::writeText;
 
 } // namespace
 

@@ -75,15 +75,6 @@ std::map<std::string, std::string> writeTwoTimePoints(const std::string& folder)
   return uids;
 }
 
-std::string message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 } // namespace
 
 TEST(SeriesRole, Sequence_parameters_decide_the_weighting_before_any_keyword) {
@@ -140,7 +131,7 @@ TEST(StudyImport, Two_T1_candidates_are_listed_and_a_role_option_settles_them) {
   TempFolder archive, out;
   const auto uids = writeTwoTimePoints(archive.path());
   const std::string post = writeSeries(archive.path(), {"MR", "sag 3D post", "20240915", 2000, 3, 900}, 20);
-  const std::string text = message([&] { planStudyImport(archive.path(), {}); });
+  const std::string text = test::inputErrorOf([&] { planStudyImport(archive.path(), {}); });
   EXPECT_NE(text.find("2 T1 candidates"), std::string::npos) << text;
   EXPECT_NE(text.find(post), std::string::npos) << text;
   EXPECT_NE(text.find(uids.at("20240915/T1")), std::string::npos) << text;
@@ -155,7 +146,7 @@ TEST(StudyImport, A_series_that_fits_no_role_or_a_missing_role_stops_the_import)
   TempFolder archive;
   writeTwoTimePoints(archive.path());
   const std::string pd = writeSeries(archive.path(), {"MR", "ax pd", "20250310", 3000, 15}, 30);
-  const std::string text = message([&] { planStudyImport(archive.path(), {}); });
+  const std::string text = test::inputErrorOf([&] { planStudyImport(archive.path(), {}); });
   EXPECT_NE(text.find(pd), std::string::npos) << text;
   EXPECT_NE(text.find("fits no role"), std::string::npos) << text;
   StudyImportOptions options;
@@ -167,10 +158,10 @@ TEST(StudyImport, A_series_that_fits_no_role_or_a_missing_role_stops_the_import)
   writeSeries(noPet.path(), {"MR", "b", "20240101", 5000, 100}, 2);
   writeSeries(noPet.path(), {"MR", "c", "20240601", 2000, 3, 900}, 3);
   writeSeries(noPet.path(), {"MR", "d", "20240601", 5000, 100}, 4);
-  const std::string missing = message([&] { planStudyImport(noPet.path(), {}); });
+  const std::string missing = test::inputErrorOf([&] { planStudyImport(noPet.path(), {}); });
   EXPECT_NE(missing.find("20240101: no PET series"), std::string::npos) << missing;
   options.roles = {{"1.2.826.0.1.3680043.10.2.77", "T1"}};
-  EXPECT_NE(message([&] { planStudyImport(noPet.path(), options); }).find("no such series"), std::string::npos);
+  EXPECT_NE(test::inputErrorOf([&] { planStudyImport(noPet.path(), options); }).find("no such series"), std::string::npos);
 }
 
 TEST(StudyImport, Several_patients_or_more_than_two_dates_need_a_choice) {
@@ -179,7 +170,7 @@ TEST(StudyImport, Several_patients_or_more_than_two_dates_need_a_choice) {
   SeriesSpec other{"MR", "x", "20240101", 2000, 3, 900};
   other.patientId = "P2";
   writeSeries(archive.path(), other, 40);
-  const std::string text = message([&] { planStudyImport(archive.path(), {}); });
+  const std::string text = test::inputErrorOf([&] { planStudyImport(archive.path(), {}); });
   EXPECT_NE(text.find("2 patients"), std::string::npos) << text;
   EXPECT_NE(text.find("P2"), std::string::npos) << text;
   StudyImportOptions options;
@@ -189,7 +180,7 @@ TEST(StudyImport, Several_patients_or_more_than_two_dates_need_a_choice) {
   writeSeries(archive.path(), {"MR", "t1", "20260101", 2000, 3, 900}, 51);
   writeSeries(archive.path(), {"MR", "t2", "20260101", 5000, 100}, 52);
   writeSeries(archive.path(), {"PT", "pet", "20260101"}, 53);
-  const std::string dates = message([&] { planStudyImport(archive.path(), options); });
+  const std::string dates = test::inputErrorOf([&] { planStudyImport(archive.path(), options); });
   EXPECT_NE(dates.find("3 study dates"), std::string::npos) << dates;
   options.referenceDate = "20250310";
   const StudyImportPlan plan = planStudyImport(archive.path(), options);
@@ -211,7 +202,7 @@ TEST(StudyImport, A_NIfTI_mask_must_lie_on_its_series_grid_and_is_copied_unchang
 
   StudyImportOptions options;
   options.masks[uids.at("20240915/T2")] = archive / "wrong.nii.gz";
-  EXPECT_NE(message([&] { planStudyImport(archive.path(), options); }).find("differs from its series"), std::string::npos);
+  EXPECT_NE(test::inputErrorOf([&] { planStudyImport(archive.path(), options); }).find("differs from its series"), std::string::npos);
   options.masks[uids.at("20240915/T2")] = archive / "t2mask.nii.gz";
   writeImportedStudy(planStudyImport(archive.path(), options), out / "study");
   const StudyManifest m = readStudyManifest(out / "study");
@@ -287,7 +278,7 @@ TEST(StudyImport, Several_segments_need_a_choice_and_a_SEG_of_a_missing_series_i
   const Geometry g = planStudyImport(archive.path(), {}).timePoints[1].series[SeriesT1]->series.geometry;
   const ImageU8 core = boxMask(g, 1, 3), rim = boxMask(g, 4, 7);
   writeSegFor(archive.path(), uids.at("20250310/T1"), {{"core", core}, {"rim", rim}}, "seg_t1.dcm");
-  const std::string text = message([&] { planStudyImport(archive.path(), {}); });
+  const std::string text = test::inputErrorOf([&] { planStudyImport(archive.path(), {}); });
   EXPECT_NE(text.find("--segment " + uids.at("20250310/T1")), std::string::npos) << text;
   EXPECT_NE(text.find("rim"), std::string::npos) << text;
   StudyImportOptions options;
@@ -300,7 +291,7 @@ TEST(StudyImport, Several_segments_need_a_choice_and_a_SEG_of_a_missing_series_i
   for (const auto& entry : fs::directory_iterator(archive.path()))
     if (entry.path().filename().string().rfind("S1_", 0) != 0) fs::copy_file(entry.path(), partial / entry.path().filename().string());
   writeSeries(partial.path(), {"MR", "other T1", "20250310", 2000, 3, 900}, 60);
-  const std::string missing = message([&] { planStudyImport(partial.path(), {}); });
+  const std::string missing = test::inputErrorOf([&] { planStudyImport(partial.path(), {}); });
   EXPECT_NE(missing.find("seg_t1.dcm"), std::string::npos) << missing;
   EXPECT_NE(missing.find("not in"), std::string::npos) << missing;
 }
