@@ -5,6 +5,7 @@ add_library(tv_logic STATIC
   Core/PendingFile.cpp
   Core/Resampling.cpp
   Core/RigidTransform.cpp
+  IO/DicomAcquisition.cpp
   IO/DicomAttributes.cpp
   IO/DicomCodecs.cpp
   IO/DicomSeriesScanner.cpp

@@ -3,6 +3,8 @@
 #include <dcmtk/dcmdata/dcsequen.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <ctime>
 
@@ -16,6 +18,15 @@ std::string getString(DcmItem& item, const DcmTagKey& tag, const std::string& fa
     return s;
   }
   return fallback;
+}
+
+std::string decimalText(double v) {
+  char buffer[32];
+  for (int precision = 10; precision > 0; --precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, v);
+    if (std::strlen(buffer) <= 16) break;
+  }
+  return buffer;
 }
 
 std::optional<double> getDouble(DcmItem& item, const DcmTagKey& tag, unsigned long pos) {

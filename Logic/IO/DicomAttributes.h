@@ -18,6 +18,9 @@ std::vector<double> getDoubles(DcmItem& item, const DcmTagKey& tag);
 DcmItem* firstItem(DcmItem& item, const DcmTagKey& sequence);
 DcmItem* itemAt(DcmItem& item, const DcmTagKey& sequence, unsigned long index);
 
+/// A decimal string (DS) value: at most 16 characters, as many significant digits as fit.
+std::string decimalText(double value);
+
 /// Seconds since an arbitrary epoch from DICOM DA (YYYYMMDD) and TM (HHMMSS.FFFFFF).
 std::optional<double> secondsOf(const std::string& date, const std::string& time);
 

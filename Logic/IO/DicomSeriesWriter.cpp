@@ -1,6 +1,7 @@
 #include "IO/DicomSeriesWriter.h"
 
 #include "Core/Error.h"
+#include "IO/DicomAttributes.h"
 #include "IO/DicomCodecs.h"
 #include "IO/DicomUid.h"
 
@@ -12,7 +13,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <filesystem>
 #include <sstream>
@@ -23,19 +23,9 @@ namespace tv {
 
 namespace {
 
-std::string decimal(double v) {
-  // DS values hold at most 16 characters.
-  char buffer[32];
-  for (int precision = 10; precision > 0; --precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, v);
-    if (std::strlen(buffer) <= 16) break;
-  }
-  return buffer;
-}
-
 std::string joinDecimals(std::initializer_list<double> values) {
   std::string out;
-  for (double v : values) out += (out.empty() ? "" : "\\") + decimal(std::abs(v) < 1e-12 ? 0.0 : v);
+  for (double v : values) out += (out.empty() ? "" : "\\") + dicom::decimalText(std::abs(v) < 1e-12 ? 0.0 : v);
   return out;
 }
 
@@ -57,8 +47,8 @@ Scaling chooseScaling(const float* begin, const float* end, const DicomWriteOpti
     s.slope = maxV > minV ? (maxV - minV) / typeMax : 1.0;
   }
   // Store slope and intercept as the DS text the reader will see, so rounding agrees.
-  s.slope = std::stod(decimal(s.slope));
-  s.intercept = std::stod(decimal(s.intercept));
+  s.slope = std::stod(dicom::decimalText(s.slope));
+  s.intercept = std::stod(dicom::decimalText(s.intercept));
   return s;
 }
 
@@ -110,6 +100,7 @@ void putCommon(DcmItem& ds, const DicomWriteOptions& o, const std::string& study
   ds.putAndInsertString(DCM_PatientID, o.patientId.c_str());
   ds.putAndInsertString(DCM_PatientBirthDate, o.patientBirthDate.c_str());
   ds.putAndInsertString(DCM_PatientSex, o.patientSex.c_str());
+  if (o.patientWeightKg > 0) ds.putAndInsertString(DCM_PatientWeight, dicom::decimalText(o.patientWeightKg).c_str());
   ds.putAndInsertString(DCM_StudyInstanceUID, study.c_str());
   ds.putAndInsertString(DCM_SeriesInstanceUID, series.c_str());
   ds.putAndInsertString(DCM_FrameOfReferenceUID, frame.c_str());
@@ -125,6 +116,17 @@ void putCommon(DcmItem& ds, const DicomWriteOptions& o, const std::string& study
   ds.putAndInsertString(DCM_AccessionNumber, "");
   ds.putAndInsertString(DCM_ReferringPhysicianName, "");
   ds.putAndInsertString(DCM_SeriesNumber, std::to_string(o.seriesNumber).c_str());
+  ds.putAndInsertString(DCM_BodyPartExamined, o.bodyPartExamined.c_str());
+  // PET and NM state the position as codes (NM/PET Patient Orientation module) instead.
+  if (o.modality != "PT" && o.modality != "NM") ds.putAndInsertString(DCM_PatientPosition, o.patientPosition.c_str());
+  ds.putAndInsertString(DCM_Manufacturer, o.manufacturer.c_str());
+  ds.putAndInsertString(DCM_ManufacturerModelName, o.manufacturerModelName.c_str());
+  const std::string imageType = !o.imageType.empty() ? o.imageType
+                                : o.modality == "MR" ? "ORIGINAL\\PRIMARY\\OTHER" : "ORIGINAL\\PRIMARY";
+  ds.putAndInsertString(DCM_ImageType, imageType.c_str());
+  // The slices of one series are acquired together: content date/time are the series'.
+  ds.putAndInsertString(DCM_ContentDate, o.seriesDate.c_str());
+  ds.putAndInsertString(DCM_ContentTime, o.seriesTime.c_str());
   ds.putAndInsertString(DCM_PositionReferenceIndicator, "");
   ds.putAndInsertUint16(DCM_SamplesPerPixel, 1);
   ds.putAndInsertString(DCM_PhotometricInterpretation, "MONOCHROME2");
@@ -192,7 +194,7 @@ void writeDicomSeries(const ImageF& image, const std::string& folder, const Dico
     DcmItem* measures = nullptr;
     shared->findOrCreateSequenceItem(DCM_PixelMeasuresSequence, measures, 0);
     measures->putAndInsertString(DCM_PixelSpacing, pixelSpacing.c_str());
-    measures->putAndInsertString(DCM_SliceThickness, decimal(g.spacing.z).c_str());
+    measures->putAndInsertString(DCM_SliceThickness, dicom::decimalText(g.spacing.z).c_str());
     DcmItem* orientation = nullptr;
     shared->findOrCreateSequenceItem(DCM_PlaneOrientationSequence, orientation, 0);
     orientation->putAndInsertString(DCM_ImageOrientationPatient, orientationText(g).c_str());
@@ -204,8 +206,8 @@ void writeDicomSeries(const ImageF& image, const std::string& folder, const Dico
       position->putAndInsertString(DCM_ImagePositionPatient, positionText(g, k).c_str());
       DcmItem* transform = nullptr;
       perFrame->findOrCreateSequenceItem(DCM_PixelValueTransformationSequence, transform, 0);
-      transform->putAndInsertString(DCM_RescaleSlope, decimal(seriesScaling.slope).c_str());
-      transform->putAndInsertString(DCM_RescaleIntercept, decimal(seriesScaling.intercept).c_str());
+      transform->putAndInsertString(DCM_RescaleSlope, dicom::decimalText(seriesScaling.slope).c_str());
+      transform->putAndInsertString(DCM_RescaleIntercept, dicom::decimalText(seriesScaling.intercept).c_str());
       transform->putAndInsertString(DCM_RescaleType, "US");
     }
     putPixels(ds, image.voxels.data(), image.voxels.size(), seriesScaling, o);
@@ -225,14 +227,20 @@ void writeDicomSeries(const ImageF& image, const std::string& folder, const Dico
     ds.putAndInsertString(DCM_ImagePositionPatient, positionText(g, k).c_str());
     ds.putAndInsertString(DCM_ImageOrientationPatient, orientationText(g).c_str());
     ds.putAndInsertString(DCM_PixelSpacing, pixelSpacing.c_str());
-    ds.putAndInsertString(DCM_SliceThickness, decimal(g.spacing.z).c_str());
-    ds.putAndInsertString(DCM_SpacingBetweenSlices, decimal(g.spacing.z).c_str());
+    ds.putAndInsertString(DCM_SliceThickness, dicom::decimalText(g.spacing.z).c_str());
+    ds.putAndInsertString(DCM_SpacingBetweenSlices, dicom::decimalText(g.spacing.z).c_str());
     const glm::dvec3 p = g.indexToWorld(glm::dvec3(0, 0, double(k)));
-    ds.putAndInsertString(DCM_SliceLocation, decimal(glm::dot(p, glm::cross(g.direction[0], g.direction[1]))).c_str());
+    ds.putAndInsertString(DCM_SliceLocation, dicom::decimalText(glm::dot(p, glm::cross(g.direction[0], g.direction[1]))).c_str());
     const Scaling s = scalingOf(k);
-    ds.putAndInsertString(DCM_RescaleSlope, decimal(s.slope).c_str());
-    ds.putAndInsertString(DCM_RescaleIntercept, decimal(s.intercept).c_str());
-    if (o.modality != "MR") ds.putAndInsertString(DCM_RescaleType, o.modality == "PT" ? "BQML" : "US");
+    // The MR Image IOD has no rescale (PET's sits in its PET Image module, CT's in CT Image):
+    // for MR it is written only when the values need it, as scanners that scale MR do.
+    if (o.modality != "MR" || o.rescale != DicomWriteOptions::Rescale::Identity) {
+      ds.putAndInsertString(DCM_RescaleSlope, dicom::decimalText(s.slope).c_str());
+      ds.putAndInsertString(DCM_RescaleIntercept, dicom::decimalText(s.intercept).c_str());
+    }
+    if (o.modality != "MR" && o.modality != "PT") ds.putAndInsertString(DCM_RescaleType, "US");
+    if (o.modality == "MR") putMrImageModule(ds, o.mr);
+    if (o.modality == "PT") putPetModules(ds, o.pet, o.seriesDate, o.seriesTime, int(k) + 1, int(g.size[2]));
     putPixels(ds, image.voxels.data() + k * planePixels, planePixels, s, o);
     if (o.extraAttributes) o.extraAttributes(ds, int(k));
     char name[64];

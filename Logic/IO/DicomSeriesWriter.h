@@ -1,9 +1,12 @@
 #pragma once
 /// Writes a float volume as a DICOM series (one file per slice, or one multi-frame file),
-/// with patient/study/series identity, full geometry, and integer pixels with a rescale
-/// chosen per series or per slice. Used by the sample-study generator and by test fixtures.
+/// with patient/study/series identity, equipment, full geometry, integer pixels with a
+/// rescale chosen per series or per slice, and for single-frame MR and PET the modality's
+/// acquisition modules: a single-frame MR or PET series validates without error against
+/// its IOD (dciodvfy). Used by the sample-study generator and by test fixtures.
 #include "Core/Image.h"
 #include "Core/Progress.h"
+#include "IO/DicomAcquisition.h"
 
 #include <functional>
 #include <string>
@@ -22,6 +25,7 @@ struct DicomWriteOptions {
   std::string patientId = "TV0001";
   std::string patientBirthDate = "19700101";
   std::string patientSex = "O";
+  double patientWeightKg = 0;       ///< PatientWeight (0010,1030); 0: not written
   std::string studyInstanceUid;  ///< empty: derived from uidSeed
   std::string seriesInstanceUid; ///< empty: derived from uidSeed
   std::string frameOfReferenceUid;
@@ -31,6 +35,12 @@ struct DicomWriteOptions {
   std::string seriesDescription = "T1";
   std::string studyId = "1";
   int seriesNumber = 1;
+  std::string imageType;            ///< empty: ORIGINAL\PRIMARY, and \OTHER for MR (value 3 required there)
+  std::string bodyPartExamined = "HEAD";
+  std::string patientPosition = "HFS"; ///< head first supine (not written for PT: coded there)
+  std::string manufacturer = "Tumorvis", manufacturerModelName = "DicomSeriesWriter";
+  MrAcquisition mr;                 ///< written when modality is MR (single-frame)
+  PetAcquisition pet;               ///< written when modality is PT (single-frame)
   std::string uidSeed = "tumorvis"; ///< seed of all generated UIDs
   bool signedPixels = true;         ///< int16 (true) or uint16
   int bitsAllocated = 16;           ///< 8 or 16
