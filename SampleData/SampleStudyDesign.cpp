@@ -44,6 +44,31 @@ SampleStudyDesign makeSampleStudyDesign(const Geometry& reference) {
                                                  motion({1.5, -1.0, -2.0}, {-3.0, 2.0, 3.0}, center)};
   const std::array<RigidTransform, 2> t1FromReference = {RigidTransform{}, headMotion};
 
+  // 3 T protocols of a brain tumor follow-up: a post-gadolinium 3D MPRAGE T1 and a 2D
+  // turbo spin echo T2, with the parameters a scanner writes for them.
+  MrAcquisition mprage;
+  mprage.scanningSequence = "GR\\IR";
+  mprage.sequenceVariant = "SP\\MP";
+  mprage.acquisitionType = "3D";
+  mprage.sequenceName = "*tfl3d1";
+  mprage.repetitionTimeMs = 2300;
+  mprage.echoTimeMs = 2.98;
+  mprage.inversionTimeMs = 900;
+  mprage.flipAngleDeg = 9;
+  mprage.echoTrainLength = 1;
+  mprage.contrastAgent = "Gadobutrol";
+  mprage.contrastIngredient = "GADOLINIUM";
+  mprage.contrastVolumeMl = 7.5; // 0.1 ml/kg for the 75 kg patient
+  MrAcquisition tse;
+  tse.scanningSequence = "SE";
+  tse.sequenceVariant = "SK\\SP\\OSP";
+  tse.acquisitionType = "2D";
+  tse.sequenceName = "*tse2d1_15";
+  tse.repetitionTimeMs = 5000;
+  tse.echoTimeMs = 100;
+  tse.flipAngleDeg = 150;
+  tse.echoTrainLength = 15;
+
   const Geometry t2Grid = coveringGrid(reference, {1.0, 1.0, 2.0}, 6.0);
   const Geometry petGrid = coveringGrid(reference, {2.0, 2.0, 2.0}, 0.0);
 
@@ -52,11 +77,11 @@ SampleStudyDesign makeSampleStudyDesign(const Geometry& reference) {
     t.name = tp == 0 ? "tp1" : "tp2";
     t.date = tp == 0 ? "20260105" : "20260406";
     const std::string suffix = tp == 0 ? " (baseline)" : " (follow-up)";
-    t.series[MaskT1] = {"T1", "MR", "T1 MPRAGE" + suffix, 1, reference, t1FromReference[std::size_t(tp)], RigidTransform{}};
+    t.series[MaskT1] = {"T1", "MR", "T1 MPRAGE" + suffix, 1, reference, t1FromReference[std::size_t(tp)], RigidTransform{}, mprage};
     t.series[MaskT2] = {"T2", "MR", "T2 TSE" + suffix, 2, t2Grid,
-                        t1FromReference[std::size_t(tp)].then(t2ToT1[std::size_t(tp)]), t2ToT1[std::size_t(tp)]};
+                        t1FromReference[std::size_t(tp)].then(t2ToT1[std::size_t(tp)]), t2ToT1[std::size_t(tp)], tse};
     t.series[MaskPet] = {"PET", "PT", "FET PET" + suffix, 3, petGrid,
-                         t1FromReference[std::size_t(tp)].then(petToT1[std::size_t(tp)]), petToT1[std::size_t(tp)]};
+                         t1FromReference[std::size_t(tp)].then(petToT1[std::size_t(tp)]), petToT1[std::size_t(tp)], MrAcquisition{}};
   }
 
   // Time point 1: the enhancing part pokes out of the edema toward the patient's right,

@@ -5,6 +5,7 @@
 /// generator writes and everything truth.json states follows from this design.
 #include "Core/Geometry.h"
 #include "Core/RigidTransform.h"
+#include "IO/DicomAcquisition.h"
 #include "TumorShape.h"
 
 #include <array>
@@ -27,6 +28,8 @@ struct SeriesDesign {
   RigidTransform fromReference;
   /// The same to the T1 of its own time point.
   RigidTransform fromOwnT1;
+  /// The sequence an MR series claims (what an importer classifies T1/T2 by); unused for PET.
+  MrAcquisition mr;
 };
 
 struct ShapeChange {
@@ -54,6 +57,7 @@ struct SampleStudyDesign {
   double patientWeightKg = 75.0;
   std::string injectionTime = "092000";
   std::string petSeriesTime = "095000"; ///< 30 min after injection
+  double petFrameDurationSeconds = 600; ///< one static 10 min frame (30-40 min after injection)
 };
 
 /// The design for a reference T1 grid (the ch2 grid).

@@ -101,6 +101,11 @@ DicomWriteOptions writeOptions(const SampleStudyDesign& d, int tp, int s) {
   o.seriesDescription = series.description;
   o.seriesNumber = series.seriesNumber;
   o.fileNamePrefix = series.name + "_";
+  o.bodyPartExamined = "BRAIN";
+  o.manufacturer = "Tumorvis";
+  o.manufacturerModelName = "Sample study generator";
+  o.patientWeightKg = d.patientWeightKg;
+  o.mr = series.mr;
   if (s == MaskT1) {
     o.seriesTime = "091000";
     o.rescale = DicomWriteOptions::Rescale::Identity; // ch2 values are integers: stored exactly
@@ -111,21 +116,17 @@ DicomWriteOptions writeOptions(const SampleStudyDesign& d, int tp, int s) {
     o.sopClassUid = "1.2.840.10008.5.1.4.1.1.128"; // PET Image Storage
     o.seriesTime = d.petSeriesTime;
     o.rescale = DicomWriteOptions::Rescale::PerSlice;
-    const std::string injection = d.injectionTime;
-    const double dose = d.injectedDoseBq, halfLife = d.halfLifeSeconds, weight = d.patientWeightKg;
-    o.extraAttributes = [=](DcmItem& ds, int) {
-      ds.putAndInsertString(DCM_Units, "BQML");
-      ds.putAndInsertString(DCM_DecayCorrection, "START");
-      ds.putAndInsertString(DCM_CorrectedImage, "ATTN\\DECY\\SCAT");
-      ds.putAndInsertString(DCM_PatientWeight, std::to_string(weight).c_str());
-      ds.putAndInsertString(DCM_SeriesType, "STATIC\\IMAGE");
-      DcmItem* radiopharmaceutical = nullptr;
-      ds.findOrCreateSequenceItem(DCM_RadiopharmaceuticalInformationSequence, radiopharmaceutical, 0);
-      radiopharmaceutical->putAndInsertString(DCM_Radiopharmaceutical, "FET");
-      radiopharmaceutical->putAndInsertString(DCM_RadiopharmaceuticalStartTime, injection.c_str());
-      radiopharmaceutical->putAndInsertString(DCM_RadionuclideTotalDose, std::to_string(dose).c_str());
-      radiopharmaceutical->putAndInsertString(DCM_RadionuclideHalfLife, std::to_string(halfLife).c_str());
-    };
+    o.pet.units = "BQML";
+    o.pet.decayCorrection = "START";
+    o.pet.correctedImage = "ATTN\\DECY\\SCAT";
+    o.pet.radiopharmaceutical = "FET";
+    o.pet.radiopharmaceuticalCode = "424708001";
+    o.pet.radiopharmaceuticalMeaning = "Fluorethyltyrosin F^18^";
+    o.pet.injectionDate = t.date;
+    o.pet.injectionTime = d.injectionTime;
+    o.pet.injectedDoseBq = d.injectedDoseBq;
+    o.pet.halfLifeSeconds = d.halfLifeSeconds;
+    o.pet.frameDurationSeconds = d.petFrameDurationSeconds;
   }
   return o;
 }
