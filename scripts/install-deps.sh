@@ -15,6 +15,7 @@ packages=(
   mricron-data                             # the Colin27 T1 the sample study is built from
   libqhull-dev                             # convex hulls for minimum-volume ellipsoids
   dcm2niix elastix time bc                 # benchmark peers (loader, registration), timing
+  dicom3tools                              # dciodvfy: the DICOM conformance tests
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,5 +1,6 @@
 // The sample study against its design: what the generator promises in truth.json must be
 // visible in the DICOM and NIfTI files it wrote.
+#include "Fixtures/SampleStudyFixture.h"
 #include "Fixtures/TestFixtures.h"
 
 #include "Core/Error.h"
@@ -52,20 +53,7 @@ glm::dvec3 centroid(const Image& image, Inside inside, const RigidTransform& map
   return count > 0 ? sum / count : glm::dvec3(1e9);
 }
 
-class SampleStudy : public ::testing::Test {
-protected:
-  static void SetUpTestSuite() {
-    folder_ = new test::TempFolder();
-    sample::generateSampleStudy(*folder_ / "study", {TUMORVIS_CH2_PATH});
-  }
-  static void TearDownTestSuite() {
-    delete folder_;
-    folder_ = nullptr;
-  }
-  static std::string root() { return *folder_ / "study"; }
-  static test::TempFolder* folder_;
-};
-test::TempFolder* SampleStudy::folder_ = nullptr;
+class SampleStudy : public test::SampleStudyFixture {};
 
 } // namespace
 
