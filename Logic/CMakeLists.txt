@@ -3,6 +3,7 @@ add_library(tv_logic STATIC
   Core/Geometry.cpp
   Core/MemoryLimits.cpp
   Core/PendingFile.cpp
+  Core/PendingFolder.cpp
   Core/Resampling.cpp
   Core/RigidTransform.cpp
   IO/DicomAcquisition.cpp
@@ -15,6 +16,8 @@ add_library(tv_logic STATIC
   IO/NiftiIO.cpp
   IO/PetSuv.cpp
   IO/PngIO.cpp
+  IO/SeriesRole.cpp
+  IO/StudyImport.cpp
   IO/StudyManifest.cpp
   IO/VolumeSource.cpp
   Registration/RigidRegistration.cpp
