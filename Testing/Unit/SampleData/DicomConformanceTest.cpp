@@ -7,6 +7,7 @@
 #include "IO/DicomAttributes.h"
 #include "IO/DicomSeriesWriter.h"
 #include "IO/NiftiIO.h"
+#include "IO/SeriesRole.h"
 #include "SampleStudyDesign.h"
 
 #include <dcmtk/dcmdata/dcdeftag.h>
@@ -70,7 +71,7 @@ TEST_F(SampleDicom, Every_sample_series_validates_without_error_under_dciodvfy) 
     }
 }
 
-TEST_F(SampleDicom, The_MR_series_carry_the_sequence_parameters_of_the_design) {
+TEST_F(SampleDicom, The_MR_series_carry_the_design_sequence_parameters_and_classify_by_them_alone) {
   const sample::SampleStudyDesign design = sample::makeSampleStudyDesign(readNiftiGeometry(TUMORVIS_CH2_PATH));
   for (int tp = 0; tp < 2; ++tp)
     for (int s : {sample::MaskT1, sample::MaskT2}) {
@@ -88,6 +89,13 @@ TEST_F(SampleDicom, The_MR_series_carry_the_sequence_parameters_of_the_design) {
       EXPECT_EQ(dicom::getDouble(ds, DCM_InversionTime), inversion ? std::optional(d.mr.inversionTimeMs) : std::nullopt)
           << where;
       EXPECT_EQ(dicom::getString(ds, DCM_ContrastBolusAgent), d.mr.contrastAgent) << where;
+      // Without a description, the parameters read back must decide the role on their own.
+      MrSequenceParameters read;
+      read.repetitionTimeMs = dicom::getDouble(ds, DCM_RepetitionTime);
+      read.echoTimeMs = dicom::getDouble(ds, DCM_EchoTime);
+      read.inversionTimeMs = dicom::getDouble(ds, DCM_InversionTime);
+      read.scanningSequence = dicom::getString(ds, DCM_ScanningSequence);
+      EXPECT_EQ(classifySeriesRole("MR", read, "").role, sample::maskName(s)) << where;
     }
   // The design itself must separate the two weightings the way radiologists do: T1 with a
   // short TR and TE (an inversion-prepared gradient echo), T2 with a long TR and TE.
