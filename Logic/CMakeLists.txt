@@ -6,6 +6,7 @@ add_library(tv_logic STATIC
   Core/PendingFolder.cpp
   Core/Resampling.cpp
   Core/RigidTransform.cpp
+  IO/DicomAcquisition.cpp
   IO/DicomAttributes.cpp
   IO/DicomCodecs.cpp
   IO/DicomSegReader.cpp
