@@ -16,14 +16,22 @@ namespace tv::cli {
 
 namespace {
 
-/// The series of SERIES_DIR a segmentation belongs to: the one it references, else the only one.
-DicomSeries pickReference(const std::string& folder, const std::vector<std::string>& referencedUids,
-                          ProgressReporter& progress) {
+/// The series of SERIES_DIR a segmentation belongs to: the one it references, else the only one
+/// in its frame of reference, else the only one.
+DicomSeries pickReference(const std::string& folder, const SegmentationObject* object, ProgressReporter& progress) {
   DicomScanResult scan = scanDicom(folder, progress);
   if (scan.series.empty()) throw InputError(folder, "holds no image series");
-  for (const auto& uid : referencedUids)
-    for (auto& s : scan.series)
-      if (s.seriesInstanceUid == uid) return std::move(s);
+  if (object) {
+    for (const auto& uid : object->referencedSeriesUids)
+      for (auto& s : scan.series)
+        if (s.seriesInstanceUid == uid) return std::move(s);
+    if (object->referencedSeriesUids.empty() && !object->frameOfReferenceUid.empty()) {
+      std::vector<DicomSeries*> sameFrame;
+      for (auto& s : scan.series)
+        if (s.frameOfReferenceUid == object->frameOfReferenceUid) sameFrame.push_back(&s);
+      if (sameFrame.size() == 1) return std::move(*sameFrame.front());
+    }
+  }
   if (scan.series.size() == 1) return std::move(scan.series.front());
   std::string uids;
   for (const auto& s : scan.series) uids += (uids.empty() ? "" : ", ") + s.seriesInstanceUid + " (" + s.description + ")";
@@ -42,7 +50,7 @@ int runSegImport(const Arguments& args) {
   if (!object) throw InputError(input, "not a DICOM SEG or RTSTRUCT object");
   const int segment = selectSegment(*object, args.value("--segment").value_or(""));
   TerminalProgress progress;
-  const DicomSeries series = pickReference(*reference, object->referencedSeriesUids, progress);
+  const DicomSeries series = pickReference(*reference, &*object, progress);
   std::vector<std::string> warnings;
   const ImageU8 mask = readSegmentationMask(*object, segment, series, &warnings);
   writeNifti(mask, *output);
@@ -67,7 +75,7 @@ int runSegExport(const Arguments& args) {
   }
   const ImageU8 index = readNiftiMask(input);
   TerminalProgress progress;
-  const DicomSeries series = pickReference(*reference, {}, progress);
+  const DicomSeries series = pickReference(*reference, nullptr, progress);
   const DicomSegDocument document = tumorIndexSegDocument(index, input, series, timePoint, args.flag("--regions"));
   writeDicomSeg(document, *output);
   std::string labels;

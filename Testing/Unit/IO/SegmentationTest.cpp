@@ -94,6 +94,9 @@ TEST(DicomSeg, Sparse_frames_in_shuffled_order_are_placed_by_position_and_give_b
   EXPECT_EQ(object.segmentationType, "BINARY");
   EXPECT_EQ(object.referencedSeriesUid, series.seriesInstanceUid);
   EXPECT_EQ(object.frameOfReferenceUid, series.frameOfReferenceUid);
+  EXPECT_EQ(object.studyInstanceUid, series.studyInstanceUid); // patient and study copied from the source
+  EXPECT_EQ(object.patientId, series.patientId);
+  EXPECT_NE(object.seriesInstanceUid, series.seriesInstanceUid);
   EXPECT_EQ(object.frameCount, 5u);
   EXPECT_EQ(object.referencedInstanceUids.size(), 8u); // every instance of the series, the frames' among them
   for (const auto& slice : series.slices)
