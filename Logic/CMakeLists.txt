@@ -3,6 +3,7 @@ add_library(tv_logic STATIC
   Core/Geometry.cpp
   Core/MemoryLimits.cpp
   Core/PendingFile.cpp
+  Core/PendingFolder.cpp
   Core/Resampling.cpp
   Core/RigidTransform.cpp
   IO/DicomAttributes.cpp
@@ -19,6 +20,8 @@ add_library(tv_logic STATIC
   IO/RtStructReader.cpp
   IO/SegmentationInspect.cpp
   IO/SlicePlacement.cpp
+  IO/SeriesRole.cpp
+  IO/StudyImport.cpp
   IO/StudyManifest.cpp
   IO/TumorIndexSeg.cpp
   IO/VolumeSource.cpp

@@ -5,6 +5,7 @@
 #include "TerminalProgress.h"
 
 #include "Core/Error.h"
+#include "Core/PendingFile.h"
 #include "IO/DicomSeriesScanner.h"
 #include "IO/NiftiIO.h"
 #include "IO/Segmentation.h"
@@ -46,6 +47,7 @@ int runSegImport(const Arguments& args) {
   if (!reference) throw UsageError{"seg import needs --reference SERIES_DIR"};
   if (!output) throw UsageError{"seg import needs -o MASK.nii.gz"};
   if (!isNiftiPath(*output)) throw InputError(*output, "output must end in .nii or .nii.gz");
+  checkOutputFile(*output);
   const auto object = inspectSegmentation(input);
   if (!object) throw InputError(input, "not a DICOM SEG or RTSTRUCT object");
   const int segment = selectSegment(*object, args.value("--segment").value_or(""));
@@ -68,6 +70,7 @@ int runSegExport(const Arguments& args) {
   const auto output = args.value("-o");
   if (!reference) throw UsageError{"seg export needs --reference SERIES_DIR (the baseline T1 series)"};
   if (!output) throw UsageError{"seg export needs -o SEG.dcm"};
+  checkOutputFile(*output);
   int timePoint = 1;
   if (const auto t = args.value("--timepoint")) {
     if (*t != "1" && *t != "2") throw UsageError{"--timepoint takes 1 or 2, not '" + *t + "'"};

@@ -49,6 +49,9 @@ const char* kUsage =
     "                                             one segment (SEG) or ROI (RTSTRUCT) as a mask on the series' grid\n"
     "  seg export INDEX.nii.gz --reference SERIES_DIR [--timepoint 1|2] [--regions] -o SEG.dcm\n"
     "                                             a time point's masks (or the 7 overlap regions) as DICOM SEG\n"
+    "  study import DIR -o STUDY [--role UID=T1|T2|PET|none ...] [--mask UID=MASK.nii.gz ...]\n"
+    "        [--patient ID] [--reference-date YYYYMMDD] [--followup-date YYYYMMDD] [--json]\n"
+    "                                             an archive folder of DICOM files to a study folder (study.json)\n"
     "  bench accuracy [--volume V] [--size N] [--models M,...] [--csv F] [--plot F.png] [--json]\n"
     "                                             error against a converged reference and time, per model and knob\n"
     "  bench registration --study DIR [--elastix] [--json]\n"
@@ -91,6 +94,7 @@ int main(int argc, char** argv) {
     if (command == "skeleton") return tv::cli::runSkeleton(argc, argv);
     if (command == "change") return tv::cli::runChange(argc, argv);
     if (command == "seg") return tv::cli::runSeg(argc, argv);
+    if (command == "study") return tv::cli::runStudy(argc, argv);
     throw tv::cli::UsageError{"unknown command '" + command + "'"};
   } catch (const tv::cli::UsageError& e) {
     std::fprintf(stderr, "tumorvis: %s (see tumorvis --help)\n", e.message.c_str());
