@@ -159,7 +159,7 @@ void writeDicomSeg(const DicomSegDocument& document, const std::string& path) {
       decimal(r.x).c_str(), decimal(r.y).c_str(), decimal(r.z).c_str(), decimal(c.x).c_str(), decimal(c.y).c_str(),
       decimal(c.z).c_str()));
   if (!orientation) throw InputError(path, "cannot write DICOM SEG: orientation");
-  check(seg->addForAllFrames(*orientation), path, "plane orientation");
+  if (!document.perFrameOrientation) check(seg->addForAllFrames(*orientation), path, "plane orientation");
 
   for (const auto& s : document.segments) {
     DcmSegment* raw = nullptr;
@@ -211,6 +211,7 @@ void writeDicomSeg(const DicomSegDocument& document, const std::string& path) {
     OFVector<FGBase*> perFrame;
     perFrame.push_back(position.get());
     perFrame.push_back(&frameContent);
+    if (document.perFrameOrientation) perFrame.push_back(orientation.get());
     std::unique_ptr<FGDerivationImage> derivation;
     if (!f.sourceInstanceUid.empty()) {
       OFVector<ImageSOPInstanceReferenceMacro> sources(1);

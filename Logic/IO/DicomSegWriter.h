@@ -33,6 +33,7 @@ struct DicomSegDocument {
   glm::dvec3 rowDirection{1, 0, 0}, columnDirection{0, 1, 0};
   glm::dvec2 pixelSpacing{1.0, 1.0};  ///< along a row (between columns), along a column (between rows)
   double sliceThickness = 1.0;
+  bool perFrameOrientation = false;   ///< orientation in every frame's group instead of the shared one
   bool fractional = false;            ///< FRACTIONAL (PROBABILITY) instead of BINARY
   int maxFractionalValue = 255;
   std::vector<DicomSegSegment> segments;

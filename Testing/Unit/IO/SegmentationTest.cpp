@@ -168,6 +168,12 @@ TEST(DicomSeg, An_oblique_series_round_trips_through_a_SEG) {
   addMaskFrames(document, 1, mask, series);
   const SegmentationObject object = writeAndInspect(document, folder / "seg.dcm");
   EXPECT_EQ(countDifferences(readSegmentationMask(object, 1, series), mask), 0u);
+  // The same with the orientation in every frame's functional group instead of the shared one.
+  document.perFrameOrientation = true;
+  const SegmentationObject perFrame = writeAndInspect(document, folder / "per-frame.dcm");
+  std::vector<std::string> warnings;
+  EXPECT_EQ(countDifferences(readSegmentationMask(perFrame, 1, series, &warnings), mask), 0u);
+  EXPECT_TRUE(warnings.empty());
 }
 
 TEST(DicomSeg, Frames_on_a_finer_in_plane_grid_are_resampled_with_nearest_neighbour_and_a_warning) {
