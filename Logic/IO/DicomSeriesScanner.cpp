@@ -95,6 +95,8 @@ bool readHeader(const std::string& path, FileHeader& out, std::string& reason, b
       file.loadFileUntilTag(path.c_str(), EXS_Unknown, EGL_noChange, DCM_MaxReadLength,
                             ERM_autoDetect, DCM_PixelData);
   if (status.bad()) {
+    // A segmentation cut short is reported by inspectSegmentation, not skipped as unreadable.
+    segmentation = isSegmentationObject(*file.getDataset());
     reason = "not a readable DICOM file (" + conditionText(status) + ")";
     return false;
   }

@@ -342,6 +342,10 @@ TEST(DicomSeg, The_scanner_lists_SEG_objects_apart_from_image_series) {
   fs::create_directories(folder / "only");
   fs::copy_file(folder / "study/seg.dcm", folder / "only/seg.dcm");
   EXPECT_EQ(scanDicom(folder / "only").segmentations.size(), 1u);
+  // One cut short inside its headers stops the scan naming it, rather than being skipped.
+  fs::resize_file(folder / "only/seg.dcm", 900);
+  const std::string message = test::inputErrorOf([&] { scanDicom(folder / "only"); });
+  EXPECT_EQ(message.rfind(folder / "only/seg.dcm: SEG object is corrupt or truncated", 0), 0u) << message;
 }
 
 TEST(DicomSeg, Tumor_index_export_gives_one_segment_per_mask_or_per_overlap_region) {
