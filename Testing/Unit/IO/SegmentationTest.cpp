@@ -94,6 +94,9 @@ TEST(DicomSeg, Sparse_frames_in_shuffled_order_are_placed_by_position_and_give_b
   EXPECT_EQ(object.segmentationType, "BINARY");
   EXPECT_EQ(object.referencedSeriesUid, series.seriesInstanceUid);
   EXPECT_EQ(object.frameOfReferenceUid, series.frameOfReferenceUid);
+  EXPECT_EQ(object.studyInstanceUid, series.studyInstanceUid); // patient and study copied from the source
+  EXPECT_EQ(object.patientId, series.patientId);
+  EXPECT_NE(object.seriesInstanceUid, series.seriesInstanceUid);
   EXPECT_EQ(object.frameCount, 5u);
   EXPECT_EQ(object.referencedInstanceUids.size(), 8u); // every instance of the series, the frames' among them
   for (const auto& slice : series.slices)
@@ -165,6 +168,12 @@ TEST(DicomSeg, An_oblique_series_round_trips_through_a_SEG) {
   addMaskFrames(document, 1, mask, series);
   const SegmentationObject object = writeAndInspect(document, folder / "seg.dcm");
   EXPECT_EQ(countDifferences(readSegmentationMask(object, 1, series), mask), 0u);
+  // The same with the orientation in every frame's functional group instead of the shared one.
+  document.perFrameOrientation = true;
+  const SegmentationObject perFrame = writeAndInspect(document, folder / "per-frame.dcm");
+  std::vector<std::string> warnings;
+  EXPECT_EQ(countDifferences(readSegmentationMask(perFrame, 1, series, &warnings), mask), 0u);
+  EXPECT_TRUE(warnings.empty());
 }
 
 TEST(DicomSeg, Frames_on_a_finer_in_plane_grid_are_resampled_with_nearest_neighbour_and_a_warning) {
@@ -333,6 +342,10 @@ TEST(DicomSeg, The_scanner_lists_SEG_objects_apart_from_image_series) {
   fs::create_directories(folder / "only");
   fs::copy_file(folder / "study/seg.dcm", folder / "only/seg.dcm");
   EXPECT_EQ(scanDicom(folder / "only").segmentations.size(), 1u);
+  // One cut short inside its headers stops the scan naming it, rather than being skipped.
+  fs::resize_file(folder / "only/seg.dcm", 900);
+  const std::string message = test::inputErrorOf([&] { scanDicom(folder / "only"); });
+  EXPECT_EQ(message.rfind(folder / "only/seg.dcm: SEG object is corrupt or truncated", 0), 0u) << message;
 }
 
 TEST(DicomSeg, Tumor_index_export_gives_one_segment_per_mask_or_per_overlap_region) {
