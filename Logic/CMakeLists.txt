@@ -25,6 +25,9 @@ add_library(tv_logic STATIC
   Comparison/SliceImage.cpp
   Comparison/TumorComparison.cpp
   Comparison/TumorViewRenderer.cpp
+  Slicing/BitmapFont.cpp
+  Slicing/PatientSlicer.cpp
+  Slicing/SliceAnnotation.cpp
   Bench/AccuracyBench.cpp
   Bench/RegistrationBench.cpp
   Tumor/Components.cpp

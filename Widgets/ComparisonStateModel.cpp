@@ -36,6 +36,11 @@ void ComparisonStateModel::setShowAxialPlane(bool show) {
   emit planeChanged();
 }
 
+void ComparisonStateModel::setWindow(double lo, double hi) {
+  module_.setWindow(lo, std::max(hi, lo + 1e-6));
+  emit windowChanged();
+}
+
 void ComparisonStateModel::setTimePoint(int timePoint) {
   module_.state().timePoint = std::clamp(timePoint, 0, 1);
   emit studyChanged();

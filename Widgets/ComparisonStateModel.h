@@ -22,6 +22,8 @@ public:
   void setOverlapMode(bool overlaps);
   void setTimePoint(int timePoint);
   void setShowAxialPlane(bool show);
+  /// The grey window of the 2D views (value lo..hi -> black..white); hi > lo.
+  void setWindow(double lo, double hi);
   /// After TumorComparison::load / loadStudy.
   void studyLoaded() { emit studyChanged(); }
 
@@ -33,6 +35,7 @@ signals:
   void cameraChanged();
   void modeChanged();
   void planeChanged();
+  void windowChanged();
 
 private:
   TumorComparison& module_;

@@ -35,6 +35,10 @@ RenderView::RenderView(ComparisonStateModel& model, Kind kind, QWidget* parent) 
     connect(&model_, &ComparisonStateModel::cursorChanged, this, [this] {
       if (model_.state().showAxialPlane) schedule(true);
     });
+    // The plane is drawn in the 2D views' window.
+    connect(&model_, &ComparisonStateModel::windowChanged, this, [this] {
+      if (model_.state().showAxialPlane) schedule(true);
+    });
   }
 }
 

@@ -2,37 +2,177 @@
 
 #include "ImageConversion.h"
 
+#include <QKeyEvent>
+#include <QMouseEvent>
 #include <QPainter>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
 
 namespace tv {
 
+namespace {
+QString regionName(int code) {
+  QStringList names;
+  if (code & 1) names << "T1";
+  if (code & 2) names << "T2";
+  if (code & 4) names << "PET";
+  return names.join('+');
+}
+} // namespace
+
 SliceView::SliceView(ComparisonStateModel& model, SliceAxis axis, QWidget* parent) : QWidget(parent), model_(model), axis_(axis) {
   setMinimumSize(120, 120);
-  for (auto signal : {&ComparisonStateModel::studyChanged, &ComparisonStateModel::cursorChanged, &ComparisonStateModel::lensChanged})
+  setMouseTracking(true);
+  setFocusPolicy(Qt::WheelFocus);
+  for (auto signal : {&ComparisonStateModel::studyChanged, &ComparisonStateModel::cursorChanged, &ComparisonStateModel::lensChanged,
+                      &ComparisonStateModel::windowChanged})
     connect(&model_, signal, this, &SliceView::refresh);
 }
 
 void SliceView::refresh() {
   if (!model_.module().loaded()) return;
-  slice_ = model_.module().slices()[int(axis_)];
-  image_ = toQImage(model_.module().renderSlice(axis_));
+  const SliceResult result = model_.module().renderSlice(axis_);
+  grid_ = result.grid;
+  annotation_ = result.annotation;
+  slice_ = grid_.sliceIndex();
+  image_ = toQImage(result.image);
+  if (hoverAt_) updateHover(*hoverAt_);
   update();
+}
+
+QRectF SliceView::imageRect() const {
+  if (image_.isNull()) return {};
+  // Square pixels: the physical aspect ratio is the image's.
+  const double w = image_.width(), h = image_.height();
+  const double s = std::min(width() / w, height() / h);
+  return {(width() - w * s) / 2, (height() - h * s) / 2, w * s, h * s};
+}
+
+std::optional<glm::dvec3> SliceView::worldAt(const QPointF& p) const {
+  const QRectF r = imageRect();
+  if (r.isEmpty() || !r.contains(p)) return std::nullopt;
+  // Pixel centres sit at half-integer image coordinates.
+  const double u = (p.x() - r.left()) * image_.width() / r.width() - 0.5, v = (p.y() - r.top()) * image_.height() / r.height() - 0.5;
+  return grid_.pixelToWorld(u, v);
+}
+
+QPointF SliceView::toWidget(const glm::dvec3& world) const {
+  const QRectF r = imageRect();
+  const glm::dvec2 uv = grid_.worldToPixel(world);
+  return {r.left() + (uv.x + 0.5) * r.width() / image_.width(), r.top() + (uv.y + 0.5) * r.height() / image_.height()};
+}
+
+void SliceView::scroll(int slices) {
+  if (!model_.module().loaded() || slices == 0) return;
+  glm::dvec3 p = model_.module().slicePoint();
+  const int a = int(axis_);
+  const double last = grid_.firstSlice + (grid_.sliceCount - 1) * grid_.sliceStep;
+  // Snap to the slice grid, then step; stop at the first and last slice.
+  const double index = std::clamp(std::round((p[a] - grid_.firstSlice) / grid_.sliceStep) + slices, 0.0, double(grid_.sliceCount - 1));
+  p[a] = std::min(grid_.firstSlice + index * grid_.sliceStep, last);
+  model_.setCursor(p);
+}
+
+void SliceView::wheelEvent(QWheelEvent* event) {
+  // 120 units are one notch; touchpads send fractions of it.
+  wheelRemainder_ += event->angleDelta().y();
+  const int notches = wheelRemainder_ / 120;
+  wheelRemainder_ -= notches * 120;
+  scroll(notches);
+  event->accept();
+}
+
+void SliceView::keyPressEvent(QKeyEvent* event) {
+  if (event->key() == Qt::Key_PageUp) scroll(1);
+  else if (event->key() == Qt::Key_PageDown) scroll(-1);
+  else QWidget::keyPressEvent(event);
+}
+
+void SliceView::mousePressEvent(QMouseEvent* event) {
+  if (event->button() == Qt::RightButton && model_.module().loaded()) {
+    windowDragStart_ = event->pos();
+    dragLo_ = model_.module().windowLo();
+    dragHi_ = model_.module().windowHi();
+  } else if (event->button() == Qt::LeftButton) {
+    if (auto world = worldAt(event->pos())) model_.setCursor(*world);
+  }
+}
+
+void SliceView::mouseMoveEvent(QMouseEvent* event) {
+  if (windowDragStart_ && (event->buttons() & Qt::RightButton)) {
+    // One widget width of drag doubles (or halves) the window: relative, so it suits any unit.
+    const QPoint d = event->pos() - *windowDragStart_;
+    const double width = (dragHi_ - dragLo_) * std::pow(2.0, double(d.x()) / std::max(1, this->width()));
+    const double level = 0.5 * (dragLo_ + dragHi_) + (dragHi_ - dragLo_) * double(d.y()) / std::max(1, height());
+    model_.setWindow(level - 0.5 * width, level + 0.5 * width);
+  } else if (event->buttons() & Qt::LeftButton) {
+    if (auto world = worldAt(event->pos())) model_.setCursor(*world);
+  }
+  updateHover(event->pos());
+}
+
+void SliceView::mouseReleaseEvent(QMouseEvent* event) {
+  if (event->button() == Qt::RightButton) windowDragStart_.reset();
+}
+
+void SliceView::leaveEvent(QEvent*) {
+  hoverAt_.reset();
+  hover_.clear();
+  update();
+}
+
+void SliceView::updateHover(const QPointF& position) {
+  hoverAt_ = position;
+  const auto world = worldAt(position);
+  QString text;
+  if (world && model_.module().loaded()) {
+    const TumorComparison::PointValue v = model_.module().valueAt(*world);
+    auto coordinate = [](double x, char positive, char negative) {
+      return QString("%1 %2").arg(x >= 0 ? positive : negative).arg(std::abs(x), 0, 'f', 1);
+    };
+    text = coordinate(world->x, 'L', 'R') + " " + coordinate(world->y, 'P', 'A') + " " + coordinate(world->z, 'S', 'I') + " mm: " +
+           (std::isfinite(v.value) ? QString::number(double(v.value), 'g', 5) : QString("outside")) +
+           (v.code ? "  " + regionName(v.code) : QString());
+  }
+  if (text != hover_) {
+    hover_ = text;
+    update();
+  }
 }
 
 void SliceView::paintEvent(QPaintEvent*) {
   QPainter painter(this);
   painter.fillRect(rect(), Qt::black);
   if (image_.isNull()) return;
-  // Keep the physical aspect ratio of the slice.
-  const Geometry& g = model_.module().context().geometry;
-  const int u = axis_ == SliceAxis::Sagittal ? 1 : 0, v = axis_ == SliceAxis::Axial ? 1 : 2;
-  const double w = image_.width() * g.spacing[std::size_t(u)], h = image_.height() * g.spacing[std::size_t(v)];
-  const double s = std::min(width() / w, height() / h);
-  const QRectF target((width() - w * s) / 2, (height() - h * s) / 2, w * s, h * s);
+  const QRectF target = imageRect();
   painter.drawImage(target, image_);
+  // The annotations in Qt text rather than burnt into the image (as the CLI's PNGs have
+  // them): sharp at any widget size. The content is Logic's (annotateSlice).
   painter.setPen(Qt::white);
-  const char* names[3] = {"sagittal", "coronal", "axial"};
-  painter.drawText(QPointF(6, 16), QString("%1 %2").arg(names[int(axis_)]).arg(slice_));
+  const QFontMetrics metrics = painter.fontMetrics();
+  const int margin = 4, line = metrics.height();
+  const QRectF area = target.intersected(QRectF(rect()));
+  auto letter = [&](char c, Qt::Alignment where) { painter.drawText(area.adjusted(margin, margin, -margin, -margin), where, QString(c)); };
+  painter.setFont([&] {
+    QFont f = painter.font();
+    f.setBold(true);
+    return f;
+  }());
+  letter(annotation_.left, Qt::AlignLeft | Qt::AlignVCenter);
+  letter(annotation_.right, Qt::AlignRight | Qt::AlignVCenter);
+  letter(annotation_.top, Qt::AlignHCenter | Qt::AlignTop);
+  letter(annotation_.bottom, Qt::AlignHCenter | Qt::AlignBottom);
+  painter.setFont(font());
+  painter.drawText(QPointF(margin, margin + line), QString::fromStdString(annotation_.position).replace("MM", "mm"));
+  painter.drawText(QPointF(margin, margin + 2 * line), QString("slice %1").arg(QString::fromStdString(annotation_.slice)));
+  // Scale bar, bottom-left of the image, in widget pixels.
+  const double bar = annotation_.scaleBarPixels * target.width() / image_.width();
+  const QPointF start(target.left() + margin, target.bottom() - margin - 2);
+  painter.fillRect(QRectF(start, QSizeF(bar, 3)), Qt::white);
+  painter.drawText(QPointF(start.x(), start.y() - 4), QString("%1 mm").arg(annotation_.scaleBarMm));
+  if (!hover_.isEmpty()) painter.drawText(QRectF(rect()).adjusted(margin, margin, -margin, -margin - line - 6), Qt::AlignRight | Qt::AlignBottom, hover_);
 }
 
 } // namespace tv

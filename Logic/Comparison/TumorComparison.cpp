@@ -188,21 +188,31 @@ CloseupResult TumorComparison::renderCloseup(int width, int height, double stepM
   return result;
 }
 
-glm::ivec3 TumorComparison::slices() const {
-  return slicesThrough(context_->geometry, state_.cursorValid ? state_.cursor : state_.lensCentre);
+glm::ivec3 TumorComparison::slices() const { return slicesThrough(context_->geometry, slicePoint()); }
+
+void TumorComparison::setWindow(double lo, double hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo)) throw InputError("window", "needs finite values with hi > lo");
+  windowLo_ = lo;
+  windowHi_ = hi;
 }
 
-RgbImage TumorComparison::renderSlice(SliceAxis axis) const {
+TumorComparison::PointValue TumorComparison::valueAt(const glm::dvec3& world) const {
+  return {sampleAt(*context_, world, SliceInterpolation::Nearest), (labelAt(*index_, world) >> (3 * state_.timePoint)) & 7};
+}
+
+SliceResult TumorComparison::renderSlice(SliceAxis axis, bool annotate, int longSide) const {
   SliceRequest r;
-  r.context = context_.get();
+  r.background = context_.get();
   r.index = index_.get();
   r.timePoint = state_.timePoint;
   r.axis = axis;
-  r.slice = slices()[int(axis)];
+  r.through = slicePoint();
+  r.longSide = longSide;
   r.windowLo = windowLo_;
   r.windowHi = windowHi_;
   r.lensCentre = state_.lensCentre;
   r.lensRadiusMm = state_.lensRadiusMm;
+  r.annotate = annotate;
   return tv::renderSlice(r);
 }
 

@@ -76,10 +76,28 @@ public:
   /// Renders of the current state, with the lens ring drawn; larger steps while dragging.
   RenderResult renderContextView(int width, int height, double stepMm = 0, ProgressReporter& progress = silentProgress());
   CloseupResult renderCloseup(int width, int height, double stepMm = 0, ProgressReporter& progress = silentProgress());
-  RgbImage renderSlice(SliceAxis axis) const;
-  /// Slice indices (sagittal, coronal, axial) the 2D views show: through the cursor when
-  /// valid, else through the lens centre.
+  /// A 2D view along the patient axes through slicePoint(), in the current window;
+  /// `annotate`: letters, position and scale bar burnt in (headless PNGs); `longSide` > 0:
+  /// that many pixels on the longer side instead of the context's smallest spacing.
+  SliceResult renderSlice(SliceAxis axis, bool annotate = false, int longSide = 0) const;
+  /// The world point (LPS mm) the 2D views pass through: the cursor when valid, else the
+  /// lens centre.
+  glm::dvec3 slicePoint() const { return state_.cursorValid ? state_.cursor : state_.lensCentre; }
+  /// The context voxel nearest to slicePoint() (i sagittal, j coronal, k axial; the TIC's
+  /// axial plane is the context's k plane).
   glm::ivec3 slices() const;
+  /// The value of the context voxel nearest to a world point (a stored value, as clinical
+  /// readouts show) and the shown time point's overlap code there: the 2D views' hover
+  /// readout. NaN and 0 outside the volume.
+  struct PointValue {
+    float value = 0;
+    int code = 0;
+  };
+  PointValue valueAt(const glm::dvec3& world) const;
+  /// Window of the grey context in the 2D views and the TIC's plane (value lo..hi -> black..white).
+  void setWindow(double lo, double hi);
+  double windowLo() const { return windowLo_; }
+  double windowHi() const { return windowHi_; }
 
 private:
   std::unique_ptr<ImageF> context_;

@@ -67,7 +67,8 @@ int runCompare(int argc, char** argv) {
   writePng({width, height, toSrgb8(tcv)}, *prefix + "tcv.png");
   writePng({width, height, toSrgb8(tic.image)}, *prefix + "tic.png");
   const char* names[3] = {"sagittal", "coronal", "axial"};
-  for (int a = 0; a < 3; ++a) writePng(module.renderSlice(SliceAxis(a)), *prefix + names[a] + ".png");
+  // Along the patient axes, radiological, annotated (letters, position, scale bar).
+  for (int a = 0; a < 3; ++a) writePng(module.renderSlice(SliceAxis(a), true).image, *prefix + names[a] + ".png");
   const TimePointOverlap& s = module.statistics().timePoints[std::size_t(module.state().timePoint)];
   for (int code = 1; code < 8; ++code)
     report["regions"][overlapRegionName(code)] = {{"voxels", s.regions[std::size_t(code)].voxels}, {"ml", s.regions[std::size_t(code)].ml}};

@@ -10,9 +10,11 @@
 
 #include <QApplication>
 #include <QTest>
+#include <QWheelEvent>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -32,16 +34,21 @@ void loadCube(TumorComparison& module) {
   module.load(std::move(context), std::move(index));
 }
 
+/// Shows a panel whose module holds a study, with no 3D render left running.
+void showLoaded(TumorComparisonPanel& panel) {
+  panel.model().studyLoaded();
+  panel.resize(1200, 800);
+  panel.show();
+  QTest::qWait(50);
+  panel.closeupView().cancelRender();
+  panel.contextView().cancelRender();
+}
+
 struct Panel {
   TumorComparisonPanel panel;
   Panel() {
     loadCube(panel.module());
-    panel.model().studyLoaded();
-    panel.resize(1200, 800);
-    panel.show();
-    QTest::qWait(50);
-    panel.closeupView().cancelRender();
-    panel.contextView().cancelRender();
+    showLoaded(panel);
   }
 };
 
@@ -102,6 +109,95 @@ TEST(Widgets, Hovering_the_closeup_moves_the_slice_views_to_the_hit_point) {
   EXPECT_EQ(p.panel.slice(SliceAxis::Axial).slice(), expected.z);
   EXPECT_EQ(p.panel.slice(SliceAxis::Coronal).slice(), expected.y);
   EXPECT_EQ(p.panel.slice(SliceAxis::Sagittal).slice(), expected.x);
+}
+
+namespace {
+/// A context whose value is its voxel's i + 100 j + 1000 k (known at every voxel), 2 mm
+/// slices, with a T1+T2 block in one corner, shown in a panel.
+struct GradientPanel {
+  TumorComparisonPanel panel;
+  GradientPanel() {
+    const Geometry g = test::makeGeometry(40, 30, 20, {1, 1, 2});
+    ImageF context = test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) { return float(i + 100 * j + 1000 * k); });
+    ImageU8 index(g, 0);
+    for (std::size_t k = 0; k < 5; ++k)
+      for (std::size_t j = 0; j < 5; ++j)
+        for (std::size_t i = 0; i < 5; ++i) index.at(i, j, k) = 3;
+    panel.module().load(std::move(context), std::move(index));
+    showLoaded(panel);
+  }
+  SliceView& axial() { return panel.slice(SliceAxis::Axial); }
+};
+
+void wheel(QWidget& widget, int delta) {
+  const QPointF at(widget.width() / 2.0, widget.height() / 2.0);
+  QWheelEvent event(at, widget.mapToGlobal(at.toPoint()), QPoint(), QPoint(0, delta), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(&widget, &event);
+}
+} // namespace
+
+TEST(SliceView, The_mouse_wheel_and_page_keys_scroll_one_slice_of_the_context_spacing_along_the_normal) {
+  GradientPanel p;
+  SliceView& axial = p.axial();
+  const int before = axial.slice();
+  const double z = p.panel.module().slicePoint().z;
+  ASSERT_GT(before, 0);
+  wheel(axial, 120);
+  EXPECT_EQ(axial.slice(), before + 1);
+  EXPECT_NEAR(p.panel.module().slicePoint().z, 2 * std::round(z / 2) + 2, 1e-9); // the axial spacing is 2 mm
+  QTest::keyClick(&axial, Qt::Key_PageDown);
+  QTest::keyClick(&axial, Qt::Key_PageDown);
+  EXPECT_EQ(axial.slice(), before - 1);
+  // The coronal view steps 1 mm (its normal's spacing) and the axial plane stays.
+  SliceView& coronal = p.panel.slice(SliceAxis::Coronal);
+  const double y = p.panel.module().slicePoint().y;
+  wheel(coronal, -120);
+  EXPECT_NEAR(p.panel.module().slicePoint().y, std::round(y) - 1, 1e-9);
+  EXPECT_EQ(axial.slice(), before - 1);
+  // Scrolling stops at the last slice.
+  for (int n = 0; n < 30; ++n) wheel(axial, 120);
+  EXPECT_EQ(axial.slice(), 19);
+}
+
+TEST(SliceView, A_right_drag_widens_the_window_and_the_grey_of_a_known_voxel_follows_the_new_mapping) {
+  GradientPanel p;
+  SliceView& axial = p.axial();
+  const double lo = p.panel.module().windowLo(), hi = p.panel.module().windowHi();
+  const QPoint from(axial.width() / 2, axial.height() / 2), to = from + QPoint(axial.width() / 2, 0);
+  QTest::mousePress(&axial, Qt::RightButton, Qt::NoModifier, from);
+  QMouseEvent move(QEvent::MouseMove, to, Qt::NoButton, Qt::RightButton, Qt::NoModifier);
+  QApplication::sendEvent(&axial, &move);
+  QTest::mouseRelease(&axial, Qt::RightButton, Qt::NoModifier, to);
+  const double newLo = p.panel.module().windowLo(), newHi = p.panel.module().windowHi();
+  // About half a widget width to the right: the window grows by about sqrt(2) (one width
+  // doubles it) about the same level.
+  EXPECT_NEAR(newHi - newLo, (hi - lo) * std::pow(2.0, double(to.x() - from.x()) / axial.width()), 1e-6 * (hi - lo));
+  EXPECT_NEAR(newLo + newHi, lo + hi, 1e-6 * (hi - lo));
+  // A voxel well inside (no mask there): its grey is (value - lo) / (hi - lo) of the new window.
+  const glm::dvec3 voxel(30, 20, 2 * std::round(p.panel.module().slicePoint().z / 2));
+  const glm::dvec2 uv = axial.grid().worldToPixel(voxel);
+  const double value = 30 + 100 * 20 + 1000 * voxel.z / 2;
+  const int grey = qRed(axial.image().pixel(int(std::lround(uv.x)), int(std::lround(uv.y))));
+  EXPECT_NEAR(grey, 255 * std::clamp((value - newLo) / (newHi - newLo), 0.0, 1.0), 1.0);
+  EXPECT_GT(std::abs(grey - 255 * std::clamp((value - lo) / (hi - lo), 0.0, 1.0)), 3); // and not the old one
+}
+
+TEST(SliceView, Hovering_shows_the_value_and_the_regions_at_a_known_voxel) {
+  GradientPanel p;
+  SliceView& axial = p.axial();
+  const double z = 2 * std::round(p.panel.module().slicePoint().z / 2);
+  QTest::mouseMove(&axial, axial.toWidget({17, 9, z}).toPoint());
+  EXPECT_TRUE(axial.hoverText().endsWith(": " + QString::number(17 + 900 + 1000 * z / 2))) << axial.hoverText().toStdString();
+  EXPECT_FALSE(axial.hoverText().contains("T1")) << axial.hoverText().toStdString();
+  // In the T1+T2 block on a slice through it.
+  p.panel.model().setCursor({2, 2, 4});
+  QTest::mouseMove(&axial, axial.toWidget({3, 1, 4}).toPoint());
+  EXPECT_TRUE(axial.hoverText().contains(QString::number(3 + 100 + 2000))) << axial.hoverText().toStdString();
+  EXPECT_TRUE(axial.hoverText().contains("T1+T2")) << axial.hoverText().toStdString();
+  // Left click moves the cursor there: the coronal and sagittal planes pass through it.
+  QTest::mouseClick(&axial, Qt::LeftButton, Qt::NoModifier, axial.toWidget({12, 7, 4}).toPoint());
+  EXPECT_EQ(p.panel.slice(SliceAxis::Coronal).slice(), 7);
+  EXPECT_EQ(p.panel.slice(SliceAxis::Sagittal).slice(), 12);
 }
 
 TEST(Widgets, The_ruler_reports_the_distance_between_two_points_of_a_known_face) {

@@ -210,7 +210,7 @@ TEST(TumorComparisonModule, Scripted_session_on_the_sample_study) {
   // Moving the lens moves the slices.
   module.setLens(module.state().lensCentre + glm::dvec3(10, 0, 0), 15);
   EXPECT_NE(module.slices().x, at.x);
-  const RgbImage axial = module.renderSlice(SliceAxis::Axial);
+  const RgbImage axial = module.renderSlice(SliceAxis::Axial).image;
   EXPECT_EQ(axial.width, int(module.context().geometry.size[0]));
   EXPECT_EQ(axial.height, int(module.context().geometry.size[1]));
   // Time point 2: the ring follows its statistics.
