@@ -13,6 +13,7 @@ add_executable(tumorvis
   CommandRender.cpp
   CommandChange.cpp
   CommandCompare.cpp
+  CommandSlice.cpp
   CommandStudy.cpp
 )
 target_link_libraries(tumorvis PRIVATE tv_logic tv_sampledata)

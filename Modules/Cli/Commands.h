@@ -14,5 +14,6 @@ int runRender(int argc, char** argv);
 int runSkeleton(int argc, char** argv);
 int runChange(int argc, char** argv);
 int runCompare(int argc, char** argv);
+int runSlice(int argc, char** argv);
 int runStudy(int argc, char** argv);
 } // namespace tv::cli

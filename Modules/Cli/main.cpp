@@ -45,6 +45,10 @@ const char* kUsage =
     "  compare --study DIR [--transforms DIR] [--size N] [--timepoint 1|2] [--lens X,Y,Z,R] -o PREFIX [--json]\n"
     "                                             the TumorComparison views headless: TCV, TIC, axial, coronal,\n"
     "                                             sagittal PNGs and the ring diagram's regions\n"
+    "  slice --volume V [--overlay INDEX] [--timepoint 1|2] [--plane axial|coronal|sagittal] [--position X,Y,Z]\n"
+    "        [--window W,L] [--size N] [--nearest] [--no-annotations] -o OUT.png [--json]\n"
+    "                                             a 2D view along the patient axes (radiological), labelled;\n"
+    "                                             JSON: corners in LPS, pixel spacing, value range\n"
     "  study import DIR -o STUDY [--role UID=T1|T2|PET|none ...] [--mask UID=MASK.nii.gz ...]\n"
     "        [--patient ID] [--reference-date YYYYMMDD] [--followup-date YYYYMMDD] [--json]\n"
     "                                             an archive folder of DICOM files to a study folder (study.json)\n"
@@ -87,6 +91,7 @@ int main(int argc, char** argv) {
     if (command == "compare") return tv::cli::runCompare(argc, argv);
     if (command == "ellipsoids") return tv::cli::runEllipsoids(argc, argv);
     if (command == "render") return tv::cli::runRender(argc, argv);
+    if (command == "slice") return tv::cli::runSlice(argc, argv);
     if (command == "skeleton") return tv::cli::runSkeleton(argc, argv);
     if (command == "change") return tv::cli::runChange(argc, argv);
     if (command == "study") return tv::cli::runStudy(argc, argv);

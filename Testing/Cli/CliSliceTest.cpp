@@ -1,0 +1,108 @@
+// tumorvis slice: a marker at the patient's left-anterior-superior lands where the
+// radiological convention puts it, the JSON's corners agree with the image, the overlay is
+// drawn in the overlap colours, and bad numbers exit 2 with one line before any work.
+#include "Fixtures/TestFixtures.h"
+
+#include "IO/NiftiIO.h"
+#include "IO/PngIO.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+using namespace tv;
+
+namespace {
+
+const std::string kTumorvis = TUMORVIS_EXECUTABLE;
+const glm::dvec3 kMarker(8, -8, 6); // LPS: patient left, anterior, superior
+
+/// A 1 mm volume centred on the world origin, stored with NIfTI's usual x/y flip, with a
+/// bright ball at kMarker; and a tumor index with T1 (bit 0) in the same ball.
+void writeScene(const test::TempFolder& folder) {
+  const glm::dmat3 flip(glm::dvec3(-1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1));
+  Geometry g = test::makeGeometry(31, 31, 21, {1, 1, 1}, {0, 0, 0}, flip);
+  g.origin = -(flip * glm::dvec3(15, 15, 10));
+  auto inBall = [&](std::size_t i, std::size_t j, std::size_t k) {
+    return glm::length(g.indexToWorld(glm::dvec3(double(i), double(j), double(k))) - kMarker) < 2.5;
+  };
+  writeNifti(test::makeVolume(g, [&](std::size_t i, std::size_t j, std::size_t k) { return inBall(i, j, k) ? 500.f : 100.f; }),
+             folder / "t1.nii.gz");
+  ImageU8 index(g, 0);
+  for (std::size_t k = 0; k < g.size[2]; ++k)
+    for (std::size_t j = 0; j < g.size[1]; ++j)
+      for (std::size_t i = 0; i < g.size[0]; ++i) index.at(i, j, k) = inBall(i, j, k) ? 1 : 0;
+  writeNifti(index, folder / "index.nii.gz");
+}
+
+const std::uint8_t* pixel(const RgbImage& image, int u, int v) {
+  return &image.rgb[(std::size_t(v) * std::size_t(image.width) + std::size_t(u)) * 3];
+}
+
+} // namespace
+
+TEST(CliSlice, A_left_anterior_superior_marker_lands_right_top_in_axial_and_coronal_and_the_json_corners_agree) {
+  test::TempFolder folder;
+  writeScene(folder);
+  const std::string position = " --position 8,-8,6";
+  for (const std::string plane : {"axial", "coronal"}) {
+    const std::string png = folder / (plane + ".png");
+    const auto r = test::runCommand(kTumorvis + " slice --volume " + folder / "t1.nii.gz" + " --plane " + plane + position +
+                                    " --window 400,300 --no-annotations --json -o " + png);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    const RgbImage image = readPng(png);
+    ASSERT_EQ(image.width, j["width"].get<int>());
+    ASSERT_EQ(image.height, j["height"].get<int>());
+    EXPECT_DOUBLE_EQ(j["pixel_spacing_mm"].get<double>(), 1.0);
+    EXPECT_DOUBLE_EQ(j["value_range"][0].get<double>(), 100);
+    EXPECT_DOUBLE_EQ(j["value_range"][1].get<double>(), 500);
+    // Radiological: the image's left edge is the patient's right (smallest LPS x), the top is
+    // anterior (axial: smallest y) or superior (coronal: largest z).
+    const auto tl = j["corners_lps"]["top_left"], br = j["corners_lps"]["bottom_right"];
+    EXPECT_DOUBLE_EQ(tl[0].get<double>(), -15.5);
+    EXPECT_DOUBLE_EQ(br[0].get<double>(), 15.5);
+    if (plane == "axial") EXPECT_LT(tl[1].get<double>(), br[1].get<double>());
+    else EXPECT_GT(tl[2].get<double>(), br[2].get<double>());
+    // The marker: white (window 100..500 -> 500 is white) at the pixel the corners predict.
+    const double u = (kMarker.x - tl[0].get<double>()) - 0.5;
+    const double v = plane == "axial" ? (kMarker.y - tl[1].get<double>()) - 0.5 : (tl[2].get<double>() - kMarker.z) - 0.5;
+    EXPECT_GT(u, image.width / 2);  // right
+    EXPECT_LT(v, image.height / 2); // top
+    EXPECT_EQ(pixel(image, int(u), int(v))[0], 255);
+    EXPECT_EQ(pixel(image, image.width - 1 - int(u), int(v))[0], 0); // the mirror side is the background's black
+  }
+  // The overlay in the T1 colour (red) over the marker; annotations change the image but not the marker.
+  const std::string png = folder / "overlay.png";
+  const auto r = test::runCommand(kTumorvis + " slice --volume " + folder / "t1.nii.gz" + " --overlay " + folder / "index.nii.gz" +
+                                  position + " --window 400,300 -o " + png);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("S 6.0 MM"), std::string::npos) << r.out;
+  const RgbImage image = readPng(png);
+  const std::uint8_t* at = pixel(image, 23, 7); // (8 + 15.5 - 0.5, -8 + 15.5 - 0.5)
+  EXPECT_EQ(at[0], 255);
+  EXPECT_LT(at[1], 200); // white mixed with red: less green and blue
+  EXPECT_EQ(at[1], at[2]);
+}
+
+TEST(CliSlice, Bad_numbers_and_a_plane_outside_the_volume_exit_2_with_one_line_and_write_nothing) {
+  test::TempFolder folder;
+  writeScene(folder);
+  const std::string base = kTumorvis + " slice --volume " + folder / "t1.nii.gz" + " -o " + folder / "out.png";
+  for (const std::string bad : {" --position nan,0,0", " --position 0,0", " --position 0,0,99", " --window 0,10", " --window inf,1",
+                                " --size 5", " --size 20.5", " --plane oblique", " --timepoint 3"}) {
+    const auto r = test::runCommand(base + bad);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
+    EXPECT_EQ(test::lineCount(r.err), 1u) << bad << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(folder / "out.png")) << bad;
+  }
+  // An output path that is a folder is refused before the volume is even read.
+  const auto r = test::runCommand(kTumorvis + " slice --volume " + folder / "missing.nii.gz" + " -o " + folder.path());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(folder.path()), std::string::npos) << r.err;
+  // --size sets the longer side.
+  const auto sized = test::runCommand(base + " --plane coronal --size 64 --json");
+  ASSERT_EQ(sized.status, 0) << sized.err;
+  EXPECT_EQ(nlohmann::json::parse(sized.out)["width"].get<int>(), 64);
+}
