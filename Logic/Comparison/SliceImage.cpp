@@ -2,6 +2,9 @@
 
 #include "Core/Error.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -26,22 +29,30 @@ SliceResult renderSlice(const SliceRequest& r) {
   out.width = grid.width;
   out.height = grid.height;
   out.rgb.assign(values.size() * 3, 0);
-  const double window = std::max(1e-12, r.windowHi - r.windowLo);
-  for (int v = 0; v < grid.height; ++v)
-    for (int u = 0; u < grid.width; ++u) {
-      const std::size_t n = std::size_t(v) * std::size_t(grid.width) + std::size_t(u);
-      // Outside the volume stays black (NaN compares false, so the clamp cannot hide it).
-      glm::vec3 c(std::isfinite(values[n]) ? float(std::clamp((double(values[n]) - r.windowLo) / window, 0.0, 1.0)) : 0.f);
-      if (r.index) {
-        const int code = (labels[n] >> (3 * r.timePoint)) & 7;
-        if (code) c = glm::mix(c, overlapColour(code), float(r.maskOpacity));
+  const float lo = float(r.windowLo), scale = float(1.0 / std::max(1e-12, r.windowHi - r.windowLo));
+  const float opacity = float(r.maskOpacity);
+  // The lens circle: |d - radius| <= half a pixel, compared squared (no root per pixel).
+  const double half = 0.5 * grid.pixelSpacing;
+  const double inner = std::max(0.0, r.lensRadiusMm - half), outer = r.lensRadiusMm + half;
+  // Rows in parallel: a 2D view update must stay a few ms at 512 x 512 while scrolling.
+  tbb::parallel_for(tbb::blocked_range<int>(0, grid.height), [&](const tbb::blocked_range<int>& rows) {
+    for (int v = rows.begin(); v != rows.end(); ++v)
+      for (int u = 0; u < grid.width; ++u) {
+        const std::size_t n = std::size_t(v) * std::size_t(grid.width) + std::size_t(u);
+        // Outside the volume stays black (NaN fails the test).
+        glm::vec3 c(std::isfinite(values[n]) ? std::clamp((values[n] - lo) * scale, 0.f, 1.f) : 0.f);
+        if (r.index) {
+          const int code = (labels[n] >> (3 * r.timePoint)) & 7;
+          if (code) c = glm::mix(c, overlapColour(code), opacity);
+        }
+        if (r.lensRadiusMm > 0) {
+          const glm::dvec3 d = grid.pixelToWorld(u, v) - r.lensCentre;
+          const double d2 = glm::dot(d, d);
+          if (d2 >= inner * inner && d2 <= outer * outer) c = glm::vec3(1.f, 0.f, 0.f);
+        }
+        for (int k = 0; k < 3; ++k) out.rgb[n * 3 + std::size_t(k)] = std::uint8_t(std::clamp(c[k], 0.f, 1.f) * 255.f + 0.5f);
       }
-      if (r.lensRadiusMm > 0) {
-        const double d = glm::length(grid.pixelToWorld(u, v) - r.lensCentre);
-        if (std::abs(d - r.lensRadiusMm) <= 0.5 * grid.pixelSpacing) c = glm::vec3(1.f, 0.f, 0.f);
-      }
-      for (int k = 0; k < 3; ++k) out.rgb[n * 3 + std::size_t(k)] = std::uint8_t(std::lround(std::clamp(c[k], 0.f, 1.f) * 255.f));
-    }
+  });
   result.annotation = annotateSlice(grid);
   if (r.annotate) drawSliceAnnotation(out, result.annotation);
   return result;

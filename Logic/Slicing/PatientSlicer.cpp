@@ -134,7 +134,27 @@ PatientSliceGrid patientSliceGrid(const Geometry& volume, SliceAxis axis, const 
 std::vector<float> resliceValues(const ImageF& volume, const PatientSliceGrid& grid, SliceInterpolation interpolation) {
   const IndexWalk walk(volume.geometry, grid);
   std::vector<float> out;
-  forEachRow(grid, out, 0.f, [&](int u, int v) { return sampleIndex(volume, walk.at(u, v), interpolation); });
+  if (interpolation == SliceInterpolation::Nearest) {
+    forEachRow(grid, out, 0.f, [&](int u, int v) { return sampleIndex(volume, walk.at(u, v), interpolation); });
+    return out;
+  }
+  // Away from the border (most pixels) the eight neighbours exist: no clamping, fixed
+  // strides; that keeps a 512 x 512 view at a few ms. The border goes through sampleIndex.
+  const Geometry& g = volume.geometry;
+  const std::size_t sy = g.size[0], sz = g.size[0] * g.size[1];
+  const glm::dvec3 last(double(g.size[0]) - 1, double(g.size[1]) - 1, double(g.size[2]) - 1);
+  const float* data = volume.voxels.data();
+  forEachRow(grid, out, 0.f, [&](int u, int v) {
+    const glm::dvec3 q = walk.at(u, v);
+    if (!(q.x >= 0 && q.y >= 0 && q.z >= 0 && q.x < last.x && q.y < last.y && q.z < last.z)) return sampleIndex(volume, q, interpolation);
+    const std::size_t i = std::size_t(q.x), j = std::size_t(q.y), k = std::size_t(q.z);
+    const float fx = float(q.x - double(i)), fy = float(q.y - double(j)), fz = float(q.z - double(k));
+    const float* p = data + i + sy * j + sz * k;
+    const float c00 = p[0] + (p[1] - p[0]) * fx, c10 = p[sy] + (p[sy + 1] - p[sy]) * fx;
+    const float c01 = p[sz] + (p[sz + 1] - p[sz]) * fx, c11 = p[sz + sy] + (p[sz + sy + 1] - p[sz + sy]) * fx;
+    const float c0 = c00 + (c10 - c00) * fy, c1 = c01 + (c11 - c01) * fy;
+    return c0 + (c1 - c0) * fz;
+  });
   return out;
 }
 

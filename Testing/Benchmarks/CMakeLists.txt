@@ -19,3 +19,7 @@ target_compile_definitions(tv_change_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMO
 add_executable(tv_raycast_benchmark RayCastBenchmark.cpp)
 target_link_libraries(tv_raycast_benchmark PRIVATE tv_logic benchmark::benchmark)
 target_compile_definitions(tv_raycast_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")
+
+add_executable(tv_slice_benchmark SliceBenchmark.cpp)
+target_link_libraries(tv_slice_benchmark PRIVATE tv_logic benchmark::benchmark)
+target_compile_definitions(tv_slice_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")
