@@ -6,8 +6,11 @@ add_library(tv_logic STATIC
   Core/PendingFolder.cpp
   Core/Resampling.cpp
   Core/RigidTransform.cpp
+  IO/DicomAcquisition.cpp
   IO/DicomAttributes.cpp
   IO/DicomCodecs.cpp
+  IO/DicomSegReader.cpp
+  IO/DicomSegWriter.cpp
   IO/DicomSeriesScanner.cpp
   IO/DicomSeriesWriter.cpp
   IO/DicomUid.cpp
@@ -17,7 +20,11 @@ add_library(tv_logic STATIC
   IO/PngIO.cpp
   IO/SeriesRole.cpp
   IO/StudyImport.cpp
+  IO/RtStructReader.cpp
+  IO/SegmentationInspect.cpp
+  IO/SlicePlacement.cpp
   IO/StudyManifest.cpp
+  IO/TumorIndexSeg.cpp
   IO/VolumeSource.cpp
   Registration/RigidRegistration.cpp
   Lab/IlluminationLab.cpp
@@ -60,7 +67,7 @@ add_library(tv_logic STATIC
 )
 target_include_directories(tv_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tv_logic SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
-target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls
+target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmseg DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmrt DCMTK::dcmjpeg DCMTK::dcmjpls
   DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json qhull_r
   VTK::IOImage VTK::ImagingCore VTK::CommonDataModel VTK::CommonCore)
 target_compile_definitions(tv_logic PUBLIC TUMORVIS_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/Resources")

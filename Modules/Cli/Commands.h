@@ -16,4 +16,5 @@ int runChange(int argc, char** argv);
 int runCompare(int argc, char** argv);
 int runSlice(int argc, char** argv);
 int runStudy(int argc, char** argv);
+int runSeg(int argc, char** argv);
 } // namespace tv::cli

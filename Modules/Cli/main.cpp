@@ -50,8 +50,12 @@ const char* kUsage =
     "                                             a 2D view along the patient axes (radiological), labelled;\n"
     "                                             JSON: corners in LPS, pixel spacing, value range\n"
     "  study import DIR -o STUDY [--role UID=T1|T2|PET|none ...] [--mask UID=MASK.nii.gz ...]\n"
-    "        [--patient ID] [--reference-date YYYYMMDD] [--followup-date YYYYMMDD] [--json]\n"
+    "        [--segment UID=N|LABEL ...] [--patient ID] [--reference-date YYYYMMDD] [--followup-date YYYYMMDD] [--json]\n"
     "                                             an archive folder of DICOM files to a study folder (study.json)\n"
+    "  seg import SEG_OR_RTSTRUCT.dcm --reference SERIES_DIR [--segment N|LABEL] -o MASK.nii.gz\n"
+    "                                             one segment (SEG) or ROI (RTSTRUCT) as a mask on the series' grid\n"
+    "  seg export INDEX.nii.gz --reference SERIES_DIR [--timepoint 1|2] [--regions] -o SEG.dcm\n"
+    "                                             a time point's masks (or the 7 overlap regions) as DICOM SEG\n"
     "  bench accuracy [--volume V] [--size N] [--models M,...] [--csv F] [--plot F.png] [--json]\n"
     "                                             error against a converged reference and time, per model and knob\n"
     "  bench registration --study DIR [--elastix] [--json]\n"
@@ -95,6 +99,7 @@ int main(int argc, char** argv) {
     if (command == "skeleton") return tv::cli::runSkeleton(argc, argv);
     if (command == "change") return tv::cli::runChange(argc, argv);
     if (command == "study") return tv::cli::runStudy(argc, argv);
+    if (command == "seg") return tv::cli::runSeg(argc, argv);
     throw tv::cli::UsageError{"unknown command '" + command + "'"};
   } catch (const tv::cli::UsageError& e) {
     std::fprintf(stderr, "tumorvis: %s (see tumorvis --help)\n", e.message.c_str());

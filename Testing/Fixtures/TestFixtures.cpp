@@ -1,5 +1,7 @@
 #include "TestFixtures.h"
 
+#include "Core/Error.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -73,6 +75,27 @@ std::size_t lineCount(const std::string& text) {
   for (char c : text) n += c == '\n';
   if (!text.empty() && text.back() != '\n') ++n;
   return n;
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  std::ofstream(path) << text;
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string inputErrorOf(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 } // namespace tv::test
