@@ -13,6 +13,7 @@ add_executable(tumorvis
   CommandRender.cpp
   CommandChange.cpp
   CommandCompare.cpp
+  CommandSlice.cpp
   CommandStudy.cpp
   CommandSeg.cpp
 )
