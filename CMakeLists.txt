@@ -33,6 +33,7 @@ find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONIFTI ITK
   ITKSmoothing ITKImageFilterBase ITKIOTransformHDF5 ITKRegistrationMethodsv4 ITKOptimizersv4
   ITKMetricsv4 ITKSpatialObjects ITKLabelMap)
 find_package(DCMTK REQUIRED CONFIG)
+find_package(ZLIB REQUIRED)
 # Logic links VTK's non-GUI parts only (PNG IO); rendering is for the peer benchmark and,
 # later, tv_widgets. One find_package for all: Debian's VTK config resolves its X11 and
 # GLEW dependencies only for the components of the first call.

@@ -1,6 +1,7 @@
 # tv_logic: everything that computes. No Qt (checked by tv_check_logic_qt_free).
 add_library(tv_logic STATIC
   Core/Geometry.cpp
+  Core/GeometryValidation.cpp
   Core/MemoryLimits.cpp
   Core/PendingFile.cpp
   Core/Resampling.cpp
@@ -11,6 +12,7 @@ add_library(tv_logic STATIC
   IO/DicomSeriesWriter.cpp
   IO/DicomUid.cpp
   IO/DicomVolumeReader.cpp
+  IO/NiftiHeaderCheck.cpp
   IO/NiftiIO.cpp
   IO/PetSuv.cpp
   IO/PngIO.cpp
@@ -55,7 +57,7 @@ add_library(tv_logic STATIC
 target_include_directories(tv_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tv_logic SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
 target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls
-  DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json qhull_r
+  DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json qhull_r ZLIB::ZLIB ITKniftiio
   VTK::IOImage VTK::ImagingCore VTK::CommonDataModel VTK::CommonCore)
 target_compile_definitions(tv_logic PUBLIC TUMORVIS_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/Resources")
 add_dependencies(tv_logic tv_check_logic_qt_free)

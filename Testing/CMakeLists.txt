@@ -18,7 +18,7 @@ endfunction()
 
 tv_add_test(tv_core_tests SOURCES Unit/Core/CoreTest.cpp)
 tv_add_test(tv_io_tests SOURCES Unit/IO/DicomLoadingTest.cpp Unit/IO/BadInputTest.cpp Unit/IO/NiftiTest.cpp
-  Unit/IO/PetSuvTest.cpp)
+  Unit/IO/PetSuvTest.cpp Unit/IO/CorruptInputTest.cpp)
 tv_add_test(tv_sampledata_tests SOURCES Unit/SampleData/SampleStudyTest.cpp LIBS tv_sampledata)
 tv_add_test(tv_tumor_tests SOURCES Unit/Tumor/TumorIndexTest.cpp Unit/Tumor/EllipsoidTest.cpp
   Unit/Tumor/SkeletonChangeTest.cpp LIBS tv_sampledata)

@@ -2,19 +2,33 @@
 
 #include "Core/Error.h"
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 namespace tv {
 
 std::size_t availableMemoryBytes() {
+  std::size_t available = 0;
   std::ifstream meminfo("/proc/meminfo");
   std::string key;
   std::size_t kib = 0;
   std::string unit;
   while (meminfo >> key >> kib >> unit)
-    if (key == "MemAvailable:") return kib * 1024;
-  return 0;
+    if (key == "MemAvailable:") {
+      available = kib * 1024;
+      break;
+    }
+  if (const char* limit = std::getenv("TUMORVIS_MEMORY_LIMIT_MB")) {
+    char* end = nullptr;
+    const unsigned long long mib = std::strtoull(limit, &end, 10);
+    if (end != limit && *end == '\0' && mib > 0) {
+      const std::size_t bytes = std::size_t(mib) << 20;
+      available = available == 0 ? bytes : std::min(available, bytes);
+    }
+  }
+  return available;
 }
 
 void checkAllocation(const std::string& subject, const std::array<std::size_t, 3>& size,

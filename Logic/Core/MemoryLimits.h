@@ -11,7 +11,9 @@ constexpr std::size_t kMaxVoxels = std::size_t(1) << 31;
 /// Largest extent along one axis.
 constexpr std::size_t kMaxDimension = 65536;
 
-/// Bytes of memory available now (MemAvailable of /proc/meminfo), 0 if unknown.
+/// Bytes of memory available now (MemAvailable of /proc/meminfo), 0 if unknown; at most
+/// $TUMORVIS_MEMORY_LIMIT_MB MiB when that is set (a limit for shared machines, the fuzz
+/// targets and tests that need the refusal to happen on any machine).
 std::size_t availableMemoryBytes();
 
 /// Throws InputError naming `subject` if an image of `size` voxels of `bytesPerVoxel`

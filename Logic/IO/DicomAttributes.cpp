@@ -3,17 +3,57 @@
 #include <dcmtk/dcmdata/dcsequen.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 
 namespace tv::dicom {
 
+namespace {
+
+/// Length of the valid UTF-8 sequence starting at s[i], 0 if none (overlong forms, surrogates
+/// and code points past U+10FFFF are invalid).
+std::size_t utf8Length(const std::string& s, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = byte(i);
+  if (c < 0x80) return 1;
+  std::size_t n = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+  if (c == 0xE0 && byte(i + 1) < 0xA0) return 0; // overlong
+  if (c == 0xED && byte(i + 1) >= 0xA0) return 0; // surrogate
+  if (c == 0xF0 && byte(i + 1) < 0x90) return 0; // overlong
+  if (c == 0xF4 && byte(i + 1) >= 0x90) return 0; // beyond U+10FFFF
+  return n;
+}
+
+} // namespace
+
+std::string validUtf8(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = utf8Length(text, i);
+    if (n > 0) {
+      out.append(text, i, n);
+      i += n;
+    } else {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02X", static_cast<unsigned char>(text[i]));
+      out += escaped;
+      ++i;
+    }
+  }
+  return out;
+}
+
 std::string getString(DcmItem& item, const DcmTagKey& tag, const std::string& fallback) {
   OFString value;
   if (item.findAndGetOFStringArray(tag, value).good()) {
-    std::string s = value.c_str();
+    std::string s(value.c_str(), value.length());
     while (!s.empty() && (s.back() == ' ' || s.back() == '\0')) s.pop_back();
-    return s;
+    return validUtf8(s);
   }
   return fallback;
 }

@@ -9,7 +9,12 @@
 
 namespace tv::dicom {
 
+/// The attribute's text, trailing padding removed, always valid UTF-8 (see validUtf8).
 std::string getString(DcmItem& item, const DcmTagKey& tag, const std::string& fallback = "");
+/// `text` with every byte that is not part of a valid UTF-8 sequence written as "\xHH":
+/// what the SpecificCharacterSet conversion could not convert stays visible, and JSON
+/// output never meets invalid UTF-8.
+std::string validUtf8(const std::string& text);
 std::optional<double> getDouble(DcmItem& item, const DcmTagKey& tag, unsigned long pos = 0);
 std::optional<long> getInt(DcmItem& item, const DcmTagKey& tag);
 /// All values of a multi-valued decimal attribute (DS/FD), empty if absent.

@@ -1,6 +1,8 @@
 #include "IO/DicomSeriesScanner.h"
 
 #include "Core/Error.h"
+#include "Core/GeometryValidation.h"
+#include "Core/MemoryLimits.h"
 #include "IO/DicomAttributes.h"
 #include "IO/DicomCodecs.h"
 
@@ -14,6 +16,8 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
+#include <tuple>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -47,36 +51,70 @@ struct FileHeader {
 
 std::string conditionText(const OFCondition& c) { return c.text(); }
 
-bool readOrientation(DcmItem& item, glm::dvec3& row, glm::dvec3& column) {
+/// Reads ImageOrientationPatient; false when absent, InputError naming `path` when present
+/// but not two finite orthonormal vectors (NaN, inf, zero, row = column, not unit).
+bool readOrientation(DcmItem& item, const std::string& path, glm::dvec3& row, glm::dvec3& column) {
   const auto v = dicom::getDoubles(item, DCM_ImageOrientationPatient);
-  if (v.size() != 6) return false;
-  row = glm::dvec3(v[0], v[1], v[2]);
-  column = glm::dvec3(v[3], v[4], v[5]);
-  if (glm::length(row) < 1e-6 || glm::length(column) < 1e-6) return false;
-  row = glm::normalize(row);
-  column = glm::normalize(column);
+  if (v.empty()) return false;
+  if (v.size() != 6) throw InputError(path, "ImageOrientationPatient has " + std::to_string(v.size()) + " values, 6 expected");
+  std::tie(row, column) = checkedDirections(path, "ImageOrientationPatient", glm::dvec3(v[0], v[1], v[2]), glm::dvec3(v[3], v[4], v[5]));
   return true;
 }
 
-bool readPosition(DcmItem& item, glm::dvec3& position) {
+bool readPosition(DcmItem& item, const std::string& path, glm::dvec3& position) {
   const auto v = dicom::getDoubles(item, DCM_ImagePositionPatient);
-  if (v.size() != 3) return false;
+  if (v.empty()) return false;
+  if (v.size() != 3) throw InputError(path, "ImagePositionPatient has " + std::to_string(v.size()) + " values, 3 expected");
   position = glm::dvec3(v[0], v[1], v[2]);
+  checkPosition(path, "ImagePositionPatient", position);
   return true;
 }
 
-bool readPixelSpacing(DcmItem& item, glm::dvec2& spacing) {
+bool readPixelSpacing(DcmItem& item, const std::string& path, glm::dvec2& spacing) {
   const auto v = dicom::getDoubles(item, DCM_PixelSpacing);
-  if (v.size() != 2 || !(v[0] > 0) || !(v[1] > 0)) return false;
+  if (v.empty()) return false;
+  if (v.size() != 2) throw InputError(path, "PixelSpacing has " + std::to_string(v.size()) + " values, 2 expected");
+  checkSpacing(path, "PixelSpacing", v[0]);
+  checkSpacing(path, "PixelSpacing", v[1]);
   // PixelSpacing is (row spacing, column spacing): the first value is the distance
   // between rows, i.e. along the column direction.
   spacing = glm::dvec2(v[1], v[0]);
   return true;
 }
 
+/// SpacingBetweenSlices or SliceThickness: absent, zero or negative (as some writers put
+/// in localizers) mean "not given"; any other value must be a sane spacing.
+std::optional<double> readSliceSpacing(DcmItem& item, const std::string& path, const DcmTagKey& tag, const char* field) {
+  const auto v = dicom::getDoubles(item, tag);
+  if (v.empty() || v[0] <= 0) return std::nullopt;
+  checkSpacing(path, field, v[0]);
+  return v[0];
+}
+
 void readRescale(DcmItem& item, FrameHeader& frame) {
   if (auto s = dicom::getDouble(item, DCM_RescaleSlope)) frame.slope = *s == 0.0 ? 1.0 : *s;
   if (auto i = dicom::getDouble(item, DCM_RescaleIntercept)) frame.intercept = *i;
+}
+
+/// Before anything is sized by them: Rows × Columns × NumberOfFrames × BitsAllocated / 8
+/// must fit the file (uncompressed) or at least leave a byte per frame (compressed), and the
+/// file's own volume must fit the caps and the memory available. A 20 KB file claiming
+/// 65536 frames is refused here, not after allocating gigabytes.
+void checkDeclaredPixelBytes(const std::string& path, long rows, long columns, long frames, long bitsAllocated, bool encapsulated) {
+  const std::string dims = std::to_string(columns) + "x" + std::to_string(rows) + "x" + std::to_string(frames);
+  if (std::size_t(frames) > kMaxDimension)
+    throw InputError(path, "NumberOfFrames " + std::to_string(frames) + " is beyond " + std::to_string(kMaxDimension));
+  std::error_code ec;
+  const std::uintmax_t fileBytes = fs::file_size(path, ec);
+  // Each factor is at most 2^16 (Rows, Columns are 16-bit; frames checked above), bits at most 32.
+  const std::uintmax_t declared = std::uintmax_t(rows) * std::uintmax_t(columns) * std::uintmax_t(frames) * std::uintmax_t(bitsAllocated / 8);
+  if (!ec && !encapsulated && declared > fileBytes)
+    throw InputError(path, "pixel data truncated: Rows x Columns x NumberOfFrames (" + dims + ") x " + std::to_string(bitsAllocated / 8) +
+                               " bytes = " + std::to_string(declared) + " bytes declared, the file has " + std::to_string(fileBytes));
+  if (!ec && encapsulated && std::uintmax_t(frames) > fileBytes)
+    throw InputError(path, "pixel data truncated: " + std::to_string(frames) + " compressed frames declared in a file of " +
+                               std::to_string(fileBytes) + " bytes");
+  checkAllocation(path, {std::size_t(columns), std::size_t(rows), std::size_t(frames)}, sizeof(float));
 }
 
 /// Reads one file's header; returns false with `reason` for files that are not DICOM images.
@@ -91,6 +129,10 @@ bool readHeader(const std::string& path, FileHeader& out, std::string& reason) {
   }
   DcmDataset& ds = *file.getDataset();
   DcmMetaInfo& meta = *file.getMetaInfo();
+  // Every string in UTF-8 by the file's SpecificCharacterSet (ISO_IR 100 "été" and the like;
+  // DCMTK converts through glibc's iconv). What cannot be converted (an illegal byte, an
+  // unknown character set) stays as it was and getString escapes it.
+  ds.convertToUTF8();
   const std::string mediaClass = dicom::getString(meta, DCM_MediaStorageSOPClassUID);
   if (mediaClass == UID_MediaStorageDirectoryStorage) {
     reason = "DICOMDIR (a directory, not an image)";
@@ -143,25 +185,26 @@ bool readHeader(const std::string& path, FileHeader& out, std::string& reason) {
   if (dicom::getString(ds, DCM_PhotometricInterpretation) == "MONOCHROME1")
     out.notes.push_back("MONOCHROME1: low values display bright; values are kept as stored");
 
-  out.hasOrientation = readOrientation(ds, out.rowDirection, out.columnDirection);
-  out.hasPixelSpacing = readPixelSpacing(ds, out.pixelSpacing);
-  if (auto s = dicom::getDouble(ds, DCM_SpacingBetweenSlices); s && *s > 0) out.sliceSpacing = *s;
-  else if (auto t = dicom::getDouble(ds, DCM_SliceThickness); t && *t > 0) out.sliceSpacing = *t;
+  out.hasOrientation = readOrientation(ds, path, out.rowDirection, out.columnDirection);
+  out.hasPixelSpacing = readPixelSpacing(ds, path, out.pixelSpacing);
+  if (auto s = readSliceSpacing(ds, path, DCM_SpacingBetweenSlices, "SpacingBetweenSlices")) out.sliceSpacing = *s;
+  else if (auto t = readSliceSpacing(ds, path, DCM_SliceThickness, "SliceThickness")) out.sliceSpacing = *t;
 
   FrameHeader base;
-  base.hasPosition = readPosition(ds, base.position);
+  base.hasPosition = readPosition(ds, path, base.position);
   readRescale(ds, base);
 
   const long frames = std::max(1L, dicom::getInt(ds, DCM_NumberOfFrames).value_or(1));
+  checkDeclaredPixelBytes(path, *rows, *columns, frames, *bitsAllocated, DcmXfer(ds.getOriginalXfer()).isEncapsulated());
   // Enhanced multi-frame objects keep geometry in functional groups: shared first,
   // then per frame (which overrides shared).
   if (DcmItem* shared = dicom::firstItem(ds, DCM_SharedFunctionalGroupsSequence)) {
     if (DcmItem* o = dicom::firstItem(*shared, DCM_PlaneOrientationSequence))
-      out.hasOrientation = readOrientation(*o, out.rowDirection, out.columnDirection) || out.hasOrientation;
+      out.hasOrientation = readOrientation(*o, path, out.rowDirection, out.columnDirection) || out.hasOrientation;
     if (DcmItem* m = dicom::firstItem(*shared, DCM_PixelMeasuresSequence)) {
-      out.hasPixelSpacing = readPixelSpacing(*m, out.pixelSpacing) || out.hasPixelSpacing;
-      if (auto s = dicom::getDouble(*m, DCM_SpacingBetweenSlices); s && *s > 0) out.sliceSpacing = *s;
-      else if (auto t = dicom::getDouble(*m, DCM_SliceThickness); t && *t > 0 && out.sliceSpacing == 0) out.sliceSpacing = *t;
+      out.hasPixelSpacing = readPixelSpacing(*m, path, out.pixelSpacing) || out.hasPixelSpacing;
+      if (auto s = readSliceSpacing(*m, path, DCM_SpacingBetweenSlices, "SpacingBetweenSlices")) out.sliceSpacing = *s;
+      else if (auto t = readSliceSpacing(*m, path, DCM_SliceThickness, "SliceThickness"); t && out.sliceSpacing == 0) out.sliceSpacing = *t;
     }
     if (DcmItem* p = dicom::firstItem(*shared, DCM_PixelValueTransformationSequence)) readRescale(*p, base);
   }
@@ -172,11 +215,11 @@ bool readHeader(const std::string& path, FileHeader& out, std::string& reason) {
     if (!perFrame) break;
     FrameHeader& fh = out.frames[std::size_t(f)];
     if (DcmItem* p = dicom::firstItem(*perFrame, DCM_PlanePositionSequence)) {
-      fh.hasPosition = readPosition(*p, fh.position);
+      fh.hasPosition = readPosition(*p, path, fh.position);
       perFramePositions = perFramePositions || fh.hasPosition;
     }
     if (DcmItem* o = dicom::firstItem(*perFrame, DCM_PlaneOrientationSequence))
-      out.hasOrientation = readOrientation(*o, out.rowDirection, out.columnDirection) || out.hasOrientation;
+      out.hasOrientation = readOrientation(*o, path, out.rowDirection, out.columnDirection) || out.hasOrientation;
     if (DcmItem* v = dicom::firstItem(*perFrame, DCM_PixelValueTransformationSequence)) readRescale(*v, fh);
   }
   if (frames > 1 && !perFramePositions) {
@@ -299,6 +342,10 @@ void finalizeSeriesGeometry(DicomSeries& series, const glm::dvec3& row, const gl
   g.spacing = glm::dvec3(pixelSpacing.x, pixelSpacing.y, sliceSpacing);
   g.origin = series.slices.empty() ? glm::dvec3(0.0) : series.slices.front().position;
   g.direction = glm::dmat3(row, column, normal);
+  // Each field was checked where it was read; what the slices' positions imply is checked here.
+  const std::string subject = series.slices.empty() ? series.uid : series.slices.front().path;
+  if (series.slices.size() > 1) checkSpacing(subject, "slice spacing from ImagePositionPatient", sliceSpacing);
+  checkGeometry(subject, g);
 }
 
 DicomScanResult scanDicom(const std::string& path, ProgressReporter& progress) {

@@ -88,9 +88,9 @@ void readFile(const std::string& path, const std::vector<std::pair<std::size_t, 
 } // namespace
 
 ImageF readDicomVolume(const DicomSeries& series, ProgressReporter& progress) {
-  const std::string subject = series.slices.empty()
-                                  ? series.uid
-                                  : std::filesystem::path(series.slices.front().path).parent_path().string();
+  // The series' folder; a bare file name ("IM0001.dcm", read in the current folder) names itself.
+  const std::string folder = series.slices.empty() ? "" : std::filesystem::path(series.slices.front().path).parent_path().string();
+  const std::string subject = series.slices.empty() ? series.uid : folder.empty() ? series.slices.front().path : folder;
   if (series.slices.empty()) throw InputError(subject, "series has no slices");
   checkAllocation(subject, series.geometry.size, sizeof(float));
   registerDicomCodecs();

@@ -3,15 +3,22 @@
 #include "Core/Error.h"
 #include "Core/ItkBridge.h"
 #include "Core/MemoryLimits.h"
+#include "Core/GeometryValidation.h"
 #include "Core/PendingFile.h"
+#include "IO/NiftiHeaderCheck.h"
 
 #include <itkImageFileReader.h>
 #include <itkImageFileWriter.h>
 #include <itkNiftiImageIO.h>
+#include <nifti1_io.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 
 namespace tv {
 
@@ -24,16 +31,34 @@ bool isNiftiPath(const std::string& path) {
 
 namespace {
 
+/// niftilib prints its own "** ERROR" lines on stderr at its default debug level; our
+/// checks say the same in one line naming the file.
+void quietNiftilib() {
+  static const bool once = (nifti_set_debug_level(0), true);
+  (void)once;
+}
+
 itk::NiftiImageIO::Pointer openHeader(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path, "no such file");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a folder, not a NIfTI file");
+  quietNiftilib();
+  const NiftiHeaderFacts facts = checkNiftiFile(path); // before ITK sees a field: it zero-fills, aborts or spins on bad ones
   auto io = itk::NiftiImageIO::New();
   io->SetFileName(path);
   if (!io->CanReadFile(path.c_str())) throw InputError(path, "not a readable NIfTI file");
   try {
     io->ReadImageInformation();
   } catch (const itk::ExceptionObject& e) {
-    throw InputError(path, std::string("corrupt NIfTI header: ") + e.GetDescription());
+    const std::string description = e.GetDescription();
+    // ITK 5.2 tests the sform's orthonormality in single precision including its
+    // translation: beyond about 3e4 mm a valid sform fails the test and, without a qform,
+    // ITK refuses the file. Our own check above found the header consistent.
+    if (facts.sformUsed && description.find("orthonormal") != std::string::npos && glm::length(facts.sformTranslation) > 1e4)
+      throw InputError(path, "ITK 5.2 refuses this valid header: its sform translation (" + std::to_string(facts.sformTranslation.x) + ", " +
+                                 std::to_string(facts.sformTranslation.y) + ", " + std::to_string(facts.sformTranslation.z) +
+                                 ") mm is beyond what ITK's orthonormality test tolerates; store the origin nearer 0 or add a qform");
+    throw InputError(path, "corrupt NIfTI header (ITK: " + description + ")");
   }
   if (io->GetNumberOfDimensions() < 3 && io->GetNumberOfDimensions() != 2)
     throw InputError(path, "NIfTI image has " + std::to_string(io->GetNumberOfDimensions()) + " dimensions, 3 expected");
@@ -57,6 +82,12 @@ Image<T> readAs(const std::string& path) {
   reader->SetImageIO(io);
   reader->SetFileName(path);
   try {
+    reader->UpdateOutputInformation();
+  } catch (const itk::ExceptionObject& e) {
+    throw InputError(path, std::string("corrupt NIfTI header: ") + e.GetDescription());
+  }
+  checkGeometry(path, geometryOf<T>(reader->GetOutput()));
+  try {
     reader->Update();
   } catch (const itk::ExceptionObject& e) {
     throw InputError(path, std::string("cannot read NIfTI voxels (truncated or corrupt?): ") + e.GetDescription());
@@ -65,9 +96,16 @@ Image<T> readAs(const std::string& path) {
 }
 
 template <typename T>
-void writeAs(const Geometry& geometry, const T* voxels, const std::string& path) {
+void writeAs(const Geometry& geometry, const T* voxels, const std::string& path, ProgressReporter& progress) {
   if (!isNiftiPath(path)) throw InputError(path, "output must end in .nii or .nii.gz");
   PendingFile pending(path);
+  {
+    // Probe the folder first: niftilib reports an unwritable one with two misleading lines
+    // of its own on stderr, and ITK then with "No such file or directory".
+    std::ofstream probe(pending.temporaryPath(), std::ios::binary);
+    if (!probe) throw InputError(path, std::string("cannot write: ") + std::strerror(errno));
+  }
+  quietNiftilib();
   auto writer = itk::ImageFileWriter<itk::Image<T, 3>>::New();
   writer->SetImageIO(itk::NiftiImageIO::New());
   writer->SetInput(viewAsItk(geometry, voxels));
@@ -78,6 +116,7 @@ void writeAs(const Geometry& geometry, const T* voxels, const std::string& path)
   } catch (const itk::ExceptionObject& e) {
     throw InputError(path, std::string("cannot write NIfTI: ") + e.GetDescription());
   }
+  if (progress.cancelRequested()) throw Cancelled(); // Ctrl-C while compressing: no file
   pending.commit();
 }
 
@@ -95,24 +134,44 @@ Geometry readNiftiGeometry(const std::string& path, std::string* pixelType) {
     throw InputError(path, std::string("corrupt NIfTI header: ") + e.GetDescription());
   }
   if (pixelType) *pixelType = itk::ImageIOBase::GetComponentTypeAsString(io->GetComponentType());
-  return geometryOf<float>(reader->GetOutput());
+  const Geometry g = geometryOf<float>(reader->GetOutput());
+  checkGeometry(path, g);
+  return g;
 }
 
 ImageF readNiftiFloat(const std::string& path) { return readAs<float>(path); }
 ImageU8 readNiftiMask(const std::string& path) { return readAs<std::uint8_t>(path); }
-void writeNifti(const ImageF& image, const std::string& path, const NiftiWriteOptions& options) {
+ImageU8 readNiftiLabels(const std::string& path, int maxLabel, const std::string& meaning) {
+  // Read as float: a cast to uint8 on the way in would wrap 300 to 44 and cut 0.5 to 0.
+  const ImageF stored = readAs<float>(path);
+  ImageU8 labels(stored.geometry, 0);
+  const auto& size = stored.geometry.size;
+  for (std::size_t n = 0; n < stored.voxels.size(); ++n) {
+    const float v = stored.voxels[n];
+    if (!(v >= 0.0f && v <= float(maxLabel) && v == std::floor(v))) {
+      char where[96];
+      std::snprintf(where, sizeof where, "voxel (%zu, %zu, %zu) holds %g", n % size[0], n / size[0] % size[1], n / size[0] / size[1], double(v));
+      throw InputError(path, std::string(where) + ", not a whole number in 0.." + std::to_string(maxLabel) + " (" + meaning + ")");
+    }
+    labels.voxels[n] = std::uint8_t(v);
+  }
+  return labels;
+}
+void writeNifti(const ImageF& image, const std::string& path, const NiftiWriteOptions& options, ProgressReporter& progress) {
   if (options.compactIntegers) {
     const bool integral = std::all_of(image.voxels.begin(), image.voxels.end(), [](float v) {
       return v >= -32768.0f && v <= 32767.0f && v == std::floor(v);
     });
     if (integral) {
       const std::vector<std::int16_t> compact(image.voxels.begin(), image.voxels.end());
-      writeAs(image.geometry, compact.data(), path);
+      writeAs(image.geometry, compact.data(), path, progress);
       return;
     }
   }
-  writeAs(image.geometry, image.voxels.data(), path);
+  writeAs(image.geometry, image.voxels.data(), path, progress);
 }
-void writeNifti(const ImageU8& image, const std::string& path) { writeAs(image.geometry, image.voxels.data(), path); }
+void writeNifti(const ImageU8& image, const std::string& path, ProgressReporter& progress) {
+  writeAs(image.geometry, image.voxels.data(), path, progress);
+}
 
 } // namespace tv

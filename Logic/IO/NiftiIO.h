@@ -2,6 +2,7 @@
 /// NIfTI read and write through ITK. ITK converts NIfTI's RAS to LPS on read and back on
 /// write, so every image in Tumorvis is LPS; this file is the only RAS boundary.
 #include "Core/Image.h"
+#include "Core/Progress.h"
 
 #include <string>
 
@@ -14,6 +15,9 @@ Geometry readNiftiGeometry(const std::string& path, std::string* pixelType = nul
 ImageF readNiftiFloat(const std::string& path);
 /// Mask voxels as stored (cast to uint8); use for label and mask images.
 ImageU8 readNiftiMask(const std::string& path);
+/// Voxels that must be whole numbers in 0..maxLabel (a tumor index: 0..63); the first other
+/// voxel is an InputError naming its index, its value and `meaning` (what the file should be).
+ImageU8 readNiftiLabels(const std::string& path, int maxLabel, const std::string& meaning);
 
 struct NiftiWriteOptions {
   /// Store as int16 when every voxel is an integer in its range (lossless, half the size,
@@ -21,8 +25,10 @@ struct NiftiWriteOptions {
   bool compactIntegers = false;
 };
 
-/// Writes atomically: a partial file is never left at `path`.
-void writeNifti(const ImageF& image, const std::string& path, const NiftiWriteOptions& options = {});
-void writeNifti(const ImageU8& image, const std::string& path);
+/// Writes atomically: a partial file is never left at `path`. A cancel requested through
+/// `progress` while writing leaves no file (tv::Cancelled before the rename).
+void writeNifti(const ImageF& image, const std::string& path, const NiftiWriteOptions& options = {},
+                ProgressReporter& progress = silentProgress());
+void writeNifti(const ImageU8& image, const std::string& path, ProgressReporter& progress = silentProgress());
 
 } // namespace tv

@@ -68,7 +68,9 @@ int runInfo(int argc, char** argv) {
   }
   if (args.flag("--json")) {
     out["skipped"] = listing.skipped;
-    std::cout << out.dump(2) << std::endl;
+    // DICOM strings arrive as UTF-8 (IO converts them); file names are the file system's
+    // bytes, which may be Latin-1: those are written as U+FFFD, not an internal error.
+    std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
   } else {
     for (const auto& s : listing.skipped) std::printf("skipped %s\n", s.c_str());
   }

@@ -22,7 +22,8 @@ const char* kMasks[3] = {"T1", "T2", "PET"};
 int runStats(int argc, char** argv) {
   Arguments args(argc, argv, 2, {}, {"--json"});
   if (args.positional().size() != 1) throw UsageError{"stats takes one INDEX.nii.gz"};
-  const OverlapStatistics stats = computeOverlapStatistics(readNiftiMask(args.positional()[0]));
+  const OverlapStatistics stats = computeOverlapStatistics(
+      readNiftiLabels(args.positional()[0], 63, "not a tumor index: its six bits are T1, T2, PET at two time points"));
   if (args.flag("--json")) {
     nlohmann::json j;
     for (int tp = 0; tp < 2; ++tp) {

@@ -42,6 +42,17 @@ CommandResult runCommand(const std::string& command);
 
 std::size_t lineCount(const std::string& text);
 
+/// The message of the InputError `action` throws ("" if none).
+template <typename F>
+std::string inputErrorOf(F&& action) {
+  try {
+    action();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 /// A reporter that asks to cancel from its `after`-th question on.
 class CancelAfter final : public ProgressReporter {
 public:

@@ -22,20 +22,10 @@
 
 namespace fs = std::filesystem;
 using namespace tv;
+using tv::test::inputErrorOf;
 using tv::test::TempFolder;
 
 namespace {
-
-/// The message of the InputError `action` throws ("" if none).
-template <typename F>
-std::string inputErrorOf(F&& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 void writeSmallSeries(const std::string& folder, std::size_t slices = 3) {
   const Geometry g = test::makeGeometry(8, 8, slices);
@@ -70,8 +60,10 @@ TEST(BadInput, Absurd_dimensions_are_refused_before_allocating) {
     file.getDataset()->putAndInsertUint16(DCM_Columns, 65535);
     ASSERT_TRUE(file.saveFile(e.path().c_str()).good());
   }
+  // Refused by the scanner: the header declares 8.6 GB of pixels in a file of about 1 KB.
   const std::string message = inputErrorOf([&] { readDicomVolume(scanDicom(folder.path()).series.at(0)); });
-  contains(message, "absurd image dimensions 65535x65535x2");
+  contains(message, "65535x65535");
+  contains(message, "declared");
   contains(message, folder.path());
 }
 

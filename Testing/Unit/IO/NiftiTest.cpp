@@ -63,3 +63,15 @@ TEST(Nifti, A_failed_write_leaves_no_file_behind) {
   EXPECT_THROW(writeNifti(ImageF(test::makeGeometry(2, 2, 2), 0.f), folder / "missing-sub/x.nii.gz"), InputError);
   EXPECT_TRUE(std::filesystem::is_empty(folder.path()));
 }
+
+TEST(Nifti, A_cancel_during_the_write_leaves_no_file_and_an_old_one_intact) {
+  test::TempFolder folder;
+  const std::string path = folder / "x.nii.gz";
+  writeNifti(ImageF(test::makeGeometry(2, 2, 2), 7.f), path);
+  test::CancelAfter cancel;
+  EXPECT_THROW(writeNifti(ImageF(test::makeGeometry(3, 3, 3), 1.f), path, {}, cancel), Cancelled);
+  EXPECT_EQ(readNiftiFloat(path).voxels, ImageF(test::makeGeometry(2, 2, 2), 7.f).voxels);
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(folder.path())) files += e.is_regular_file();
+  EXPECT_EQ(files, 1u); // no temporary left beside it
+}
