@@ -42,7 +42,7 @@ target_link_libraries(tv_gl_tests PRIVATE tv_test_fixtures tv_widgets X11::X11)
 target_compile_options(tv_gl_tests PRIVATE -UNDEBUG)
 add_test(NAME EllipsoidDiagram_under_Xvfb COMMAND xvfb-run -a -s "-screen 0 1024x768x24 -noreset" $<TARGET_FILE:tv_gl_tests>)
 set_tests_properties(EllipsoidDiagram_under_Xvfb PROPERTIES TIMEOUT 300)
-tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp)
+tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp Cli/CliBadInputTest.cpp)
 target_compile_definitions(tv_cli_tests PRIVATE TUMORVIS_EXECUTABLE="$<TARGET_FILE:tumorvis>")
 add_dependencies(tv_cli_tests tumorvis)
 

@@ -113,7 +113,7 @@ RenderRequest scene(const ImageF& volume, const AccuracySettings& s) {
 
 } // namespace
 
-std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySettings& s) {
+std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySettings& s, ProgressReporter& progress) {
   std::vector<AccuracyRow> rows;
   for (const ModelSweep& sweep : sweeps()) {
     const std::string name = modelInfo(sweep.model).name;
@@ -124,14 +124,14 @@ std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySe
     reference.rayCast.stepMm = s.referenceStepMm;
     reference.rayCast.earlyTerminationOpacity = 1.0;
     EffectGraph graph;
-    const RenderResult converged = renderVolume(reference, graph);
+    const RenderResult converged = renderVolume(reference, graph, progress);
     for (const Knob& knob : sweep.knobs) {
       RenderRequest base = reference;
       RenderResult baseImage;
       if (knob.stepMm > 0) {
         base.rayCast.stepMm = knob.stepMm;
         EffectGraph own;
-        baseImage = renderVolume(base, own);
+        baseImage = renderVolume(base, own, progress);
       }
       const RenderResult& target = knob.stepMm > 0 ? baseImage : converged;
       for (double value : knob.values) {
@@ -139,13 +139,13 @@ std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySe
         RenderRequest r = base;
         applyKnob(r, knob.name, value);
         EffectGraph fresh; // the first frame pays for the auxiliary structures
-        RenderResult image = renderVolume(r, fresh);
+        RenderResult image = renderVolume(r, fresh, progress);
         const double buildMs = image.passMs["auxiliary"];
         const double megabytes = double(fresh.cachedBytes() + image.workingBytes) / (1024.0 * 1024.0);
         std::vector<double> times;
         for (int i = 0; i < s.repeats; ++i) {
           const auto start = std::chrono::steady_clock::now();
-          image = renderVolume(r, fresh);
+          image = renderVolume(r, fresh, progress);
           times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         }
         std::sort(times.begin(), times.end());

@@ -4,6 +4,7 @@
 /// the same model (tiny step, no early termination). Rows report time and error side by
 /// side. Later models add their knobs in AccuracyBench.cpp.
 #include "Core/Image.h"
+#include "Core/Progress.h"
 #include "IO/PngIO.h"
 
 #include <string>
@@ -27,7 +28,9 @@ struct AccuracySettings {
   std::vector<std::string> models; ///< empty: every model
 };
 
-std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySettings& settings = {});
+/// Every render polls `progress`: Ctrl-C or SIGTERM stops the bench (tv::Cancelled).
+std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySettings& settings = {},
+                                          ProgressReporter& progress = silentProgress());
 
 std::string accuracyCsv(const std::vector<AccuracyRow>& rows);
 /// Error (log) against time (log), one colour per model and knob, joined in sweep order.

@@ -65,6 +65,8 @@ void TumorComparison::toggleRegion(int code) {
 
 void TumorComparison::setLens(const glm::dvec3& centre, double radiusMm) {
   if (!(radiusMm > 0) || !std::isfinite(radiusMm)) throw InputError("tumor comparison", "lens radius must be a positive number of mm");
+  if (!std::isfinite(centre.x) || !std::isfinite(centre.y) || !std::isfinite(centre.z))
+    throw InputError("tumor comparison", "lens centre must be a finite point (mm)");
   state_.lensCentre = centre;
   state_.lensRadiusMm = radiusMm;
 }

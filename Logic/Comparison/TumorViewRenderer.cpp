@@ -87,7 +87,8 @@ void forEachPixelRay(const Camera& camera, int width, int height, const IndexSpa
       p.qd = space.vector(p.ray.direction);
       p.volume = intersectBox(p.qo, p.qd, glm::dvec3(0.0), space.boxHi);
       p.n = std::size_t(y) * std::size_t(width) + std::size_t(x);
-      if (!p.volume.empty()) kernel(p);
+      // A non-finite exit comes only from a non-finite camera: its march would never end.
+      if (!p.volume.empty() && std::isfinite(p.volume.exit)) kernel(p);
     }
   });
   if (progress.cancelRequested()) throw Cancelled();

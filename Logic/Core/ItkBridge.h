@@ -2,9 +2,11 @@
 /// Between tv::Image and itk::Image with full geometry (borrowed views, copies back). Written by hand because
 /// Debian's ITK 5.2 has no ITKVtkGlue and our Image is plain data shared with the renderer.
 #include "Core/Image.h"
+#include "Core/Progress.h"
 
 #include <itkImage.h>
 #include <itkImportImageFilter.h>
+#include <itkProcessObject.h>
 
 #include <algorithm>
 
@@ -65,6 +67,24 @@ Image<T> fromItk(const itk::Image<T, 3>* image) {
   const T* begin = image->GetBufferPointer();
   out.voxels.assign(begin, begin + out.geometry.voxelCount());
   return out;
+}
+
+/// Runs an ITK filter's Update() so that `progress` sees its progress and can stop it:
+/// ITK polls AbortGenerateData between chunks, set here once cancel is requested; ITK's
+/// ProcessAborted becomes tv::Cancelled.
+inline void updateCancellable(itk::ProcessObject* filter, ProgressReporter& progress, const std::string& stage) {
+  const unsigned long tag = filter->AddObserver(itk::ProgressEvent(), [filter, &progress, &stage](const itk::EventObject&) {
+    if (progress.cancelRequested()) filter->AbortGenerateDataOn();
+    else progress.report(filter->GetProgress(), stage);
+  });
+  try {
+    filter->Update();
+  } catch (const itk::ProcessAborted&) {
+    filter->RemoveObserver(tag);
+    throw Cancelled();
+  }
+  filter->RemoveObserver(tag);
+  if (progress.cancelRequested()) throw Cancelled();
 }
 
 } // namespace tv

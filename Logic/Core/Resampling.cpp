@@ -26,7 +26,8 @@ itk::AffineTransform<double, 3>::Pointer toItkTransform(const RigidTransform& t)
 }
 
 template <typename T, typename Interpolator>
-Image<T> resample(const Image<T>& input, const Geometry& grid, const RigidTransform& outputToInput, T outside) {
+Image<T> resample(const Image<T>& input, const Geometry& grid, const RigidTransform& outputToInput, T outside,
+                  ProgressReporter& progress) {
   checkAllocation("resampling output", grid.size, sizeof(T));
   using ItkImage = itk::Image<T, 3>;
   auto filter = itk::ResampleImageFilter<ItkImage, ItkImage>::New();
@@ -39,20 +40,22 @@ Image<T> resample(const Image<T>& input, const Geometry& grid, const RigidTransf
   filter->SetOutputSpacing(g.spacing);
   filter->SetOutputOrigin(g.origin);
   filter->SetOutputDirection(g.direction);
-  filter->Update();
+  updateCancellable(filter, progress, "resampling");
   return fromItk<T>(filter->GetOutput());
 }
 
 } // namespace
 
-ImageF resampleLinear(const ImageF& input, const Geometry& grid, const RigidTransform& outputToInput, float outside) {
+ImageF resampleLinear(const ImageF& input, const Geometry& grid, const RigidTransform& outputToInput, float outside,
+                      ProgressReporter& progress) {
   return resample<float, itk::LinearInterpolateImageFunction<itk::Image<float, 3>, double>>(input, grid, outputToInput,
-                                                                                           outside);
+                                                                                           outside, progress);
 }
 
-ImageU8 resampleNearest(const ImageU8& input, const Geometry& grid, const RigidTransform& outputToInput) {
+ImageU8 resampleNearest(const ImageU8& input, const Geometry& grid, const RigidTransform& outputToInput,
+                        ProgressReporter& progress) {
   return resample<std::uint8_t, itk::NearestNeighborInterpolateImageFunction<itk::Image<std::uint8_t, 3>, double>>(
-      input, grid, outputToInput, 0);
+      input, grid, outputToInput, 0, progress);
 }
 
 } // namespace tv

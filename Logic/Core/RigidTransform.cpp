@@ -1,6 +1,7 @@
 #include "Core/RigidTransform.h"
 
 #include "Core/Error.h"
+#include "Core/PendingFile.h"
 
 #include <itkAffineTransform.h>
 #include <itkHDF5TransformIOFactory.h>
@@ -67,14 +68,16 @@ void writeItkTransform(const RigidTransform& transform, const std::string& path)
   }
   affine->SetMatrix(m);
   affine->SetOffset(offset);
+  PendingFile pending(path); // a failed write leaves an older transform intact
   auto writer = itk::TransformFileWriterTemplate<double>::New();
   writer->SetInput(affine);
-  writer->SetFileName(path);
+  writer->SetFileName(pending.temporaryPath());
   try {
     writer->Update();
   } catch (const itk::ExceptionObject& e) {
     throw InputError(path, std::string("cannot write transform: ") + e.GetDescription());
   }
+  pending.commit();
 }
 
 RigidTransform readItkTransform(const std::string& path) {

@@ -139,7 +139,7 @@ const ShVolume& EffectGraph::shVolume(const RenderRequest& r, std::vector<std::s
     const TransferFunctionTable& t = table(r, built);
     const BrickLookup lookup(&bricks(r, built), &brickClasses(r, built));
     shVolume_.value =
-        std::make_unique<ShVolume>(std::visit([&](auto* image) { return ShVolume::build(*image, t, lookup, s); }, r.volume));
+        std::make_unique<ShVolume>(std::visit([&](auto* image) { return ShVolume::build(*image, t, lookup, s, progress_ ? *progress_ : silentProgress()); }, r.volume));
     shVolume_.volume = key;
     shVolume_.tf = tf;
     shSettings_ = s;

@@ -4,6 +4,7 @@
 /// (volume, transfer function); the normal volume and brick min/max on the volume; brick
 /// classes on both. Moving
 /// the camera builds nothing. Counters tell tests and the bench what was built.
+#include "Core/Progress.h"
 #include "Rendering/AuxiliaryVolumes.h"
 #include "Rendering/Illumination/AmbientOcclusion/LocalHistograms.h"
 #include "Rendering/Illumination/Auto/AutoModel.h"
@@ -52,7 +53,20 @@ public:
 
   const Counters& counters() const { return counters_; }
 
+  /// While it lives, long builds (the SH volume) poll `progress` and stop with tv::Cancelled.
+  class ProgressScope {
+  public:
+    ProgressScope(EffectGraph& graph, ProgressReporter& progress) : graph_(graph) { graph_.progress_ = &progress; }
+    ~ProgressScope() { graph_.progress_ = nullptr; }
+    ProgressScope(const ProgressScope&) = delete;
+    ProgressScope& operator=(const ProgressScope&) = delete;
+
+  private:
+    EffectGraph& graph_;
+  };
+
 private:
+  ProgressReporter* progress_ = nullptr;
   struct VolumeKey {
     const void* voxels = nullptr;
     std::size_t count = 0;

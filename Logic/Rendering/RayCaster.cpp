@@ -86,6 +86,9 @@ RaySetup setupRay(const FrameSetup& f, const Ray& ray, const glm::dvec3& qOrigin
   s.qDirection = f.space.vector(ray.direction);
   s.inverse = reciprocal(s.qDirection);
   s.span = intersectBox(qOrigin, s.qDirection, s.inverse, glm::dvec3(0.0), f.space.boxHi);
+  // A ray through the finite box leaves it at a finite distance; a non-finite exit means a
+  // non-finite camera, whose march would never end: such a ray meets nothing.
+  if (!std::isfinite(s.span.exit) || !std::isfinite(s.span.enter)) s.span = RaySpan{};
   return s;
 }
 

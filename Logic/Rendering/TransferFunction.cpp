@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -64,27 +65,65 @@ std::uint64_t TransferFunction::fingerprint() const {
   return h;
 }
 
+namespace {
+
+std::string pointText(const char* list, std::size_t index, const nlohmann::json& point) {
+  return std::string(list) + " point " + std::to_string(index + 1) + " " + point.dump();
+}
+
+/// A finite number of a point, or InputError naming the point.
+double finiteOf(const nlohmann::json& value, const std::string& source, const std::string& point) {
+  if (!value.is_number()) throw InputError(source, point + ": " + value.dump() + " is not a number");
+  const double v = value.get<double>();
+  if (!std::isfinite(v)) throw InputError(source, point + ": not a finite number");
+  return v;
+}
+
+/// Points must come in strictly increasing x: an unsorted list is a mistake the file's
+/// author should see, and a repeated x makes the interpolation between them undefined.
+template <typename Point>
+void checkIncreasing(const std::vector<Point>& points, const nlohmann::json& list, const char* name, const std::string& source) {
+  for (std::size_t i = 1; i < points.size(); ++i)
+    if (!(points[i].x > points[i - 1].x))
+      throw InputError(source, pointText(name, i, list[i]) + ": x must be greater than the previous point's " +
+                                   nlohmann::json(points[i - 1].x).dump() + (points[i].x == points[i - 1].x ? " (duplicate x)" : " (unsorted)"));
+}
+
+} // namespace
+
 TransferFunction TransferFunction::fromJson(const std::string& text, const std::string& source) {
   TransferFunction tf;
+  nlohmann::json j;
   try {
-    const auto j = nlohmann::json::parse(text);
-    for (const auto& p : j.at("color")) {
-      if (p.size() != 4) throw InputError(source, "a colour point needs [x, r, g, b]");
-      tf.color.push_back({p[0].get<double>(), glm::dvec3(p[1].get<double>(), p[2].get<double>(), p[3].get<double>())});
-    }
-    for (const auto& p : j.at("opacity")) {
-      if (p.size() != 2) throw InputError(source, "an opacity point needs [x, a]");
-      const double a = p[1].get<double>();
-      if (!(a >= 0.0 && a <= 1.0)) throw InputError(source, "opacity " + std::to_string(a) + " outside [0, 1]");
-      tf.opacity.push_back({p[0].get<double>(), a});
-    }
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, std::string("not a transfer function: ") + e.what());
   }
+  if (!j.is_object() || !j.contains("opacity") || !j["opacity"].is_array() || (j.contains("color") && !j["color"].is_array()))
+    throw InputError(source, "not a transfer function: {\"color\": [[x, r, g, b], ...], \"opacity\": [[x, a], ...]} expected");
+  const nlohmann::json colors = j.value("color", nlohmann::json::array()), opacities = j["opacity"];
+  for (std::size_t i = 0; i < colors.size(); ++i) {
+    const nlohmann::json& p = colors[i];
+    const std::string point = pointText("colour", i, p);
+    if (!p.is_array() || p.size() != 4) throw InputError(source, point + ": a colour point needs [x, r, g, b]");
+    glm::dvec3 rgb;
+    for (int c = 0; c < 3; ++c) {
+      rgb[c] = finiteOf(p[std::size_t(c + 1)], source, point);
+      if (rgb[c] < 0.0 || rgb[c] > 1.0) throw InputError(source, point + ": colour component outside [0, 1]");
+    }
+    tf.color.push_back({finiteOf(p[0], source, point), rgb});
+  }
+  for (std::size_t i = 0; i < opacities.size(); ++i) {
+    const nlohmann::json& p = opacities[i];
+    const std::string point = pointText("opacity", i, p);
+    if (!p.is_array() || p.size() != 2) throw InputError(source, point + ": an opacity point needs [x, a]");
+    const double a = finiteOf(p[1], source, point);
+    if (a < 0.0 || a > 1.0) throw InputError(source, point + ": opacity outside [0, 1]");
+    tf.opacity.push_back({finiteOf(p[0], source, point), a});
+  }
   if (tf.opacity.empty()) throw InputError(source, "transfer function has no opacity points");
-  auto byX = [](const auto& a, const auto& b) { return a.x < b.x; };
-  std::stable_sort(tf.color.begin(), tf.color.end(), byX);
-  std::stable_sort(tf.opacity.begin(), tf.opacity.end(), byX);
+  checkIncreasing(tf.color, colors, "colour", source);
+  checkIncreasing(tf.opacity, opacities, "opacity", source);
   return tf;
 }
 

@@ -36,6 +36,7 @@ RenderResult renderResolved(const RenderRequest& r, EffectGraph& graph, Progress
   RenderResult result;
   result.model = modelInfo(r.model).name;
   const ModelInfo& info = modelInfo(r.model);
+  const EffectGraph::ProgressScope cancellable(graph, progress);
   RayCastInputs inputs;
   {
     PassTimer timer(result, "auxiliary");

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -84,11 +85,8 @@ namespace {
 
 int runAccuracy(int argc, char** argv) {
   Arguments args(argc, argv, 3, {"--csv", "--plot", "--volume", "--size", "--models"}, {"--json"});
-  TerminalProgress progress;
-  const ImageF volume = args.value("--volume") ? loadVolume(describeVolumes(*args.value("--volume"), progress), "", progress)
-                                               : readNiftiFloat(TUMORVIS_CH2_PATH);
   bench::AccuracySettings settings;
-  if (auto size = args.value("--size")) settings.width = settings.height = std::stoi(*size);
+  settings.width = settings.height = int(args.integer("--size", settings.width, 16, 4096));
   if (auto models = args.value("--models")) {
     std::istringstream list(*models);
     for (std::string name; std::getline(list, name, ',');) {
@@ -96,7 +94,10 @@ int runAccuracy(int argc, char** argv) {
       settings.models.push_back(name);
     }
   }
-  const auto rows = bench::runAccuracyBench(volume, settings);
+  TerminalProgress progress;
+  const ImageF volume = args.value("--volume") ? loadVolume(describeVolumes(*args.value("--volume"), progress), "", progress)
+                                               : readNiftiFloat(TUMORVIS_CH2_PATH);
+  const auto rows = bench::runAccuracyBench(volume, settings, progress);
   if (auto csv = args.value("--csv")) {
     std::ofstream out(*csv);
     out << bench::accuracyCsv(rows);
@@ -134,32 +135,24 @@ int runBench(int argc, char** argv) {
   Arguments args(argc, argv, 3, {"--study", "--brain", "--samples", "--bins", "--sigmas", "--shrink", "--only", "--match"}, {"--json", "--elastix", "--bspline", "--via-own-t1"});
   const auto study = args.value("--study");
   if (!study) throw UsageError{"bench registration needs --study DIR (a sample study)"};
+  RigidRegistrationSettings settings;
+  settings.samplesPerLevel = unsigned(args.integer("--samples", long(settings.samplesPerLevel), 100, 100000000));
+  settings.fixedResolutionMatchingMm = args.number("--match", settings.fixedResolutionMatchingMm, 0, 100);
+  settings.bsplineMovingInterpolation = args.flag("--bspline");
+  settings.histogramBins = unsigned(args.integer("--bins", long(settings.histogramBins), 4, 1024));
+  if (auto sigmas = args.value("--sigmas")) settings.smoothingSigmasMm = parseNumberList(*sigmas, "--sigmas", 0, 100);
+  if (auto shrink = args.value("--shrink")) {
+    settings.shrinkFactors.clear();
+    for (double f : parseNumberList(*shrink, "--shrink", 1, 64)) {
+      if (f != std::floor(f)) throw UsageError{"--shrink takes whole factors in 1..64, not '" + *shrink + "'"};
+      settings.shrinkFactors.push_back(unsigned(f));
+    }
+  }
   TerminalProgress progress;
   const auto cases = bench::registrationCases(*study);
   const StudyManifest manifest = readStudyManifest(*study);
   const ImageF reference = loadVolume(describeVolumes(manifest.timePoints[0].series[SeriesT1].folder), "");
   const auto brain = bench::brainPoints(args.value("--brain").value_or(TUMORVIS_CH2BET_PATH));
-  RigidRegistrationSettings settings;
-  if (auto samples = args.value("--samples")) settings.samplesPerLevel = unsigned(std::stoul(*samples));
-  if (auto m = args.value("--match")) settings.fixedResolutionMatchingMm = std::stod(*m);
-  settings.bsplineMovingInterpolation = args.flag("--bspline");
-  if (auto bins = args.value("--bins")) settings.histogramBins = unsigned(std::stoul(*bins));
-  auto parseList = [](const std::string& text) {
-    std::vector<double> v;
-    std::size_t start = 0;
-    while (start < text.size()) {
-      const std::size_t comma = text.find(',', start);
-      v.push_back(std::stod(text.substr(start, comma - start)));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
-    return v;
-  };
-  if (auto sigmas = args.value("--sigmas")) settings.smoothingSigmasMm = parseList(*sigmas);
-  if (auto shrink = args.value("--shrink")) {
-    settings.shrinkFactors.clear();
-    for (double f : parseList(*shrink)) settings.shrinkFactors.push_back(unsigned(f));
-  }
   const std::string only = args.value("--only").value_or("");
   std::vector<bench::RegistrationCase> selected;
   for (const auto& c : cases)

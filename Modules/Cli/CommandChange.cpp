@@ -46,12 +46,13 @@ int runSkeleton(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   const ImageU8 skeleton = curveSkeleton(mask);
   const double seconds = secondsSince(start);
+  const std::size_t components = connectedComponents(skeleton).size();
+  // The file is the last step: nothing that can fail comes after it.
   writeNifti(skeleton, *args.value("-o"));
   const nlohmann::json j = {{"mask_voxels", countSet(mask)}, {"skeleton_voxels", countSet(skeleton)},
-                            {"components", connectedComponents(skeleton).size()}, {"seconds", seconds}};
+                            {"components", components}, {"seconds", seconds}};
   if (args.flag("--json")) std::cout << j.dump(2) << std::endl;
-  else std::printf("skeleton: %zu of %zu voxels, %zu components, %.3f s\n", countSet(skeleton), countSet(mask),
-                   connectedComponents(skeleton).size(), seconds);
+  else std::printf("skeleton: %zu of %zu voxels, %zu components, %.3f s\n", countSet(skeleton), countSet(mask), components, seconds);
   return 0;
 }
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <optional>
 #include <chrono>
 #include <vector>
 #include <iostream>
@@ -21,28 +22,24 @@ int runCompare(int argc, char** argv) {
   const auto study = args.value("--study");
   const auto prefix = args.value("-o");
   if (!study || !prefix) throw UsageError{"compare needs --study DIR and -o PREFIX"};
-  int width = 384, height = 384;
-  if (auto size = args.value("--size")) {
-    const std::size_t x = size->find('x');
-    width = int(parseNumber(size->substr(0, x), "--size"));
-    height = x == std::string::npos ? width : int(parseNumber(size->substr(x + 1), "--size"));
+  // Every option is checked before the study is loaded.
+  const ImageSize size = args.value("--size") ? parseSize(*args.value("--size"), "--size", 16, 4096, true) : ImageSize{384, 384};
+  const int width = size.width, height = size.height;
+  const int repeat = int(args.integer("--repeat", 1, 1, 100));
+  const int timePoint = int(args.integer("--timepoint", 0, 1, 2));
+  std::optional<std::vector<double>> lens;
+  if (auto text = args.value("--lens")) {
+    lens = parseNumbers(*text, 4, "--lens", -1e5, 1e5);
+    if (!((*lens)[3] >= 0.1 && (*lens)[3] <= 1e4)) throw UsageError{"--lens takes a radius R in 0.1..10000 mm, not '" + *text + "'"};
   }
-  if (width < 16 || height < 16 || width > 4096 || height > 4096) throw UsageError{"--size takes N or WxH within 16..4096"};
-  const int repeat = args.value("--repeat") ? int(parseNumber(*args.value("--repeat"), "--repeat")) : 1;
-  if (repeat < 1 || repeat > 100) throw UsageError{"--repeat takes 1..100"};
   TerminalProgress progress;
   TumorComparison module;
   module.loadStudy(*study, args.value("--transforms").value_or(""), progress);
-  if (auto tp = args.value("--timepoint")) {
-    const int t = int(parseNumber(*tp, "--timepoint"));
-    if (t != 1 && t != 2) throw UsageError{"--timepoint takes 1 or 2"};
-    module.state().timePoint = t - 1;
+  if (timePoint != 0) {
+    module.state().timePoint = timePoint - 1;
     module.setLens(module.unionCentre(), module.state().lensRadiusMm);
   }
-  if (auto lens = args.value("--lens")) {
-    const std::vector<double> v = parseNumbers(*lens, 4, "--lens");
-    module.setLens(glm::dvec3(v[0], v[1], v[2]), v[3]);
-  }
+  if (lens) module.setLens(glm::dvec3((*lens)[0], (*lens)[1], (*lens)[2]), (*lens)[3]);
   nlohmann::json report;
   // Median of `repeat` frames, idle (full) and as while dragging (2 mm steps, half size,
   // what the workstation's views render during a drag).

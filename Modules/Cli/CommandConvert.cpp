@@ -31,7 +31,7 @@ int runConvert(int argc, char** argv) {
   }
   NiftiWriteOptions options;
   options.compactIntegers = !args.flag("--suv"); // SUV values are fractional: keep float
-  writeNifti(image, *output, options);
+  writeNifti(image, *output, options, progress);
   for (const auto& v : listing.volumes)
     for (const auto& w : v.warnings) std::fprintf(stderr, "warning: %s: %s\n", v.source.c_str(), w.c_str());
   return 0;

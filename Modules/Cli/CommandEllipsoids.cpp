@@ -48,9 +48,9 @@ std::vector<NamedRegion> indexRegions() {
 int runEllipsoids(int argc, char** argv) {
   Arguments args(argc, argv, 2, {"--region", "--tolerance"}, {"--json", "--no-away-steps"});
   if (args.positional().size() != 1) throw UsageError{"ellipsoids takes one MASK_OR_INDEX"};
-  const ImageU8 image = readNiftiMask(args.positional()[0]);
   MveeSettings settings;
-  if (auto t = args.value("--tolerance")) settings.tolerance = std::stod(*t);
+  settings.tolerance = args.number("--tolerance", settings.tolerance, 1e-12, 1);
+  const ImageU8 image = readNiftiMask(args.positional()[0]);
   settings.awaySteps = !args.flag("--no-away-steps");
   const bool isMask = std::all_of(image.voxels.begin(), image.voxels.end(), [](std::uint8_t v) { return v <= 1; });
   std::vector<NamedRegion> regions =
@@ -65,7 +65,13 @@ int runEllipsoids(int argc, char** argv) {
     ImageU8 binary(image.geometry, 0);
     for (std::size_t n = 0; n < image.voxels.size(); ++n) binary.voxels[n] = region.inside(image.voxels[n]) ? 1 : 0;
     for (const Component& c : connectedComponents(binary)) {
-      const Ellipsoid e = componentEllipsoid(c.voxels, image.geometry, settings);
+      Ellipsoid e;
+      try {
+        e = componentEllipsoid(c.voxels, image.geometry, settings);
+      } catch (const InputError& error) { // e.g. qhull's: say which file, region and component
+        throw InputError(args.positional()[0], "region " + region.name + ", component of " + std::to_string(c.voxels.size()) +
+                                                   " voxels: " + error.what());
+      }
       nlohmann::json axes = nlohmann::json::array();
       for (int k = 0; k < 3; ++k)
         for (int a = 0; a < 3; ++a) axes.push_back(e.axes[k][a]);

@@ -4,6 +4,7 @@
 #include "TerminalProgress.h"
 
 #include "Core/Error.h"
+#include "Core/PendingFile.h"
 #include "Core/Resampling.h"
 #include "IO/NiftiIO.h"
 #include "IO/VolumeSource.h"
@@ -11,8 +12,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
+#include <optional>
+
+namespace fs = std::filesystem;
 
 namespace tv::cli {
 
@@ -20,18 +29,54 @@ ImageF loadOneVolume(const std::string& path, ProgressReporter& progress) {
   return loadVolume(describeVolumes(path, progress), "", progress);
 }
 
+namespace {
+
+bool isTransformPath(const std::string& path) {
+  for (const char* suffix : {".tfm", ".txt", ".h5", ".hdf5"})
+    if (path.size() > std::strlen(suffix) && path.compare(path.size() - std::strlen(suffix), std::strlen(suffix), suffix) == 0) return true;
+  return false;
+}
+
+/// Before any work: the output's folder exists and is writable.
+void checkWritableFolder(const std::string& path) {
+  const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) throw InputError(path, "output folder does not exist");
+  if (access(folder.c_str(), W_OK) != 0) throw InputError(path, std::string("cannot write into its folder: ") + std::strerror(errno));
+}
+
+} // namespace
+
 int runRegister(int argc, char** argv) {
   Arguments args(argc, argv, 2, {"--fixed", "--moving", "-o", "--resampled", "--samples"}, {"--json"});
   const auto fixedPath = args.value("--fixed"), movingPath = args.value("--moving"), output = args.value("-o");
   if (!fixedPath || !movingPath || !output) throw UsageError{"register needs --fixed F --moving M -o T.tfm"};
+  const auto resampledPath = args.value("--resampled");
+  // Every output is checked before the 15 s of registration, not after.
+  if (!isTransformPath(*output)) throw InputError(*output, "transform file must end in .tfm, .txt, .h5 or .hdf5");
+  checkWritableFolder(*output);
+  if (resampledPath) {
+    if (!isNiftiPath(*resampledPath)) throw InputError(*resampledPath, "output must end in .nii or .nii.gz");
+    checkWritableFolder(*resampledPath);
+  }
+  RigidRegistrationSettings settings;
+  settings.samplesPerLevel = unsigned(args.integer("--samples", long(settings.samplesPerLevel), 100, 100000000));
   TerminalProgress progress;
   const ImageF fixed = loadOneVolume(*fixedPath, progress);
   const ImageF moving = loadOneVolume(*movingPath, progress);
-  RigidRegistrationSettings settings;
-  if (auto samples = args.value("--samples")) settings.samplesPerLevel = unsigned(std::stoul(*samples));
   const RigidRegistrationResult r = registerRigid(fixed, moving, settings, progress);
-  writeItkTransform(r.fixedToMoving, *output);
-  if (auto resampled = args.value("--resampled")) writeNifti(resampleLinear(moving, fixed.geometry, r.fixedToMoving), *resampled);
+  // Both outputs are written to temporaries and renamed together at the end: a failed
+  // --resampled leaves the old transform in place.
+  PendingFile transform(*output);
+  writeItkTransform(r.fixedToMoving, transform.temporaryPath());
+  std::optional<PendingFile> resampled;
+  if (resampledPath) {
+    resampled.emplace(*resampledPath);
+    writeNifti(resampleLinear(moving, fixed.geometry, r.fixedToMoving, 0.0f, progress), resampled->temporaryPath(), {}, progress);
+  }
+  progress.step(1.0, "writing");
+  transform.commit();
+  if (resampled) resampled->commit();
   if (args.flag("--json")) {
     nlohmann::json j = {{"transform_file", *output}, {"metric", r.metricValue}, {"iterations", r.iterations},
                         {"seconds", r.seconds}, {"levels", r.log}};

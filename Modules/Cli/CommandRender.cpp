@@ -6,6 +6,7 @@
 #include "TerminalProgress.h"
 
 #include "Core/Error.h"
+#include "Core/MemoryLimits.h"
 #include "IO/PngIO.h"
 #include "IO/VolumeSource.h"
 #include "Rendering/Illumination/Knobs.h"
@@ -23,6 +24,12 @@
 namespace tv::cli {
 
 namespace {
+
+/// Longest image side: 8192² pixels already need about 3 GiB of frame buffers.
+constexpr int kMaxRenderSide = 8192;
+/// Frame buffers per pixel: RenderResult's colour, depth and first hit (32 bytes), the
+/// screen-space passes' buffers and the 8-bit copies for the PNG.
+constexpr std::size_t kRenderBytesPerPixel = 48;
 
 std::string framePath(const std::string& output, int frame) {
   const std::size_t dot = output.rfind('.');
@@ -49,18 +56,16 @@ int runRender(int argc, char** argv) {
   const auto volumePath = args.value("--volume");
   const auto output = args.value("-o");
   if (!volumePath || !output) throw UsageError{"render needs --volume V and -o OUT.png"};
-  TerminalProgress progress;
-  const ImageF volume = loadVolume(describeVolumes(*volumePath, progress), "", progress);
-
+  // Every option is checked before the volume is loaded: a typo costs no loading time.
   RenderRequest request;
-  request.volume = &volume;
   request.transferFunction = TransferFunction::load(args.value("--tf").value_or("t1-brain"));
   const std::string model = args.value("--model").value_or("phong");
   const auto chosen = modelByName(model);
   if (!chosen) throw InputError(model, "unknown model (" + modelNames() + ")");
   request.model = *chosen;
-  if (auto s = args.value("--step")) request.rayCast.stepMm = parseNumber(*s, "--step");
-  if (auto e = args.value("--early-termination")) request.rayCast.earlyTerminationOpacity = parseNumber(*e, "--early-termination");
+  // The same ranges as the step_mm and early_termination knobs of --set.
+  request.rayCast.stepMm = args.number("--step", request.rayCast.stepMm, 1e-3, 100);
+  request.rayCast.earlyTerminationOpacity = args.number("--early-termination", request.rayCast.earlyTerminationOpacity, 0.01, 1);
   request.rayCast.emptySpaceSkipping = !args.flag("--no-skipping");
   if (auto knobs = args.value("--set")) applyKnobs(request, *knobs);
   if (auto task = args.value("--task")) {
@@ -69,26 +74,25 @@ int runRender(int argc, char** argv) {
     else if (*task == "relative-size") request.task = ViewingTask::RelativeSize;
     else throw InputError(*task, "unknown task (relative-depth, absolute-depth, relative-size)");
   }
-  if (auto size = args.value("--size")) {
-    const std::size_t x = size->find('x');
-    if (x == std::string::npos) throw UsageError{"--size takes WxH"};
-    request.width = int(parseNumber(size->substr(0, x), "--size"));
-    request.height = int(parseNumber(size->substr(x + 1), "--size"));
-  } else {
-    request.width = request.height = 512;
-  }
-  auto [azimuth, elevation] = args.value("--view") ? parsePair(*args.value("--view"), "--view") : std::pair{0.0, 0.0};
+  const ImageSize size = args.value("--size") ? parseSize(*args.value("--size"), "--size", 1, kMaxRenderSide, false) : ImageSize{512, 512};
+  request.width = size.width;
+  request.height = size.height;
+  auto [azimuth, elevation] = args.value("--view") ? parsePair(*args.value("--view"), "--view", -360, 360) : std::pair{0.0, 0.0};
   if (auto light = args.value("--light")) {
-    const auto [la, le] = parsePair(*light, "--light");
+    const auto [la, le] = parsePair(*light, "--light", -360, 360);
     request.lights = {RenderLight{la, le, glm::dvec3(1.0), 1.0}};
   }
-  if (auto t = args.value("--threads")) request.threads = int(parseNumber(*t, "--threads"));
+  request.threads = int(args.integer("--threads", request.threads, 1, 1024));
   request.screenSpace.ssao = args.flag("--ssao");
   request.screenSpace.depthDarkening = args.flag("--depth-darkening");
   request.screenSpace.contours = args.flag("--contours");
-  const double zoom = args.value("--zoom") ? parseNumber(*args.value("--zoom"), "--zoom") : 1.0;
-  const int frames = args.value("--orbit") ? int(parseNumber(*args.value("--orbit"), "--orbit")) : 1;
-  if (frames < 1 || frames > 3600) throw UsageError{"--orbit takes 1..3600 frames"};
+  const double zoom = args.number("--zoom", 1.0, 1e-3, 1e3);
+  const int frames = int(args.integer("--orbit", 1, 1, 3600));
+  checkAllocation("--size " + std::to_string(size.width) + "x" + std::to_string(size.height),
+                  {std::size_t(size.width), std::size_t(size.height), 1}, kRenderBytesPerPixel);
+  TerminalProgress progress;
+  const ImageF volume = loadVolume(describeVolumes(*volumePath, progress), "", progress);
+  request.volume = &volume;
 
   if (request.model == IlluminationModel::ShadowVolume || request.model == IlluminationModel::SphericalHarmonics) {
     // A light volume belongs to the scene: fix the light where the first view puts it, so an
@@ -101,22 +105,32 @@ int runRender(int argc, char** argv) {
   }
   EffectGraph graph;
   nlohmann::json report = {{"frames", nlohmann::json::array()}};
-  for (int f = 0; f < frames; ++f) {
-    progress.step(double(f) / frames, "rendering");
-    request.camera = framingCamera(volume.geometry, azimuth + 360.0 * f / frames, elevation, zoom);
-    const auto start = std::chrono::steady_clock::now();
-    const RenderResult result = renderVolume(request, graph, progress);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    report["frames"].push_back({{"total_ms", ms}, {"passes", result.passMs}, {"samples", result.samples}, {"built", result.built},
-                                {"model", result.model}, {"notes", result.notes}, {"working_bytes", result.workingBytes}});
-    if (f == 0)
-      for (const std::string& note : result.notes) std::cerr << "tumorvis: " << note << "\n";
-    if (frames == 1 || !args.flag("--last") || f == frames - 1) {
-      const std::string path = frames == 1 || args.flag("--last") ? *output : framePath(*output, f);
-      writePng({result.width, result.height, toSrgb8(result)}, path);
+  std::vector<std::string> written; // finished frames are kept when an orbit is cancelled
+  try {
+    for (int f = 0; f < frames; ++f) {
+      progress.step(double(f) / frames, "rendering");
+      request.camera = framingCamera(volume.geometry, azimuth + 360.0 * f / frames, elevation, zoom);
+      const auto start = std::chrono::steady_clock::now();
+      const RenderResult result = renderVolume(request, graph, progress);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      report["frames"].push_back({{"total_ms", ms}, {"passes", result.passMs}, {"samples", result.samples}, {"built", result.built},
+                                  {"model", result.model}, {"notes", result.notes}, {"working_bytes", result.workingBytes}});
+      if (f == 0)
+        for (const std::string& note : result.notes) std::cerr << "tumorvis: " << note << "\n";
+      if (frames == 1 || !args.flag("--last") || f == frames - 1) {
+        const std::string path = frames == 1 || args.flag("--last") ? *output : framePath(*output, f);
+        writePng({result.width, result.height, toSrgb8(result)}, path);
+        written.push_back(path);
+      }
     }
+  } catch (const Cancelled&) {
+    if (written.empty()) throw;
+    throw CancelledKeeping{"kept the " + std::to_string(written.size()) + " of " + std::to_string(frames) +
+                           " frames already written (" + written.front() + (written.size() > 1 ? " .. " + written.back() : "") +
+                           ")"};
   }
-  progress.step(1.0, "rendering");
+  // report, not step: a Ctrl-C after the last file is committed cancels nothing any more.
+  progress.report(1.0, "rendering");
   if (args.flag("--json")) std::cout << report.dump(2) << std::endl;
   return 0;
 }

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <regex>
 #include <string>
 
 namespace {
@@ -56,6 +57,31 @@ const char* kUsage =
     "\n"
     "exit status: 0 success, 2 bad input or usage, 1 internal error, 130 cancelled\n";
 
+/// One line whatever the message holds: control characters (a newline in a file name, a
+/// library's multi-line text) are escaped, so stderr carries exactly one line per error.
+std::string oneLine(const std::string& text) {
+  std::string out;
+  for (unsigned char c : text) {
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (c < 0x20 || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    } else out += char(c);
+  }
+  return out;
+}
+
+/// ITK's exceptions say "/usr/include/ITK-5.2/itkMatrix.h:270:\nITK ERROR: Class(0x…): what";
+/// the user gets the what (and whatever our message put before it), not ITK's source lines.
+std::string withoutSourceLocation(const std::string& text) {
+  static const std::regex location(R"([^\s:]+\.(h|hxx|txx|cxx|cpp):[0-9]+:\s*)");
+  static const std::regex owner(R"(ITK ERROR: ([A-Za-z0-9_:]+\(0x[0-9a-fA-F]+\): )?)");
+  return std::regex_replace(std::regex_replace(text, location, ""), owner, "");
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -88,11 +114,14 @@ int main(int argc, char** argv) {
     if (command == "change") return tv::cli::runChange(argc, argv);
     throw tv::cli::UsageError{"unknown command '" + command + "'"};
   } catch (const tv::cli::UsageError& e) {
-    std::fprintf(stderr, "tumorvis: %s (see tumorvis --help)\n", e.message.c_str());
+    std::fprintf(stderr, "tumorvis: %s (see tumorvis --help)\n", oneLine(e.message).c_str());
     return 2;
   } catch (const tv::InputError& e) {
-    std::fprintf(stderr, "tumorvis: error: %s\n", e.what());
+    std::fprintf(stderr, "tumorvis: error: %s\n", oneLine(withoutSourceLocation(e.what())).c_str());
     return 2;
+  } catch (const tv::cli::CancelledKeeping& e) {
+    std::fprintf(stderr, "\ntumorvis: cancelled; %s\n", oneLine(e.kept).c_str());
+    return 130;
   } catch (const tv::Cancelled&) {
     std::fprintf(stderr, "\ntumorvis: cancelled; no output written\n");
     return 130;
@@ -100,7 +129,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "tumorvis: error: out of memory\n");
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "tumorvis: internal error: %s\n", e.what());
+    std::fprintf(stderr, "tumorvis: internal error: %s\n", oneLine(withoutSourceLocation(e.what())).c_str());
     return 1;
   }
 }

@@ -1,8 +1,9 @@
-// Geometry, rigid transforms, ITK transform files and deterministic UIDs.
+// Geometry, rigid transforms, ITK transform files, resampling and deterministic UIDs.
 #include "Fixtures/TestFixtures.h"
 
 #include "Core/Error.h"
 #include "Core/Geometry.h"
+#include "Core/Resampling.h"
 #include "Core/RigidTransform.h"
 #include "IO/DicomUid.h"
 
@@ -66,4 +67,13 @@ TEST(DicomUid, Uids_are_deterministic_distinct_and_valid) {
   EXPECT_NE(a, b);
   EXPECT_LE(a.size(), 64u); // PS3.5 9.1: at most 64 characters
   EXPECT_TRUE(std::regex_match(a, std::regex("2\\.25\\.[1-9][0-9]*")));
+}
+
+TEST(Resampling, A_cancel_stops_ITKs_resampler_with_Cancelled) {
+  // Issue 14: register's resampling step ignored Ctrl-C. ITK polls its abort flag between
+  // chunks; the progress observer sets it.
+  const ImageF input(test::makeGeometry(32, 32, 32), 1.f);
+  test::CancelAfter cancel;
+  EXPECT_THROW(resampleLinear(input, input.geometry, RigidTransform{}, 0.f, cancel), Cancelled);
+  EXPECT_EQ(resampleLinear(input, input.geometry, RigidTransform{}).voxels, input.voxels);
 }

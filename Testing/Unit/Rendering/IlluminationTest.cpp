@@ -145,6 +145,17 @@ TEST(Illumination, Rotating_the_light_rotates_SH_coefficients_and_rebuilds_no_SH
   EXPECT_EQ(graph.counters().shVolumeBuilds, 2); // a TF change rebuilds it
 }
 
+TEST(Illumination, A_cancel_stops_the_SH_volume_build_itself_not_only_the_frame_after_it) {
+  // Issue 14: the SH build polled no one, so Ctrl-C waited for it (11 s on the Colin27 T1).
+  const ImageF v = ballAboveFloor(true);
+  RenderRequest r = scene(v, IlluminationModel::SphericalHarmonics);
+  r.width = r.height = 16;
+  EffectGraph graph;
+  test::CancelAfter cancel;
+  EXPECT_THROW(renderVolume(r, graph, cancel), Cancelled);
+  EXPECT_EQ(graph.counters().shVolumeBuilds, 0);
+}
+
 TEST(Illumination, An_empty_scene_sees_the_whole_sphere) {
   // Nothing occludes: every SH point holds the projection of visibility 1 - band 0 is
   // 2 sqrt(pi) exactly; the rest is the quadrature error of the 64 directions.

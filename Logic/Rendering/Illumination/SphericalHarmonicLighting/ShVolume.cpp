@@ -54,7 +54,8 @@ ShVolume ShVolume::build(const Image<T>& volume, const TransferFunctionTable& ta
   const glm::vec3 boxHi(space.boxHi);
   tbb::parallel_for(0, out.size[2], [&](int k) {
     if (progress.cancelRequested()) return;
-    for (int j = 0; j < out.size[1]; ++j)
+    for (int j = 0; j < out.size[1]; ++j) {
+      if (progress.cancelRequested()) return; // a row of grid points: milliseconds, a slice: seconds
       for (int i = 0; i < out.size[0]; ++i) {
         const glm::vec3 p = glm::vec3(float(i), float(j), float(k)) / out.volumeToSh;
         float* c = &out.values[gridIndex(out.size, i, j, k) * std::size_t(out.coefficients)];
@@ -70,6 +71,7 @@ ShVolume ShVolume::build(const Image<T>& volume, const TransferFunctionTable& ta
           for (int b = 0; b < out.coefficients; ++b) c[b] += v * basis[d * std::size_t(out.coefficients) + std::size_t(b)];
         }
       }
+    }
   });
   if (progress.cancelRequested()) throw Cancelled();
   return out;
