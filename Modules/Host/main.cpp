@@ -12,8 +12,37 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+namespace {
+
+bool set(const char* variable) {
+  const char* v = std::getenv(variable);
+  return v && *v;
+}
+
+/// Without a display Qt's default platform (xcb) aborts inside QApplication's constructor
+/// (exit 134), before any option is seen. So the choice is made here, on argv: what needs
+/// no window (--help, --version, --list-modules) and --screenshot run on Qt's offscreen
+/// platform; anything else is told there is no display.
+bool choosePlatform(int argc, char** argv) {
+  if (set("DISPLAY") || set("WAYLAND_DISPLAY") || set("QT_QPA_PLATFORM")) return true;
+  for (int i = 1; i < argc; ++i)
+    for (const char* windowless : {"--help", "-h", "--help-all", "--version", "-v", "--list-modules", "--screenshot"})
+      if (!std::strcmp(argv[i], windowless)) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+        return true;
+      }
+  std::fprintf(stderr, "tumorvis-workstation: no display (DISPLAY is not set); use --screenshot FILE to render offscreen, "
+                       "or set QT_QPA_PLATFORM=offscreen\n");
+  return false;
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
+  if (!choosePlatform(argc, argv)) return 2;
   QApplication app(argc, argv);
   QApplication::setOrganizationName("Tumorvis");
   QApplication::setApplicationName("workstation");

@@ -187,3 +187,19 @@ int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
+
+TEST(Workstation, Help_version_and_list_modules_need_no_display) {
+  // Issue 14: without DISPLAY these aborted in QApplication's constructor (exit 134).
+  const std::string headless = "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM ";
+  const auto help = test::runCommand(headless + TUMORVIS_WORKSTATION + " --help");
+  EXPECT_EQ(help.status, 0) << help.err;
+  EXPECT_NE(help.out.find("--list-modules"), std::string::npos) << help.out;
+  const auto list = test::runCommand(headless + TUMORVIS_WORKSTATION + " --list-modules");
+  EXPECT_EQ(list.status, 0) << list.err;
+  EXPECT_NE(list.out.find("TumorComparison"), std::string::npos) << list.out;
+  // A window without a display: one line saying so, exit 2, no abort.
+  const auto window = test::runCommand(headless + TUMORVIS_WORKSTATION);
+  EXPECT_EQ(window.status, 2) << window.err;
+  EXPECT_EQ(test::lineCount(window.err), 1u) << window.err;
+  EXPECT_NE(window.err.find("no display"), std::string::npos) << window.err;
+}
