@@ -16,9 +16,10 @@ function(tv_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-tv_add_test(tv_core_tests SOURCES Unit/Core/CoreTest.cpp)
+tv_add_test(tv_core_tests SOURCES Unit/Core/CoreTest.cpp Unit/Core/OutputFilesTest.cpp)
 tv_add_test(tv_io_tests SOURCES Unit/IO/DicomLoadingTest.cpp Unit/IO/BadInputTest.cpp Unit/IO/NiftiTest.cpp
-  Unit/IO/PetSuvTest.cpp Unit/IO/CorruptInputTest.cpp)
+  Unit/IO/PetSuvTest.cpp Unit/IO/StudyImportTest.cpp Unit/IO/SegmentationTest.cpp Unit/IO/RtStructTest.cpp
+  Unit/IO/CorruptInputTest.cpp)
 tv_add_test(tv_sampledata_tests SOURCES Unit/SampleData/SampleStudyTest.cpp LIBS tv_sampledata)
 tv_add_test(tv_tumor_tests SOURCES Unit/Tumor/TumorIndexTest.cpp Unit/Tumor/EllipsoidTest.cpp
   Unit/Tumor/SkeletonChangeTest.cpp LIBS tv_sampledata)
@@ -30,7 +31,7 @@ tv_add_test(tv_rendering_tests SOURCES Unit/Rendering/RenderingTest.cpp Unit/Ren
 target_compile_definitions(tv_rendering_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
 tv_add_test(tv_comparison_tests SOURCES Unit/Comparison/ComparisonTest.cpp LIBS tv_sampledata)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
-tv_add_test(tv_widget_tests SOURCES Widgets/WidgetTest.cpp LIBS tv_TumorComparison_panel tv_IlluminationLab_panel tv_sampledata
+tv_add_test(tv_widget_tests SOURCES Widgets/WidgetTest.cpp Widgets/StudyBrowserTest.cpp LIBS tv_TumorComparison_panel tv_IlluminationLab_panel tv_sampledata
   Qt5::Test)
 target_compile_definitions(tv_widget_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines"
   TUMORVIS_WORKSTATION="$<TARGET_FILE:tumorvis-workstation>")
@@ -42,7 +43,8 @@ target_link_libraries(tv_gl_tests PRIVATE tv_test_fixtures tv_widgets X11::X11)
 target_compile_options(tv_gl_tests PRIVATE -UNDEBUG)
 add_test(NAME EllipsoidDiagram_under_Xvfb COMMAND xvfb-run -a -s "-screen 0 1024x768x24 -noreset" $<TARGET_FILE:tv_gl_tests>)
 set_tests_properties(EllipsoidDiagram_under_Xvfb PROPERTIES TIMEOUT 300)
-tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp Cli/CliBadInputTest.cpp)
+tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp Cli/CliOutputSafetyTest.cpp Cli/CliStudyImportTest.cpp Cli/CliSegTest.cpp
+  Cli/CliBadInputTest.cpp)
 target_compile_definitions(tv_cli_tests PRIVATE TUMORVIS_EXECUTABLE="$<TARGET_FILE:tumorvis>")
 add_dependencies(tv_cli_tests tumorvis)
 

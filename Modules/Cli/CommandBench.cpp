@@ -8,6 +8,7 @@
 
 #include "Bench/AccuracyBench.h"
 #include "Bench/RegistrationBench.h"
+#include "Core/PendingFile.h"
 #include "IO/PngIO.h"
 #include "Core/Error.h"
 #include "IO/NiftiIO.h"
@@ -85,6 +86,8 @@ namespace {
 
 int runAccuracy(int argc, char** argv) {
   Arguments args(argc, argv, 3, {"--csv", "--plot", "--volume", "--size", "--models"}, {"--json"});
+  if (auto csv = args.value("--csv")) checkOutputFile(*csv);
+  if (auto plot = args.value("--plot")) checkOutputFile(*plot);
   bench::AccuracySettings settings;
   settings.width = settings.height = int(args.integer("--size", settings.width, 16, 4096));
   if (auto models = args.value("--models")) {
@@ -99,9 +102,13 @@ int runAccuracy(int argc, char** argv) {
                                                : readNiftiFloat(TUMORVIS_CH2_PATH);
   const auto rows = bench::runAccuracyBench(volume, settings, progress);
   if (auto csv = args.value("--csv")) {
-    std::ofstream out(*csv);
-    out << bench::accuracyCsv(rows);
-    if (!out) throw InputError(*csv, "cannot write");
+    PendingFile pending(*csv);
+    {
+      std::ofstream out(pending.temporaryPath());
+      out << bench::accuracyCsv(rows);
+      if (!out) throw InputError(*csv, "cannot write");
+    }
+    pending.commit();
   }
   if (auto plot = args.value("--plot")) {
     writePng(bench::accuracyPlot(rows), *plot);

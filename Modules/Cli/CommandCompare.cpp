@@ -5,6 +5,7 @@
 #include "TerminalProgress.h"
 
 #include "Comparison/TumorComparison.h"
+#include "Core/PendingFile.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include <nlohmann/json.hpp>
@@ -22,6 +23,7 @@ int runCompare(int argc, char** argv) {
   const auto study = args.value("--study");
   const auto prefix = args.value("-o");
   if (!study || !prefix) throw UsageError{"compare needs --study DIR and -o PREFIX"};
+  for (const char* name : {"tcv", "tic", "axial", "coronal", "sagittal"}) checkOutputFile(*prefix + name + ".png");
   // Every option is checked before the study is loaded.
   const ImageSize size = args.value("--size") ? parseSize(*args.value("--size"), "--size", 16, 4096, true) : ImageSize{384, 384};
   const int width = size.width, height = size.height;

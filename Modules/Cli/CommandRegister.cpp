@@ -12,16 +12,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <iostream>
 #include <optional>
-
-namespace fs = std::filesystem;
 
 namespace tv::cli {
 
@@ -37,14 +31,6 @@ bool isTransformPath(const std::string& path) {
   return false;
 }
 
-/// Before any work: the output's folder exists and is writable.
-void checkWritableFolder(const std::string& path) {
-  const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(folder, ec)) throw InputError(path, "output folder does not exist");
-  if (access(folder.c_str(), W_OK) != 0) throw InputError(path, std::string("cannot write into its folder: ") + std::strerror(errno));
-}
-
 } // namespace
 
 int runRegister(int argc, char** argv) {
@@ -54,10 +40,10 @@ int runRegister(int argc, char** argv) {
   const auto resampledPath = args.value("--resampled");
   // Every output is checked before the 15 s of registration, not after.
   if (!isTransformPath(*output)) throw InputError(*output, "transform file must end in .tfm, .txt, .h5 or .hdf5");
-  checkWritableFolder(*output);
+  checkOutputFile(*output);
   if (resampledPath) {
     if (!isNiftiPath(*resampledPath)) throw InputError(*resampledPath, "output must end in .nii or .nii.gz");
-    checkWritableFolder(*resampledPath);
+    checkOutputFile(*resampledPath);
   }
   RigidRegistrationSettings settings;
   settings.samplesPerLevel = unsigned(args.integer("--samples", long(settings.samplesPerLevel), 100, 100000000));

@@ -7,6 +7,7 @@
 
 #include "Core/Error.h"
 #include "Core/MemoryLimits.h"
+#include "Core/PendingFile.h"
 #include "IO/PngIO.h"
 #include "IO/VolumeSource.h"
 #include "Rendering/Illumination/Knobs.h"
@@ -56,6 +57,7 @@ int runRender(int argc, char** argv) {
   const auto volumePath = args.value("--volume");
   const auto output = args.value("-o");
   if (!volumePath || !output) throw UsageError{"render needs --volume V and -o OUT.png"};
+  checkOutputFile(*output);
   // Every option is checked before the volume is loaded: a typo costs no loading time.
   RenderRequest request;
   request.transferFunction = TransferFunction::load(args.value("--tf").value_or("t1-brain"));

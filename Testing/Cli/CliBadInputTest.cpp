@@ -35,7 +35,9 @@ void expectRefused(const std::string& arguments, const std::string& named, const
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(test::lineCount(r.err), 1u) << r.err;
   EXPECT_NE(r.err.find(named), std::string::npos) << "stderr '" << r.err << "' does not name '" << named << "'";
-  if (!output.empty()) EXPECT_FALSE(fs::exists(output));
+  if (!output.empty()) {
+    EXPECT_FALSE(fs::exists(output));
+  }
 }
 
 /// A small head-like volume: a bright ball in a dark box.

@@ -42,16 +42,8 @@ CommandResult runCommand(const std::string& command);
 
 std::size_t lineCount(const std::string& text);
 
-/// The message of the InputError `action` throws ("" if none).
-template <typename F>
-std::string inputErrorOf(F&& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+/// The message of the tv::InputError `action` throws, "" when it throws none.
+std::string inputErrorOf(const std::function<void()>& action);
 
 /// A reporter that asks to cancel from its `after`-th question on.
 class CancelAfter final : public ProgressReporter {
