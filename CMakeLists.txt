@@ -14,6 +14,20 @@ option(TUMORVIS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(TUMORVIS_BUILD_TESTS "Build the test suite" ON)
 option(TUMORVIS_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
+option(TUMORVIS_FUZZ "Build only Logic and the libFuzzer targets of Testing/Fuzz (clang)" OFF)
+
+if(TUMORVIS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TUMORVIS_FUZZ needs clang: -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage instrumentation for libFuzzer in every Logic file; the targets link the fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # Debian's ITK 5.2 ships an itk_compiler_detection.h generated for GCC only ("#error
+  # Unsupported compiler" under clang): clang passes as GCC 9 for ITK's (and GLM's) checks.
+  add_compile_options(-U__clang__ -fgnuc-version=9 -Wno-builtin-macro-redefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 if(TUMORVIS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -51,6 +65,11 @@ set(TUMORVIS_CH2BET_PATH "/usr/share/mricron/templates/ch2bet.nii.gz" CACHE FILE
 
 add_subdirectory(Logic)
 add_subdirectory(SampleData)
+if(TUMORVIS_FUZZ)
+  enable_testing()
+  add_subdirectory(Testing/Fuzz)
+  return()
+endif()
 add_subdirectory(Widgets)
 add_subdirectory(Modules)
 

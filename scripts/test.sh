@@ -9,7 +9,10 @@ bash scripts/build.sh
 if [ "${TUMORVIS_SKIP_SANITIZERS:-0}" != "1" ]; then
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTUMORVIS_SANITIZE=ON \
         -DTUMORVIS_BUILD_BENCHMARKS=OFF >/dev/null
-  cmake --build build-asan --parallel "$(nproc)" --target tv_io_tests tv_core_tests
+  cmake --build build-asan --parallel "$(nproc)" --target tv_io_tests tv_core_tests tv_cli_tests
+  # The loaders' unit tests, and the bad-input CLI tests through the sanitized tumorvis binary
+  # (the crafted inputs of issue 14: NaN geometry, truncated NIfTI, absurd DICOM sizes, bad numbers).
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-     ctest --output-on-failure -j "$(nproc)" -R '^(DicomLoading|BadInput|Nifti|PetSuv|Geometry|RigidTransform|DicomUid)\.')
+     ctest --output-on-failure -j "$(nproc)" \
+       -R '^(DicomLoading|BadInput|CorruptNifti|CorruptDicom|Nifti|PetSuv|Geometry|RigidTransform|Resampling|DicomUid|CliNumbers|CliTransferFunctions|CliStats|CliGeometry|CliInfo|CliRegister|CliSkeleton|CliErrors)\.')
 fi

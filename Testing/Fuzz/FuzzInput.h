@@ -1,0 +1,23 @@
+#pragma once
+/// Shared by the libFuzzer targets: each input becomes a file (the readers take paths), and
+/// the memory limit is lowered so that a refused size is an InputError, not an out-of-memory
+/// report of the fuzzer.
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+namespace tv::fuzz {
+
+/// A per-process file with the given extension holding exactly the input's bytes.
+inline std::string writeInput(const std::uint8_t* data, std::size_t size, const std::string& extension) {
+  const std::string path = "/tmp/tv-fuzz-" + std::to_string(getpid()) + extension;
+  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), std::streamsize(size));
+  return path;
+}
+
+/// 512 MiB: under libFuzzer's default 2 GiB RSS limit with room for ITK's and DCMTK's copies.
+inline void limitMemory() { setenv("TUMORVIS_MEMORY_LIMIT_MB", "512", 1); }
+
+} // namespace tv::fuzz

@@ -1,0 +1,10 @@
+# Runs a fuzz target once over every saved crash input of FOLDER; fails if any still crashes.
+file(GLOB inputs ${FOLDER}/*)
+list(FILTER inputs EXCLUDE REGEX "README")
+if(NOT inputs)
+  return()
+endif()
+execute_process(COMMAND ${FUZZER} -rss_limit_mb=3072 ${inputs} RESULT_VARIABLE status)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "a saved crash input fails again (status ${status})")
+endif()
