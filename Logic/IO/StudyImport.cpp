@@ -71,7 +71,7 @@ bool matchesUid(const ImportSeries& s, const std::string& uid) {
 void checkOptionUids(const std::string& folder, const std::vector<ImportSeries>& all,
                      const std::map<std::string, std::string>& byUid, const std::string& option) {
   for (const auto& [uid, value] : byUid)
-    if (std::none_of(all.begin(), all.end(), [&](const ImportSeries& s) { return matchesUid(s, uid); }))
+    if (std::none_of(all.begin(), all.end(), [&key = uid](const ImportSeries& s) { return matchesUid(s, key); }))
       throw InputError(folder, option + " " + uid + "=" + value + ": no such series in the folder");
 }
 

@@ -210,3 +210,13 @@ TEST(CliInfo, Info_json_on_Latin_1_text_converts_it_to_UTF_8_with_exit_0) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["series"][0]["description"], "T1 \xC3\xA9t\xC3\xA9");
 }
+
+TEST(CliMessages, A_file_name_with_a_newline_stays_one_escaped_line) {
+  test::TempFolder folder;
+  const std::string name = folder.path() + "/two\nlines.nii";
+  std::ofstream(name) << "not a NIfTI file";
+  const test::CommandResult r = test::runCommand("timeout -s KILL 60 " + kTumorvis + " info '" + name + "'");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(test::lineCount(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("two\\nlines.nii"), std::string::npos) << r.err;
+}

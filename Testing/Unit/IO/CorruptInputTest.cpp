@@ -240,3 +240,15 @@ TEST(CorruptDicom, Latin_1_strings_are_converted_to_UTF_8_and_invalid_bytes_esca
   writeDicomSeries(ImageF(test::makeGeometry(4, 4, 1), 1.f), broken.path(), options);
   EXPECT_EQ(scanDicom(broken.path()).series.at(0).description, "T1 \\xFF");
 }
+
+TEST(CorruptNifti, A_valid_sform_ITK_refuses_past_3e4_mm_is_reported_as_ITKs_refusal) {
+  TempFolder folder;
+  const std::string path = writeSmallNifti(folder);
+  const float x[4] = {-1.f, 0.f, 0.f, 5e4f}, y[4] = {0.f, -1.f, 0.f, 5e4f}, z[4] = {0.f, 0.f, 1.f, 5e4f};
+  patch(path, FIELD(qform_code), std::int16_t(0));
+  patch(path, FIELD(sform_code), std::int16_t(1));
+  patch(path, FIELD(srow_x), x);
+  patch(path, FIELD(srow_y), y);
+  patch(path, FIELD(srow_z), z);
+  expectRefused(readError(path), path, "ITK 5.2 refuses this valid header");
+}
