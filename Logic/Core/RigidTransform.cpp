@@ -68,7 +68,7 @@ void writeItkTransform(const RigidTransform& transform, const std::string& path)
   }
   affine->SetMatrix(m);
   affine->SetOffset(offset);
-  PendingFile pending(path);
+  PendingFile pending(path); // a failed write leaves an older transform intact
   auto writer = itk::TransformFileWriterTemplate<double>::New();
   writer->SetInput(affine);
   writer->SetFileName(pending.temporaryPath());
