@@ -21,10 +21,6 @@ namespace tv::cli {
 
 namespace {
 
-double finite(double v, const std::string& option) {
-  if (!std::isfinite(v)) throw UsageError{option + " takes finite numbers"};
-  return v;
-}
 
 nlohmann::json point(const glm::dvec3& p) { return {p.x, p.y, p.z}; }
 
@@ -48,25 +44,19 @@ int runSlice(int argc, char** argv) {
   else throw UsageError{"--plane takes axial, coronal or sagittal, not '" + plane + "'"};
   std::optional<glm::dvec3> position;
   if (auto p = args.value("--position")) {
-    const std::vector<double> v = parseNumbers(*p, 3, "--position");
-    position = glm::dvec3(finite(v[0], "--position"), finite(v[1], "--position"), finite(v[2], "--position"));
+    const std::vector<double> v = parseNumbers(*p, 3, "--position", -1e6, 1e6);
+    position = glm::dvec3(v[0], v[1], v[2]);
   }
   std::optional<std::pair<double, double>> window;
   if (auto w = args.value("--window")) {
-    window = parsePair(*w, "--window");
-    finite(window->first, "--window");
-    finite(window->second, "--window");
+    window = parsePair(*w, "--window", -1e9, 1e9);
     if (window->first <= 0) throw UsageError{"--window takes WIDTH,LEVEL with a width > 0"};
   }
   if (auto size = args.value("--size")) {
-    const double n = finite(parseNumber(*size, "--size"), "--size");
-    if (n < 16 || n > 4096 || n != std::floor(n)) throw UsageError{"--size takes a whole number of pixels within 16..4096"};
-    request.longSide = int(n);
+    request.longSide = int(parseInteger(*size, "--size", 16, 4096));
   }
   if (auto tp = args.value("--timepoint")) {
-    const double t = parseNumber(*tp, "--timepoint");
-    if (t != 1 && t != 2) throw UsageError{"--timepoint takes 1 or 2"};
-    request.timePoint = int(t) - 1;
+    request.timePoint = int(parseInteger(*tp, "--timepoint", 1, 2)) - 1;
   }
   if (args.flag("--nearest")) request.interpolation = SliceInterpolation::Nearest;
   request.annotate = !args.flag("--no-annotations");
