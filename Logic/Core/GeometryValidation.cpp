@@ -1,6 +1,7 @@
 #include "Core/GeometryValidation.h"
 
 #include "Core/Error.h"
+#include "Core/NumberText.h"
 
 #include <cmath>
 #include <cstdio>
@@ -9,30 +10,24 @@ namespace tv {
 
 namespace {
 
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
-
-std::string vectorText(const glm::dvec3& v) { return "(" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ")"; }
+std::string vectorText(const glm::dvec3& v) { return "(" + shortNumber(v.x) + ", " + shortNumber(v.y) + ", " + shortNumber(v.z) + ")"; }
 
 bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 } // namespace
 
 void checkSpacing(const std::string& subject, const std::string& field, double value) {
-  if (!std::isfinite(value)) throw InputError(subject, field + ": spacing " + number(value) + " is not a finite number");
+  if (!std::isfinite(value)) throw InputError(subject, field + ": spacing " + shortNumber(value) + " is not a finite number");
   if (value < kMinSpacingMm || value > kMaxSpacingMm)
-    throw InputError(subject, field + ": spacing " + number(value) + " mm is outside " + number(kMinSpacingMm) + ".." +
-                                  number(kMaxSpacingMm) + " mm");
+    throw InputError(subject, field + ": spacing " + shortNumber(value) + " mm is outside " + shortNumber(kMinSpacingMm) + ".." +
+                                  shortNumber(kMaxSpacingMm) + " mm");
 }
 
 void checkPosition(const std::string& subject, const std::string& field, const glm::dvec3& position) {
   if (!finite(position)) throw InputError(subject, field + ": position " + vectorText(position) + " is not finite");
   for (int a = 0; a < 3; ++a)
     if (std::abs(position[a]) > kMaxCoordinateMm)
-      throw InputError(subject, field + ": position " + vectorText(position) + " is beyond " + number(kMaxCoordinateMm) + " mm");
+      throw InputError(subject, field + ": position " + vectorText(position) + " is beyond " + shortNumber(kMaxCoordinateMm) + " mm");
 }
 
 std::pair<glm::dvec3, glm::dvec3> checkedDirections(const std::string& subject, const std::string& field, const glm::dvec3& row,

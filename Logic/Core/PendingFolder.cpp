@@ -30,17 +30,30 @@ void checkFolderHoldsOnly(const std::string& folder, const std::set<std::string>
       throw InputError(folder, "holds " + entry + ", which Tumorvis did not write; refusing to replace the folder");
 }
 
+namespace {
+/// "study/" names the folder "study".
+fs::path folderPath(const std::string& path) {
+  fs::path p = fs::absolute(path).lexically_normal();
+  return p.has_filename() ? p : p.parent_path();
+}
+} // namespace
+
+void checkOutputFolder(const std::string& path) {
+  const fs::path p = folderPath(path);
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(p, ec)) && !fs::is_directory(fs::symlink_status(p, ec)))
+    throw InputError(path, "exists and is not a folder; refusing to replace it");
+  if (!fs::is_directory(p.parent_path(), ec)) throw InputError(path, "parent folder does not exist");
+  if (::access(p.parent_path().c_str(), W_OK | X_OK) != 0)
+    throw InputError(path, "permission denied (parent folder is not writable)");
+}
+
 PendingFolder::PendingFolder(const std::string& finalPath) {
-  fs::path p = fs::absolute(finalPath).lexically_normal();
-  if (p.has_filename() == false) p = p.parent_path(); // "study/" names the folder "study"
+  checkOutputFolder(finalPath);
+  const fs::path p = folderPath(finalPath);
   final_ = p.string();
   std::error_code ec;
-  if (fs::exists(fs::symlink_status(final_, ec)) && !fs::is_directory(fs::symlink_status(final_, ec)))
-    throw InputError(finalPath, "exists and is not a folder; refusing to replace it");
-  const fs::path parent = p.parent_path();
-  if (!fs::is_directory(parent, ec)) throw InputError(finalPath, "parent folder does not exist");
-  if (::access(parent.c_str(), W_OK | X_OK) != 0) throw InputError(finalPath, "permission denied (parent folder is not writable)");
-  temporary_ = (parent / ("." + p.filename().string() + ".partial-" + std::to_string(getpid()))).string();
+  temporary_ = (p.parent_path() / ("." + p.filename().string() + ".partial-" + std::to_string(getpid()))).string();
   if (!fs::create_directory(temporary_, ec))
     throw InputError(temporary_, ec ? "cannot create (" + ec.message() + ")" : "already exists (left by another run?)");
 }

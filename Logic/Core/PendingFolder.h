@@ -21,11 +21,13 @@ std::vector<std::string> listFolderEntries(const std::string& folder);
 /// nor a folder on the way to one of them ("holds FILE that Tumorvis did not write").
 void checkFolderHoldsOnly(const std::string& folder, const std::set<std::string>& ownedEntries);
 
+/// Throws InputError naming `path` unless it can be an output folder: its parent folder exists
+/// and is writable, and `path` is a folder or nothing. Commands call it before any work.
+void checkOutputFolder(const std::string& path);
+
 class PendingFolder {
 public:
-  /// Creates a fresh temporary folder beside `finalPath`. Throws InputError when the
-  /// parent folder is missing or not writable, or `finalPath` is something other than a
-  /// folder.
+  /// Checks `finalPath` with checkOutputFolder, then creates a fresh temporary folder beside it.
   explicit PendingFolder(const std::string& finalPath);
   ~PendingFolder();
   PendingFolder(const PendingFolder&) = delete;

@@ -3,6 +3,7 @@
 #include "Core/Error.h"
 #include "Core/GeometryValidation.h"
 #include "Core/MemoryLimits.h"
+#include "Core/NumberText.h"
 
 #include <nifti1.h>
 #include <zlib.h>
@@ -87,12 +88,6 @@ int bitsOf(int datatype) {
   }
 }
 
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
-
 } // namespace
 
 NiftiHeaderFacts checkNiftiFile(const std::string& path) {
@@ -132,12 +127,12 @@ NiftiHeaderFacts checkNiftiFile(const std::string& path) {
     throw InputError(path, "bitpix: " + std::to_string(h.bitpix) + " does not match datatype " + std::to_string(h.datatype) + " (" +
                                std::to_string(bits) + " bits)");
   if (!std::isfinite(h.vox_offset) || h.vox_offset < 352 || h.vox_offset != std::floor(h.vox_offset))
-    throw InputError(path, "vox_offset: " + number(h.vox_offset) + ", a whole number of at least 352 expected");
+    throw InputError(path, "vox_offset: " + shortNumber(h.vox_offset) + ", a whole number of at least 352 expected");
   for (int a = 1; a <= std::min<int>(3, h.dim[0]); ++a) checkSpacing(path, "pixdim[" + std::to_string(a) + "]", h.pixdim[a]);
   if (h.qform_code > 0) {
     const double b = h.quatern_b, c = h.quatern_c, d = h.quatern_d;
     if (!std::isfinite(b) || !std::isfinite(c) || !std::isfinite(d) || b * b + c * c + d * d > 1.0 + kDirectionTolerance)
-      throw InputError(path, "qform: quatern_b, c, d (" + number(b) + ", " + number(c) + ", " + number(d) + ") are not a rotation");
+      throw InputError(path, "qform: quatern_b, c, d (" + shortNumber(b) + ", " + shortNumber(c) + ", " + shortNumber(d) + ") are not a rotation");
     checkPosition(path, "qform: qoffset", glm::dvec3(h.qoffset_x, h.qoffset_y, h.qoffset_z));
   }
   if (h.sform_code > 0) {
@@ -145,7 +140,7 @@ NiftiHeaderFacts checkNiftiFile(const std::string& path) {
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 4; ++c)
         if (!std::isfinite(rows[r][c]))
-          throw InputError(path, std::string("sform: srow_") + "xyz"[r] + "[" + std::to_string(c) + "] is " + number(rows[r][c]));
+          throw InputError(path, std::string("sform: srow_") + "xyz"[r] + "[" + std::to_string(c) + "] is " + shortNumber(rows[r][c]));
     for (int c = 0; c < 3; ++c)
       checkSpacing(path, "sform: length of column " + std::to_string(c) + " of srow",
                    std::sqrt(double(rows[0][c]) * rows[0][c] + double(rows[1][c]) * rows[1][c] + double(rows[2][c]) * rows[2][c]));
@@ -159,7 +154,7 @@ NiftiHeaderFacts checkNiftiFile(const std::string& path) {
   const std::uintmax_t present = countBytes(path, needed, none);
   if (present < needed)
     throw InputError(path, "truncated: " + std::to_string(voxels) + " voxels of " + std::to_string(bits / 8) + " bytes from vox_offset " +
-                               number(h.vox_offset) + " need " + std::to_string(needed) + " bytes, the file holds " +
+                               shortNumber(h.vox_offset) + " need " + std::to_string(needed) + " bytes, the file holds " +
                                std::to_string(present) + (isGzip(path) ? " (decompressed)" : ""));
   return facts;
 }

@@ -1,5 +1,7 @@
 #include "IO/SeriesRole.h"
 
+#include "Core/NumberText.h"
+
 #include <cctype>
 #include <cstdio>
 #include <vector>
@@ -7,12 +9,6 @@
 namespace tv {
 
 namespace {
-
-std::string formatMs(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
 
 std::optional<std::string> roleByParameters(const MrSequenceParameters& p) {
   if (!p.repetitionTimeMs || !p.echoTimeMs) return std::nullopt;
@@ -81,9 +77,9 @@ SeriesRoleGuess classifySeriesRole(const std::string& modality, const MrSequence
 std::string describeParameters(const MrSequenceParameters& p) {
   std::string out;
   auto add = [&out](const std::string& part) { out += (out.empty() ? "" : ", ") + part; };
-  if (p.repetitionTimeMs) add("TR " + formatMs(*p.repetitionTimeMs) + " ms");
-  if (p.echoTimeMs) add("TE " + formatMs(*p.echoTimeMs) + " ms");
-  if (p.inversionTimeMs) add("TI " + formatMs(*p.inversionTimeMs) + " ms");
+  if (p.repetitionTimeMs) add("TR " + shortNumber(*p.repetitionTimeMs) + " ms");
+  if (p.echoTimeMs) add("TE " + shortNumber(*p.echoTimeMs) + " ms");
+  if (p.inversionTimeMs) add("TI " + shortNumber(*p.inversionTimeMs) + " ms");
   if (!p.scanningSequence.empty()) add(p.scanningSequence);
   if (!p.contrastAgent.empty()) add("contrast " + p.contrastAgent);
   return out.empty() ? "no sequence parameters" : out;

@@ -252,7 +252,6 @@ StudyImportPlan planStudyImport(const ImportCandidates& candidates, const StudyI
   // Roles: exactly one series per role and time point, and no series left without a role
   // on those dates unless --role none says so.
   std::vector<std::string> problems;
-  std::vector<const ImportSeries*> involved;
   for (int t = 0; t < 2; ++t) {
     ImportTimePoint& tp = plan.timePoints[std::size_t(t)];
     std::array<std::vector<const ImportSeries*>, 3> candidates;
@@ -264,7 +263,6 @@ StudyImportPlan planStudyImport(const ImportCandidates& candidates, const StudyI
       if (k >= 0) candidates[std::size_t(k)].push_back(&s);
       else if (s.roleReason != "--role") {
         problems.push_back(tp.date + ": series " + s.series.uid + " fits no role");
-        involved.push_back(&s);
       }
     }
     for (int k = 0; k < 3; ++k) {
@@ -273,7 +271,6 @@ StudyImportPlan planStudyImport(const ImportCandidates& candidates, const StudyI
       else if (c.empty()) problems.push_back(tp.date + ": no " + kRoles[k] + " series");
       else {
         problems.push_back(tp.date + ": " + std::to_string(c.size()) + " " + kRoles[k] + " candidates");
-        involved.insert(involved.end(), c.begin(), c.end());
       }
     }
   }

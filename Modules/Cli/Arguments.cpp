@@ -1,5 +1,7 @@
 #include "Arguments.h"
 
+#include "Core/NumberText.h"
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -51,12 +53,6 @@ long Arguments::integer(const std::string& name, long fallback, long lo, long hi
 }
 
 namespace {
-
-std::string shortNumber(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
 
 /// The whole text as one finite number, or nothing ("nan", "inf", "1e999", "3x", "" fail).
 std::optional<double> finiteNumber(const std::string& text) {

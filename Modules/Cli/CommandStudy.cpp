@@ -55,8 +55,8 @@ int runImport(int argc, char** argv) {
   for (const std::string* date : {&options.referenceDate, &options.followUpDate})
     if (!date->empty() && !isDate(*date)) throw UsageError{"dates are YYYYMMDD, not '" + *date + "'"};
   const std::string output = *args.value("-o");
-  replaceableStudyFiles(output, "tumorvis-study"); // refuse a user's folder before any work
-  { const PendingFolder probe(output); }             // and a parent that is missing or read-only
+  checkOutputFolder(output);                       // before any work: a missing or read-only parent,
+  replaceableStudyFiles(output, "tumorvis-study"); // or a folder with a user's files, costs nothing
 
   const auto start = std::chrono::steady_clock::now();
   TerminalProgress progress;

@@ -106,8 +106,16 @@ TEST(CliStudyImport, Bad_arguments_exit_2_before_any_work) {
   fs::create_directories(folder / "empty");
   EXPECT_EQ(test::runCommand(kTumorvis + " study import " + folder / "empty" + " -o " + folder / "s").status, 2);
   EXPECT_EQ(test::runCommand(kTumorvis + " study import " + folder / "missing" + " -o " + folder / "s").status, 2);
-  EXPECT_EQ(test::runCommand(kTumorvis + " study import " + folder / "empty" + " -o " + folder / "s --role X").status, 2);
-  EXPECT_EQ(test::runCommand(kTumorvis + " study import " + folder / "empty" + " -o " + folder / "s --reference-date 2024").status, 2);
+  // Bad options are refused before the folder is read (an empty folder would say so instead).
+  const auto role = test::runCommand(kTumorvis + " study import " + folder / "empty" + " -o " + folder / "s --role X");
+  EXPECT_EQ(role.status, 2);
+  EXPECT_NE(role.err.find("--role takes SERIES_UID=VALUE"), std::string::npos) << role.err;
+  const auto date = test::runCommand(kTumorvis + " study import " + folder / "empty" + " -o " + folder / "s --reference-date 2024");
+  EXPECT_EQ(date.status, 2);
+  EXPECT_NE(date.err.find("YYYYMMDD"), std::string::npos) << date.err;
+  const auto parent = test::runCommand(kTumorvis + " study import " + folder / "empty" + " -o " + folder / "missing/s");
+  EXPECT_EQ(parent.status, 2);
+  EXPECT_NE(parent.err.find("parent folder does not exist"), std::string::npos) << parent.err;
   EXPECT_EQ(test::runCommand(kTumorvis + " study frobnicate").status, 2);
   EXPECT_FALSE(fs::exists(folder / "s"));
 }
