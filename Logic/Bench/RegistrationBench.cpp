@@ -26,6 +26,7 @@ std::vector<RegistrationCase> registrationCases(const std::string& studyFolder) 
   for (std::size_t t = 0; t < 2; ++t)
     for (int k = 0; k < 3; ++k) {
       if (t == 0 && k == SeriesT1) continue; // the reference itself
+      if (!study.timePoints[t].series[std::size_t(k)].present()) continue;
       const auto& j = truth["timepoints"][t]["transforms"][seriesKindName(k)]["from_reference"];
       RegistrationCase c;
       c.timePoint = study.timePoints[t].name;

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 
 namespace fs = std::filesystem;
@@ -74,35 +75,90 @@ void checkOptionUids(const std::string& folder, const std::vector<ImportSeries>&
       throw InputError(folder, option + " " + uid + "=" + value + ": no such series in the folder");
 }
 
-std::string chooseDates(const std::string& folder, const std::vector<std::string>& dates, const StudyImportOptions& o,
+/// Days since 1970-01-01 of a DICOM date YYYYMMDD (H. Hinnant's days_from_civil; the C++17
+/// library has no calendar arithmetic); nullopt for anything else.
+std::optional<long> dayNumber(const std::string& date) {
+  if (date.size() != 8 || date.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  long y = std::stol(date.substr(0, 4));
+  const long m = std::stol(date.substr(4, 2)), d = std::stol(date.substr(6, 2));
+  if (m < 1 || m > 12 || d < 1 || d > 31) return std::nullopt;
+  y -= m <= 2;
+  const long era = (y >= 0 ? y : y - 399) / 400;
+  const long yoe = y - era * 400;
+  const long doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
+  const long doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+  return era * 146097 + doe - 719468;
+}
+
+/// A visit: the study dates of one time point. MR and PET of one visit are often a few days
+/// apart; dates within `windowDays` of a visit's first date join it (sorted dates, greedy).
+struct Visit {
+  std::vector<std::string> dates; ///< sorted; the first names the visit
+};
+std::vector<Visit> groupVisits(const std::vector<std::string>& sortedDates, int windowDays) {
+  std::vector<Visit> visits;
+  for (const std::string& date : sortedDates) {
+    const auto day = dayNumber(date);
+    if (!visits.empty()) {
+      const auto first = dayNumber(visits.back().dates.front());
+      if (day && first && *day - *first <= windowDays) {
+        visits.back().dates.push_back(date);
+        continue;
+      }
+    }
+    visits.push_back(Visit{{date}});
+  }
+  return visits;
+}
+
+std::string visitText(const Visit& v) {
+  if (v.dates.front().empty()) return "(no date)";
+  return v.dates.size() == 1 ? v.dates.front() : v.dates.front() + ".." + v.dates.back();
+}
+
+/// The two time points as the first dates of their visits. --reference-date and
+/// --followup-date may name any date of a visit.
+std::string chooseDates(const std::string& folder, const std::vector<Visit>& visits, const StudyImportOptions& o,
                         std::string& followUp) {
-  auto listing = [&dates]() {
+  std::vector<std::string> dates; // the visits' first dates, sorted
+  for (const Visit& v : visits) dates.push_back(v.dates.front());
+  auto listing = [&visits]() {
     std::string text;
-    for (const auto& d : dates) text += (text.empty() ? "" : ", ") + (d.empty() ? std::string("(no date)") : d);
+    for (const auto& v : visits) text += (text.empty() ? "" : ", ") + visitText(v);
     return text;
   };
-  auto known = [&dates](const std::string& d) { return std::find(dates.begin(), dates.end(), d) != dates.end(); };
-  if (!o.referenceDate.empty() && !known(o.referenceDate))
-    throw InputError(folder, "--reference-date " + o.referenceDate + ": no study on that date (dates: " + listing() + ")");
-  if (!o.followUpDate.empty() && !known(o.followUpDate))
-    throw InputError(folder, "--followup-date " + o.followUpDate + ": no study on that date (dates: " + listing() + ")");
+  auto visitOf = [&visits](const std::string& date) -> std::optional<std::string> {
+    for (const Visit& v : visits)
+      if (std::find(v.dates.begin(), v.dates.end(), date) != v.dates.end()) return v.dates.front();
+    return std::nullopt;
+  };
+  std::string reference, requestedFollowUp;
+  if (!o.referenceDate.empty()) {
+    const auto v = visitOf(o.referenceDate);
+    if (!v) throw InputError(folder, "--reference-date " + o.referenceDate + ": no study on that date (visits: " + listing() + ")");
+    reference = *v;
+  }
+  if (!o.followUpDate.empty()) {
+    const auto v = visitOf(o.followUpDate);
+    if (!v) throw InputError(folder, "--followup-date " + o.followUpDate + ": no study on that date (visits: " + listing() + ")");
+    requestedFollowUp = *v;
+  }
   if (dates.size() < 2)
-    throw InputError(folder, "one study date only (" + listing() + "); a Tumorvis study compares two time points");
-  std::string reference = o.referenceDate;
+    throw InputError(folder, "one visit only (" + listing() + "); a Tumorvis study compares two time points");
   if (reference.empty()) {
     if (dates.size() > 2)
-      throw InputError(folder, std::to_string(dates.size()) + " study dates (" + listing() +
+      throw InputError(folder, std::to_string(dates.size()) + " visits (" + listing() +
                                    "); choose the time points with --reference-date YYYYMMDD [--followup-date YYYYMMDD]");
     reference = dates[0];
   }
-  followUp = o.followUpDate;
+  followUp = requestedFollowUp;
   if (followUp.empty()) {
     const auto after = std::upper_bound(dates.begin(), dates.end(), reference);
     if (dates.size() == 2) followUp = dates[0] == reference ? dates[1] : dates[0];
     else if (after != dates.end()) followUp = *after;
-    else throw InputError(folder, "no study after --reference-date " + reference + "; give --followup-date (dates: " + listing() + ")");
+    else throw InputError(folder, "no visit after --reference-date " + reference + "; give --followup-date (visits: " + listing() + ")");
   }
-  if (followUp == reference) throw InputError(folder, "--followup-date is the reference date " + reference);
+  if (followUp == reference) throw InputError(folder, "--followup-date is in the reference visit " + reference);
   return reference;
 }
 
@@ -244,19 +300,32 @@ StudyImportPlan planStudyImport(const ImportCandidates& candidates, const StudyI
   for (const auto& s : plan.series) dates.push_back(dateOf(s.series));
   std::sort(dates.begin(), dates.end());
   dates.erase(std::unique(dates.begin(), dates.end()), dates.end());
+  const std::vector<Visit> visits = groupVisits(dates, options.visitWindowDays);
   std::string followUp;
-  const std::string reference = chooseDates(folder, dates, options, followUp);
-  plan.timePoints[0].date = reference;
-  plan.timePoints[1].date = followUp;
+  const std::string reference = chooseDates(folder, visits, options, followUp);
+  for (int t = 0; t < 2; ++t) {
+    ImportTimePoint& tp = plan.timePoints[std::size_t(t)];
+    tp.date = t == 0 ? reference : followUp;
+    for (const Visit& v : visits)
+      if (v.dates.front() == tp.date) tp.dates = v.dates;
+    if (tp.dates.size() > 1)
+      plan.notes.push_back("tp" + std::to_string(t + 1) + ": one visit of " + std::to_string(tp.dates.size()) + " study dates " +
+                           visitText(Visit{tp.dates}) + " (within --visit-days " + std::to_string(options.visitWindowDays) + ")");
+  }
+  auto inTimePoint = [](const ImportTimePoint& tp, const ImportSeries& s) {
+    return std::find(tp.dates.begin(), tp.dates.end(), dateOf(s.series)) != tp.dates.end();
+  };
 
-  // Roles: exactly one series per role and time point, and no series left without a role
-  // on those dates unless --role none says so.
-  std::vector<std::string> problems;
+  // Roles: at most one series per role and time point, the reference T1 always, and no
+  // series left without a role in those visits unless --role none says so. A role without
+  // a series (a patient without PET) is absent from the study, not an error; when the roles
+  // cannot be settled, the absent ones are listed too, as they may be what was misread.
+  std::vector<std::string> problems, absent;
   for (int t = 0; t < 2; ++t) {
     ImportTimePoint& tp = plan.timePoints[std::size_t(t)];
     std::array<std::vector<const ImportSeries*>, 3> candidates;
     for (const ImportSeries& s : plan.series) {
-      if (dateOf(s.series) != tp.date) continue;
+      if (!inTimePoint(tp, s)) continue;
       if (std::find(tp.studyUids.begin(), tp.studyUids.end(), s.series.studyInstanceUid) == tp.studyUids.end())
         tp.studyUids.push_back(s.series.studyInstanceUid);
       const int k = roleIndex(s.role);
@@ -268,27 +337,30 @@ StudyImportPlan planStudyImport(const ImportCandidates& candidates, const StudyI
     for (int k = 0; k < 3; ++k) {
       const auto& c = candidates[std::size_t(k)];
       if (c.size() == 1) tp.series[std::size_t(k)] = c.front();
-      else if (c.empty()) problems.push_back(tp.date + ": no " + kRoles[k] + " series");
+      else if (c.empty() && t == 0 && k == SeriesT1) problems.push_back(tp.date + ": no T1 series (the reference of the study)");
+      else if (c.empty()) absent.push_back(tp.date + ": no " + std::string(kRoles[k]) + " series");
       else {
         problems.push_back(tp.date + ": " + std::to_string(c.size()) + " " + kRoles[k] + " candidates");
       }
     }
   }
   if (!problems.empty()) {
+    problems.insert(problems.end(), absent.begin(), absent.end());
     std::string message = "cannot assign the series roles without guessing (";
     for (std::size_t n = 0; n < problems.size(); ++n) message += (n ? "; " : "") + problems[n];
     message += "); settle them with --role SERIES_UID=T1|T2|PET|none. Series on those dates:";
     for (const ImportSeries& s : plan.series)
-      if (dateOf(s.series) == plan.timePoints[0].date || dateOf(s.series) == plan.timePoints[1].date)
-        message += "\n" + listingLine(s);
+      if (inTimePoint(plan.timePoints[0], s) || inTimePoint(plan.timePoints[1], s)) message += "\n" + listingLine(s);
     throw InputError(folder, message);
   }
+  for (const std::string& a : absent) plan.notes.push_back(a + ": absent from the study (its tumor index bit stays empty)");
 
   assignSegmentations(candidates, options, plan);
 
   // NIfTI masks must lie on their series' grid (resampling a mask is the user's decision).
   for (int t = 0; t < 2; ++t)
     for (int k = 0; k < 3; ++k) {
+      if (!plan.timePoints[std::size_t(t)].series[std::size_t(k)]) continue;
       const ImportSeries& s = *plan.timePoints[std::size_t(t)].series[std::size_t(k)];
       if (s.maskFile.empty()) continue;
       const Geometry mask = readNiftiGeometry(s.maskFile);
@@ -302,6 +374,7 @@ StudyImportPlan planStudyImport(const ImportCandidates& candidates, const StudyI
 
   for (int t = 0; t < 2; ++t)
     for (int k = 0; k < 3; ++k) {
+      if (!plan.timePoints[std::size_t(t)].series[std::size_t(k)]) continue;
       const ImportSeries& s = *plan.timePoints[std::size_t(t)].series[std::size_t(k)];
       std::string mask = "no mask";
       if (!s.maskFile.empty()) mask = "mask " + s.maskFile;
@@ -340,13 +413,22 @@ nlohmann::json writeImportedStudy(const StudyImportPlan& plan, const std::string
   manifest["source"] = plan.sourceFolder;
   std::size_t total = 0, done = 0;
   for (const auto& tp : plan.timePoints)
-    for (const ImportSeries* s : tp.series) total += s->series.slices.size();
+    for (const ImportSeries* s : tp.series)
+      if (s) total += s->series.slices.size();
   for (int t = 0; t < 2; ++t) {
     const ImportTimePoint& tp = plan.timePoints[std::size_t(t)];
     const std::string name = "tp" + std::to_string(t + 1);
-    nlohmann::json tpJson = {{"name", name}, {"date", tp.date}, {"study_uid", tp.series[0]->series.studyInstanceUid},
-                             {"study_uids", tp.studyUids}};
+    const ImportSeries* first = tp.series[SeriesT1];
+    for (const ImportSeries* s : tp.series)
+      if (!first) first = s;
+    nlohmann::json tpJson = {{"name", name},
+                             {"date", tp.date},
+                             {"dates", tp.dates},
+                             {"study_uid", first ? first->series.studyInstanceUid : std::string()},
+                             {"study_uids", tp.studyUids},
+                             {"series", nlohmann::json::object()}};
     for (int k = 0; k < 3; ++k) {
+      if (!tp.series[std::size_t(k)]) continue; // absent from the study
       const ImportSeries& s = *tp.series[std::size_t(k)];
       const std::string folder = name + "/" + kRoles[k];
       fs::create_directories(root / folder);

@@ -8,8 +8,11 @@
 /// dates, earliest first), the role of every series (IO/SeriesRole.h) and the mask of each
 /// series: a NIfTI file given for it, else the DICOM SEG or RTSTRUCT in the folder that
 /// references it (by series UID, else by the SOP instances it names; IO/Segmentation.h reads
-/// it onto the series' grid). Nothing is guessed silently: an ambiguity (two patients, more
-/// than two dates, two T1 candidates, no T1, a series that fits no role, a NIfTI mask on
+/// it onto the series' grid). A time point is a visit: study dates within
+/// StudyImportOptions::visitWindowDays of its first date (a PET the day after the MR). Only
+/// the reference T1 is required; a role with no series is absent from the study and noted.
+/// Nothing is guessed silently: an ambiguity (two patients, more
+/// than two visits, two T1 candidates, no reference T1, a series that fits no role, a NIfTI mask on
 /// another grid, several segments or segmentation objects for one series, a segmentation
 /// that references a series not in the folder) throws
 /// InputError whose first line states the problem and whose further lines list the
@@ -33,7 +36,10 @@ struct StudyImportOptions {
   std::map<std::string, std::string> masks;  ///< series UID -> NIfTI mask on that series' grid
   std::map<std::string, std::string> segments; ///< series UID -> segment number or label of its SEG/RTSTRUCT
   std::string patientId;                     ///< needed when the folder holds several patients
-  std::string referenceDate, followUpDate;   ///< YYYYMMDD; needed when there are more than two dates
+  std::string referenceDate, followUpDate;   ///< YYYYMMDD (any date of the visit); needed with more than two visits
+  /// Study dates within this many days of a visit's first date belong to that visit (MR and
+  /// PET of one time point are often a few days apart); 0: every date is its own visit.
+  int visitWindowDays = 7;
 };
 
 /// One image series as import sees it: scanned headers plus what decides its role.
@@ -48,9 +54,10 @@ struct ImportSeries {
 };
 
 struct ImportTimePoint {
-  std::string date;
+  std::string date;                ///< the visit's first study date
+  std::vector<std::string> dates;  ///< every study date of the visit
   std::vector<std::string> studyUids;
-  std::array<const ImportSeries*, 3> series{}; ///< by SeriesKind
+  std::array<const ImportSeries*, 3> series{}; ///< by SeriesKind; nullptr: absent (only the reference T1 is required)
 };
 
 struct StudyImportPlan {

@@ -34,8 +34,14 @@ StudyManifest readStudyManifest(const std::string& folder) {
       StudyTimePoint& tp = m.timePoints[t];
       tp.name = tps[t].at("name").get<std::string>();
       tp.date = tps[t].value("date", "");
+      const auto& series = tps[t].at("series");
       for (int k = 0; k < 3; ++k) {
-        const auto& s = tps[t].at("series").at(seriesKindName(k));
+        if (!series.contains(seriesKindName(k))) {
+          if (t == 0 && k == SeriesT1)
+            throw InputError(file.string(), std::string("no T1 series in ") + tp.name + ": the reference of every study");
+          continue;
+        }
+        const auto& s = series.at(seriesKindName(k));
         StudySeriesEntry& e = tp.series[std::size_t(k)];
         e.folder = (fs::path(m.root) / s.at("folder").get<std::string>()).string();
         e.uid = s.value("uid", "");

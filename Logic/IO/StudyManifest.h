@@ -1,7 +1,9 @@
 #pragma once
-/// A study folder as `tumorvis sample-data` writes it (study.json): two time points, each
-/// with T1, T2 and PET series folders and their tumor masks; the reference is the T1 of
-/// the first time point.
+/// A study folder as `tumorvis sample-data` and `study import` write it (study.json): two
+/// time points, each with up to three series folders (T1, T2, PET) and their tumor masks;
+/// the reference is the T1 of the first time point, the only series every study has. A
+/// patient without PET (or without a T2, or a follow-up T1) has no entry for it: its bits of
+/// the tumor index stay empty and the tools say the series is absent.
 #include <array>
 #include <set>
 #include <string>
@@ -17,6 +19,8 @@ struct StudySeriesEntry {
   std::string modality;
   std::string description;
   std::string mask;     ///< absolute path of the mask NIfTI, empty if none
+  /// Whether the study has this series (only the reference T1 is required).
+  bool present() const { return !folder.empty(); }
 };
 
 struct StudyTimePoint {

@@ -23,6 +23,8 @@ StudyTumorIndex buildStudyTumorIndex(const StudyManifest& study, const StudyTumo
     for (int kind = 0; kind < 3; ++kind) {
       const int bit = tumorIndexBit(kind, tp);
       const StudySeriesEntry& entry = study.timePoints[std::size_t(tp)].series[std::size_t(kind)];
+      if (!entry.present()) continue; // an absent series leaves its bit empty (identity transform)
+      out.present[std::size_t(bit)] = true;
       const VolumeListing listing = describeVolumes(entry.folder, progress);
       if (listing.volumes.size() != 1) throw InputError(entry.folder, "expected one series in the folder");
       RigidTransform& transform = out.referenceToSeries[std::size_t(bit)];
@@ -59,14 +61,17 @@ void writeStudyTransforms(const StudyManifest& study, const StudyTumorIndex& ind
   std::filesystem::create_directories(folder);
   for (int tp = 0; tp < 2; ++tp)
     for (int kind = 0; kind < 3; ++kind)
-      writeItkTransform(index.referenceToSeries[std::size_t(tumorIndexBit(kind, tp))], transformFile(study, tp, kind, folder));
+      if (study.timePoints[std::size_t(tp)].series[std::size_t(kind)].present())
+        writeItkTransform(index.referenceToSeries[std::size_t(tumorIndexBit(kind, tp))], transformFile(study, tp, kind, folder));
 }
 
 bool hasStudyTransforms(const StudyManifest& study, const std::string& folder) {
   if (folder.empty()) return false;
   for (int tp = 0; tp < 2; ++tp)
     for (int kind = 0; kind < 3; ++kind)
-      if (!std::filesystem::exists(transformFile(study, tp, kind, folder))) return false;
+      if (study.timePoints[std::size_t(tp)].series[std::size_t(kind)].present() &&
+          !std::filesystem::exists(transformFile(study, tp, kind, folder)))
+        return false;
   return true;
 }
 

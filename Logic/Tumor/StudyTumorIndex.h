@@ -1,7 +1,8 @@
 #pragma once
 /// The tumor index of a study folder (study.json): every series registered to the
 /// reference T1 (or the given transforms used), every mask checked against its series'
-/// grid and resampled into reference space.
+/// grid and resampled into reference space. Series the study does not have are skipped:
+/// no transform is needed or written for them, and their bits stay empty.
 #include "Core/Image.h"
 #include "Core/Progress.h"
 #include "IO/StudyManifest.h"
@@ -28,6 +29,7 @@ struct StudyTumorIndex {
   Geometry reference;
   std::array<RigidTransform, kTumorIndexBits> referenceToSeries; ///< by bit (kind + 3 * timePoint)
   std::array<RigidRegistrationResult, kTumorIndexBits> registrations; ///< empty for given or identity transforms
+  std::array<bool, kTumorIndexBits> present{}; ///< by bit: the study has that series (else its bit stays empty)
 };
 
 /// Writes the reference-to-series transforms as "<tp>_<series>_from_reference.tfm" (what

@@ -48,6 +48,9 @@ int runIndex(int argc, char** argv) {
         std::fprintf(stderr, "registered %s: metric %.4f, %u iterations, %.1f s\n", kMaskOptions[bit] + 2,
                      result.registrations[std::size_t(bit)].metricValue, result.registrations[std::size_t(bit)].iterations,
                      result.registrations[std::size_t(bit)].seconds);
+    for (int bit = 0; bit < kTumorIndexBits; ++bit)
+      if (!result.present[std::size_t(bit)])
+        std::fprintf(stderr, "no %s series in the study: bit %d of the index stays empty\n", kMaskOptions[bit] + 2, bit);
     writeNifti(result.index, *output);
     return 0;
   }

@@ -1,5 +1,5 @@
 // tumorvis study import DIR -o STUDY [--role UID=T1|T2|PET|none ...] [--mask UID=FILE ...] [--segment UID=N|LABEL ...]
-//   [--patient ID] [--reference-date YYYYMMDD] [--followup-date YYYYMMDD] [--json]
+//   [--patient ID] [--reference-date YYYYMMDD] [--followup-date YYYYMMDD] [--visit-days N] [--json]
 // An archive export (any layout of DICOM files) to a study folder that index, stats,
 // change, compare and the workstation open unchanged.
 #include "Arguments.h"
@@ -42,7 +42,8 @@ bool isDate(const std::string& text) {
 }
 
 int runImport(int argc, char** argv) {
-  Arguments args(argc, argv, 3, {"-o", "--role", "--mask", "--segment", "--patient", "--reference-date", "--followup-date"},
+  Arguments args(argc, argv, 3, {"-o", "--role", "--mask", "--segment", "--patient", "--reference-date", "--followup-date",
+                                   "--visit-days"},
                  {"--json"});
   if (args.positional().size() != 1 || !args.value("-o")) throw UsageError{"study import takes DIR -o STUDY"};
   StudyImportOptions options;
@@ -52,6 +53,7 @@ int runImport(int argc, char** argv) {
   options.patientId = args.value("--patient").value_or("");
   options.referenceDate = args.value("--reference-date").value_or("");
   options.followUpDate = args.value("--followup-date").value_or("");
+  if (auto days = args.value("--visit-days")) options.visitWindowDays = parseInteger(*days, "--visit-days", 0, 365);
   for (const std::string* date : {&options.referenceDate, &options.followUpDate})
     if (!date->empty() && !isDate(*date)) throw UsageError{"dates are YYYYMMDD, not '" + *date + "'"};
   const std::string output = *args.value("-o");

@@ -142,7 +142,7 @@ TEST(StudyImport, Two_T1_candidates_are_listed_and_a_role_option_settles_them) {
   EXPECT_EQ(plan.timePoints[0].series[SeriesT1]->series.seriesInstanceUid, post);
 }
 
-TEST(StudyImport, A_series_that_fits_no_role_or_a_missing_role_stops_the_import) {
+TEST(StudyImport, A_series_that_fits_no_role_or_a_missing_reference_T1_stops_the_import) {
   TempFolder archive;
   writeTwoTimePoints(archive.path());
   const std::string pd = writeSeries(archive.path(), {"MR", "ax pd", "20250310", 3000, 15}, 30);
@@ -153,15 +153,59 @@ TEST(StudyImport, A_series_that_fits_no_role_or_a_missing_role_stops_the_import)
   options.roles[pd] = "none";
   EXPECT_NO_THROW(planStudyImport(archive.path(), options));
 
-  TempFolder noPet;
+  TempFolder noT1;
+  writeSeries(noT1.path(), {"MR", "b", "20240101", 5000, 100}, 2);
+  writeSeries(noT1.path(), {"MR", "c", "20240601", 2000, 3, 900}, 3);
+  const std::string missing = test::inputErrorOf([&] { planStudyImport(noT1.path(), {}); });
+  EXPECT_NE(missing.find("20240101: no T1 series (the reference"), std::string::npos) << missing;
+  options.roles = {{"1.2.826.0.1.3680043.10.2.77", "T1"}};
+  EXPECT_NE(test::inputErrorOf([&] { planStudyImport(noT1.path(), options); }).find("no such series"), std::string::npos);
+}
+
+TEST(StudyImport, A_patient_without_PET_gets_a_study_whose_PET_series_are_absent) {
+  TempFolder noPet, out;
   writeSeries(noPet.path(), {"MR", "a", "20240101", 2000, 3, 900}, 1);
   writeSeries(noPet.path(), {"MR", "b", "20240101", 5000, 100}, 2);
   writeSeries(noPet.path(), {"MR", "c", "20240601", 2000, 3, 900}, 3);
-  writeSeries(noPet.path(), {"MR", "d", "20240601", 5000, 100}, 4);
-  const std::string missing = test::inputErrorOf([&] { planStudyImport(noPet.path(), {}); });
-  EXPECT_NE(missing.find("20240101: no PET series"), std::string::npos) << missing;
-  options.roles = {{"1.2.826.0.1.3680043.10.2.77", "T1"}};
-  EXPECT_NE(test::inputErrorOf([&] { planStudyImport(noPet.path(), options); }).find("no such series"), std::string::npos);
+  const StudyImportPlan plan = planStudyImport(noPet.path(), {});
+  EXPECT_EQ(plan.timePoints[0].series[SeriesPet], nullptr);
+  EXPECT_EQ(plan.timePoints[1].series[SeriesT2], nullptr);
+  const std::string notes = [&] {
+    std::string all;
+    for (const auto& n : plan.notes) all += n + "\n";
+    return all;
+  }();
+  EXPECT_NE(notes.find("20240101: no PET series: absent"), std::string::npos) << notes;
+  EXPECT_NE(notes.find("20240601: no T2 series: absent"), std::string::npos) << notes;
+  writeImportedStudy(plan, out / "study");
+  const StudyManifest m = readStudyManifest(out / "study");
+  EXPECT_TRUE(m.timePoints[0].series[SeriesT1].present());
+  EXPECT_TRUE(m.timePoints[0].series[SeriesT2].present());
+  EXPECT_FALSE(m.timePoints[0].series[SeriesPet].present());
+  EXPECT_TRUE(m.timePoints[1].series[SeriesT1].present());
+  EXPECT_FALSE(m.timePoints[1].series[SeriesT2].present());
+  EXPECT_FALSE(fs::exists(out / "study/tp1/PET"));
+}
+
+TEST(StudyImport, Study_dates_within_the_visit_window_are_one_time_point) {
+  TempFolder archive;
+  writeSeries(archive.path(), {"MR", "t1", "20240228", 2000, 3, 900}, 1);
+  writeSeries(archive.path(), {"MR", "t2", "20240228", 5000, 100}, 2);
+  writeSeries(archive.path(), {"PT", "pet", "20240302"}, 3); // 3 days later: 2024 is a leap year
+  writeSeries(archive.path(), {"MR", "t1", "20240610", 2000, 3, 900}, 4);
+  writeSeries(archive.path(), {"PT", "pet", "20240617"}, 5); // 7 days later: the window's edge
+  const StudyImportPlan plan = planStudyImport(archive.path(), {});
+  EXPECT_EQ(plan.timePoints[0].date, "20240228");
+  EXPECT_EQ(plan.timePoints[0].dates, (std::vector<std::string>{"20240228", "20240302"}));
+  ASSERT_NE(plan.timePoints[0].series[SeriesPet], nullptr);
+  EXPECT_EQ(plan.timePoints[0].series[SeriesPet]->series.description, "pet");
+  ASSERT_NE(plan.timePoints[1].series[SeriesPet], nullptr);
+  StudyImportOptions options;
+  options.visitWindowDays = 2; // the first PET is 3 days off: a visit of its own
+  EXPECT_NE(test::inputErrorOf([&] { planStudyImport(archive.path(), options); }).find("4 visits"), std::string::npos);
+  options.referenceDate = "20240302"; // any date of a visit names it
+  options.visitWindowDays = 7;
+  EXPECT_EQ(planStudyImport(archive.path(), options).timePoints[0].date, "20240228");
 }
 
 TEST(StudyImport, Several_patients_or_more_than_two_dates_need_a_choice) {
@@ -181,7 +225,7 @@ TEST(StudyImport, Several_patients_or_more_than_two_dates_need_a_choice) {
   writeSeries(archive.path(), {"MR", "t2", "20260101", 5000, 100}, 52);
   writeSeries(archive.path(), {"PT", "pet", "20260101"}, 53);
   const std::string dates = test::inputErrorOf([&] { planStudyImport(archive.path(), options); });
-  EXPECT_NE(dates.find("3 study dates"), std::string::npos) << dates;
+  EXPECT_NE(dates.find("3 visits"), std::string::npos) << dates;
   options.referenceDate = "20250310";
   const StudyImportPlan plan = planStudyImport(archive.path(), options);
   EXPECT_EQ(plan.timePoints[0].date, "20250310");
