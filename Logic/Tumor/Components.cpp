@@ -12,22 +12,29 @@
 namespace tv {
 
 std::vector<Component> connectedComponents(const ImageU8& mask) {
+  // Labelling runs on the bounding box of the set voxels only: a tumor mask fills a few
+  // percent of a head volume, and ITK's filter costs per voxel of its input (profiled on the
+  // sample index: 14 regions x 7.1 M voxels were 90 % of `tumorvis ellipsoids`).
+  const VoxelBox box = boundingBox(mask, 0);
+  if (box.empty()) return {};
+  const ImageU8 part = crop(mask, box);
   using Mask = itk::Image<std::uint8_t, 3>;
   using Labels = itk::Image<std::uint32_t, 3>;
   auto components = itk::ConnectedComponentImageFilter<Mask, Labels>::New();
-  components->SetInput(viewAsItk(mask.geometry, mask.voxels.data()));
+  components->SetInput(viewAsItk(part.geometry, part.voxels.data()));
   components->SetFullyConnected(true); // 26-connectivity
   auto relabel = itk::RelabelComponentImageFilter<Labels, Labels>::New(); // sorted by size
   relabel->SetInput(components->GetOutput());
   relabel->Update();
   std::vector<Component> out(relabel->GetNumberOfObjects());
   const std::uint32_t* labels = relabel->GetOutput()->GetBufferPointer();
-  const auto& size = mask.geometry.size;
+  const auto& size = part.geometry.size;
   std::size_t n = 0;
   for (std::size_t k = 0; k < size[2]; ++k)
     for (std::size_t j = 0; j < size[1]; ++j)
       for (std::size_t i = 0; i < size[0]; ++i, ++n)
-        if (labels[n] != 0) out[labels[n] - 1].voxels.push_back({int(i), int(j), int(k)});
+        if (labels[n] != 0)
+          out[labels[n] - 1].voxels.push_back({int(i) + box.lo[0], int(j) + box.lo[1], int(k) + box.lo[2]});
   return out;
 }
 

@@ -13,6 +13,7 @@
 #include "Tumor/OverlapStatistics.h"
 
 #include <nlohmann/json.hpp>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -60,30 +61,49 @@ int runEllipsoids(int argc, char** argv) {
     if (it == regions.end()) throw InputError(*wanted, "unknown region (see tumorvis ellipsoids --help)");
     regions = {*it};
   }
-  nlohmann::json components = nlohmann::json::array();
-  for (const NamedRegion& region : regions) {
-    ImageU8 binary(image.geometry, 0);
-    for (std::size_t n = 0; n < image.voxels.size(); ++n) binary.voxels[n] = region.inside(image.voxels[n]) ? 1 : 0;
-    for (const Component& c : connectedComponents(binary)) {
-      Ellipsoid e;
-      try {
-        e = componentEllipsoid(c.voxels, image.geometry, settings);
-      } catch (const InputError& error) { // e.g. qhull's: say which file, region and component
-        throw InputError(args.positional()[0], "region " + region.name + ", component of " + std::to_string(c.voxels.size()) +
-                                                   " voxels: " + error.what());
-      }
-      nlohmann::json axes = nlohmann::json::array();
-      for (int k = 0; k < 3; ++k)
-        for (int a = 0; a < 3; ++a) axes.push_back(e.axes[k][a]);
-      components.push_back({{"region", region.name},
-                            {"voxels", c.voxels.size()},
-                            {"center", {e.center.x, e.center.y, e.center.z}},
-                            {"radii", {e.radii.x, e.radii.y, e.radii.z}},
-                            {"axes", axes},
-                            {"volume_mm3", e.volumeMm3},
-                            {"iterations", e.iterations},
-                            {"converged", e.converged}});
+  // Every region and component is found inside the bounding box of the set voxels (a few
+  // percent of a head volume; positions keep their world coordinates through the crop's
+  // geometry), then the ellipsoids of all components are fitted in parallel, kept in order.
+  const VoxelBox box = boundingBox(image, 0);
+  struct Job {
+    const NamedRegion* region;
+    Component component;
+    Ellipsoid ellipsoid;
+    std::string error;
+  };
+  std::vector<Job> jobs;
+  if (!box.empty()) {
+    const ImageU8 part = crop(image, box);
+    for (const NamedRegion& region : regions) {
+      ImageU8 binary(part.geometry, 0);
+      for (std::size_t n = 0; n < part.voxels.size(); ++n) binary.voxels[n] = region.inside(part.voxels[n]) ? 1 : 0;
+      for (Component& c : connectedComponents(binary)) jobs.push_back({&region, std::move(c), {}, {}});
     }
+    tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t n) {
+      try {
+        jobs[n].ellipsoid = componentEllipsoid(jobs[n].component.voxels, part.geometry, settings);
+      } catch (const InputError& error) {
+        jobs[n].error = error.what();
+      }
+    });
+  }
+  nlohmann::json components = nlohmann::json::array();
+  for (const Job& job : jobs) {
+    if (!job.error.empty()) // e.g. qhull's: say which file, region and component
+      throw InputError(args.positional()[0], "region " + job.region->name + ", component of " +
+                                                 std::to_string(job.component.voxels.size()) + " voxels: " + job.error);
+    const Ellipsoid& e = job.ellipsoid;
+    nlohmann::json axes = nlohmann::json::array();
+    for (int k = 0; k < 3; ++k)
+      for (int a = 0; a < 3; ++a) axes.push_back(e.axes[k][a]);
+    components.push_back({{"region", job.region->name},
+                          {"voxels", job.component.voxels.size()},
+                          {"center", {e.center.x, e.center.y, e.center.z}},
+                          {"radii", {e.radii.x, e.radii.y, e.radii.z}},
+                          {"axes", axes},
+                          {"volume_mm3", e.volumeMm3},
+                          {"iterations", e.iterations},
+                          {"converged", e.converged}});
   }
   if (args.flag("--json")) {
     std::cout << nlohmann::json{{"components", components}}.dump(2) << std::endl;

@@ -164,3 +164,17 @@ TEST(Components, Components_are_26_connected_and_sorted_by_size) {
   EXPECT_EQ(components[2].voxels.size(), 1u);
   EXPECT_TRUE(connectedComponents(ImageU8(test::makeGeometry(3, 3, 3), 0)).empty());
 }
+
+TEST(Components, Voxel_indices_are_those_of_the_whole_grid_wherever_the_component_lies) {
+  // Labelling runs on the bounding box of the set voxels: the indices must come back in the
+  // whole grid's frame, at the far corner as well as in the middle.
+  ImageU8 mask(test::makeGeometry(20, 15, 12), 0);
+  mask.at(19, 14, 11) = mask.at(18, 14, 11) = 1;
+  mask.at(9, 6, 5) = 1;
+  const auto components = connectedComponents(mask);
+  ASSERT_EQ(components.size(), 2u);
+  std::vector<std::array<int, 3>> large = components[0].voxels;
+  std::sort(large.begin(), large.end());
+  EXPECT_EQ(large, (std::vector<std::array<int, 3>>{{18, 14, 11}, {19, 14, 11}}));
+  EXPECT_EQ(components[1].voxels, (std::vector<std::array<int, 3>>{{9, 6, 5}}));
+}
