@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(tv_test_fixtures STATIC Fixtures/TestFixtures.cpp)
+add_library(tv_test_fixtures STATIC Fixtures/TestFixtures.cpp Fixtures/ImageBaseline.cpp)
 target_include_directories(tv_test_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tv_test_fixtures PUBLIC tv_logic GTest::gtest GTest::gtest_main)
 

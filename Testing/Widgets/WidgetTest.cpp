@@ -1,6 +1,7 @@
 // TumorComparison's widgets under the offscreen Qt platform, driven with QTest mouse events:
 // the ring diagram selects what the TIC shows, the lens ring drags, hovering moves the 2D
 // views, the ruler measures a known distance; and a screenshot regression of the main window.
+#include "Fixtures/ImageBaseline.h"
 #include "Fixtures/TestFixtures.h"
 
 #include "IO/PngIO.h"
@@ -254,22 +255,7 @@ TEST(Workstation, Main_window_screenshot_matches_its_baseline) {
                                     TUMORVIS_WORKSTATION + " --study " + study + " --transforms " + study + "/truth --screenshot " + shot);
   ASSERT_EQ(run.status, 0) << run.err;
   const RgbImage actual = readPng(shot);
-  const std::string baselinePath = std::string(TUMORVIS_BASELINE_DIR) + "/workstation-sample-study.png";
-  nlohmann::json tolerance;
-  std::ifstream(std::string(TUMORVIS_BASELINE_DIR) + "/workstation-sample-study.json") >> tolerance;
-  if (std::getenv("TUMORVIS_UPDATE_BASELINES")) writePng(actual, baselinePath);
-  const RgbImage expected = readPng(baselinePath);
-  ASSERT_EQ(actual.width, expected.width);
-  ASSERT_EQ(actual.height, expected.height);
-  double sum = 0;
-  std::size_t differing = 0;
-  for (std::size_t n = 0; n < actual.rgb.size(); ++n) {
-    const int d = std::abs(int(actual.rgb[n]) - int(expected.rgb[n]));
-    sum += d;
-    differing += d > tolerance["channel_difference"].get<int>();
-  }
-  EXPECT_LE(sum / double(actual.rgb.size()), tolerance["mean_difference"].get<double>());
-  EXPECT_LE(double(differing) / double(actual.rgb.size()), tolerance["differing_fraction"].get<double>());
+  test::expectMatchesBaseline(actual, TUMORVIS_BASELINE_DIR, "workstation-sample-study");
 }
 
 int main(int argc, char** argv) {

@@ -31,16 +31,15 @@ RenderRequest ballRequest(const ImageF& ball, IlluminationModel model) {
   return r;
 }
 
-/// Eight frames around the ball: after the first, none may build anything. Returns the
-/// passes each frame ran.
+/// Eight frames around the ball: the first (of a new graph) builds what the model needs,
+/// after it none may build anything. Returns the passes each frame ran.
 std::vector<std::map<std::string, double>> orbit(RenderRequest& r, EffectGraph& graph) {
   std::vector<std::map<std::string, double>> passes;
   for (int frame = 0; frame < 8; ++frame) {
     r.camera = Camera::orbit(glm::dvec3(16), 120, frame * 45.0, 15);
     const RenderResult result = renderVolume(r, graph);
-    if (frame > 0) {
-      EXPECT_TRUE(result.built.empty()) << "frame " << frame;
-    }
+    if (frame == 0) EXPECT_FALSE(result.built.empty()) << "the first frame of a new graph builds its structures";
+    else EXPECT_TRUE(result.built.empty()) << "frame " << frame;
     passes.push_back(result.passMs);
   }
   return passes;

@@ -237,15 +237,42 @@ TEST(Illumination, Orbiting_builds_no_light_volume_after_the_first_frame_and_a_l
   EXPECT_EQ(graph.counters().normalBuilds, 1); // the light does not touch the normals
 }
 
-TEST(Illumination, Light_exactly_along_an_axis_and_grazing_stays_finite) {
+TEST(Illumination, Light_exactly_along_an_axis_and_grazing_stays_finite_and_continuous) {
+  // Exactly axis-aligned and grazing lights are where the light volume's sweep direction and
+  // its slice steps degenerate. Finite is not enough (a black image is finite): each image
+  // must be lit, and must be close to the one for a light a tenth of a degree away, since
+  // the true image is continuous in the light direction.
   const ImageF v = ballAboveFloor(true);
-  for (const glm::dvec3& toLight : {glm::dvec3(0, 0, 1), glm::dvec3(0, 0, -1), glm::dvec3(1, 0, 0), glm::normalize(glm::dvec3(1, 1, 1e-6))}) {
+  auto render = [&v](const glm::dvec3& toLight) {
     RenderRequest r = scene(v, IlluminationModel::ShadowVolume);
-    r.lights[0].worldToLight = toLight;
+    r.lights[0].worldToLight = glm::normalize(toLight);
     r.width = r.height = 24;
     r.shadowVolume.coneSamples = 5;
     EffectGraph graph;
-    const RenderResult image = renderVolume(r, graph);
-    for (const auto& c : image.color) ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.a));
+    return renderVolume(r, graph);
+  };
+  const double tilt = std::tan(0.1 * 3.14159265358979 / 180);
+  for (const glm::dvec3& toLight : {glm::dvec3(0, 0, 1), glm::dvec3(0, 0, -1), glm::dvec3(1, 0, 0), glm::dvec3(1, 1, 1e-6)}) {
+    const RenderResult image = render(toLight);
+    const glm::dvec3 off = toLight + tilt * glm::normalize(glm::cross(toLight, glm::dvec3(0.3, 0.5, 0.8)));
+    const RenderResult near = render(off);
+    double lit = 0, difference = 0;
+    int covered = 0;
+    for (std::size_t n = 0; n < image.color.size(); ++n) {
+      const auto& c = image.color[n];
+      ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && std::isfinite(c.a));
+      if (c.a < 0.5f) continue;
+      ++covered;
+      lit += c.r;
+      difference += std::abs(double(c.r) - double(near.color[n].r));
+    }
+    ASSERT_GT(covered, 100) << toLight.x << "," << toLight.y << "," << toLight.z; // the floor fills most of the view
+    // Lit (the ambient term alone would be dark; a light from below lights nothing the camera
+    // sees but the ambient, so that case asks only for the ambient level).
+    const double minimum = toLight.z < 0 ? 0.02 : 0.1;
+    EXPECT_GT(lit / covered, minimum) << toLight.x << "," << toLight.y << "," << toLight.z;
+    // A tenth of a degree moves shadow edges by less than a pixel here: the mean change stays
+    // a few percent of the mean brightness.
+    EXPECT_LT(difference / covered, 0.05 * std::max(lit / covered, 0.05)) << toLight.x << "," << toLight.y << "," << toLight.z;
   }
 }

@@ -1,6 +1,7 @@
 // Image regression: renders of a synthetic scene against baselines in Testing/Baselines,
-// each with its tolerance in NAME.json next to it. TUMORVIS_UPDATE_BASELINES=1 rewrites
-// the baselines (review the new images before committing them).
+// each with its tolerance in NAME.json next to it (Fixtures/ImageBaseline.h).
+// TUMORVIS_UPDATE_BASELINES=1 rewrites the baselines and fails: review, then rerun.
+#include "Fixtures/ImageBaseline.h"
 #include "Fixtures/TestFixtures.h"
 
 #include "IO/PngIO.h"
@@ -30,25 +31,7 @@ ImageF scene() {
 }
 
 void compareWithBaseline(const RenderResult& result, const std::string& name) {
-  const std::string base = std::string(TUMORVIS_BASELINE_DIR) + "/" + name;
-  const RgbImage image{result.width, result.height, toSrgb8(result)};
-  if (std::getenv("TUMORVIS_UPDATE_BASELINES")) writePng(image, base + ".png");
-  std::ifstream in(base + ".json");
-  ASSERT_TRUE(in) << base << ".json missing";
-  const auto tolerance = nlohmann::json::parse(in);
-  const RgbImage expected = readPng(base + ".png");
-  ASSERT_EQ(expected.width, image.width);
-  ASSERT_EQ(expected.height, image.height);
-  double sumSquares = 0;
-  int maxDifference = 0;
-  for (std::size_t n = 0; n < image.rgb.size(); ++n) {
-    const int d = std::abs(int(image.rgb[n]) - int(expected.rgb[n]));
-    maxDifference = std::max(maxDifference, d);
-    sumSquares += double(d) * d;
-  }
-  const double rmse = std::sqrt(sumSquares / double(image.rgb.size()));
-  EXPECT_LE(rmse, tolerance.at("rmse").get<double>()) << name;
-  EXPECT_LE(maxDifference, tolerance.at("max_difference").get<int>()) << name;
+  test::expectMatchesBaseline(RgbImage{result.width, result.height, toSrgb8(result)}, TUMORVIS_BASELINE_DIR, name);
 }
 
 RenderRequest request(const ImageF& volume) {
