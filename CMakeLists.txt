@@ -57,6 +57,9 @@ find_package(VTK 9.1 REQUIRED COMPONENTS IOImage ImagingCore CommonDataModel Com
 find_package(glm REQUIRED CONFIG)
 find_package(TBB REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
+# qhull (reentrant) has no CMake config in Debian 12's libqhull-dev: found by path.
+find_path(QHULL_INCLUDE_DIR libqhull_r/qhull_ra.h REQUIRED)
+find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
 
 set(TUMORVIS_CH2_PATH "/usr/share/mricron/templates/ch2.nii.gz" CACHE FILEPATH
   "Colin27 T1 brain shipped by Debian's mricron-data (source of the sample study)")
@@ -64,7 +67,15 @@ set(TUMORVIS_CH2BET_PATH "/usr/share/mricron/templates/ch2bet.nii.gz" CACHE FILE
   "Brain-extracted Colin27 (brain voxels for registration errors)")
 
 add_subdirectory(Logic)
+# Logic links no Qt (DESIGN.md): its include check runs at build time, this one on its link libraries.
+get_target_property(tv_logic_links tv_logic LINK_LIBRARIES)
+foreach(library IN LISTS tv_logic_links)
+  if(library MATCHES "Qt[0-9]*::|[Qq]t5")
+    message(FATAL_ERROR "tv_logic links ${library}: Logic must not depend on Qt")
+  endif()
+endforeach()
 add_subdirectory(SampleData)
+install(DIRECTORY Resources/ DESTINATION share/tumorvis/Resources)
 if(TUMORVIS_FUZZ)
   enable_testing()
   add_subdirectory(Testing/Fuzz)

@@ -65,12 +65,16 @@ add_library(tv_logic STATIC
   Rendering/Shading/NormalShading.cpp
   Rendering/SphericalHarmonics/SphericalHarmonics.cpp
   Rendering/TransferFunction.cpp
+  Core/Resources.cpp
   Rendering/VolumeRenderer.cpp
 )
 target_include_directories(tv_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tv_logic SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
 target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmseg DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmrt DCMTK::dcmjpeg DCMTK::dcmjpls
-  DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json qhull_r ZLIB::ZLIB ITKniftiio
+  DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json ${QHULL_R_LIBRARY} ZLIB::ZLIB ITKniftiio
   VTK::IOImage VTK::ImagingCore VTK::CommonDataModel VTK::CommonCore)
+target_include_directories(tv_logic SYSTEM PRIVATE ${QHULL_INCLUDE_DIR})
+# The source tree's presets: the fallback of Core/Resources.h (an installed tree has its own).
+target_compile_definitions(tv_logic PRIVATE TUMORVIS_SOURCE_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/Resources")
 target_compile_definitions(tv_logic PUBLIC TUMORVIS_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/Resources")
 add_dependencies(tv_logic tv_check_logic_qt_free)

@@ -49,6 +49,10 @@ tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp Cli/CliOutputSafetyTest.cpp Cli
 target_compile_definitions(tv_cli_tests PRIVATE TUMORVIS_EXECUTABLE="$<TARGET_FILE:tumorvis>")
 add_dependencies(tv_cli_tests tumorvis)
 
+add_test(NAME Installed_tree_finds_its_presets_without_the_checkout
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Cli/installed_tree_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(Installed_tree_finds_its_presets_without_the_checkout PROPERTIES TIMEOUT 300)
+
 # CI fails if a Logic file includes Qt (also checked at build time by tv_check_logic_qt_free).
 add_test(NAME Logic_includes_no_Qt_header
   COMMAND ${CMAKE_COMMAND} -DLOGIC_DIR=${CMAKE_SOURCE_DIR}/Logic -P ${CMAKE_SOURCE_DIR}/cmake/CheckLogicQtFree.cmake)

@@ -1,6 +1,7 @@
 #include "Rendering/TransferFunction.h"
 
 #include "Core/Error.h"
+#include "Core/Resources.h"
 
 #include <nlohmann/json.hpp>
 
@@ -131,7 +132,7 @@ TransferFunction TransferFunction::load(const std::string& presetOrPath) {
   std::string path = presetOrPath;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
-    const std::string preset = std::string(TUMORVIS_RESOURCES_DIR) + "/TransferFunctions/" + presetOrPath + ".json";
+    const std::string preset = resourcesFolder() + "/TransferFunctions/" + presetOrPath + ".json";
     if (!std::filesystem::exists(preset, ec)) throw InputError(presetOrPath, "no such transfer function file or preset");
     path = preset;
   }

@@ -3,6 +3,7 @@
 #include "Commands.h"
 
 #include "Core/Error.h"
+#include "Core/Resources.h"
 
 #include <cstdio>
 #include <cstring>
@@ -101,7 +102,7 @@ int main(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   if (!std::strcmp(argv[1], "--version")) {
-    std::printf("tumorvis %s\n", TUMORVIS_VERSION);
+    std::printf("tumorvis %s\nresources: %s\n", TUMORVIS_VERSION, tv::resourcesFolder().c_str());
     return 0;
   }
   const std::string command = argv[1];
