@@ -30,6 +30,8 @@ add_library(tv_logic STATIC
   IO/VolumeSource.cpp
   Registration/RigidRegistration.cpp
   Lab/IlluminationLab.cpp
+  Comparison/EllipsoidDiagramRenderer.cpp
+  Comparison/OverlapTable.cpp
   Comparison/RingDiagram.cpp
   Comparison/SliceImage.cpp
   Comparison/TumorComparison.cpp

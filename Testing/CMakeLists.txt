@@ -30,20 +30,14 @@ tv_add_test(tv_rendering_tests SOURCES Unit/Rendering/RenderingTest.cpp Unit/Ren
   Unit/Rendering/IlluminationTest.cpp Unit/Rendering/SlicingTest.cpp Unit/Rendering/NormalShadingTest.cpp
   Unit/Rendering/AmbientOcclusionTest.cpp Unit/Rendering/AutoModelTest.cpp)
 target_compile_definitions(tv_rendering_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
-tv_add_test(tv_comparison_tests SOURCES Unit/Comparison/ComparisonTest.cpp Unit/Slicing/PatientSlicerTest.cpp LIBS tv_sampledata)
+tv_add_test(tv_comparison_tests SOURCES Unit/Comparison/ComparisonTest.cpp Unit/Comparison/OverlapTableTest.cpp
+  Unit/Comparison/EllipsoidDiagramTest.cpp Unit/Slicing/PatientSlicerTest.cpp LIBS tv_sampledata)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
-tv_add_test(tv_widget_tests SOURCES Widgets/WidgetTest.cpp Widgets/StudyBrowserTest.cpp LIBS tv_TumorComparison_panel tv_IlluminationLab_panel tv_sampledata
+tv_add_test(tv_widget_tests SOURCES Widgets/WidgetTest.cpp Widgets/StudyBrowserTest.cpp Widgets/OverlapTableTest.cpp LIBS tv_TumorComparison_panel tv_IlluminationLab_panel tv_sampledata
   Qt5::Test)
 target_compile_definitions(tv_widget_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines"
   TUMORVIS_WORKSTATION="$<TARGET_FILE:tumorvis-workstation>")
 add_dependencies(tv_widget_tests tumorvis-workstation TumorComparison IlluminationLab)
-# OpenGL (VTK) under Xvfb + Mesa: one CTest entry that starts its own X server.
-add_executable(tv_gl_tests Widgets/EllipsoidGlTest.cpp Widgets/WaitForDisplay.cpp)
-find_package(X11 REQUIRED)
-target_link_libraries(tv_gl_tests PRIVATE tv_test_fixtures tv_widgets X11::X11)
-target_compile_options(tv_gl_tests PRIVATE -UNDEBUG)
-add_test(NAME EllipsoidDiagram_under_Xvfb COMMAND xvfb-run -a -s "-screen 0 1024x768x24 -noreset" $<TARGET_FILE:tv_gl_tests>)
-set_tests_properties(EllipsoidDiagram_under_Xvfb PROPERTIES TIMEOUT 300)
 tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp Cli/CliOutputSafetyTest.cpp Cli/CliStudyImportTest.cpp Cli/CliSegTest.cpp
   Cli/CliSliceTest.cpp Cli/CliBadInputTest.cpp)
 target_compile_definitions(tv_cli_tests PRIVATE TUMORVIS_EXECUTABLE="$<TARGET_FILE:tumorvis>")

@@ -5,12 +5,14 @@ add_library(tv_widgets STATIC
   ComparisonStateModel.cpp
   EllipsoidDiagramView.cpp
   ImageConversion.cpp
+  OverlapLegendWidget.cpp
+  OverlapTableWidget.cpp
   RenderView.cpp
   RingDiagramWidget.cpp
   SliceView.cpp
   StudyBrowserDialog.cpp
 )
 target_include_directories(tv_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tv_widgets PUBLIC tv_logic Qt5::Widgets Qt5::Concurrent
-  VTK::RenderingOpenGL2 VTK::RenderingCore VTK::FiltersSources VTK::FiltersGeneral VTK::CommonTransforms)
-vtk_module_autoinit(TARGETS tv_widgets MODULES VTK::RenderingOpenGL2)
+# No VTK rendering here: every view (the ellipsoid diagram too) is Logic's CPU renderer, so
+# the workstation needs no OpenGL and runs under QT_QPA_PLATFORM=offscreen.
+target_link_libraries(tv_widgets PUBLIC tv_logic Qt5::Widgets Qt5::Concurrent)

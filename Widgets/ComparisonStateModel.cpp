@@ -9,6 +9,16 @@ void ComparisonStateModel::toggleRegion(int code) {
   emit selectionChanged();
 }
 
+void ComparisonStateModel::setRowVisible(int code, bool visible) {
+  module_.setRowVisible(code, visible);
+  emit selectionChanged();
+}
+
+void ComparisonStateModel::setOpacity(int code, double opacity) {
+  module_.setOpacity(code, std::clamp(opacity, 0.0, 1.0));
+  emit selectionChanged();
+}
+
 void ComparisonStateModel::setLens(const glm::dvec3& centre, double radiusMm) {
   module_.setLens(centre, std::max(radiusMm, 1.0));
   emit lensChanged();

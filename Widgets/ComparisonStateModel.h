@@ -16,6 +16,10 @@ public:
   const ComparisonState& state() const { return module_.state(); }
 
   void toggleRegion(int code);
+  /// The overlap table's edits (TumorComparison::setRowVisible / setOpacity); both emit
+  /// selectionChanged, so the closeup, the ring and the ellipsoid diagram follow.
+  void setRowVisible(int code, bool visible);
+  void setOpacity(int code, double opacity);
   void setLens(const glm::dvec3& centre, double radiusMm);
   void setCursor(const glm::dvec3& world);
   void setOrbit(double azimuthDeg, double elevationDeg);

@@ -1,47 +1,47 @@
 #pragma once
 /// The ellipsoid diagram (thesis figure 7.6): the minimum-volume ellipsoids of the active
-/// components, rendered with VTK - order-independent transparency (dual depth peeling),
-/// headlight Phong, SSAO - each ellipsoid in its mask's colour with its own opacity, the
-/// parts outside the lens in grey, the camera that of the TIC. VTK renders off-screen into
-/// an image this widget paints (so it runs wherever the Qt platform does, given an X display
-/// for OpenGL; without one it says so).
+/// components, each in its mask's colour at its own opacity (the overlap table's slider),
+/// grey outside the lens, the lens ring drawn, the TIC's camera. Logic's CPU renderer
+/// (Comparison/EllipsoidDiagramRenderer) draws it off the UI thread, so it needs no OpenGL
+/// and no display (QT_QPA_PLATFORM=offscreen shows it too).
 #include "ComparisonStateModel.h"
 
+#include <QFutureWatcher>
 #include <QImage>
 #include <QWidget>
 
+#include <memory>
+
 namespace tv {
-
-struct EllipsoidScene {
-  std::vector<TumorComparison::ComponentEllipsoid> ellipsoids;
-  std::vector<double> opacity; ///< per ellipsoid
-  glm::dvec3 lensCentre{0.0};
-  double lensRadiusMm = 0;
-  Camera camera;
-  int width = 256, height = 256;
-};
-
-/// Renders the scene with VTK off-screen; an empty image when OpenGL is unavailable.
-QImage renderEllipsoids(const EllipsoidScene& scene);
-/// Opacity by mask: the large T2 masks the most transparent, so the others show through.
-double defaultEllipsoidOpacity(int mask);
-/// Whether VTK can open an OpenGL context here (an X display).
-bool ellipsoidRenderingAvailable();
 
 class EllipsoidDiagramView : public QWidget {
   Q_OBJECT
 public:
   explicit EllipsoidDiagramView(ComparisonStateModel& model, QWidget* parent = nullptr);
+  ~EllipsoidDiagramView() override;
+  /// Renders now, on this thread (tests, screenshots).
   void renderNow();
+  /// Cancels and waits for a render in flight, if any.
+  void cancelRender();
   const QImage& image() const { return image_; }
+  const RenderResult& lastResult() const { return last_; }
+  /// Ellipsoids in the last render.
+  std::size_t ellipsoidCount() const { return count_; }
 
 protected:
   void paintEvent(QPaintEvent*) override;
   void resizeEvent(QResizeEvent*) override;
 
 private:
+  void schedule();
+  void finished();
   ComparisonStateModel& model_;
+  RenderResult last_;
   QImage image_;
+  std::size_t count_ = 0, pendingCount_ = 0;
+  QFutureWatcher<RenderResult> watcher_;
+  std::unique_ptr<ProgressReporter> inFlight_;
+  bool pending_ = false;
 };
 
 } // namespace tv

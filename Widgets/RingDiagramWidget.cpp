@@ -5,6 +5,7 @@
 #include <QPainterPath>
 #include <QToolTip>
 
+#include <algorithm>
 #include <cmath>
 
 namespace tv {
@@ -30,7 +31,8 @@ RingDiagramWidget::RingDiagramWidget(ComparisonStateModel& model, QWidget* paren
     connect(&model_, signal, this, refresh);
 }
 
-double RingDiagramWidget::scale() const { return 0.5 * std::min(width(), height() - kBarHeight) - 8; }
+// Room around the ring for the labels (text at 1.14 ring radii, up to ~70 px wide).
+double RingDiagramWidget::scale() const { return std::max(1.0, (0.5 * std::min(width() - 150, height() - kBarHeight - 40)) / 1.05); }
 QPointF RingDiagramWidget::centre() const { return QPointF(0.5 * width(), 0.5 * (height() - kBarHeight)); }
 QPointF RingDiagramWidget::toWidget(double x, double y) const { return centre() + QPointF(x, -y) * scale(); }
 
@@ -64,6 +66,49 @@ void RingDiagramWidget::paintEvent(QPaintEvent*) {
     const bool outlined = state.overlapMode && inLens_[std::size_t(b.code)];
     painter.strokePath(path, QPen(outlined ? Qt::white : QColor(32, 32, 32), outlined ? 2.0 : 1.0));
   }
+  // Stippled borders between segments of one mask (thesis figure 7.5): the solid outline
+  // there is painted over in the mask's colour, then dashed.
+  for (const RingSeparator& sep : ring.separators) {
+    const QPointF a = toWidget(sep.innerRadius * std::cos(sep.angleRad), sep.innerRadius * std::sin(sep.angleRad));
+    const QPointF b = toWidget(sep.outerRadius * std::cos(sep.angleRad), sep.outerRadius * std::sin(sep.angleRad));
+    painter.setPen(QPen(colourOf(sep.mask, true), 2.0));
+    painter.drawLine(a, b);
+    painter.setPen(QPen(QColor(32, 32, 32), 1.0, Qt::DashLine));
+    painter.drawLine(a, b);
+  }
+  // Labels, always visible: outside the ring on each segment's mid-angle with a leader line;
+  // the disc's in its centre.
+  QFont small = painter.font();
+  small.setPointSizeF(std::max(6.0, small.pointSizeF() - 1.5));
+  painter.setFont(small);
+  const QFontMetrics metrics(small);
+  for (const RingLabel& label : ring.labels) {
+    const QString text = QString::fromStdString(label.text);
+    const QPointF at = toWidget(label.textX, label.textY);
+    const QSizeF size(metrics.horizontalAdvance(text) + 2, metrics.height());
+    if (label.code == 7 && label.textX == 0 && label.textY == 0) {
+      // In the disc when it fits, else in the top-left corner, outside the ring.
+      const double disc = ring.bands.empty() ? 0 : 2 * ring.bands.front().outerRadius * scale();
+      if (size.width() + 4 <= disc) {
+        painter.setPen(Qt::black);
+        painter.drawText(QRectF(at - QPointF(0.5 * size.width(), 0.5 * size.height()), size), Qt::AlignCenter, text);
+      } else {
+        painter.setPen(Qt::white);
+        painter.drawText(QPointF(4, metrics.ascent() + 2), "centre: " + text);
+      }
+      continue;
+    }
+    const double length = std::hypot(label.textX, label.textY);
+    const double edge = ring.radius * 1.01 / std::max(length, 1e-9), inner = ring.radius * 1.07 / std::max(length, 1e-9);
+    painter.setPen(QPen(QColor(200, 200, 200), 1.0));
+    painter.drawLine(toWidget(label.textX * edge, label.textY * edge), toWidget(label.textX * inner, label.textY * inner));
+    // Left of the centre the text ends at its anchor, right of it it starts there.
+    double x = label.textX < -0.2 * ring.radius ? at.x() - size.width() : label.textX > 0.2 * ring.radius ? at.x() : at.x() - 0.5 * size.width();
+    x = std::clamp(x, 1.0, std::max(1.0, width() - size.width() - 1)); // kept inside the widget
+    painter.setPen(Qt::white);
+    painter.drawText(QRectF(QPointF(x, at.y() - 0.5 * size.height()), size), Qt::AlignCenter, text);
+  }
+  painter.setFont(font());
   // The bar of mask sizes beneath, in mL.
   const TimePointOverlap& stats = model_.module().statistics().timePoints[std::size_t(state.timePoint)];
   double largest = 0;

@@ -2,7 +2,8 @@
 /// The overlap ring diagram (thesis figure 7.5) of the shown time point, with the bar of
 /// mask sizes beneath. Click a segment to select or deselect its region (the TIC draws the
 /// selected ones opaque); hovering shows its size in mL and voxels; segments with voxels
-/// inside the lens are outlined in white; regions not selected are drawn dimmed. The
+/// inside the lens are outlined in white; regions not selected are drawn dimmed; every
+/// segment is labelled (name and share) and stippled lines separate segments of one mask. The
 /// geometry is Logic's RingDiagram.
 #include "ComparisonStateModel.h"
 

@@ -12,12 +12,20 @@ struct ComparisonState {
   glm::dvec3 lensCentre{0.0};        ///< LPS mm
   double lensRadiusMm = 20;
   std::array<bool, 8> selected{};    ///< by overlap code 1..7: opaque in the TIC
+  /// The overlap table's opacity sliders, 0..1: by overlap code 1..7 in overlap mode; in mask
+  /// mode codes 1, 2, 4 are the masks T1, T2, PET. Scales the closeup's opacity inside the
+  /// lens and (codes 1, 2, 4) the ellipsoids' of that mask.
+  std::array<double, 8> opacity{1, 1, 1, 1, 1, 1, 1, 1};
   bool overlapMode = true;           ///< ring diagram: overlap regions (true) or whole masks
   glm::dvec3 cursor{0.0};            ///< LPS mm: the 3D point under the cursor (2D slices follow)
   bool cursorValid = false;
   double azimuthDeg = 30, elevationDeg = 15; ///< camera orbit shared by TCV, TIC and ellipsoids
   double zoom = 1.0;
   bool showAxialPlane = false;       ///< the current axial slice as a plane in the TIC
+
+  /// Mask bits (1 T1, 2 T2, 4 PET) shown in mask mode: a mask is shown while its single
+  /// region is selected (the ring and the table switch all of a mask's regions together).
+  int shownMasks() const { return (selected[1] ? 1 : 0) | (selected[2] ? 2 : 0) | (selected[4] ? 4 : 0); }
 
   static ComparisonState allSelected() {
     ComparisonState s;

@@ -1,12 +1,41 @@
 #include "Comparison/RingDiagram.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace tv {
 
 namespace {
 constexpr double kTwoPi = 6.283185307179586476925;
+constexpr double kLabelRadius = 1.14; ///< label text outside the ring, in ring radii
+
+std::string percentText(const std::string& name, double share) {
+  const double percent = 100.0 * share;
+  char number[32];
+  std::snprintf(number, sizeof number, percent > 0 && percent < 1 ? "%.1f%%" : "%.0f%%", percent);
+  return name + " " + number;
 }
+
+/// One label per sector (its bands share the code), at the sector's mid-angle.
+void addSectorLabels(RingDiagram& d) {
+  for (std::size_t i = 0; i < d.bands.size(); ++i) {
+    const RingBand& b = d.bands[i];
+    if (b.code == 7) continue;
+    if (i > 0 && d.bands[i - 1].code == b.code) continue; // the sector's outer bands
+    double outer = b.outerRadius;
+    for (std::size_t j = i; j < d.bands.size() && d.bands[j].code == b.code; ++j) outer = d.bands[j].outerRadius;
+    const double mid = 0.5 * (b.startRad + b.endRad), r = 0.5 * (b.innerRadius + outer);
+    RingLabel label;
+    label.code = b.code;
+    label.x = r * std::cos(mid);
+    label.y = r * std::sin(mid);
+    label.textX = kLabelRadius * d.radius * std::cos(mid);
+    label.textY = kLabelRadius * d.radius * std::sin(mid);
+    d.labels.push_back(label);
+  }
+}
+} // namespace
 
 RingDiagram RingDiagram::overlaps(const TimePointOverlap& s, double radius) {
   RingDiagram d;
@@ -34,6 +63,28 @@ RingDiagram RingDiagram::overlaps(const TimePointOverlap& s, double radius) {
     }
     angle = end;
   }
+  addSectorLabels(d);
+  for (RingLabel& label : d.labels) label.text = percentText(overlapRegionName(label.code), double(s.regions[std::size_t(label.code)].voxels) / (around + triple));
+  if (triple > 0) d.labels.push_back({7, 0.0, 0.0, 0.0, 0.0, percentText(overlapRegionName(7), triple / (around + triple))});
+  // Stippled borders: where one sector ends and the next begins, each mask both sectors
+  // contain whose bands meet there over a radial stretch.
+  std::vector<std::size_t> firsts; // first band of each sector on the ring
+  for (std::size_t i = 0; i < d.bands.size(); ++i)
+    if (d.bands[i].code != 7 && (i == 0 || d.bands[i - 1].code != d.bands[i].code)) firsts.push_back(i);
+  auto bandOf = [&](std::size_t sector, int mask) -> const RingBand* {
+    for (std::size_t i = firsts[sector]; i < d.bands.size() && d.bands[i].code == d.bands[firsts[sector]].code; ++i)
+      if (d.bands[i].mask == mask) return &d.bands[i];
+    return nullptr;
+  };
+  for (std::size_t k = 0; firsts.size() > 1 && k < firsts.size(); ++k) {
+    const std::size_t next = (k + 1) % firsts.size();
+    for (int mask : {1, 2, 4}) {
+      const RingBand *a = bandOf(k, mask), *b = bandOf(next, mask);
+      if (!a || !b) continue;
+      const double inner = std::max(a->innerRadius, b->innerRadius), outer = std::min(a->outerRadius, b->outerRadius);
+      if (outer > inner) d.separators.push_back({mask, a->endRad < kTwoPi - 1e-12 ? a->endRad : 0.0, inner, outer});
+    }
+  }
   return d;
 }
 
@@ -50,6 +101,11 @@ RingDiagram RingDiagram::masks(const TimePointOverlap& s, double radius) {
     const double end = angle + kTwoPi * size / total;
     d.bands.push_back({1 << m, 1 << m, angle, end, 0.5 * radius, radius});
     angle = end;
+  }
+  addSectorLabels(d);
+  for (RingLabel& label : d.labels) {
+    const int m = label.code == 1 ? 0 : label.code == 2 ? 1 : 2;
+    label.text = percentText(overlapRegionName(label.code), double(s.masks[std::size_t(m)].voxels) / total);
   }
   return d;
 }

@@ -63,6 +63,12 @@ void TumorComparison::toggleRegion(int code) {
   state_.selected[std::size_t(code)] = !state_.selected[std::size_t(code)];
 }
 
+void TumorComparison::setOpacity(int code, double opacity) {
+  if (code < 1 || code > 7) throw InputError("tumor comparison", "overlap region code " + std::to_string(code) + " outside 1..7");
+  if (!(opacity >= 0 && opacity <= 1)) throw InputError("tumor comparison", "opacity must be in 0..1");
+  state_.opacity[std::size_t(code)] = opacity;
+}
+
 void TumorComparison::setLens(const glm::dvec3& centre, double radiusMm) {
   if (!(radiusMm > 0) || !std::isfinite(radiusMm)) throw InputError("tumor comparison", "lens radius must be a positive number of mm");
   if (!std::isfinite(centre.x) || !std::isfinite(centre.y) || !std::isfinite(centre.z))
@@ -160,6 +166,8 @@ CloseupRequest TumorComparison::closeupRequest(int width, int height, double ste
   r.index = index_.get();
   r.timePoint = state_.timePoint;
   r.selected = state_.selected;
+  r.opacity = state_.opacity;
+  r.overlapMode = state_.overlapMode;
   r.lensCentre = state_.lensCentre;
   r.lensRadiusMm = state_.lensRadiusMm;
   r.box = boxes_[std::size_t(state_.timePoint)];
@@ -174,6 +182,22 @@ CloseupRequest TumorComparison::closeupRequest(int width, int height, double ste
   r.height = height;
   if (stepMm > 0) r.stepMm = stepMm;
   return r;
+}
+
+EllipsoidDiagramRequest TumorComparison::ellipsoidDiagramRequest(int width, int height) {
+  EllipsoidDiagramRequest r;
+  for (const ComponentEllipsoid& e : activeEllipsoids())
+    r.ellipsoids.push_back({e.ellipsoid, e.mask, defaultEllipsoidOpacity(e.mask) * state_.opacity[std::size_t(e.mask)]});
+  r.lensCentre = state_.lensCentre;
+  r.lensRadiusMm = state_.lensRadiusMm;
+  r.camera = closeupCamera(); // synchronised with the TIC
+  r.width = width;
+  r.height = height;
+  return r;
+}
+
+RenderResult TumorComparison::renderEllipsoidDiagram(int width, int height, ProgressReporter& progress) {
+  return tv::renderEllipsoidDiagram(ellipsoidDiagramRequest(width, height), progress);
 }
 
 RenderResult TumorComparison::renderContextView(int width, int height, double stepMm, ProgressReporter& progress) {

@@ -3,6 +3,8 @@
 /// overlap regions, move the lens, render each view to an image, read the ring sizes. The
 /// widgets call exactly these; the module tests call them without a mouse.
 #include "Comparison/ComparisonState.h"
+#include "Comparison/EllipsoidDiagramRenderer.h"
+#include "Comparison/OverlapTable.h"
 #include "Comparison/RingDiagram.h"
 #include "Comparison/SliceImage.h"
 #include "Comparison/TumorViewRenderer.h"
@@ -49,6 +51,11 @@ public:
   /// The ring of the shown time point, in the state's mode.
   RingDiagram ring(double radius = 1.0) const;
   void toggleRegion(int code);
+  /// The overlap table (OverlapTable.h) of the shown time point and mode, and its edits:
+  /// a row's visibility (setRowVisible) and its opacity slider (0..1).
+  std::vector<OverlapTableRow> overlapTable() const { return overlapTableRows(statistics_, state_); }
+  void setRowVisible(int code, bool visible) { tv::setRowVisible(state_, code, visible); }
+  void setOpacity(int code, double opacity);
   void setLens(const glm::dvec3& centre, double radiusMm);
   /// Which overlap regions (by code) have voxels inside the lens, for the shown time point.
   std::array<bool, 8> regionsInLens() const;
@@ -71,6 +78,10 @@ public:
   /// renders them while the state moves on). `stepMm` 0: the default (0.5 mm).
   ContextViewRequest contextViewRequest(int width, int height, double stepMm = 0) const;
   CloseupRequest closeupRequest(int width, int height, double stepMm = 0) const;
+  /// The ellipsoid diagram of the current state (activeEllipsoids, each at its mask's default
+  /// opacity times the table's slider of that mask's code 1, 2 or 4), with the closeup's camera.
+  EllipsoidDiagramRequest ellipsoidDiagramRequest(int width, int height);
+  RenderResult renderEllipsoidDiagram(int width, int height, ProgressReporter& progress = silentProgress());
   /// The caches of the context view (one context-view render at a time may use it).
   EffectGraph& graph() { return graph_; }
   /// Renders of the current state, with the lens ring drawn; larger steps while dragging.

@@ -180,6 +180,8 @@ CloseupResult renderCloseup(const CloseupRequest& r, ProgressReporter& progress)
   const CodeSampler codes{*r.index, 3 * r.timePoint};
   const float outside = correctedOpacity(float(r.outsideOpacityPerMm), float(r.stepMm));
   const double radius2 = r.lensRadiusMm * r.lensRadiusMm;
+  int shownMasks = 0; // mask mode: a mask is shown while its single region is selected
+  for (int m : {1, 2, 4}) shownMasks |= r.selected[std::size_t(m)] ? m : 0;
   const glm::dvec3 boxLo = glm::dvec3(r.box.lo[0], r.box.lo[1], r.box.lo[2]) - 1.0,
                    boxHi = glm::dvec3(r.box.hi[0], r.box.hi[1], r.box.hi[2]) + 1.0;
   std::optional<VolumeSampler<float>> plane;
@@ -201,19 +203,32 @@ CloseupResult renderCloseup(const CloseupRequest& r, ProgressReporter& progress)
     }
     const glm::vec3 toEye(-ray.direction);
     glm::vec4 outer(0.f); // what the ray gathers from transparent tumor
+    int previous = 0;     // what the last lens sample showed: a region code, or mask bits
     for (double t = volume.enter + 0.5 * r.stepMm; t < volume.exit && outer.a < 0.99f; t += r.stepMm) {
       const glm::vec3 q(qo + qd * t);
       const int code = codes.code(q);
-      if (!code) continue;
       const glm::dvec3 world = ray.origin + ray.direction * t;
       const bool inLens = glm::dot(world - r.lensCentre, world - r.lensCentre) <= radius2;
-      if (inLens && r.selected[std::size_t(code)]) {
-        // Selected tumor in the lens: opaque, and what lay in front of it is discarded.
-        outer = glm::vec4(shadeTumor(code, space.indexGradientToWorld * codes.normal(q), toEye), 1.f);
-        result.depth[n] = float(t);
-        result.firstHit[n] = glm::vec3(world);
-        break;
+      // Inside the lens: the selected regions (or shown masks) only; the rest is not drawn.
+      const int shown = !inLens ? 0 : r.overlapMode ? (r.selected[std::size_t(code)] ? code : 0) : (code & shownMasks);
+      if (inLens) {
+        // A region (mask) is a surface where the ray enters it, at its opacity.
+        const int entered = r.overlapMode ? (shown != previous ? shown : 0) : (shown & ~previous);
+        previous = shown;
+        if (entered && !std::isfinite(result.depth[n])) {
+          outer = glm::vec4(0.f); // the first lens hit discards what lay in front of it
+          result.depth[n] = float(t);
+          result.firstHit[n] = glm::vec3(world);
+        }
+        const glm::vec3 normal = entered ? space.indexGradientToWorld * codes.normal(q) : glm::vec3(0.f);
+        for (int part : {1, 2, 4, 7}) {
+          const int colour = r.overlapMode ? (part == 7 ? entered : 0) : (part != 7 ? entered & part : 0);
+          if (colour) compositeFrontToBack(outer, shadeTumor(colour, normal, toEye), float(std::clamp(r.opacity[std::size_t(colour)], 0.0, 1.0)));
+        }
+        continue;
       }
+      previous = 0;
+      if (!code) continue;
       if (!std::isfinite(out.outerDepth[n])) out.outerDepth[n] = float(t);
       compositeFrontToBack(outer, overlapColour(code), outside);
     }

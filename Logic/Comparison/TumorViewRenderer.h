@@ -6,8 +6,9 @@
 ///    its overlap colour; a ray that meets no tumor in the box goes on through the context
 ///    behind it. Rays that miss the box see the context as usual.
 ///  - Tumor intersection closeup (TIC): two-level casting with a spherical lens. Outside the
-///    lens, tumor is nearly transparent; inside it, the selected overlap regions are opaque
-///    and the colour gathered outside is discarded when one is hit, while the depth of the
+///    lens, tumor is nearly transparent; inside it, the selected overlap regions are drawn
+///    (at the table's opacity, opaque by default), the others not at all, and the colour
+///    gathered outside is discarded when one is hit, while the depth of the
 ///    first outer hit is kept (outerDepth) for contour hints of the occluders. Nearest
 ///    filtering; black silhouettes and light-grey inner contours; SSAO with colour bleeding.
 #include "Comparison/ComparisonState.h"
@@ -43,7 +44,13 @@ struct ContextViewRequest {
 struct CloseupRequest {
   const ImageU8* index = nullptr;
   int timePoint = 0;
-  std::array<bool, 8> selected{};
+  std::array<bool, 8> selected{};    ///< regions not selected are not drawn inside the lens
+  /// Inside the lens each region (overlap mode) or mask (mask mode: codes 1, 2, 4) is a
+  /// surface of this opacity; a surface of opacity 1 ends the ray.
+  std::array<double, 8> opacity{1, 1, 1, 1, 1, 1, 1, 1};
+  /// false: mask mode - inside the lens each shown mask (ComparisonState::shownMasks) is its
+  /// own surface in its mask colour (red, green, blue), entered wherever the ray enters it.
+  bool overlapMode = true;
   glm::dvec3 lensCentre{0.0};
   double lensRadiusMm = 20;
   double outsideOpacityPerMm = 0.03; ///< tumor outside the lens (and unselected inside)

@@ -23,7 +23,7 @@ int runCompare(int argc, char** argv) {
   const auto study = args.value("--study");
   const auto prefix = args.value("-o");
   if (!study || !prefix) throw UsageError{"compare needs --study DIR and -o PREFIX"};
-  for (const char* name : {"tcv", "tic", "axial", "coronal", "sagittal"}) checkOutputFile(*prefix + name + ".png");
+  for (const char* name : {"tcv", "tic", "axial", "coronal", "sagittal", "ellipsoids"}) checkOutputFile(*prefix + name + ".png");
   // Every option is checked before the study is loaded.
   const ImageSize size = args.value("--size") ? parseSize(*args.value("--size"), "--size", 16, 4096, true) : ImageSize{384, 384};
   const int width = size.width, height = size.height;
@@ -63,6 +63,10 @@ int runCompare(int argc, char** argv) {
   report["frame_ms"]["tic"]["dragging"] = median([&] { module.renderCloseup(width / 2, height / 2, 2.0, progress); });
   writePng({width, height, toSrgb8(tcv)}, *prefix + "tcv.png");
   writePng({width, height, toSrgb8(tic.image)}, *prefix + "tic.png");
+  // The ellipsoid diagram is CPU-rendered: no X server or DISPLAY needed.
+  RenderResult ellipsoids;
+  report["frame_ms"]["ellipsoids"]["idle"] = median([&] { ellipsoids = module.renderEllipsoidDiagram(width, height, progress); });
+  writePng({width, height, toSrgb8(ellipsoids)}, *prefix + "ellipsoids.png");
   const char* names[3] = {"sagittal", "coronal", "axial"};
   // Along the patient axes, radiological, annotated (letters, position, scale bar).
   for (int a = 0; a < 3; ++a) writePng(module.renderSlice(SliceAxis(a), true).image, *prefix + names[a] + ".png");
@@ -73,7 +77,7 @@ int runCompare(int argc, char** argv) {
   report["lens"] = {{"centre", {c.x, c.y, c.z}}, {"radius_mm", module.state().lensRadiusMm}};
   if (args.flag("--json")) std::cout << report.dump(2) << std::endl;
   else
-    std::cout << "compare: " << *prefix << "{tcv,tic,axial,coronal,sagittal}.png; TCV " << report["frame_ms"]["tcv"]["idle"].get<double>()
+    std::cout << "compare: " << *prefix << "{tcv,tic,axial,coronal,sagittal,ellipsoids}.png; TCV " << report["frame_ms"]["tcv"]["idle"].get<double>()
               << " ms (dragging " << report["frame_ms"]["tcv"]["dragging"].get<double>() << " ms), TIC "
               << report["frame_ms"]["tic"]["idle"].get<double>() << " ms (dragging " << report["frame_ms"]["tic"]["dragging"].get<double>()
               << " ms)\n";

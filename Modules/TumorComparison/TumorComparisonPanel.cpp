@@ -54,6 +54,7 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
   ring_ = new RingDiagramWidget(model_);
   for (int a = 0; a < 3; ++a) slices_[std::size_t(a)] = new SliceView(model_, SliceAxis(a));
   ellipsoids_ = new EllipsoidDiagramView(model_);
+  table_ = new OverlapTableWidget(model_);
   auto* overlap = new QCheckBox("overlap regions");
   overlap->setChecked(true);
   connect(overlap, &QCheckBox::toggled, &model_, &ComparisonStateModel::setOverlapMode);
@@ -82,6 +83,11 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
   sideLayout->addWidget(ring_, 1);
   sideLayout->addWidget(overlap);
   sideLayout->addWidget(plane);
+  sideLayout->addWidget(new QLabel("Overlap table"));
+  sideLayout->addWidget(table_);
+  sideLayout->addWidget(new QLabel("Colours in every view"));
+  sideLayout->addWidget(new OverlapLegendWidget);
+  side->setMaximumWidth(380); // the table and legend must not squeeze the views
   grid->addWidget(side, 0, 6, 2, 1);
   grid->setRowStretch(0, 3);
   grid->setRowStretch(1, 2);
@@ -99,6 +105,7 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
     // The views hold pointers into the old study: stop their renders before replacing it.
     tcv_->cancelRender();
     tic_->cancelRender();
+    ellipsoids_->cancelRender();
     module_.load(std::move(result->data->context), std::move(result->data->index));
     model_.studyLoaded();
     emit studyOpened(loadingFolder_);

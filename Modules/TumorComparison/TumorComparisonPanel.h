@@ -1,12 +1,14 @@
 #pragma once
 /// The TumorComparison panel (thesis figure 7.1): TCV and TIC side by side, the axial,
 /// coronal and sagittal slices and the ellipsoid diagram beneath, the ring diagram at the
-/// side. Glue only: the views
+/// side with the overlap table and the colour legend. Glue only: the views
 /// are Widgets, the behaviour is Logic's TumorComparison.
 #include "ModuleInterface.h"
 
 #include "ComparisonStateModel.h"
 #include "EllipsoidDiagramView.h"
+#include "OverlapLegendWidget.h"
+#include "OverlapTableWidget.h"
 #include "RenderView.h"
 #include "RingDiagramWidget.h"
 #include "SliceView.h"
@@ -35,6 +37,7 @@ public:
   RingDiagramWidget& ring() { return *ring_; }
   SliceView& slice(SliceAxis axis) { return *slices_[std::size_t(int(axis))]; }
   EllipsoidDiagramView& ellipsoids() { return *ellipsoids_; }
+  OverlapTableWidget& table() { return *table_; }
 
 private:
   TumorComparison module_;
@@ -44,6 +47,7 @@ private:
   RingDiagramWidget* ring_;
   std::array<SliceView*, 3> slices_{};
   EllipsoidDiagramView* ellipsoids_;
+  OverlapTableWidget* table_;
   struct Loaded;
   QFutureWatcher<std::shared_ptr<Loaded>> loading_;
   std::unique_ptr<ProgressReporter> loadProgress_;
