@@ -39,7 +39,7 @@ target_compile_definitions(tv_widget_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAK
   TUMORVIS_WORKSTATION="$<TARGET_FILE:tumorvis-workstation>")
 add_dependencies(tv_widget_tests tumorvis-workstation TumorComparison IlluminationLab)
 tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp Cli/CliOutputSafetyTest.cpp Cli/CliStudyImportTest.cpp Cli/CliSegTest.cpp
-  Cli/CliSliceTest.cpp Cli/CliBadInputTest.cpp)
+  Cli/CliSliceTest.cpp Cli/CliBadInputTest.cpp Cli/CliCompareTest.cpp)
 target_compile_definitions(tv_cli_tests PRIVATE TUMORVIS_EXECUTABLE="$<TARGET_FILE:tumorvis>")
 add_dependencies(tv_cli_tests tumorvis)
 

@@ -249,7 +249,7 @@ TEST(Workstation, Main_window_screenshot_matches_its_baseline) {
   const std::string study = folder / "sample-study";
   sample::generateSampleStudy(study, {TUMORVIS_CH2_PATH});
   const std::string shot = folder / "workstation.png";
-  // No display: the ellipsoid diagram (OpenGL) shows its notice, the rest is all CPU.
+  // No display: every view, the ellipsoid diagram too, is CPU-rendered.
   const auto run = test::runCommand(std::string("env -u DISPLAY QT_QPA_PLATFORM=offscreen XDG_CONFIG_HOME=") + (folder / "config") + " " +
                                     TUMORVIS_WORKSTATION + " --study " + study + " --transforms " + study + "/truth --screenshot " + shot);
   ASSERT_EQ(run.status, 0) << run.err;
