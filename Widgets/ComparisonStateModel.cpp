@@ -39,6 +39,7 @@ void ComparisonStateModel::setOrbit(double azimuthDeg, double elevationDeg) {
 void ComparisonStateModel::setOverlapMode(bool overlaps) {
   module_.state().overlapMode = overlaps;
   emit modeChanged();
+  emit selectionChanged(); // the closeup draws regions or masks: what it shows changed too
 }
 
 void ComparisonStateModel::setShowAxialPlane(bool show) {

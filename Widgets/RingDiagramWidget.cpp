@@ -61,7 +61,7 @@ void RingDiagramWidget::paintEvent(QPaintEvent*) {
     if (b.innerRadius > 0) path.arcTo(inner, start + sweep, -sweep);
     else path.lineTo(c);
     path.closeSubpath();
-    const bool selected = state.overlapMode ? state.selected[std::size_t(b.code)] : true;
+    const bool selected = state.overlapMode ? state.selected[std::size_t(b.code)] : (state.shownMasks() & b.code) != 0;
     painter.fillPath(path, colourOf(b.mask, selected));
     const bool outlined = state.overlapMode && inLens_[std::size_t(b.code)];
     painter.strokePath(path, QPen(outlined ? Qt::white : QColor(32, 32, 32), outlined ? 2.0 : 1.0));

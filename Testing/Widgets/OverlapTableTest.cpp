@@ -130,3 +130,18 @@ TEST(EllipsoidDiagramView, Offscreen_it_is_not_blank_and_shows_the_lens_ring) {
   EXPECT_GE(samples, 6); // the view is narrower than tall: the ring's sides may leave it
   EXPECT_GE(red, samples - 2);
 }
+
+TEST(OverlapTableWidget, Mask_mode_has_three_rows_and_hiding_a_mask_recolours_the_closeup) {
+  Shown s;
+  s.panel.model().setOverlapMode(false);
+  OverlapTableWidget& table = s.panel.table();
+  ASSERT_EQ(table.rowCount(), 3);
+  EXPECT_EQ(table.visibility(3), nullptr); // no region rows in mask mode
+  table.visibility(2)->click();           // T2 hidden: the T1+T2 block is drawn as T1, red
+  for (int code : {2, 3, 6, 7}) EXPECT_FALSE(s.panel.model().state().selected[std::size_t(code)]) << code;
+  s.panel.closeupView().renderNow();
+  int yellow = 0;
+  for (const glm::vec4& c : s.panel.closeupView().lastResult().color) yellow += c.r > 0.25f && std::abs(c.r - c.g) < 0.05f && c.b < 0.3f * c.r;
+  EXPECT_EQ(yellow, 0);
+  EXPECT_GT(redPixels(s.panel.closeupView().lastResult()), 100);
+}

@@ -164,3 +164,10 @@ TEST(EllipsoidDiagram, Outside_the_lens_surfaces_are_grey_and_the_lens_ring_is_d
   EXPECT_GT(inside, 20);
   EXPECT_GT(outside, 500);
 }
+
+TEST(EllipsoidDiagram, A_cancelled_render_throws_Cancelled_and_returns_no_image) {
+  EllipsoidDiagramRequest r = request(200, 64);
+  r.ellipsoids = {sphere(glm::dvec3(0.0), 20, 1, 1.0)};
+  test::CancelAfter cancel(0);
+  EXPECT_THROW(renderEllipsoidDiagram(r, cancel), Cancelled);
+}
