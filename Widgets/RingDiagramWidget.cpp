@@ -31,8 +31,8 @@ RingDiagramWidget::RingDiagramWidget(ComparisonStateModel& model, QWidget* paren
     connect(&model_, signal, this, refresh);
 }
 
-// Room around the ring for the labels (text at 1.14 ring radii, up to ~70 px wide).
-double RingDiagramWidget::scale() const { return std::max(1.0, (0.5 * std::min(width() - 150, height() - kBarHeight - 40)) / 1.05); }
+// Room around the ring for the labels (text at 1.14 ring radii, up to ~80 px wide).
+double RingDiagramWidget::scale() const { return std::max(1.0, (0.5 * std::min(width() - 190, height() - kBarHeight - 40)) / 1.05); }
 QPointF RingDiagramWidget::centre() const { return QPointF(0.5 * width(), 0.5 * (height() - kBarHeight)); }
 QPointF RingDiagramWidget::toWidget(double x, double y) const { return centre() + QPointF(x, -y) * scale(); }
 
@@ -82,6 +82,12 @@ void RingDiagramWidget::paintEvent(QPaintEvent*) {
   small.setPointSizeF(std::max(6.0, small.pointSizeF() - 1.5));
   painter.setFont(small);
   const QFontMetrics metrics(small);
+  struct Placed {
+    QRectF rect;
+    QPointF edge; ///< where the leader line leaves the ring
+    QString text;
+  };
+  std::vector<Placed> placed;
   for (const RingLabel& label : ring.labels) {
     const QString text = QString::fromStdString(label.text);
     const QPointF at = toWidget(label.textX, label.textY);
@@ -98,15 +104,33 @@ void RingDiagramWidget::paintEvent(QPaintEvent*) {
       }
       continue;
     }
-    const double length = std::hypot(label.textX, label.textY);
-    const double edge = ring.radius * 1.01 / std::max(length, 1e-9), inner = ring.radius * 1.07 / std::max(length, 1e-9);
-    painter.setPen(QPen(QColor(200, 200, 200), 1.0));
-    painter.drawLine(toWidget(label.textX * edge, label.textY * edge), toWidget(label.textX * inner, label.textY * inner));
+    const double length = std::max(std::hypot(label.textX, label.textY), 1e-9);
     // Left of the centre the text ends at its anchor, right of it it starts there.
     double x = label.textX < -0.2 * ring.radius ? at.x() - size.width() : label.textX > 0.2 * ring.radius ? at.x() : at.x() - 0.5 * size.width();
     x = std::clamp(x, 1.0, std::max(1.0, width() - size.width() - 1)); // kept inside the widget
+    placed.push_back({QRectF(QPointF(x, at.y() - 0.5 * size.height()), size),
+                      toWidget(label.textX * ring.radius * 1.01 / length, label.textY * ring.radius * 1.01 / length), text});
+  }
+  // Small neighbouring segments would stack their texts: from the top down, a text that
+  // overlaps one already placed moves just below it (its leader line still points at its
+  // segment).
+  std::sort(placed.begin(), placed.end(), [](const Placed& a, const Placed& b) { return a.rect.center().y() < b.rect.center().y(); });
+  for (std::size_t i = 0; i < placed.size(); ++i)
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (std::size_t j = 0; j < i; ++j)
+        if (placed[i].rect.intersects(placed[j].rect)) {
+          placed[i].rect.moveTop(placed[j].rect.bottom() + 1);
+          moved = true;
+        }
+    }
+  for (const Placed& p : placed) {
+    const QPointF end(p.edge.x() < p.rect.left() ? p.rect.left() : p.edge.x() > p.rect.right() ? p.rect.right() : p.rect.center().x(),
+                      p.rect.center().y());
+    painter.setPen(QPen(QColor(200, 200, 200), 1.0));
+    painter.drawLine(p.edge, end);
     painter.setPen(Qt::white);
-    painter.drawText(QRectF(QPointF(x, at.y() - 0.5 * size.height()), size), Qt::AlignCenter, text);
+    painter.drawText(p.rect, Qt::AlignCenter, p.text);
   }
   painter.setFont(font());
   // The bar of mask sizes beneath, in mL.
