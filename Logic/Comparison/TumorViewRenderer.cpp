@@ -220,11 +220,15 @@ CloseupResult renderCloseup(const CloseupRequest& r, ProgressReporter& progress)
           result.depth[n] = float(t);
           result.firstHit[n] = glm::vec3(world);
         }
-        const glm::vec3 normal = entered ? space.indexGradientToWorld * codes.normal(q) : glm::vec3(0.f);
-        for (int part : {1, 2, 4, 7}) {
-          const int colour = r.overlapMode ? (part == 7 ? entered : 0) : (part != 7 ? entered & part : 0);
-          if (colour) compositeFrontToBack(outer, shadeTumor(colour, normal, toEye), float(std::clamp(r.opacity[std::size_t(colour)], 0.0, 1.0)));
-        }
+        if (!entered) continue;
+        const glm::vec3 normal = space.indexGradientToWorld * codes.normal(q);
+        auto surface = [&](int colour) {
+          compositeFrontToBack(outer, shadeTumor(colour, normal, toEye), float(std::clamp(r.opacity[std::size_t(colour)], 0.0, 1.0)));
+        };
+        if (r.overlapMode) surface(entered); // the region's overlap colour
+        else
+          for (int mask : {1, 2, 4})
+            if (entered & mask) surface(mask); // each mask entered here, in its own colour
         continue;
       }
       previous = 0;
