@@ -62,6 +62,17 @@ RenderResult renderEllipsoidDiagram(const EllipsoidDiagramRequest& r, ProgressRe
   const Camera::PixelRays rays = r.camera.pixelRays(result.width, result.height);
   const double lens2 = r.lensRadiusMm * r.lensRadiusMm;
   const glm::vec3 outsideGrey(0.55f);
+  // Each ellipsoid's pixels: the projection of the box around it (its 8 corners), so a
+  // pixel tests only the ellipsoids that may cover it.
+  std::vector<Camera::PixelRays::Rect> covers;
+  for (const EllipsoidDiagramItem& item : r.ellipsoids) {
+    std::vector<glm::dvec3> corners;
+    for (int c = 0; c < 8; ++c) {
+      const glm::dvec3 sign(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
+      corners.push_back(item.ellipsoid.center + item.ellipsoid.axes * (sign * item.ellipsoid.radii));
+    }
+    covers.push_back(rays.bounds(corners));
+  }
   tbb::parallel_for(0, result.height, [&](int y) {
     if (progress.cancelRequested()) return;
     std::vector<SurfaceHit> hits;
@@ -70,8 +81,10 @@ RenderResult renderEllipsoidDiagram(const EllipsoidDiagramRequest& r, ProgressRe
       hits.clear();
       // Front surfaces only: each ellipsoid reads as one veil of its opacity, and one nested
       // inside another still shows through the outer one's front.
-      for (std::size_t i = 0; i < r.ellipsoids.size(); ++i)
+      for (std::size_t i = 0; i < r.ellipsoids.size(); ++i) {
+        if (!covers[i].contains(x, y)) continue;
         if (auto span = intersectEllipsoid(r.ellipsoids[i].ellipsoid, ray); span && span->enter > 0) hits.push_back({span->enter, i});
+      }
       if (hits.empty()) continue;
       std::sort(hits.begin(), hits.end(), [](const SurfaceHit& a, const SurfaceHit& b) { return a.t < b.t; });
       const std::size_t n = result.index(x, y);
