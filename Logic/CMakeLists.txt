@@ -28,6 +28,12 @@ add_library(tv_logic STATIC
   IO/StudyManifest.cpp
   IO/TumorIndexSeg.cpp
   IO/VolumeSource.cpp
+  Pacs/PacsAssociation.cpp
+  Pacs/PacsConnection.cpp
+  Pacs/PacsMoveListener.cpp
+  Pacs/PacsQuery.cpp
+  Pacs/PacsRetrieve.cpp
+  Pacs/PacsStore.cpp
   Registration/RigidRegistration.cpp
   Lab/IlluminationLab.cpp
   Comparison/RingDiagram.cpp
@@ -69,7 +75,7 @@ add_library(tv_logic STATIC
 )
 target_include_directories(tv_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tv_logic SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
-target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmseg DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmrt DCMTK::dcmjpeg DCMTK::dcmjpls
+target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmnet DCMTK::dcmseg DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmrt DCMTK::dcmjpeg DCMTK::dcmjpls
   DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json qhull_r ZLIB::ZLIB ITKniftiio
   VTK::IOImage VTK::ImagingCore VTK::CommonDataModel VTK::CommonCore)
 target_compile_definitions(tv_logic PUBLIC TUMORVIS_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/Resources")

@@ -16,6 +16,8 @@ add_executable(tumorvis
   CommandSlice.cpp
   CommandStudy.cpp
   CommandSeg.cpp
+  CommandPacs.cpp
+  PacsOptions.cpp
 )
 target_link_libraries(tumorvis PRIVATE tv_logic tv_sampledata)
 target_compile_definitions(tumorvis PRIVATE TUMORVIS_VERSION="${PROJECT_VERSION}")

@@ -1,19 +1,22 @@
-// tumorvis study import DIR -o STUDY [--role UID=T1|T2|PET|none ...] [--mask UID=FILE ...] [--segment UID=N|LABEL ...]
+// tumorvis study import DIR|--from-pacs STUDY_UID [PACS options] [--cache DIR] -o STUDY [--role UID=T1|T2|PET|none ...] [--mask UID=FILE ...] [--segment UID=N|LABEL ...]
 //   [--patient ID] [--reference-date YYYYMMDD] [--followup-date YYYYMMDD] [--json]
 // An archive export (any layout of DICOM files) to a study folder that index, stats,
 // change, compare and the workstation open unchanged.
 #include "Arguments.h"
 #include "Commands.h"
+#include "PacsOptions.h"
 #include "TerminalProgress.h"
 
 #include "Core/Error.h"
 #include "Core/PendingFolder.h"
 #include "IO/StudyImport.h"
 #include "IO/StudyManifest.h"
+#include "Pacs/PacsRetrieve.h"
 
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -37,14 +40,49 @@ std::map<std::string, std::string> uidPairs(const Arguments& args, const std::st
   return pairs;
 }
 
+/// --from-pacs UID[,UID...] (repeatable; one PACS study per visit): the studies are retrieved
+/// (C-GET) into one cache folder, by default $XDG_CACHE_HOME/tumorvis/pacs/UID[+UID...]
+/// (~/.cache/...), which a later import of the same studies reuses: only missing instances
+/// are fetched again. Returns the folder to import from.
+std::string retrieveFromPacs(const Arguments& args, ProgressReporter& progress) {
+  std::vector<std::string> studies;
+  for (const std::string& value : args.values("--from-pacs")) {
+    std::istringstream list(value);
+    for (std::string uid; std::getline(list, uid, ',');) studies.push_back(uid);
+  }
+  std::string cache = args.value("--cache").value_or("");
+  if (cache.empty()) {
+    const char* xdg = std::getenv("XDG_CACHE_HOME");
+    const char* home = std::getenv("HOME");
+    if ((!xdg || !*xdg) && (!home || !*home)) throw UsageError{"--from-pacs needs --cache DIR (no HOME)"};
+    cache = (xdg && *xdg ? std::string(xdg) : std::string(home) + "/.cache") + "/tumorvis/pacs";
+  }
+  std::string folder;
+  for (const std::string& uid : studies) folder += (folder.empty() ? "" : "+") + uid;
+  folder = cache + "/" + folder;
+  const PacsConnection connection = pacsConnection(args);
+  for (const std::string& uid : studies) {
+    PacsRetrieveRequest request;
+    request.studyUid = uid;
+    request.outputFolder = folder; // series UIDs are unique: the studies share the folder
+    PacsRetrieve(connection, request).run(progress);
+  }
+  return folder;
+}
+
 bool isDate(const std::string& text) {
   return text.size() == 8 && text.find_first_not_of("0123456789") == std::string::npos;
 }
 
 int runImport(int argc, char** argv) {
-  Arguments args(argc, argv, 3, {"-o", "--role", "--mask", "--segment", "--patient", "--reference-date", "--followup-date"},
-                 {"--json"});
-  if (args.positional().size() != 1 || !args.value("-o")) throw UsageError{"study import takes DIR -o STUDY"};
+  std::set<std::string> valued = {"-o", "--role", "--mask", "--segment", "--patient", "--reference-date",
+                                  "--followup-date", "--from-pacs", "--cache"};
+  for (const auto& option : pacsConnectionOptions()) valued.insert(option);
+  Arguments args(argc, argv, 3, valued, {"--json"});
+  const bool fromPacs = args.value("--from-pacs").has_value();
+  if (args.positional().size() != (fromPacs ? 0u : 1u) || !args.value("-o"))
+    throw UsageError{"study import takes DIR -o STUDY, or --from-pacs STUDY_UID with the PACS options -o STUDY"};
+  if (fromPacs) pacsConnection(args); // a bad PACS option is refused before any work
   StudyImportOptions options;
   options.roles = uidPairs(args, "--role");
   options.masks = uidPairs(args, "--mask");
@@ -60,7 +98,8 @@ int runImport(int argc, char** argv) {
 
   const auto start = std::chrono::steady_clock::now();
   TerminalProgress progress;
-  const StudyImportPlan plan = planStudyImport(args.positional()[0], options, progress);
+  const std::string source = fromPacs ? retrieveFromPacs(args, progress) : args.positional()[0];
+  const StudyImportPlan plan = planStudyImport(source, options, progress);
   const nlohmann::json manifest = writeImportedStudy(plan, output, progress);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (args.flag("--json")) {

@@ -17,4 +17,5 @@ int runCompare(int argc, char** argv);
 int runSlice(int argc, char** argv);
 int runStudy(int argc, char** argv);
 int runSeg(int argc, char** argv);
+int runPacs(int argc, char** argv);
 } // namespace tv::cli

@@ -50,13 +50,17 @@ const char* kUsage =
     "        [--window W,L] [--size N] [--nearest] [--no-annotations] -o OUT.png [--json]\n"
     "                                             a 2D view along the patient axes (radiological), labelled;\n"
     "                                             JSON: corners in LPS, pixel spacing, value range\n"
-    "  study import DIR -o STUDY [--role UID=T1|T2|PET|none ...] [--mask UID=MASK.nii.gz ...]\n"
+    "  study import DIR|--from-pacs STUDY_UID [PACS options] [--cache DIR] -o STUDY [--role UID=T1|T2|PET|none ...] [--mask UID=MASK.nii.gz ...]\n"
     "        [--segment UID=N|LABEL ...] [--patient ID] [--reference-date YYYYMMDD] [--followup-date YYYYMMDD] [--json]\n"
     "                                             an archive folder of DICOM files to a study folder (study.json)\n"
     "  seg import SEG_OR_RTSTRUCT.dcm --reference SERIES_DIR [--segment N|LABEL] -o MASK.nii.gz\n"
     "                                             one segment (SEG) or ROI (RTSTRUCT) as a mask on the series' grid\n"
     "  seg export INDEX.nii.gz --reference SERIES_DIR [--timepoint 1|2] [--regions] -o SEG.dcm\n"
     "                                             a time point's masks (or the 7 overlap regions) as DICOM SEG\n"
+    "  pacs echo|find|get|store --host H --port P --called-aet AET [--calling-aet TUMORVIS] [--timeout S] ...\n"
+    "       find [--patient ID] [--name PATTERN] [--date FROM-TO] [--modality MR|PT] [--study UID] [--json]\n"
+    "       get --study UID [--series UID] -o DIR [--move-to AET --listen PORT] [--json]\n"
+    "       store FILE_OR_DIR... [--json]         C-ECHO, C-FIND, C-GET (or C-MOVE), C-STORE (DCMTK DcmSCU)\n"
     "  bench accuracy [--volume V] [--size N] [--models M,...] [--csv F] [--plot F.png] [--json]\n"
     "                                             error against a converged reference and time, per model and knob\n"
     "  bench registration --study DIR [--elastix] [--json]\n"
@@ -126,6 +130,7 @@ int main(int argc, char** argv) {
     if (command == "change") return tv::cli::runChange(argc, argv);
     if (command == "study") return tv::cli::runStudy(argc, argv);
     if (command == "seg") return tv::cli::runSeg(argc, argv);
+    if (command == "pacs") return tv::cli::runPacs(argc, argv);
     throw tv::cli::UsageError{"unknown command '" + command + "'"};
   } catch (const tv::cli::UsageError& e) {
     std::fprintf(stderr, "tumorvis: %s (see tumorvis --help)\n", oneLine(e.message).c_str());
