@@ -34,6 +34,7 @@ add_library(tv_logic STATIC
   Pacs/PacsQuery.cpp
   Pacs/PacsRetrieve.cpp
   Pacs/PacsStore.cpp
+  Pacs/StudyResultsStore.cpp
   Registration/RigidRegistration.cpp
   Lab/IlluminationLab.cpp
   Comparison/RingDiagram.cpp

@@ -5,6 +5,7 @@ add_library(tv_widgets STATIC
   ComparisonStateModel.cpp
   EllipsoidDiagramView.cpp
   ImageConversion.cpp
+  PacsQueryDialog.cpp
   RenderView.cpp
   RingDiagramWidget.cpp
   SliceView.cpp

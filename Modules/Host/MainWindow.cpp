@@ -1,7 +1,10 @@
 #include "MainWindow.h"
 
 #include "SampleStudyGenerator.h"
+#include "PacsQueryDialog.h"
 #include "StudyBrowserDialog.h"
+
+#include "Pacs/StudyResultsStore.h"
 
 #include <QApplication>
 #include <QCloseEvent>
@@ -79,6 +82,7 @@ MainWindow::MainWindow(const QVector<LoadedModule>& modules, bool interactive) :
       message_->setText("opened " + QFileInfo(folder).fileName());
       log("opened " + folder);
       addRecent(folder);
+      openStudy_ = folder;
       emit studyReady();
     });
     connect(w, &ModuleWidget::failed, this, [this](const QString& text) {
@@ -97,6 +101,8 @@ MainWindow::MainWindow(const QVector<LoadedModule>& modules, bool interactive) :
     const QString folder = QFileDialog::getExistingDirectory(this, "Import DICOM folder");
     if (!folder.isEmpty()) importFolder(folder);
   });
+  file->addAction("Query &PACS…", this, &MainWindow::queryPacs);
+  file->addAction("Send results to PA&CS", this, &MainWindow::sendResultsToPacs);
   file->addAction("Open &DICOM folder…", this, [this] { chooseFolder(true); });
   file->addAction("Open &study…", this, [this] { chooseFolder(false); });
   file->addAction("Open s&ample study", this, &MainWindow::openSample);
@@ -268,6 +274,54 @@ void MainWindow::importFolder(const QString& folder) {
       return {scanImportCandidates(folder.toStdString()), {}};
     } catch (const std::exception& e) {
       return {{}, QString::fromStdString(e.what())};
+    }
+  }));
+}
+
+void MainWindow::queryPacs() {
+  const QString cache = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/pacs";
+  PacsQueryDialog dialog(cache, this);
+  connect(&dialog, &PacsQueryDialog::failed, this, [this](const QString& text) { log("PACS: " + text); });
+  emit pacsDialogShown(&dialog);
+  if (dialog.exec() != QDialog::Accepted || dialog.retrievedFolder().isEmpty()) return;
+  log("retrieved from " + QString::fromStdString(dialog.connection().label()) + " into " + dialog.retrievedFolder());
+  importFolder(dialog.retrievedFolder());
+}
+
+void MainWindow::sendResultsToPacs() {
+  if (openStudy_.isEmpty()) {
+    const QString text = "no study is open: open or import one first";
+    message_->setText(text);
+    emit resultsSent(text, false);
+    return;
+  }
+  const PacsConnection connection = PacsQueryDialog::savedConnection();
+  const QString study = openStudy_;
+  const QString work = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/pacs-outbox/" +
+                       QFileInfo(study).fileName();
+  log("sending the SEG export of " + study + " to " + QString::fromStdString(connection.label()));
+  message_->setText("building the tumor index and sending its SEG export");
+  auto* watcher = new QFutureWatcher<std::pair<QString, bool>>(this);
+  connect(watcher, &QFutureWatcher<std::pair<QString, bool>>::finished, this, [this, watcher] {
+    const auto [text, ok] = watcher->result();
+    watcher->deleteLater();
+    message_->setText(text);
+    log(ok ? text : "error: " + text);
+    if (!ok && interactive_) QMessageBox::warning(this, "Tumorvis", text);
+    emit resultsSent(text, ok);
+  });
+  watcher->setFuture(QtConcurrent::run([connection, study, work]() -> std::pair<QString, bool> {
+    try {
+      const auto outcomes = storeStudyResults(connection, study.toStdString(), work.toStdString());
+      std::size_t sent = 0;
+      for (const auto& o : outcomes) sent += o.sent();
+      const QString text = QString("stored %1 of %2 SEG instances on %3")
+                               .arg(sent)
+                               .arg(outcomes.size())
+                               .arg(QString::fromStdString(connection.label()));
+      return {text, sent == outcomes.size()};
+    } catch (const std::exception& e) {
+      return {QString::fromStdString(e.what()), false};
     }
   }));
 }

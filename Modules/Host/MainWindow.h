@@ -37,6 +37,12 @@ public:
   /// Scans an archive folder, lets the user check the series' roles and the time points in
   /// the study browser, imports the study into the application's data folder and opens it.
   void importFolder(const QString& folder);
+  /// File → Query PACS: search, retrieve (C-GET) into the data folder's pacs/ cache, then the
+  /// study browser on what arrived.
+  void queryPacs();
+  /// File → Send results to PACS: the SEG export of the open study (both time points), by
+  /// C-STORE to the PACS of the Query PACS settings, off the UI thread.
+  void sendResultsToPacs();
   void log(const QString& line);
   /// Shows the module with this id; false when no such module is loaded.
   bool selectModule(const QString& id);
@@ -46,6 +52,10 @@ signals:
   void studyFailed(const QString& message);
   /// The study browser of importFolder is about to be shown (tests, screenshots).
   void studyBrowserShown(QDialog* browser);
+  /// The Query PACS dialog is about to be shown (tests).
+  void pacsDialogShown(QDialog* dialog);
+  /// Send results to PACS finished: "stored N of M SEG instances on AET@host:port" or the error.
+  void resultsSent(const QString& message, bool ok);
 
 protected:
   void closeEvent(QCloseEvent*) override;
@@ -66,6 +76,7 @@ private:
   QProgressBar* progress_;
   QPushButton* cancel_;
   QMenu* recent_;
+  QString openStudy_; ///< the folder of the study the module shows, empty before one is open
 };
 
 } // namespace tv
