@@ -49,6 +49,22 @@ tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp Cli/CliOutputSafetyTest.cpp Cli
 target_compile_definitions(tv_cli_tests PRIVATE TUMORVIS_EXECUTABLE="$<TARGET_FILE:tumorvis>")
 add_dependencies(tv_cli_tests tumorvis)
 
+# PACS against a real Orthanc that the test starts on free loopback ports and stops by pid
+# (also when it fails: PR_SET_PDEATHSIG). One CTest entry: the tests share one Orthanc and run in order.
+add_executable(tv_pacs_tests Pacs/PacsCliTest.cpp Pacs/OrthancServer.cpp)
+target_link_libraries(tv_pacs_tests PRIVATE tv_test_fixtures)
+target_compile_options(tv_pacs_tests PRIVATE -UNDEBUG)
+target_compile_definitions(tv_pacs_tests PRIVATE TUMORVIS_EXECUTABLE="$<TARGET_FILE:tumorvis>")
+add_dependencies(tv_pacs_tests tumorvis)
+add_test(NAME PacsCli_against_Orthanc COMMAND tv_pacs_tests)
+set_tests_properties(PacsCli_against_Orthanc PROPERTIES TIMEOUT 300 LABELS pacs)
+add_executable(tv_pacs_dialog_tests Pacs/PacsDialogTest.cpp Pacs/OrthancServer.cpp)
+target_link_libraries(tv_pacs_dialog_tests PRIVATE tv_test_fixtures tv_widgets Qt5::Test)
+target_include_directories(tv_pacs_dialog_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(tv_pacs_dialog_tests PRIVATE -UNDEBUG)
+add_test(NAME PacsQueryDialog_against_Orthanc COMMAND env -u DISPLAY $<TARGET_FILE:tv_pacs_dialog_tests>)
+set_tests_properties(PacsQueryDialog_against_Orthanc PROPERTIES TIMEOUT 120 LABELS pacs)
+
 # CI fails if a Logic file includes Qt (also checked at build time by tv_check_logic_qt_free).
 add_test(NAME Logic_includes_no_Qt_header
   COMMAND ${CMAKE_COMMAND} -DLOGIC_DIR=${CMAKE_SOURCE_DIR}/Logic -P ${CMAKE_SOURCE_DIR}/cmake/CheckLogicQtFree.cmake)

@@ -17,6 +17,7 @@ packages=(
   dcm2niix elastix time bc                 # benchmark peers (loader, registration), timing
   dicom3tools                              # dciodvfy: conformance test of the DICOM Tumorvis writes
   python3-pydicom                          # real SEG and RTSTRUCT test files (pydicom/data/test_files)
+  orthanc                                  # the real PACS the PACS tests start on loopback ports
 )
 missing=()
 for p in "${packages[@]}"; do
