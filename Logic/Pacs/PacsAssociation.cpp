@@ -18,6 +18,7 @@ namespace {
 /// we ask once more with DCMTK's association layer, which hands them out, to tell the user why.
 std::string rejectionReason(const PacsConnection& c) {
   T_ASC_Network* net = nullptr;
+  disableNagleForDicom();
   if (ASC_initializeNetwork(NET_REQUESTOR, 0, c.timeoutSeconds, &net).bad()) return "";
   T_ASC_Parameters* params = nullptr;
   std::string reason;
@@ -59,6 +60,7 @@ std::string lowerFirst(std::string text) {
 PacsAssociation::PacsAssociation(const PacsConnection& connection) : connection_(connection) {
   registerDicomCodecs(); // also silences DCMTK's own log lines: errors are reported here, once
   validatePacsConnection(connection);
+  disableNagleForDicom();
   setPeerHostName(connection.host.c_str());
   setPeerPort(Uint16(connection.port));
   setPeerAETitle(connection.calledAet.c_str());

@@ -2,6 +2,8 @@
 
 #include "Core/Error.h"
 
+#include <cstdlib>
+#include <mutex>
 #include <utility>
 
 namespace tv {
@@ -16,6 +18,11 @@ void validatePacsConnection(const PacsConnection& c) {
     for (unsigned char ch : aet)
       if (ch < 0x20 || ch > 0x7e || ch == '\\') throw InputError(option, "an AE title is printable ASCII without '\\'");
   }
+}
+
+void disableNagleForDicom() {
+  static std::once_flag once;
+  std::call_once(once, [] { ::setenv("TCP_NODELAY", "1", /*overwrite=*/0); });
 }
 
 } // namespace tv

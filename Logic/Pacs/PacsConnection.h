@@ -21,4 +21,9 @@ struct PacsConnection {
 /// characters of printable ASCII without backslash, and the timeout 1..3600 s.
 void validatePacsConnection(const PacsConnection& connection);
 
+/// DCMTK 3.6.7 leaves Nagle's algorithm on unless the environment says TCP_NODELAY=1; with it
+/// on, each DIMSE message waits for the peer's delayed ACK (about 100 ms per instance on
+/// loopback, measured). Sets TCP_NODELAY=1 once per process unless the user set it.
+void disableNagleForDicom();
+
 } // namespace tv

@@ -1,6 +1,7 @@
 #include "Pacs/PacsMoveListener.h"
 
 #include "Core/Error.h"
+#include "Pacs/PacsConnection.h"
 
 #include <dcmtk/dcmdata/dcuid.h>
 #include <dcmtk/dcmnet/scp.h>
@@ -65,6 +66,7 @@ void checkPortFree(int port) {
 PacsMoveListener::PacsMoveListener(const std::string& aeTitle, int port, int timeoutSeconds, Handler onInstance)
     : scp_(std::make_unique<Scp>(std::move(onInstance))), timeoutSeconds_(timeoutSeconds) {
   checkPortFree(port);
+  disableNagleForDicom();
   scp_->setAETitle(aeTitle.c_str());
   scp_->setPort(Uint16(port));
   scp_->setConnectionBlockingMode(DUL_NOBLOCK);

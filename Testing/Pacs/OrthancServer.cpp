@@ -85,6 +85,7 @@ void OrthancServer::start() {
       ::dup2(out, 1);
       ::dup2(out, 2);
     }
+    ::setenv("TCP_NODELAY", "1", 1); // Orthanc's DCMTK, too, waits for delayed ACKs otherwise
     ::execlp("Orthanc", "Orthanc", config.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
