@@ -10,12 +10,14 @@
 namespace tv {
 
 std::vector<PacsStoreOutcome> storeStudyResults(const PacsConnection& connection, const std::string& studyFolder,
-                                                const std::string& workFolder, ProgressReporter& progress) {
+                                                const std::string& transformsFolder, const std::string& workFolder,
+                                                ProgressReporter& progress) {
   validatePacsConnection(connection);
   const StudyManifest study = readStudyManifest(studyFolder);
   StudyTumorIndexOptions options;
-  const std::string transforms = studyFolder + "/transforms";
-  if (hasStudyTransforms(study, transforms)) options.transformsFolder = transforms;
+  const std::string saved = studyFolder + "/transforms";
+  if (!transformsFolder.empty()) options.transformsFolder = transformsFolder;
+  else if (hasStudyTransforms(study, saved)) options.transformsFolder = saved;
   const StudyTumorIndex index = buildStudyTumorIndex(study, options, progress);
   const DicomSeries reference = scanDicom(study.timePoints[0].series[SeriesT1].folder).series.at(0);
   std::filesystem::create_directories(workFolder);

@@ -166,6 +166,7 @@ void MainWindow::openStudy(const QString& folder, const QString& transforms) {
     emit studyFailed("no module loaded (see --list-modules)");
     return;
   }
+  openTransforms_ = transforms;
   log("opening " + folder + (transforms.isEmpty() ? " (registering every series)" : " with transforms " + transforms));
   m->openStudy(folder, transforms);
 }
@@ -296,7 +297,7 @@ void MainWindow::sendResultsToPacs() {
     return;
   }
   const PacsConnection connection = PacsQueryDialog::savedConnection();
-  const QString study = openStudy_;
+  const QString study = openStudy_, transforms = openTransforms_;
   const QString work = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/pacs-outbox/" +
                        QFileInfo(study).fileName();
   log("sending the SEG export of " + study + " to " + QString::fromStdString(connection.label()));
@@ -310,9 +311,9 @@ void MainWindow::sendResultsToPacs() {
     if (!ok && interactive_) QMessageBox::warning(this, "Tumorvis", text);
     emit resultsSent(text, ok);
   });
-  watcher->setFuture(QtConcurrent::run([connection, study, work]() -> std::pair<QString, bool> {
+  watcher->setFuture(QtConcurrent::run([connection, study, transforms, work]() -> std::pair<QString, bool> {
     try {
-      const auto outcomes = storeStudyResults(connection, study.toStdString(), work.toStdString());
+      const auto outcomes = storeStudyResults(connection, study.toStdString(), transforms.toStdString(), work.toStdString());
       std::size_t sent = 0;
       for (const auto& o : outcomes) sent += o.sent();
       const QString text = QString("stored %1 of %2 SEG instances on %3")

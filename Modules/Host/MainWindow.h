@@ -77,6 +77,7 @@ private:
   QPushButton* cancel_;
   QMenu* recent_;
   QString openStudy_; ///< the folder of the study the module shows, empty before one is open
+  QString openTransforms_; ///< the transforms it was opened with (empty: registered)
 };
 
 } // namespace tv

@@ -7,6 +7,7 @@
 #include "Pacs/OrthancServer.h"
 
 #include "IO/StudyManifest.h"
+#include "Pacs/StudyResultsStore.h"
 
 #include <dcmtk/config/osconfig.h>
 #include <dcmtk/dcmdata/dcdeftag.h>
@@ -277,4 +278,24 @@ TEST(PacsCli, A_stored_SEG_export_is_found_in_its_study_on_the_PACS) {
   for (const auto& s : nlohmann::json::parse(found.out).at("series").get<std::vector<nlohmann::json>>()) modalityOf[s.at("series_uid")] = s.at("modality");
   EXPECT_EQ(modalityOf.size(), 4u);
   EXPECT_EQ(modalityOf[segSeries.c_str()], "SEG");
+}
+
+TEST(PacsCli, Send_results_stores_one_SEG_per_time_point_in_the_baseline_study) {
+  // What File -> Send results to PACS runs, with the sample's true transforms instead of registering.
+  PacsConnection connection{"127.0.0.1", world->orthanc->dicomPort(), world->orthanc->aeTitle(), "TUMORVIS", 30};
+  const auto outcomes = storeStudyResults(connection, world->folder / "sample", world->folder / "sample/truth",
+                                          world->folder / "outbox");
+  ASSERT_EQ(outcomes.size(), 2u);
+  std::set<std::string> uids;
+  for (const auto& o : outcomes) {
+    EXPECT_TRUE(o.sent()) << o.file << ": " << o.message;
+    uids.insert(o.sopInstanceUid);
+  }
+  EXPECT_EQ(uids.size(), 2u);
+  const auto found = run("pacs find " + world->pacs() + " --study " + world->studyUid(0) + " --json");
+  ASSERT_EQ(found.status, 0) << found.err;
+  std::size_t segSeries = 0;
+  for (const auto& s : nlohmann::json::parse(found.out).at("series").get<std::vector<nlohmann::json>>())
+    segSeries += s.at("modality") == "SEG";
+  EXPECT_GE(segSeries, 2u); // the CLI's export above and these two (time point 2's is a series of its own)
 }
