@@ -6,11 +6,6 @@
 #include <dcmtk/dcmdata/dcuid.h>
 #include <dcmtk/dcmnet/scp.h>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <chrono>
 
 namespace tv {
@@ -43,29 +38,8 @@ private:
   Handler onInstance_;
 };
 
-namespace {
-
-/// DcmSCP::listen() reports a port it cannot bind only from its thread; trying the port here
-/// first gives the user the reason at once. (The port is released before DcmSCP binds it.)
-void checkPortFree(int port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  if (fd < 0) return;
-  int yes = 1;
-  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(Uint16(port));
-  address.sin_addr.s_addr = htonl(INADDR_ANY);
-  const bool ok = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
-  ::close(fd);
-  if (!ok) throw InputError("--listen " + std::to_string(port), "cannot listen on that port (in use, or below 1024)");
-}
-
-} // namespace
-
 PacsMoveListener::PacsMoveListener(const std::string& aeTitle, int port, int timeoutSeconds, Handler onInstance)
     : scp_(std::make_unique<Scp>(std::move(onInstance))), timeoutSeconds_(timeoutSeconds) {
-  checkPortFree(port);
   disableNagleForDicom();
   scp_->setAETitle(aeTitle.c_str());
   scp_->setPort(Uint16(port));
@@ -84,7 +58,12 @@ PacsMoveListener::PacsMoveListener(const std::string& aeTitle, int port, int tim
   scp_->addPresentationContext(UID_VerificationSOPClass, syntaxes);
   for (int i = 0; i < numberOfDcmLongSCUStorageSOPClassUIDs; ++i)
     scp_->addPresentationContext(dcmLongSCUStorageSOPClassUIDs[i], syntaxes);
-  thread_ = std::thread([this] { scp_->listen(); });
+  // The port is open before the C-MOVE is sent (the PACS connects at once); a port in use or
+  // below 1024 is reported here, in the caller's thread.
+  const OFCondition opened = scp_->openListenPort();
+  if (opened.bad())
+    throw InputError("--listen " + std::to_string(port), std::string("cannot listen on that port: ") + opened.text());
+  thread_ = std::thread([this] { scp_->acceptAssociations(); });
 }
 
 PacsMoveListener::~PacsMoveListener() {

@@ -203,7 +203,8 @@ void PacsRetrieve::fetch(const std::vector<PacsInstance>& missing, ProgressRepor
       finalStatus = response->m_status;
       delete response;
     }
-    if (cancelled) {
+    // A cancel may also end a wait early (the signal interrupts it): then it is a cancel too.
+    if (cancelled || progress.cancelRequested()) {
       association.abort();
       throw Cancelled();
     }

@@ -16,7 +16,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -214,6 +220,43 @@ TEST(PacsCli, A_PACS_that_is_down_fails_in_one_line_with_exit_2_within_the_timeo
   EXPECT_FALSE(fs::exists(world->folder / "down"));
 }
 
+TEST(PacsCli, A_PACS_that_accepts_the_connection_but_never_answers_times_out) {
+  // A listening socket that never accepts or answers: TCP connects, the association never comes.
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t size = sizeof address;
+  ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  ASSERT_EQ(::listen(fd, 4), 0);
+  ASSERT_EQ(::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &size), 0);
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = run("pacs find --host 127.0.0.1 --port " + std::to_string(ntohs(address.sin_port)) +
+                     " --called-aet SILENT --timeout 2 --patient X");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ::close(fd);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(test::lineCount(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("no answer within 2 s"), std::string::npos) << r.err;
+  EXPECT_GE(seconds, 1.5);
+  EXPECT_LT(seconds, 2.0 + 3.0);
+}
+
+TEST(PacsCli, Incomplete_or_contradictory_options_exit_2_before_any_network_traffic) {
+  for (const std::string args : {"pacs", "pacs ping", "pacs echo --port 104 --called-aet X", "pacs echo --host h --called-aet X",
+                                 "pacs get --host h --port 104 --called-aet X -o out", // no --study
+                                 "pacs get --host h --port 104 --called-aet X --study 1.2 -o out --move-to AET", // no --listen
+                                 "pacs find --host h --port 104 --called-aet X --date 20260301-20260101",
+                                 "pacs find --host h --port 104 --called-aet X --modality XA",
+                                 "pacs echo --host h --port 104 --called-aet X --timeout 0",
+                                 "pacs store --host h --port 104 --called-aet X",
+                                 "study import --from-pacs 1.2.3 -o out"}) { // no PACS options
+    const auto r = run(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(test::lineCount(r.err), 1u) << args << ": " << r.err;
+  }
+}
+
 TEST(PacsCli, A_wrong_called_AE_title_is_rejected_with_the_PACS_reason_and_exit_2) {
   const auto r = run("pacs echo --host 127.0.0.1 --port " + std::to_string(world->orthanc->dicomPort()) +
                      " --called-aet NOTTHEPACS --calling-aet TUMORVIS --timeout 10");
@@ -255,6 +298,31 @@ TEST(PacsCli, A_transfer_cut_midway_keeps_the_files_and_the_next_get_fetches_onl
   EXPECT_EQ(json.at("already_present"), kept);
   EXPECT_EQ(json.at("received"), total - kept);
   for (const auto& s : world->sample.timePoints[0].series) EXPECT_EQ(retrievedUids(out + "/" + s.uid), sopInstanceUids(s.folder));
+}
+
+TEST(PacsCli, Ctrl_C_during_a_get_exits_130_keeping_and_counting_the_files_received) {
+  const std::string out = world->folder / "interrupted", pidFile = world->folder / "get.pid";
+  const std::size_t total = sampleInstances(1);
+  test::CommandResult first;
+  std::thread get([&] {
+    first = test::runCommand("sh -c 'echo $$ > " + pidFile + "; exec env -u DISPLAY " + kTumorvis + " pacs get " +
+                             world->pacs() + " --study " + world->studyUid(1) + " -o " + out + "'");
+  });
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (dicomFilesUnder(out) < 5 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ::kill(std::stoi(test::readText(pidFile)), SIGINT);
+  get.join();
+  const std::size_t kept = dicomFilesUnder(out);
+  ASSERT_LT(kept, total) << "the transfer ended before the interrupt";
+  EXPECT_EQ(first.status, 130) << first.err;
+  EXPECT_NE(first.err.find("kept the " + std::to_string(kept) + " of " + std::to_string(total) + " instances"),
+            std::string::npos)
+      << first.err;
+  // Every file kept is whole: the next get takes them as they are and fetches only the rest.
+  const auto second = run("pacs get " + world->pacs() + " --study " + world->studyUid(1) + " -o " + out + " --json");
+  ASSERT_EQ(second.status, 0) << second.err;
+  EXPECT_EQ(nlohmann::json::parse(second.out).at("received"), total - kept);
 }
 
 TEST(PacsCli, A_stored_SEG_export_is_found_in_its_study_on_the_PACS) {
