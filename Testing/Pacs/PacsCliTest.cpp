@@ -49,6 +49,11 @@ PacsWorld* world = nullptr;
 
 test::CommandResult run(const std::string& arguments) { return test::runCommand("env -u DISPLAY " + kTumorvis + " " + arguments); }
 
+/// The array `key` of a command's JSON output, as a list that outlives the parse.
+std::vector<nlohmann::json> listOf(const std::string& out, const char* key) {
+  return nlohmann::json::parse(out).at(key).get<std::vector<nlohmann::json>>();
+}
+
 /// The SOP instance UIDs of the DICOM files in `folder`, read from the files.
 std::set<std::string> sopInstanceUids(const std::string& folder) {
   std::set<std::string> uids;
@@ -142,7 +147,7 @@ TEST(PacsCli, Find_by_date_range_returns_only_the_visits_inside_it) {
     const auto r = run("pacs find " + world->pacs() + " --date " + range + " --json");
     EXPECT_EQ(r.status, 0) << r.err;
     std::set<std::string> uids;
-    for (const auto& s : nlohmann::json::parse(r.out).at("studies").get<std::vector<nlohmann::json>>()) uids.insert(s.at("study_uid"));
+    for (const auto& s : listOf(r.out, "studies")) uids.insert(s.at("study_uid"));
     return uids;
   };
   EXPECT_EQ(between(baseline + "-" + baseline), std::set<std::string>{world->studyUid(0)});
@@ -156,7 +161,7 @@ TEST(PacsCli, Find_in_a_study_lists_its_series_with_their_instance_counts) {
   const auto r = run("pacs find " + world->pacs() + " --study " + world->studyUid(0) + " --json");
   ASSERT_EQ(r.status, 0) << r.err;
   std::map<std::string, int> counts;
-  for (const auto& s : nlohmann::json::parse(r.out).at("series").get<std::vector<nlohmann::json>>()) counts[s.at("series_uid")] = s.at("instances");
+  for (const auto& s : listOf(r.out, "series")) counts[s.at("series_uid")] = s.at("instances");
   ASSERT_EQ(counts.size(), 3u) << r.out;
   for (const auto& s : world->sample.timePoints[0].series) EXPECT_EQ(counts[s.uid], int(sopInstanceUids(s.folder).size())) << s.uid;
 }
@@ -343,7 +348,7 @@ TEST(PacsCli, A_stored_SEG_export_is_found_in_its_study_on_the_PACS) {
   const auto found = run("pacs find " + world->pacs() + " --study " + world->studyUid(0) + " --json");
   ASSERT_EQ(found.status, 0) << found.err;
   std::map<std::string, std::string> modalityOf;
-  for (const auto& s : nlohmann::json::parse(found.out).at("series").get<std::vector<nlohmann::json>>()) modalityOf[s.at("series_uid")] = s.at("modality");
+  for (const auto& s : listOf(found.out, "series")) modalityOf[s.at("series_uid")] = s.at("modality");
   EXPECT_EQ(modalityOf.size(), 4u);
   EXPECT_EQ(modalityOf[segSeries.c_str()], "SEG");
 }
@@ -363,7 +368,7 @@ TEST(PacsCli, Send_results_stores_one_SEG_per_time_point_in_the_baseline_study) 
   const auto found = run("pacs find " + world->pacs() + " --study " + world->studyUid(0) + " --json");
   ASSERT_EQ(found.status, 0) << found.err;
   std::size_t segSeries = 0;
-  for (const auto& s : nlohmann::json::parse(found.out).at("series").get<std::vector<nlohmann::json>>())
+  for (const auto& s : listOf(found.out, "series"))
     segSeries += s.at("modality") == "SEG";
   EXPECT_GE(segSeries, 2u); // the CLI's export above and these two (time point 2's is a series of its own)
 }
