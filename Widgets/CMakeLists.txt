@@ -7,6 +7,7 @@ add_library(tv_widgets STATIC
   ImageConversion.cpp
   OverlapLegendWidget.cpp
   OverlapTableWidget.cpp
+  PacsQueryDialog.cpp
   RenderView.cpp
   RingDiagramWidget.cpp
   SliceView.cpp
