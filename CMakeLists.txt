@@ -51,7 +51,7 @@ find_package(ZLIB REQUIRED)
 # Logic links VTK's non-GUI parts only (PNG IO); rendering is for the peer benchmark and,
 # later, tv_widgets. One find_package for all: Debian's VTK config resolves its X11 and
 # GLEW dependencies only for the components of the first call.
-find_package(VTK 9.1 REQUIRED COMPONENTS IOImage ImagingCore CommonDataModel CommonCore
+find_package(VTK 9.1 REQUIRED COMPONENTS IOImage ImagingCore ImagingGeneral FiltersCore CommonDataModel CommonCore
   RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2 RenderingCore FiltersSources FiltersGeneral
   CommonTransforms)
 find_package(glm REQUIRED CONFIG)

@@ -30,6 +30,10 @@ add_library(tv_logic STATIC
   IO/VolumeSource.cpp
   Registration/RigidRegistration.cpp
   Lab/IlluminationLab.cpp
+  Comparison/ChangeCloseup.cpp
+  Comparison/ChangeColourMap.cpp
+  Comparison/ChangeSurface.cpp
+  Comparison/ChangeSurfaceCache.cpp
   Comparison/RingDiagram.cpp
   Comparison/SliceImage.cpp
   Comparison/TumorComparison.cpp
@@ -71,6 +75,6 @@ target_include_directories(tv_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tv_logic SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
 target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmseg DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmrt DCMTK::dcmjpeg DCMTK::dcmjpls
   DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json qhull_r ZLIB::ZLIB ITKniftiio
-  VTK::IOImage VTK::ImagingCore VTK::CommonDataModel VTK::CommonCore)
+  VTK::IOImage VTK::ImagingCore VTK::ImagingGeneral VTK::FiltersCore VTK::CommonDataModel VTK::CommonCore)
 target_compile_definitions(tv_logic PUBLIC TUMORVIS_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/Resources")
 add_dependencies(tv_logic tv_check_logic_qt_free)

@@ -18,6 +18,13 @@ struct ComparisonState {
   double azimuthDeg = 30, elevationDeg = 15; ///< camera orbit shared by TCV, TIC and ellipsoids
   double zoom = 1.0;
   bool showAxialPlane = false;       ///< the current axial slice as a plane in the TIC
+  /// The change closeup's selection (thesis 7.3.4): one mask (1 T1, 2 T2, 4 PET) from time
+  /// point changeFrom to changeTo; the 2D views draw that mask's two contours (solid
+  /// changeFrom, dashed changeTo). Its display options follow.
+  int changeMask = 1;
+  int changeFrom = 0, changeTo = 1;
+  bool changeArrows = false, changeHeightMap = false, changeSkeleton = false;
+  double changeExaggeration = 2;
 
   static ComparisonState allSelected() {
     ComparisonState s;

@@ -48,6 +48,8 @@ void TumorComparison::load(ImageF context, ImageU8 index) {
   for (auto& p : contextTf_.color) p.x = range.min + p.x * scale;
   for (auto& p : contextTf_.opacity) p.x = range.min + p.x * scale;
   state_ = ComparisonState::allSelected();
+  changeCache_ = std::make_shared<ChangeSurfaceCache>(index_.get());
+  state_.changeMask = largestChangeMask(*index_);
   const glm::dvec3 centre = unionCentre();
   state_.lensCentre = centre;
   state_.cursor = centre;
@@ -188,6 +190,32 @@ CloseupResult TumorComparison::renderCloseup(int width, int height, double stepM
   CloseupResult result = tv::renderCloseup(r, progress);
   drawLensRing(result.image, r.camera, state_.lensCentre, state_.lensRadiusMm);
   return result;
+}
+
+TumorComparison::ChangeJob TumorComparison::changeJob(int width, int height) const {
+  ChangeJob job;
+  job.cache = changeCache_;
+  job.mask = state_.changeMask;
+  job.from = state_.changeFrom;
+  job.to = state_.changeTo;
+  ChangeCloseupRequest& r = job.request;
+  r.camera = closeupCamera();
+  r.width = width;
+  r.height = height;
+  r.lensCentre = state_.lensCentre;
+  r.lensRadiusMm = state_.lensRadiusMm;
+  r.arrows = state_.changeArrows;
+  r.heightMap = state_.changeHeightMap;
+  r.exaggeration = state_.changeExaggeration;
+  r.skeleton = state_.changeSkeleton;
+  return job;
+}
+
+ChangeCloseupResult TumorComparison::ChangeJob::render(ProgressReporter& progress) const {
+  if (!cache) throw InputError("change closeup", "no study loaded");
+  ChangeCloseupRequest r = request;
+  r.surface = cache->get(mask, from, to);
+  return renderChangeCloseup(r, progress);
 }
 
 glm::ivec3 TumorComparison::slices() const { return slicesThrough(context_->geometry, slicePoint()); }

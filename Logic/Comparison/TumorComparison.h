@@ -2,6 +2,8 @@
 /// The TumorComparison module's logic and its scripted API (no Qt): load a study, select
 /// overlap regions, move the lens, render each view to an image, read the ring sizes. The
 /// widgets call exactly these; the module tests call them without a mouse.
+#include "Comparison/ChangeCloseup.h"
+#include "Comparison/ChangeSurfaceCache.h"
 #include "Comparison/ComparisonState.h"
 #include "Comparison/RingDiagram.h"
 #include "Comparison/SliceImage.h"
@@ -76,6 +78,21 @@ public:
   /// Renders of the current state, with the lens ring drawn; larger steps while dragging.
   RenderResult renderContextView(int width, int height, double stepMm = 0, ProgressReporter& progress = silentProgress());
   CloseupResult renderCloseup(int width, int height, double stepMm = 0, ProgressReporter& progress = silentProgress());
+  /// The change closeup of the state's change mask and pair, with the closeup's camera and
+  /// lens. The request carries the surface cache: a worker builds the surface on first use
+  /// (changeRequest does not build it) while the UI thread goes on.
+  struct ChangeJob {
+    std::shared_ptr<ChangeSurfaceCache> cache;
+    int mask = 1, from = 0, to = 1;
+    ChangeCloseupRequest request; ///< without its surface
+    ChangeCloseupResult render(ProgressReporter& progress = silentProgress()) const;
+  };
+  ChangeJob changeJob(int width, int height) const;
+  ChangeCloseupResult renderChange(int width, int height, ProgressReporter& progress = silentProgress()) const {
+    return changeJob(width, height).render(progress);
+  }
+  /// The change surface of the state's selection (built on first use).
+  std::shared_ptr<const ChangeSurface> changeSurface() const { return changeCache_->get(state_.changeMask, state_.changeFrom, state_.changeTo); }
   /// A 2D view along the patient axes through slicePoint(), in the current window;
   /// `annotate`: letters, position and scale bar burnt in (headless PNGs); `longSide` > 0:
   /// that many pixels on the longer side instead of the context's smallest spacing.
@@ -104,6 +121,7 @@ private:
   std::unique_ptr<ImageU8> index_;
   OverlapStatistics statistics_;
   std::array<IndexBox, 2> boxes_;
+  std::shared_ptr<ChangeSurfaceCache> changeCache_;
   std::array<std::optional<std::vector<ComponentEllipsoid>>, 2> ellipsoids_; ///< around the union of each time point's masks
   ComparisonState state_ = ComparisonState::allSelected();
   EffectGraph graph_;

@@ -1,8 +1,8 @@
 #pragma once
 /// A tiny 5x7 bitmap font for the annotations burnt into headless PNGs (orientation letters,
 /// positions, scale bars). By hand because Logic has no Qt and VTK's text rendering needs a
-/// render window (OpenGL), which the CLI must work without. Glyphs: digits, ". - /", space
-/// and the letters R L A P S I M; any other character draws as a blank.
+/// render window (OpenGL), which the CLI must work without. Glyphs: digits, ". - /", space,
+/// the letters R L A P S I M, '+' and 'm'; any other character draws as a blank.
 #include "IO/PngIO.h"
 
 #include <array>

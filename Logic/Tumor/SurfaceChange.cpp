@@ -93,6 +93,7 @@ SurfaceChange computeSurfaceChange(const ImageU8& fullBefore, const ImageU8& ful
           if (s.at(i, j, k)) skeleton.push_back({int(i), int(j), int(k), s.geometry.indexToWorld(glm::dvec3(i, j, k))});
   }
   result.skeletonPoints = skeleton.size();
+  for (const Voxel& v : skeleton) result.skeleton.push_back(v.world);
   if (both == 0) result.message = "the masks do not intersect: change is measured to the nearest voxel of the other surface";
 
   // Full surfaces of both time points, bucketed by their closest skeleton point.

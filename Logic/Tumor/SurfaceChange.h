@@ -28,6 +28,7 @@ struct SurfaceChange {
   std::vector<ChangeVector> vectors;
   std::size_t growthVoxels = 0, shrinkVoxels = 0, skeletonPoints = 0;
   double medianMm = 0, maxMm = 0;
+  std::vector<glm::dvec3> skeleton; ///< the intersection's skeleton points (world mm)
   std::string message; ///< empty when nothing needs saying
 };
 
