@@ -32,7 +32,7 @@ tv_add_test(tv_rendering_tests SOURCES Unit/Rendering/RenderingTest.cpp Unit/Ren
 target_compile_definitions(tv_rendering_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
 tv_add_test(tv_comparison_tests SOURCES Unit/Comparison/ComparisonTest.cpp Unit/Comparison/ChangeCloseupTest.cpp Unit/Slicing/PatientSlicerTest.cpp LIBS tv_sampledata)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
-tv_add_test(tv_widget_tests SOURCES Widgets/WidgetTest.cpp Widgets/StudyBrowserTest.cpp LIBS tv_TumorComparison_panel tv_IlluminationLab_panel tv_sampledata
+tv_add_test(tv_widget_tests SOURCES Widgets/WidgetTest.cpp Widgets/StudyBrowserTest.cpp Widgets/ChangeViewTest.cpp LIBS tv_TumorComparison_panel tv_IlluminationLab_panel tv_sampledata
   Qt5::Test)
 target_compile_definitions(tv_widget_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines"
   TUMORVIS_WORKSTATION="$<TARGET_FILE:tumorvis-workstation>")
@@ -45,7 +45,7 @@ target_compile_options(tv_gl_tests PRIVATE -UNDEBUG)
 add_test(NAME EllipsoidDiagram_under_Xvfb COMMAND xvfb-run -a -s "-screen 0 1024x768x24 -noreset" $<TARGET_FILE:tv_gl_tests>)
 set_tests_properties(EllipsoidDiagram_under_Xvfb PROPERTIES TIMEOUT 300)
 tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp Cli/CliOutputSafetyTest.cpp Cli/CliStudyImportTest.cpp Cli/CliSegTest.cpp
-  Cli/CliSliceTest.cpp Cli/CliBadInputTest.cpp)
+  Cli/CliSliceTest.cpp Cli/CliBadInputTest.cpp Cli/CliCompareChangeTest.cpp)
 target_compile_definitions(tv_cli_tests PRIVATE TUMORVIS_EXECUTABLE="$<TARGET_FILE:tumorvis>")
 add_dependencies(tv_cli_tests tumorvis)
 

@@ -2,6 +2,7 @@
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Concurrent)
 set(CMAKE_AUTOMOC ON)
 add_library(tv_widgets STATIC
+  ChangeView.cpp
   ComparisonStateModel.cpp
   EllipsoidDiagramView.cpp
   ImageConversion.cpp

@@ -46,4 +46,21 @@ void ComparisonStateModel::setTimePoint(int timePoint) {
   emit studyChanged();
 }
 
+void ComparisonStateModel::setChange(int mask, int from, int to) {
+  ComparisonState& s = module_.state();
+  s.changeMask = mask == 2 || mask == 4 ? mask : 1;
+  s.changeFrom = std::clamp(from, 0, 1);
+  s.changeTo = to == s.changeFrom ? 1 - s.changeFrom : std::clamp(to, 0, 1);
+  emit changeChanged();
+}
+
+void ComparisonStateModel::setChangeOptions(bool arrows, bool heightMap, double exaggeration, bool skeleton) {
+  ComparisonState& s = module_.state();
+  s.changeArrows = arrows;
+  s.changeHeightMap = heightMap;
+  s.changeExaggeration = std::clamp(exaggeration, 0.0, 20.0);
+  s.changeSkeleton = skeleton;
+  emit changeChanged();
+}
+
 } // namespace tv

@@ -24,6 +24,9 @@ public:
   void setShowAxialPlane(bool show);
   /// The grey window of the 2D views (value lo..hi -> black..white); hi > lo.
   void setWindow(double lo, double hi);
+  /// The change closeup's mask (1 T1, 2 T2, 4 PET) and time points (0/1, different), and its options.
+  void setChange(int mask, int from, int to);
+  void setChangeOptions(bool arrows, bool heightMap, double exaggeration, bool skeleton);
   /// After TumorComparison::load / loadStudy.
   void studyLoaded() { emit studyChanged(); }
 
@@ -36,6 +39,7 @@ signals:
   void modeChanged();
   void planeChanged();
   void windowChanged();
+  void changeChanged(); ///< the change closeup's selection or options (the 2D views follow the selection)
 
 private:
   TumorComparison& module_;

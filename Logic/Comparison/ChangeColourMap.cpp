@@ -36,11 +36,12 @@ std::string signedMmText(double mm) {
 }
 
 void drawChangeColourBar(RgbImage& image, double rangeMm) {
-  const int scale = image.height >= 300 ? 2 : 1;
-  const int barWidth = 6 * scale, barHeight = std::max(20, image.height / 2);
-  const int labelWidth = textWidth("+" + signedMmText(rangeMm), scale);
-  const int x0 = image.width - barWidth - labelWidth - 6 * scale, y0 = (image.height - barHeight) / 2;
-  if (x0 < 0) return;
+  // In the lower right corner, small: the surface fills the middle of the closeup.
+  const int scale = image.height >= 600 ? 2 : 1;
+  const int barWidth = 6 * scale, barHeight = std::max(20, image.height / 3);
+  const int labelWidth = textWidth(signedMmText(rangeMm), scale);
+  const int x0 = image.width - barWidth - labelWidth - 6 * scale, y0 = image.height - barHeight - 8 * scale;
+  if (x0 < 0 || y0 < 8 * scale) return;
   for (int y = 0; y < barHeight; ++y) {
     const glm::vec3 c = divergingColour(1.0 - 2.0 * (y + 0.5) / barHeight);
     for (int x = 0; x < barWidth; ++x) {

@@ -18,7 +18,7 @@ glm::vec3 divergingColour(double t);
 double niceChangeRange(double maxMm);
 /// Signed text of a number of mm: "+4.0 mm", "0 mm", "-2.5 mm".
 std::string signedMmText(double mm);
-/// A vertical colour bar at the image's right edge, -range (bottom) .. +range (top), with
+/// A vertical colour bar in the image's lower right corner, -range (bottom) .. +range (top), with
 /// its ends and 0 labelled in mm.
 void drawChangeColourBar(RgbImage& image, double rangeMm);
 

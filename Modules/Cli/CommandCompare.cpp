@@ -1,4 +1,5 @@
-// tumorvis compare --study DIR [--transforms DIR] [--size N] [--timepoint 1|2] [--lens X,Y,Z,R] -o PREFIX [--json]
+// tumorvis compare --study DIR [--transforms DIR] [--size N] [--timepoint 1|2] [--lens X,Y,Z,R]
+//                  [--change-region T1|T2|PET] -o PREFIX [--json]
 // The TumorComparison views without a display: what the workstation shows, as files.
 #include "Arguments.h"
 #include "Commands.h"
@@ -19,11 +20,12 @@
 namespace tv::cli {
 
 int runCompare(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {"--study", "--transforms", "--size", "--timepoint", "--lens", "--repeat", "-o"}, {"--json"});
+  Arguments args(argc, argv, 2, {"--study", "--transforms", "--size", "--timepoint", "--lens", "--repeat", "--change-region", "-o"},
+                 {"--json"});
   const auto study = args.value("--study");
   const auto prefix = args.value("-o");
   if (!study || !prefix) throw UsageError{"compare needs --study DIR and -o PREFIX"};
-  for (const char* name : {"tcv", "tic", "axial", "coronal", "sagittal"}) checkOutputFile(*prefix + name + ".png");
+  for (const char* name : {"tcv", "tic", "axial", "coronal", "sagittal", "change"}) checkOutputFile(*prefix + name + ".png");
   // Every option is checked before the study is loaded.
   const ImageSize size = args.value("--size") ? parseSize(*args.value("--size"), "--size", 16, 4096, true) : ImageSize{384, 384};
   const int width = size.width, height = size.height;
@@ -33,6 +35,12 @@ int runCompare(int argc, char** argv) {
   if (auto text = args.value("--lens")) {
     lens = parseNumbers(*text, 4, "--lens", -1e5, 1e5);
     if (!((*lens)[3] >= 0.1 && (*lens)[3] <= 1e4)) throw UsageError{"--lens takes a radius R in 0.1..10000 mm, not '" + *text + "'"};
+  }
+  int changeMask = 0; // 0: the mask that changed most
+  if (auto region = args.value("--change-region")) {
+    for (int mask : {1, 2, 4})
+      if (*region == changeMaskName(mask)) changeMask = mask;
+    if (!changeMask) throw UsageError{"--change-region takes T1, T2 or PET, not '" + *region + "'"};
   }
   TerminalProgress progress;
   TumorComparison module;
@@ -61,6 +69,25 @@ int runCompare(int argc, char** argv) {
   report["frame_ms"]["tcv"]["dragging"] = median([&] { module.renderContextView(width / 2, height / 2, 2.0, progress); });
   report["frame_ms"]["tic"]["idle"] = median([&] { tic = module.renderCloseup(width, height, 0, progress); });
   report["frame_ms"]["tic"]["dragging"] = median([&] { module.renderCloseup(width / 2, height / 2, 2.0, progress); });
+  // The change closeup of one mask from time point 1 to 2, with the closeup's camera and lens.
+  if (changeMask) module.state().changeMask = changeMask;
+  const auto buildStart = std::chrono::steady_clock::now();
+  const std::shared_ptr<const ChangeSurface> surface = module.changeSurface();
+  const double buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - buildStart).count();
+  ChangeCloseupResult change;
+  report["frame_ms"]["change"]["idle"] = median([&] { change = module.renderChange(width, height, progress); });
+  report["frame_ms"]["change"]["dragging"] = median([&] { module.renderChange(width / 2, height / 2, progress); });
+  report["change"] = {{"region", changeMaskName(surface->mask)},
+                      {"from_timepoint", surface->from + 1},
+                      {"to_timepoint", surface->to + 1},
+                      {"growth_voxels", surface->change.growthVoxels},
+                      {"shrink_voxels", surface->change.shrinkVoxels},
+                      {"median_mm", surface->change.medianMm},
+                      {"max_mm", surface->change.maxMm},
+                      {"colour_range_mm", change.rangeMm},
+                      {"surface_ms", buildMs},
+                      {"message", surface->message}};
+  writePng(changeCloseupImage(change), *prefix + "change.png");
   writePng({width, height, toSrgb8(tcv)}, *prefix + "tcv.png");
   writePng({width, height, toSrgb8(tic.image)}, *prefix + "tic.png");
   const char* names[3] = {"sagittal", "coronal", "axial"};
@@ -73,10 +100,14 @@ int runCompare(int argc, char** argv) {
   report["lens"] = {{"centre", {c.x, c.y, c.z}}, {"radius_mm", module.state().lensRadiusMm}};
   if (args.flag("--json")) std::cout << report.dump(2) << std::endl;
   else
-    std::cout << "compare: " << *prefix << "{tcv,tic,axial,coronal,sagittal}.png; TCV " << report["frame_ms"]["tcv"]["idle"].get<double>()
+    std::cout << "compare: " << *prefix << "{tcv,tic,axial,coronal,sagittal,change}.png; TCV " << report["frame_ms"]["tcv"]["idle"].get<double>()
               << " ms (dragging " << report["frame_ms"]["tcv"]["dragging"].get<double>() << " ms), TIC "
               << report["frame_ms"]["tic"]["idle"].get<double>() << " ms (dragging " << report["frame_ms"]["tic"]["dragging"].get<double>()
-              << " ms)\n";
+              << " ms), change closeup " << report["frame_ms"]["change"]["idle"].get<double>() << " ms (dragging "
+              << report["frame_ms"]["change"]["dragging"].get<double>() << " ms)\n"
+              << "change of " << changeMaskName(surface->mask) << " from time point 1 to 2: growth " << surface->change.growthVoxels
+              << " voxels, shrinkage " << surface->change.shrinkVoxels << " voxels, median " << surface->change.medianMm << " mm, max "
+              << surface->change.maxMm << " mm\n";
   return 0;
 }
 

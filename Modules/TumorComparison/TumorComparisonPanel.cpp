@@ -4,6 +4,8 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QSignalBlocker>
 #include <QDateTime>
 #include <QFileInfo>
 #include <QStandardPaths>
@@ -85,6 +87,49 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
   grid->addWidget(side, 0, 6, 2, 1);
   grid->setRowStretch(0, 3);
   grid->setRowStretch(1, 2);
+  {
+    // Surface change closeup (thesis 7.3.4): the view, and below it the mask, the pair of
+    // time points and the display options.
+    change_ = new ChangeView(model_);
+    auto* mask = new QComboBox;
+    mask->addItems({"T1", "T2", "PET"});
+    auto* pair = new QComboBox;
+    pair->addItems({"time point 1 \u2192 2", "time point 2 \u2192 1"});
+    auto* arrows = new QCheckBox("arrows");
+    auto* heightMap = new QCheckBox("height map \u00d7");
+    auto* exaggeration = new QDoubleSpinBox;
+    exaggeration->setRange(0.5, 10);
+    exaggeration->setSingleStep(0.5);
+    exaggeration->setValue(2);
+    auto* skeleton = new QCheckBox("skeleton");
+    auto selection = [=] {
+      const int from = pair->currentIndex();
+      model_.setChange(1 << mask->currentIndex(), from, 1 - from);
+    };
+    auto options = [=] { model_.setChangeOptions(arrows->isChecked(), heightMap->isChecked(), exaggeration->value(), skeleton->isChecked()); };
+    connect(mask, qOverload<int>(&QComboBox::currentIndexChanged), this, selection);
+    connect(pair, qOverload<int>(&QComboBox::currentIndexChanged), this, selection);
+    for (QCheckBox* box : {arrows, heightMap, skeleton}) connect(box, &QCheckBox::toggled, this, options);
+    connect(exaggeration, qOverload<double>(&QDoubleSpinBox::valueChanged), this, options);
+    // A new study preselects the mask that changed most.
+    connect(&model_, &ComparisonStateModel::studyChanged, mask, [this, mask] {
+      const QSignalBlocker block(mask);
+      mask->setCurrentIndex(model_.state().changeMask == 4 ? 2 : model_.state().changeMask - 1);
+    });
+    auto* box = new QWidget;
+    auto* layout = new QGridLayout(box);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(titled("Surface change", change_), 0, 0, 1, 3);
+    layout->addWidget(mask, 1, 0);
+    layout->addWidget(pair, 1, 1, 1, 2);
+    layout->addWidget(arrows, 2, 0);
+    layout->addWidget(heightMap, 2, 1);
+    layout->addWidget(exaggeration, 2, 2);
+    layout->addWidget(skeleton, 3, 0);
+    layout->setRowStretch(0, 1);
+    grid->addWidget(box, 0, 7, 2, 1);
+    grid->setColumnStretch(7, 3);
+  }
 
   connect(&loading_, &QFutureWatcher<std::shared_ptr<Loaded>>::finished, this, [this] {
     const std::shared_ptr<Loaded> result = loading_.result();
@@ -99,6 +144,7 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
     // The views hold pointers into the old study: stop their renders before replacing it.
     tcv_->cancelRender();
     tic_->cancelRender();
+    change_->cancelRender();
     module_.load(std::move(result->data->context), std::move(result->data->index));
     model_.studyLoaded();
     emit studyOpened(loadingFolder_);
@@ -112,6 +158,7 @@ TumorComparisonPanel::~TumorComparisonPanel() {
   // (children would otherwise die in ~QWidget, after the members).
   tcv_->cancelRender();
   tic_->cancelRender();
+  change_->cancelRender();
   qDeleteAll(findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly));
 }
 
@@ -152,14 +199,16 @@ void TumorComparisonPanel::finishRendering() {
   tcv_->renderNow();
   tic_->renderNow();
   ellipsoids_->renderNow();
+  change_->renderNow();
 }
 
 QString TumorComparisonPanel::status() const {
   return QString("TCV %1 ms (dragging %2 ms) | TIC %3 ms (dragging %4 ms)")
-      .arg(tcv_->lastFrameMs(false), 0, 'f', 0)
-      .arg(tcv_->lastFrameMs(true), 0, 'f', 0)
-      .arg(tic_->lastFrameMs(false), 0, 'f', 0)
-      .arg(tic_->lastFrameMs(true), 0, 'f', 0);
+             .arg(tcv_->lastFrameMs(false), 0, 'f', 0)
+             .arg(tcv_->lastFrameMs(true), 0, 'f', 0)
+             .arg(tic_->lastFrameMs(false), 0, 'f', 0)
+             .arg(tic_->lastFrameMs(true), 0, 'f', 0) +
+         QString(" | change %1 ms (dragging %2 ms)").arg(change_->lastFrameMs(false), 0, 'f', 0).arg(change_->lastFrameMs(true), 0, 'f', 0);
 }
 
 } // namespace tv

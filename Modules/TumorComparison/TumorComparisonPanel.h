@@ -1,10 +1,11 @@
 #pragma once
 /// The TumorComparison panel (thesis figure 7.1): TCV and TIC side by side, the axial,
 /// coronal and sagittal slices and the ellipsoid diagram beneath, the ring diagram at the
-/// side. Glue only: the views
+/// side, the surface change closeup with its mask and time-point controls on the right. Glue only: the views
 /// are Widgets, the behaviour is Logic's TumorComparison.
 #include "ModuleInterface.h"
 
+#include "ChangeView.h"
 #include "ComparisonStateModel.h"
 #include "EllipsoidDiagramView.h"
 #include "RenderView.h"
@@ -35,6 +36,7 @@ public:
   RingDiagramWidget& ring() { return *ring_; }
   SliceView& slice(SliceAxis axis) { return *slices_[std::size_t(int(axis))]; }
   EllipsoidDiagramView& ellipsoids() { return *ellipsoids_; }
+  ChangeView& changeView() { return *change_; }
 
 private:
   TumorComparison module_;
@@ -44,6 +46,7 @@ private:
   RingDiagramWidget* ring_;
   std::array<SliceView*, 3> slices_{};
   EllipsoidDiagramView* ellipsoids_;
+  ChangeView* change_;
   struct Loaded;
   QFutureWatcher<std::shared_ptr<Loaded>> loading_;
   std::unique_ptr<ProgressReporter> loadProgress_;
