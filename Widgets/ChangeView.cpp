@@ -44,7 +44,7 @@ ChangeView::~ChangeView() {
 
 QString ChangeView::caption() const {
   const ComparisonState& s = model_.state();
-  return QString("%1: time point %2 (before) \u2192 time point %3 (after); warm growth, cool shrinkage")
+  return QString("%1: time point %2 (before) \u2192 time point %3 (after)")
       .arg(changeMaskName(s.changeMask))
       .arg(s.changeFrom + 1)
       .arg(s.changeTo + 1);
@@ -127,7 +127,7 @@ void ChangeView::paintEvent(QPaintEvent*) {
   painter.fillRect(rect(), Qt::black);
   if (!shown_.isNull()) painter.drawImage(rect(), shown_);
   painter.setPen(Qt::white);
-  if (model_.module().loaded()) painter.drawText(QRect(6, 4, width() - 12, 18), Qt::AlignLeft | Qt::AlignVCenter, caption());
+  if (model_.module().loaded()) painter.drawText(QRect(6, 4, width() - 12, 36), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, caption());
   if (!hover_.isEmpty()) painter.drawText(QRect(6, height() - 40, width() - 12, 36), Qt::AlignLeft | Qt::AlignBottom | Qt::TextWordWrap, hover_);
 }
 

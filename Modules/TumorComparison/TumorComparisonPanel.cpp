@@ -128,6 +128,8 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
     layout->addWidget(skeleton, 3, 0);
     layout->setRowStretch(0, 1);
     grid->addWidget(box, 0, 7, 2, 1);
+    // As wide as each of the other two 3D views (three columns apiece).
+    for (int column = 0; column < 6; ++column) grid->setColumnStretch(column, 1);
     grid->setColumnStretch(7, 3);
   }
 
