@@ -87,7 +87,7 @@ ChangeCloseupResult renderChangeCloseup(const ChangeCloseupRequest& r, ProgressR
   std::vector<glm::dvec3> normals = s.normals;
   if (r.heightMap) {
     for (std::size_t v = 0; v < shown.size(); ++v)
-      if (std::isfinite(s.signedMm[v])) shown[v] += s.normals[v] * (double(s.signedMm[v]) * r.exaggeration);
+      if (std::isfinite(s.smoothedMm[v])) shown[v] += s.normals[v] * (double(s.smoothedMm[v]) * r.exaggeration);
     normals = vertexNormals(shown, s.triangles);
   }
   const Projection project{r.camera.pixelRays(r.width, r.height)};

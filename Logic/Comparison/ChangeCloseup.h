@@ -5,7 +5,8 @@
 /// (surface outside the sphere is cut away, so the lens opens the view into the tumor).
 /// Options: arrows of the matched vectors (from the first time point's surface to the
 /// second's, length = distance, thinned to one per `arrowSpacingMm`, longest kept first),
-/// a height map (the change as a displacement along the normal, times `exaggeration`) and
+/// a height map (the change, smoothed over the mesh, as a displacement along the normal,
+/// times `exaggeration`) and
 /// the intersection's skeleton as a thin line. Rasterised on the CPU: the project has no
 /// offscreen OpenGL context (the CLI runs without a display), and a mesh is what this view
 /// shows. Deterministic: the same request gives the same pixels.

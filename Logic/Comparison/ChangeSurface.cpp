@@ -133,6 +133,32 @@ void extractSurface(const ImageU8& before, const ImageU8& after, std::vector<glm
       triangles.push_back({std::uint32_t(ids->GetId(0)), std::uint32_t(ids->GetId(1)), std::uint32_t(ids->GetId(2))});
 }
 
+/// Jacobi rounds of averaging each vertex with its edge neighbours (NaN stays NaN).
+std::vector<float> smoothOverMesh(const std::vector<float>& values, const std::vector<std::array<std::uint32_t, 3>>& triangles, int rounds) {
+  std::vector<std::vector<std::uint32_t>> neighbours(values.size());
+  for (const auto& t : triangles)
+    for (int e = 0; e < 3; ++e) {
+      neighbours[t[std::size_t(e)]].push_back(t[std::size_t((e + 1) % 3)]);
+      neighbours[t[std::size_t((e + 1) % 3)]].push_back(t[std::size_t(e)]);
+    }
+  std::vector<float> current = values, next(values.size());
+  for (int round = 0; round < rounds; ++round) {
+    for (std::size_t v = 0; v < current.size(); ++v) {
+      double sum = current[v];
+      int count = 1;
+      if (std::isnan(current[v])) {
+        next[v] = current[v];
+        continue;
+      }
+      for (std::uint32_t n : neighbours[v])
+        if (!std::isnan(current[n])) sum += current[n], ++count;
+      next[v] = float(sum / count);
+    }
+    std::swap(current, next);
+  }
+  return current;
+}
+
 } // namespace
 
 ChangeSurface buildChangeSurface(const ImageU8& index, int mask, int from, int to) {
@@ -217,6 +243,7 @@ ChangeSurface buildChangeSurface(const ImageU8& index, int mask, int from, int t
     }
   }
   out.normals = vertexNormals(out.positions, out.triangles);
+  out.smoothedMm = smoothOverMesh(out.signedMm, out.triangles, 8);
 
   // Skeleton segments between 26-adjacent points (voxel steps: at most sqrt(3) voxels).
   const std::vector<glm::dvec3>& s = out.change.skeleton;

@@ -24,6 +24,9 @@ struct ChangeSurface {
   std::vector<glm::dvec3> positions; ///< world mm
   std::vector<glm::dvec3> normals;   ///< unit, outward
   std::vector<float> signedMm;       ///< per vertex, see above
+  /// signedMm smoothed over the mesh (a few rounds of averaging with the edge neighbours):
+  /// the height map's displacement, which voxel-sized steps of signedMm would tear apart.
+  std::vector<float> smoothedMm;
   std::vector<glm::vec3> motion;     ///< per vertex: unit direction the surface moved from `from` to `to` (0: none)
   std::vector<std::array<std::uint32_t, 3>> triangles;
   /// The intersection's skeleton as segments between 26-adjacent skeleton voxels (world mm).

@@ -1,5 +1,6 @@
 // tumorvis compare --study DIR [--transforms DIR] [--size N] [--timepoint 1|2] [--lens X,Y,Z,R]
-//                  [--change-region T1|T2|PET] -o PREFIX [--json]
+//                  [--change-region T1|T2|PET] [--change-arrows] [--change-skeleton] [--change-height-map FACTOR]
+//                  -o PREFIX [--json]
 // The TumorComparison views without a display: what the workstation shows, as files.
 #include "Arguments.h"
 #include "Commands.h"
@@ -20,8 +21,9 @@
 namespace tv::cli {
 
 int runCompare(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {"--study", "--transforms", "--size", "--timepoint", "--lens", "--repeat", "--change-region", "-o"},
-                 {"--json"});
+  Arguments args(argc, argv, 2,
+                 {"--study", "--transforms", "--size", "--timepoint", "--lens", "--repeat", "--change-region", "--change-height-map", "-o"},
+                 {"--json", "--change-arrows", "--change-skeleton"});
   const auto study = args.value("--study");
   const auto prefix = args.value("-o");
   if (!study || !prefix) throw UsageError{"compare needs --study DIR and -o PREFIX"};
@@ -42,6 +44,7 @@ int runCompare(int argc, char** argv) {
       if (*region == changeMaskName(mask)) changeMask = mask;
     if (!changeMask) throw UsageError{"--change-region takes T1, T2 or PET, not '" + *region + "'"};
   }
+  const double heightMap = args.number("--change-height-map", 0, 0.1, 20); // 0: off
   TerminalProgress progress;
   TumorComparison module;
   module.loadStudy(*study, args.value("--transforms").value_or(""), progress);
@@ -71,6 +74,10 @@ int runCompare(int argc, char** argv) {
   report["frame_ms"]["tic"]["dragging"] = median([&] { module.renderCloseup(width / 2, height / 2, 2.0, progress); });
   // The change closeup of one mask from time point 1 to 2, with the closeup's camera and lens.
   if (changeMask) module.state().changeMask = changeMask;
+  module.state().changeArrows = args.flag("--change-arrows");
+  module.state().changeSkeleton = args.flag("--change-skeleton");
+  module.state().changeHeightMap = heightMap > 0;
+  if (heightMap > 0) module.state().changeExaggeration = heightMap;
   const auto buildStart = std::chrono::steady_clock::now();
   const std::shared_ptr<const ChangeSurface> surface = module.changeSurface();
   const double buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - buildStart).count();
