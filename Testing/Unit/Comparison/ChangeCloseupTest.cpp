@@ -239,8 +239,20 @@ TEST(ChangeCloseup, The_module_selects_the_mask_that_changed_most_and_renders_it
   module.load(test::makeVolume(ball.grid, [](std::size_t, std::size_t, std::size_t) { return 1.f; }), ball.index);
   EXPECT_EQ(module.state().changeMask, 1);
   EXPECT_EQ(largestChangeMask(module.index()), 1);
-  const ChangeCloseupResult view = module.renderChange(64, 64);
+  // Linked like the closeup: its camera, its lens, the state's options.
+  module.setLens(ball.centre() + glm::dvec3(1, 2, 3), 17);
+  module.state().azimuthDeg = 70;
+  module.state().changeArrows = true;
+  const TumorComparison::ChangeJob job = module.changeJob(64, 48);
+  EXPECT_EQ(job.request.camera.eye, module.closeupCamera().eye);
+  EXPECT_EQ(job.request.camera.target, module.closeupCamera().target);
+  EXPECT_EQ(job.request.lensCentre, ball.centre() + glm::dvec3(1, 2, 3));
+  EXPECT_EQ(job.request.lensRadiusMm, 17);
+  EXPECT_TRUE(job.request.arrows);
+  EXPECT_EQ(job.mask, 1);
+  const ChangeCloseupResult view = module.renderChange(64, 48);
   EXPECT_EQ(view.image.width, 64);
+  EXPECT_EQ(view.image.height, 48);
   EXPECT_NEAR(module.changeSurface()->change.maxMm, kGrowth, 1.0);
   EXPECT_THROW(buildChangeSurface(ball.index, 3, 0, 1), InputError);
   EXPECT_THROW(buildChangeSurface(ball.index, 1, 1, 1), InputError);
