@@ -211,6 +211,11 @@ TumorComparison::ChangeJob TumorComparison::changeJob(int width, int height) con
   return job;
 }
 
+std::shared_ptr<const ChangeSurface> TumorComparison::changeSurface() const {
+  if (!changeCache_) throw InputError("change closeup", "no study loaded");
+  return changeCache_->get(state_.changeMask, state_.changeFrom, state_.changeTo);
+}
+
 ChangeCloseupResult TumorComparison::ChangeJob::render(ProgressReporter& progress) const {
   if (!cache) throw InputError("change closeup", "no study loaded");
   ChangeCloseupRequest r = request;

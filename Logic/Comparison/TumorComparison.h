@@ -91,8 +91,9 @@ public:
   ChangeCloseupResult renderChange(int width, int height, ProgressReporter& progress = silentProgress()) const {
     return changeJob(width, height).render(progress);
   }
-  /// The change surface of the state's selection (built on first use).
-  std::shared_ptr<const ChangeSurface> changeSurface() const { return changeCache_->get(state_.changeMask, state_.changeFrom, state_.changeTo); }
+  /// The change surface of the state's selection (built on first use); InputError before a
+  /// study is loaded.
+  std::shared_ptr<const ChangeSurface> changeSurface() const;
   /// A 2D view along the patient axes through slicePoint(), in the current window;
   /// `annotate`: letters, position and scale bar burnt in (headless PNGs); `longSide` > 0:
   /// that many pixels on the longer side instead of the context's smallest spacing.

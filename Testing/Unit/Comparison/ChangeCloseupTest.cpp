@@ -236,6 +236,8 @@ TEST(ChangeCloseup, The_module_selects_the_mask_that_changed_most_and_renders_it
   ball.index.at(5, 5, 5) |= 2 | 16;
   ball.index.at(6, 5, 5) |= 16;
   TumorComparison module;
+  EXPECT_THROW(module.changeSurface(), InputError) << "no study yet";
+  EXPECT_THROW(module.renderChange(16, 16), InputError);
   module.load(test::makeVolume(ball.grid, [](std::size_t, std::size_t, std::size_t) { return 1.f; }), ball.index);
   EXPECT_EQ(module.state().changeMask, 1);
   EXPECT_EQ(largestChangeMask(module.index()), 1);
