@@ -39,6 +39,10 @@ add_library(tv_logic STATIC
   Lab/IlluminationLab.cpp
   Comparison/EllipsoidDiagramRenderer.cpp
   Comparison/OverlapTable.cpp
+  Comparison/ChangeCloseup.cpp
+  Comparison/ChangeColourMap.cpp
+  Comparison/ChangeSurface.cpp
+  Comparison/ChangeSurfaceCache.cpp
   Comparison/RingDiagram.cpp
   Comparison/SliceImage.cpp
   Comparison/TumorComparison.cpp
@@ -81,7 +85,7 @@ target_include_directories(tv_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tv_logic SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
 target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmnet DCMTK::dcmseg DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmrt DCMTK::dcmjpeg DCMTK::dcmjpls
   DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json ${QHULL_R_LIBRARY} ZLIB::ZLIB ITKniftiio
-  VTK::IOImage VTK::ImagingCore VTK::CommonDataModel VTK::CommonCore)
+  VTK::IOImage VTK::ImagingCore VTK::ImagingGeneral VTK::FiltersCore VTK::CommonDataModel VTK::CommonCore)
 target_include_directories(tv_logic SYSTEM PRIVATE ${QHULL_INCLUDE_DIR})
 # The source tree's presets: the fallback of Core/Resources.h (an installed tree has its own).
 target_compile_definitions(tv_logic PRIVATE TUMORVIS_SOURCE_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/Resources")

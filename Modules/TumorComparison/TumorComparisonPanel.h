@@ -1,10 +1,12 @@
 #pragma once
 /// The TumorComparison panel (thesis figure 7.1): TCV and TIC side by side, the axial,
 /// coronal and sagittal slices and the ellipsoid diagram beneath, the ring diagram at the
-/// side with the overlap table and the colour legend. Glue only: the views
+/// side with the overlap table and the colour legend, the surface change closeup with its mask and
+/// time-point controls on the right. Glue only: the views
 /// are Widgets, the behaviour is Logic's TumorComparison.
 #include "ModuleInterface.h"
 
+#include "ChangeView.h"
 #include "ComparisonStateModel.h"
 #include "EllipsoidDiagramView.h"
 #include "OverlapLegendWidget.h"
@@ -38,6 +40,7 @@ public:
   SliceView& slice(SliceAxis axis) { return *slices_[std::size_t(int(axis))]; }
   EllipsoidDiagramView& ellipsoids() { return *ellipsoids_; }
   OverlapTableWidget& table() { return *table_; }
+  ChangeView& changeView() { return *change_; }
 
 private:
   TumorComparison module_;
@@ -48,6 +51,7 @@ private:
   std::array<SliceView*, 3> slices_{};
   EllipsoidDiagramView* ellipsoids_;
   OverlapTableWidget* table_;
+  ChangeView* change_;
   struct Loaded;
   QFutureWatcher<std::shared_ptr<Loaded>> loading_;
   std::unique_ptr<ProgressReporter> loadProgress_;
