@@ -14,6 +14,22 @@ option(TUMORVIS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(TUMORVIS_BUILD_TESTS "Build the test suite" ON)
 option(TUMORVIS_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
+# The Python module (python/): on when pybind11 and Python's headers are found. Debian's
+# /usr/bin/python3 is preferred over another python3 on PATH (a pyenv one), since numpy,
+# pytest and dask come from Debian's python3-* packages; -DPython3_EXECUTABLE=... overrides.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the tumorvis module is built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+if(Python3_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(pybind11_FOUND)
+  option(TUMORVIS_BUILD_PYTHON "Build the tumorvis Python module (pybind11)" ON)
+else()
+  option(TUMORVIS_BUILD_PYTHON "Build the tumorvis Python module (pybind11)" OFF)
+endif()
+
 option(TUMORVIS_FUZZ "Build only Logic and the libFuzzer targets of Testing/Fuzz (clang)" OFF)
 
 if(TUMORVIS_FUZZ)
@@ -72,6 +88,12 @@ if(TUMORVIS_FUZZ)
 endif()
 add_subdirectory(Widgets)
 add_subdirectory(Modules)
+if(TUMORVIS_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "TUMORVIS_BUILD_PYTHON needs pybind11 (Debian: pybind11-dev python3-dev)")
+  endif()
+  add_subdirectory(python)
+endif()
 
 if(TUMORVIS_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,6 @@
 # tv_logic: everything that computes. No Qt (checked by tv_check_logic_qt_free).
 add_library(tv_logic STATIC
+  Core/ErrorText.cpp
   Core/Geometry.cpp
   Core/GeometryValidation.cpp
   Core/MemoryLimits.cpp
@@ -40,14 +41,18 @@ add_library(tv_logic STATIC
   Bench/AccuracyBench.cpp
   Bench/RegistrationBench.cpp
   Tumor/Components.cpp
+  Tumor/IndexRegions.cpp
   Tumor/CurveSkeleton.cpp
   Tumor/MinimumVolumeEllipsoid.cpp
   Tumor/OverlapStatistics.cpp
+  Tumor/OverlapStatisticsJson.cpp
   Tumor/TumorIndex.cpp
   Tumor/StudyTumorIndex.cpp
   Tumor/SurfaceChange.cpp
   Rendering/AuxiliaryVolumes.cpp
   Rendering/Camera.cpp
+  Rendering/FrameReport.cpp
+  Rendering/FramingCamera.cpp
   Rendering/EffectGraph.cpp
   Rendering/RayCaster.cpp
   Rendering/ScreenSpace/ScreenSpacePasses.cpp

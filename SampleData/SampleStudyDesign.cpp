@@ -1,5 +1,7 @@
 #include "SampleStudyDesign.h"
 
+#include "DeterministicRandom.h"
+
 #include <cmath>
 
 namespace tv::sample {
@@ -29,19 +31,43 @@ RigidTransform motion(const glm::dvec3& degrees, const glm::dvec3& translation, 
 
 } // namespace
 
-SampleStudyDesign makeSampleStudyDesign(const Geometry& reference) {
+SampleStudyDesign makeSampleStudyDesign(const Geometry& reference, std::uint64_t seed) {
   SampleStudyDesign d;
+  d.seed = seed;
+  // Seed 0 draws nothing: every value below is then the sample study's own.
+  DeterministicRandom random(seed);
+  const bool varied = seed != 0;
+  auto around = [&](const glm::dvec3& value, double spread) {
+    if (!varied) return value;
+    glm::dvec3 v = value;
+    for (int a = 0; a < 3; ++a) v[a] += random.uniform(-spread, spread); // one draw per axis, in order
+    return v;
+  };
+  if (varied) {
+    d.patientName = "Sample^Tumorvis^" + std::to_string(seed);
+    d.patientId = "TV-SAMPLE-S" + std::to_string(seed);
+    d.uidRoot = "tumorvis-sample-" + std::to_string(seed);
+  }
   const glm::dvec3 center = gridCenter(reference);
   // Right frontal white matter of the Colin27 brain (LPS: negative x is the patient's right).
-  const glm::dvec3 c = glm::dvec3(-28, -15, 22);
+  const glm::dvec3 c = around(glm::dvec3(-28, -15, 22), 6.0);
   d.tumorCenter = c;
+  const double scale = varied ? random.uniform(0.7, 1.3) : 1.0;        // tumor size
+  const double irregularity = varied ? random.uniform(0.6, 1.6) : 1.0; // of the balls' surfaces
+  const std::uint64_t shapeSeed = varied ? seed * 16 : 0;
 
-  // Head motion between the sessions, and each series' own misregistration to its T1.
-  const RigidTransform headMotion = motion({2.0, -1.5, 3.0}, {3.0, -2.0, 1.5}, center);
-  const std::array<RigidTransform, 2> t2ToT1 = {motion({1.0, 0.5, -1.5}, {-2.0, 1.5, -1.0}, center),
-                                                motion({-1.2, 0.8, 2.0}, {1.5, -2.5, 2.0}, center)};
-  const std::array<RigidTransform, 2> petToT1 = {motion({-1.0, 2.0, 1.0}, {4.0, 3.0, -2.0}, center),
-                                                 motion({1.5, -1.0, -2.0}, {-3.0, 2.0, 3.0}, center)};
+  // Head motion between the sessions, and each series' own misregistration to its T1
+  // (the angles drawn before the translation: a braced list is evaluated in order, function
+  // arguments are not).
+  auto drawnMotion = [&](const glm::dvec3& degrees, double degreeSpread, const glm::dvec3& translation, double mmSpread) {
+    const glm::dvec3 angles = around(degrees, degreeSpread);
+    return motion(angles, around(translation, mmSpread), center);
+  };
+  const RigidTransform headMotion = drawnMotion({2.0, -1.5, 3.0}, 2.0, {3.0, -2.0, 1.5}, 3.0);
+  const std::array<RigidTransform, 2> t2ToT1 = {drawnMotion({1.0, 0.5, -1.5}, 1.0, {-2.0, 1.5, -1.0}, 2.0),
+                                                drawnMotion({-1.2, 0.8, 2.0}, 1.0, {1.5, -2.5, 2.0}, 2.0)};
+  const std::array<RigidTransform, 2> petToT1 = {drawnMotion({-1.0, 2.0, 1.0}, 1.0, {4.0, 3.0, -2.0}, 2.0),
+                                                 drawnMotion({1.5, -1.0, -2.0}, 1.0, {-3.0, 2.0, 3.0}, 2.0)};
   const std::array<RigidTransform, 2> t1FromReference = {RigidTransform{}, headMotion};
 
   // 3 T protocols of a brain tumor follow-up: a post-gadolinium 3D MPRAGE T1 and a 2D
@@ -86,17 +112,19 @@ SampleStudyDesign makeSampleStudyDesign(const Geometry& reference) {
 
   // Time point 1: the enhancing part pokes out of the edema toward the patient's right,
   // the PET uptake overlaps both partly, and a second PET focus lies apart.
-  auto ball = IrregularBall::create;
-  TumorShape t1{{ball(c + glm::dvec3(-8, 0, 0), 9.0, 0.15, 11)}, {}};
-  TumorShape t2{{ball(c + glm::dvec3(3, 2, -1), 15.0, 0.2, 12)}, {}};
-  TumorShape pet{{ball(c + glm::dvec3(-10, 7, 4), 8.0, 0.15, 13), ball(c + glm::dvec3(12, -8, 10), 4.0, 0.1, 14)}, {}};
+  auto ball = [&](const glm::dvec3& offset, double radius, double irregular, std::uint64_t ballSeed) {
+    return IrregularBall::create(c + scale * offset, scale * radius, irregularity * irregular, shapeSeed + ballSeed);
+  };
+  TumorShape t1{{ball(glm::dvec3(-8, 0, 0), 9.0, 0.15, 11)}, {}};
+  TumorShape t2{{ball(glm::dvec3(3, 2, -1), 15.0, 0.2, 12)}, {}};
+  TumorShape pet{{ball(glm::dvec3(-10, 7, 4), 8.0, 0.15, 13), ball(glm::dvec3(12, -8, 10), 4.0, 0.1, 14)}, {}};
   d.timePoints[0].shapes = {t1, t2, pet};
 
   // Time point 2: shrunk in places, grown in two places (and the PET focus apart grows).
   auto change = [&](TumorShape& shape, const std::string& mask, const std::string& kind, glm::dvec3 offset, double r) {
-    const IrregularBall b = ball(c + offset, r, 0.0, 0);
+    const IrregularBall b = IrregularBall::create(c + scale * offset, scale * r, 0.0, 0);
     (kind == "growth" ? shape.added : shape.removed).push_back(b);
-    d.changes.push_back({mask, kind, b.center, r});
+    d.changes.push_back({mask, kind, b.center, b.radius});
   };
   change(t1, "T1", "shrinkage", {-15, 0, 0}, 5.0);
   change(t1, "T1", "growth", {-4, -8, -3}, 5.0);

@@ -9,6 +9,7 @@
 #include "TumorShape.h"
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,10 @@ struct TimePointDesign {
 };
 
 struct SampleStudyDesign {
+  std::uint64_t seed = 0;
+  std::string patientName = "Sample^Tumorvis";
+  std::string patientId = "TV-SAMPLE-0001";
+  std::string uidRoot = "tumorvis-sample"; ///< every UID of the study derives from it
   std::array<TimePointDesign, 2> timePoints;
   std::vector<ShapeChange> changes; ///< from time point 1 to 2
   glm::dvec3 tumorCenter{0.0};
@@ -60,7 +65,11 @@ struct SampleStudyDesign {
   double petFrameDurationSeconds = 600; ///< one static 10 min frame (30-40 min after injection)
 };
 
-/// The design for a reference T1 grid (the ch2 grid).
-SampleStudyDesign makeSampleStudyDesign(const Geometry& referenceGrid);
+/// The design for a reference T1 grid (the ch2 grid). Seed 0 is the sample study; any other
+/// seed is another synthetic patient: the tumor's position (within a few cm of the right
+/// frontal white matter), size (0.7-1.3 times), irregularity, the head motion between the
+/// sessions and each series' misregistration all drawn from the seed, and its own patient
+/// name, ID and UIDs.
+SampleStudyDesign makeSampleStudyDesign(const Geometry& referenceGrid, std::uint64_t seed = 0);
 
 } // namespace tv::sample

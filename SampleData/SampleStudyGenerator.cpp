@@ -91,11 +91,11 @@ DicomWriteOptions writeOptions(const SampleStudyDesign& d, int tp, int s) {
   const SeriesDesign& series = t.series[std::size_t(s)];
   DicomWriteOptions o;
   o.modality = series.modality;
-  o.patientName = "Sample^Tumorvis";
-  o.patientId = "TV-SAMPLE-0001";
-  o.uidSeed = "tumorvis-sample/" + t.name + "/" + series.name;
-  o.studyInstanceUid = uidFromSeed("tumorvis-sample/" + t.name + "/study");
-  o.frameOfReferenceUid = uidFromSeed("tumorvis-sample/" + t.name + "/" + series.name + "/frame");
+  o.patientName = d.patientName;
+  o.patientId = d.patientId;
+  o.uidSeed = d.uidRoot + "/" + t.name + "/" + series.name;
+  o.studyInstanceUid = uidFromSeed(d.uidRoot + "/" + t.name + "/study");
+  o.frameOfReferenceUid = uidFromSeed(d.uidRoot + "/" + t.name + "/" + series.name + "/frame");
   o.studyDate = o.seriesDate = t.date;
   o.studyTime = "090000";
   o.studyDescription = "Brain tumor follow-up " + std::string(tp == 0 ? "baseline" : "follow-up");
@@ -151,7 +151,7 @@ void generateSampleStudy(const std::string& outputFolder, const SampleStudyOptio
   const std::set<std::string> owned = replaceableStudyFiles(outputFolder, "tumorvis-sample-study");
   progress.step(0.0, "reading the Colin27 T1");
   const ImageF t1 = readNiftiFloat(options.t1Path);
-  const SampleStudyDesign design = makeSampleStudyDesign(t1.geometry);
+  const SampleStudyDesign design = makeSampleStudyDesign(t1.geometry, options.seed);
 
   PendingFolder pending(outputFolder);
   const fs::path root = pending.temporaryPath();
@@ -161,17 +161,17 @@ void generateSampleStudy(const std::string& outputFolder, const SampleStudyOptio
   nlohmann::json manifest;
   manifest["format"] = "tumorvis-sample-study";
   manifest["version"] = 1;
-  manifest["patient"] = {{"name", "Sample^Tumorvis"}, {"id", "TV-SAMPLE-0001"}};
+  manifest["patient"] = {{"name", design.patientName}, {"id", design.patientId}};
   manifest["reference"] = {{"timepoint", "tp1"}, {"series", "T1"}};
   std::array<std::array<ImageU8, 3>, 2> masks;
   for (int tp = 0; tp < 2; ++tp) {
     const TimePointDesign& t = design.timePoints[std::size_t(tp)];
     nlohmann::json tpJson = {{"name", t.name}, {"date", t.date},
-                             {"study_uid", uidFromSeed("tumorvis-sample/" + t.name + "/study")}};
+                             {"study_uid", uidFromSeed(design.uidRoot + "/" + t.name + "/study")}};
     for (int s = 0; s < 3; ++s) {
       const SeriesDesign& series = t.series[std::size_t(s)];
       progress.step((tp * 3 + s) / 7.0, "generating " + t.name + " " + series.name);
-      SeriesContent content = makeSeries(t1, design, tp, s, 1000 + std::uint64_t(tp * 10 + s));
+      SeriesContent content = makeSeries(t1, design, tp, s, 1000 + 100 * options.seed + std::uint64_t(tp * 10 + s));
       const DicomWriteOptions o = writeOptions(design, tp, s);
       writeDicomSeries(content.image, (root / relative(tp, series.name)).string(), o, progress);
       const std::string maskFile = "masks/" + t.name + "_" + series.name + ".nii.gz";

@@ -1,5 +1,5 @@
 #pragma once
-/// `tumorvis sample-data OUTDIR`: writes the two-time-point sample study, deterministically.
+/// `tumorvis sample-data OUTDIR [--seed N]`: writes the two-time-point sample study, deterministically.
 ///   OUTDIR/study.json            manifest: patient, time points, series folders, masks
 ///   OUTDIR/truth.json            true transforms, region sizes in reference space, components,
 ///                                changes between time points, PET SUV facts
@@ -11,12 +11,15 @@
 /// wrote (`files`); an existing OUTDIR is regenerated only when it holds nothing else.
 #include "Core/Progress.h"
 
+#include <cstdint>
 #include <string>
 
 namespace tv::sample {
 
 struct SampleStudyOptions {
   std::string t1Path; ///< the Colin27 T1 (ch2.nii.gz of Debian's mricron-data)
+  /// 0: the sample study; another: another synthetic patient (see makeSampleStudyDesign).
+  std::uint64_t seed = 0;
 };
 
 void generateSampleStudy(const std::string& outputFolder, const SampleStudyOptions& options,

@@ -53,6 +53,10 @@ add_dependencies(tv_cli_tests tumorvis)
 add_test(NAME Logic_includes_no_Qt_header
   COMMAND ${CMAKE_COMMAND} -DLOGIC_DIR=${CMAKE_SOURCE_DIR}/Logic -P ${CMAKE_SOURCE_DIR}/cmake/CheckLogicQtFree.cmake)
 
+if(TUMORVIS_BUILD_PYTHON)
+  add_subdirectory(Python)
+endif()
+
 if(TUMORVIS_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif()

@@ -17,6 +17,9 @@ packages=(
   dcm2niix elastix time bc                 # benchmark peers (loader, registration), timing
   dicom3tools                              # dciodvfy: conformance test of the DICOM Tumorvis writes
   python3-pydicom                          # real SEG and RTSTRUCT test files (pydicom/data/test_files)
+  pybind11-dev python3-dev python3-numpy   # the tumorvis Python module
+  python3-pytest                           # scripted module tests (Testing/Python)
+  python3-dask python3-distributed         # cohorts on Dask (python3 -m tumorvis.cohort)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -9,6 +9,7 @@
 #include "Core/Error.h"
 #include "IO/NiftiIO.h"
 #include "Tumor/Components.h"
+#include "Tumor/IndexRegions.h"
 #include "Tumor/MinimumVolumeEllipsoid.h"
 #include "Tumor/OverlapStatistics.h"
 
@@ -16,34 +17,9 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <functional>
 #include <iostream>
 
 namespace tv::cli {
-
-namespace {
-
-struct NamedRegion {
-  std::string name;
-  std::function<bool(std::uint8_t)> inside;
-};
-
-std::vector<NamedRegion> indexRegions() {
-  std::vector<NamedRegion> regions;
-  const char* masks[3] = {"T1", "T2", "PET"};
-  for (int tp = 0; tp < 2; ++tp) {
-    const std::string suffix = tp == 0 ? "" : "-2";
-    for (int m = 0; m < 3; ++m) {
-      const int bit = m + 3 * tp;
-      regions.push_back({masks[m] + suffix, [bit](std::uint8_t v) { return (v >> bit) & 1; }});
-    }
-    for (int code : {3, 5, 6, 7})
-      regions.push_back({overlapRegionName(code) + suffix, [code, tp](std::uint8_t v) { return ((v >> (3 * tp)) & 7) == code; }});
-  }
-  return regions;
-}
-
-} // namespace
 
 int runEllipsoids(int argc, char** argv) {
   Arguments args(argc, argv, 2, {"--region", "--tolerance"}, {"--json", "--no-away-steps"});
@@ -53,18 +29,14 @@ int runEllipsoids(int argc, char** argv) {
   const ImageU8 image = readNiftiMask(args.positional()[0]);
   settings.awaySteps = !args.flag("--no-away-steps");
   const bool isMask = std::all_of(image.voxels.begin(), image.voxels.end(), [](std::uint8_t v) { return v <= 1; });
-  std::vector<NamedRegion> regions =
-      isMask ? std::vector<NamedRegion>{{"mask", [](std::uint8_t v) { return v != 0; }}} : indexRegions();
+  std::vector<IndexRegion> regions =
+      isMask ? std::vector<IndexRegion>{{"mask", [](std::uint8_t v) { return v != 0; }}} : indexRegions();
   if (auto wanted = args.value("--region"); wanted && !isMask) {
-    auto it = std::find_if(regions.begin(), regions.end(), [&](const NamedRegion& r) { return r.name == *wanted; });
-    if (it == regions.end()) throw InputError(*wanted, "unknown region (see tumorvis ellipsoids --help)");
-    regions = {*it};
+    regions = {indexRegion(*wanted)};
   }
   nlohmann::json components = nlohmann::json::array();
-  for (const NamedRegion& region : regions) {
-    ImageU8 binary(image.geometry, 0);
-    for (std::size_t n = 0; n < image.voxels.size(); ++n) binary.voxels[n] = region.inside(image.voxels[n]) ? 1 : 0;
-    for (const Component& c : connectedComponents(binary)) {
+  for (const IndexRegion& region : regions) {
+    for (const Component& c : connectedComponents(regionMask(image, region))) {
       Ellipsoid e;
       try {
         e = componentEllipsoid(c.voxels, image.geometry, settings);

@@ -10,6 +10,8 @@
 #include "Core/PendingFile.h"
 #include "IO/PngIO.h"
 #include "IO/VolumeSource.h"
+#include "Rendering/FrameReport.h"
+#include "Rendering/FramingCamera.h"
 #include "Rendering/Illumination/Knobs.h"
 #include "Rendering/Illumination/Models.h"
 #include "Rendering/Shading/BlinnPhong.h"
@@ -40,14 +42,6 @@ std::string framePath(const std::string& output, int frame) {
 }
 
 } // namespace
-
-/// The camera that frames the whole volume box from (azimuth, elevation).
-Camera framingCamera(const Geometry& g, double azimuth, double elevation, double zoom) {
-  const glm::dvec3 center = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
-  const double radius = 0.5 * glm::length(g.extent());
-  const double fov = 30.0;
-  return Camera::orbit(center, radius / std::sin(glm::radians(fov) * 0.5) / std::max(zoom, 1e-3), azimuth, elevation, fov);
-}
 
 int runRender(int argc, char** argv) {
   Arguments args(argc, argv, 2,
@@ -115,8 +109,7 @@ int runRender(int argc, char** argv) {
       const auto start = std::chrono::steady_clock::now();
       const RenderResult result = renderVolume(request, graph, progress);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      report["frames"].push_back({{"total_ms", ms}, {"passes", result.passMs}, {"samples", result.samples}, {"built", result.built},
-                                  {"model", result.model}, {"notes", result.notes}, {"working_bytes", result.workingBytes}});
+      report["frames"].push_back(frameReport(result, ms));
       if (f == 0)
         for (const std::string& note : result.notes) std::cerr << "tumorvis: " << note << "\n";
       if (frames == 1 || !args.flag("--last") || f == frames - 1) {

@@ -3,14 +3,16 @@
 #include "Commands.h"
 
 #include "Core/Error.h"
+#include "Core/ErrorText.h"
 
 #include <cstdio>
 #include <cstring>
 #include <exception>
-#include <regex>
 #include <string>
 
 namespace {
+using tv::oneLine;
+using tv::withoutSourceLocation;
 
 const char* kUsage =
     "usage: tumorvis COMMAND [ARGS]\n"
@@ -22,7 +24,8 @@ const char* kUsage =
     "                                             modality, geometry (LPS), pixel type, range, warnings\n"
     "  convert PATH [--series UID] [--suv] -o OUT.nii.gz\n"
     "                                             one series to NIfTI (--suv: PET in SUVbw)\n"
-    "  sample-data OUTDIR [--t1 CH2.nii.gz]       write the two-time-point sample study\n"
+    "  sample-data OUTDIR [--t1 CH2.nii.gz] [--seed N]\n"
+    "                                             write the two-time-point sample study (seed 0) or another patient\n"
     "  register --fixed F --moving M -o T.tfm [--resampled OUT.nii.gz] [--samples N] [--json]\n"
     "                                             rigid Mattes-MI registration; T maps fixed to moving points\n"
     "  index --study DIR [--transforms DIR] [--transforms-out DIR] -o INDEX.nii.gz\n"
@@ -67,31 +70,6 @@ const char* kUsage =
     "  --version       the version\n"
     "\n"
     "exit status: 0 success, 2 bad input or usage, 1 internal error, 130 cancelled\n";
-
-/// One line whatever the message holds: control characters (a newline in a file name, a
-/// library's multi-line text) are escaped, so stderr carries exactly one line per error.
-std::string oneLine(const std::string& text) {
-  std::string out;
-  for (unsigned char c : text) {
-    if (c == '\n') out += "\\n";
-    else if (c == '\r') out += "\\r";
-    else if (c == '\t') out += "\\t";
-    else if (c < 0x20 || c == 0x7f) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", c);
-      out += hex;
-    } else out += char(c);
-  }
-  return out;
-}
-
-/// ITK's exceptions say "/usr/include/ITK-5.2/itkMatrix.h:270:\nITK ERROR: Class(0x…): what";
-/// the user gets the what (and whatever our message put before it), not ITK's source lines.
-std::string withoutSourceLocation(const std::string& text) {
-  static const std::regex location(R"([^\s:]+\.(h|hxx|txx|cxx|cpp):[0-9]+:\s*)");
-  static const std::regex owner(R"(ITK ERROR: ([A-Za-z0-9_:]+\(0x[0-9a-fA-F]+\): )?)");
-  return std::regex_replace(std::regex_replace(text, location, ""), owner, "");
-}
 
 } // namespace
 

@@ -1,0 +1,113 @@
+"""Scripted session of the renderer and the IlluminationLab logic: every model renders and
+reports its frame as `tumorvis render --json`; a Renderer keeps its effect graph."""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import tumorvis
+
+MODELS = ["none", "phong", "half-angle", "directional-occlusion", "multidirectional-occlusion", "shadow-volume",
+          "spherical-harmonics", "ambient-occlusion", "auto"]
+# Small and quick: a few slices and samples per model, the render checks what it reports.
+QUICK = {"half-angle": {"slices": 64}, "directional-occlusion": {"slices": 64},
+         "multidirectional-occlusion": {"slices": 64}, "spherical-harmonics": {"samples": 8},
+         "ambient-occlusion": {"clusters": 16}}
+
+
+@pytest.fixture(scope="module")
+def t1(sample_study):
+    return tumorvis.Study.open(sample_study).series(0, "T1")
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_every_model_renders_and_reports_its_frame(t1, model):
+    r = tumorvis.render(t1, model=model, size=(48, 40), view=(30, 15), light=(-40, 30), knobs=QUICK.get(model),
+                        threads=2)
+    assert r.image.shape == (40, 48, 4) and r.image.dtype == np.uint8
+    frame = r.frame
+    assert set(frame) == {"total_ms", "passes", "samples", "built", "model", "notes", "working_bytes"}
+    assert frame["model"] == (model if model != "auto" else frame["model"]) and frame["model"] != "auto"
+    assert frame["total_ms"] > 0
+    covered = r.image[..., 3] > 128
+    # The head fills the middle of the frame and leaves the corners empty.
+    assert covered[20, 24] and not covered[0, 0]
+    assert r.image[covered][:, :3].max() > 40
+
+
+def test_the_frame_report_has_the_keys_of_the_cli(t1, cli, sample_study, tmp_path):
+    out = subprocess.run([cli, "render", "--volume", os.path.join(sample_study, "tp1", "T1"), "--size", "32x32",
+                          "--tf", "t1-skin", "-o", str(tmp_path / "r.png"), "--json"],
+                         check=True, capture_output=True, text=True).stdout
+    cli_frame = json.loads(out)["frames"][0]
+    py_frame = tumorvis.render(t1, size=(32, 32)).frame
+    assert set(cli_frame) == set(py_frame)
+    assert cli_frame["built"] == py_frame["built"] and cli_frame["samples"] == py_frame["samples"]
+
+
+def test_a_renderer_orbit_builds_its_structures_once(t1):
+    renderer = tumorvis.Renderer(t1, model="phong", size=(40, 40))
+    first = renderer.render(view=(0, 10))
+    assert "normal volume" in " ".join(first.frame["built"])
+    builds = renderer.counters
+    for az in (30, 60, 90):
+        frame = renderer.render(view=(az, 10)).frame
+        assert frame["built"] == []
+    assert renderer.counters == builds
+    t1.modified()  # the voxels changed: the volume's structures are rebuilt
+    renderer.render(view=(0, 10))
+    assert renderer.counters["normals"] == builds["normals"] + 1
+
+
+def test_an_orbit_moves_the_picture(t1):
+    renderer = tumorvis.Renderer(t1, size=(40, 40))
+    a = renderer.render(view=(0, 0)).image.astype(int)
+    b = renderer.render(view=(90, 0)).image.astype(int)
+    assert np.abs(a - b).mean() > 5
+
+
+def test_save_writes_the_png_of_the_image(t1, tmp_path):
+    r = tumorvis.render(t1, size=(24, 20))
+    path = str(tmp_path / "r.png")
+    r.save(path)
+    with open(path, "rb") as f:
+        assert f.read(8) == b"\x89PNG\r\n\x1a\n"
+
+
+def test_bad_settings_raise_input_errors(t1):
+    with pytest.raises(tumorvis.InputError, match="unknown model"):
+        tumorvis.render(t1, model="raytraced")
+    with pytest.raises(tumorvis.InputError, match="size"):
+        tumorvis.render(t1, size=(0, 10))
+    with pytest.raises(tumorvis.InputError):
+        tumorvis.render(t1, model="half-angle", knobs={"slices": -5})
+    with pytest.raises(TypeError):
+        tumorvis.render(tumorvis.Volume.from_array(np.zeros((4, 4, 4), np.uint8)))
+
+
+def test_ctrl_c_stops_a_render_and_the_next_one_works(t1):
+    import signal
+    import threading
+    renderer = tumorvis.Renderer(t1, model="directional-occlusion", size=(512, 512), threads=1)
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        renderer.render()
+    timer.join()
+    renderer.configure(size=(32, 32))
+    assert renderer.render().image.shape == (32, 32, 4)
+
+
+def test_illumination_lab_keeps_one_graph_per_model(t1):
+    lab = tumorvis.IlluminationLab(t1)
+    lab.set_knobs("half-angle", {"slices": 48})
+    assert lab.knobs("half-angle")["slices"] == 48
+    a = lab.render("phong", (32, 32))
+    lab.render("half-angle", (32, 32))
+    phong_builds = lab.counters("phong")
+    lab.azimuth = 90
+    b = lab.render("phong", (32, 32))
+    assert lab.counters("phong") == phong_builds  # switching models and orbiting rebuilt nothing
+    assert b.frame["built"] == [] and np.abs(a.image.astype(int) - b.image.astype(int)).mean() > 2
