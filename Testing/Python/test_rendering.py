@@ -50,7 +50,7 @@ def test_the_frame_report_has_the_keys_of_the_cli(t1, cli, sample_study, tmp_pat
 def test_a_renderer_orbit_builds_its_structures_once(t1):
     renderer = tumorvis.Renderer(t1, model="phong", size=(40, 40))
     first = renderer.render(view=(0, 10))
-    assert "normal volume" in " ".join(first.frame["built"])
+    assert "normal-volume" in first.frame["built"]
     builds = renderer.counters
     for az in (30, 60, 90):
         frame = renderer.render(view=(az, 10)).frame
