@@ -34,14 +34,15 @@ add_custom_target(tv_python_package ALL DEPENDS ${copied})
 add_dependencies(tv_python tv_python_package)
 
 # Where `cmake --install` puts the package: the interpreter's own platlib for the default
-# prefix (on Debian /usr/local/lib/python3.X/dist-packages, on sys.path of /usr/bin/python3),
-# else lib/python3.X/site-packages under the prefix.
+# prefix (on Debian lib/python3.X/dist-packages under /usr/local, on sys.path of /usr/bin/python3),
+# else lib/python3.X/site-packages; relative to the prefix, so `cmake --install --prefix P` works.
 if(NOT DEFINED TUMORVIS_PYTHON_INSTALL_DIR)
   execute_process(COMMAND ${Python3_EXECUTABLE} -c
-    "import sys, sysconfig; p = sys.argv[1]; print(sysconfig.get_path('platlib') if p == '/usr/local' else sysconfig.get_path('platlib', 'posix_prefix', vars={'base': p, 'platbase': p}))"
+    "import sys, sysconfig; p = sys.argv[1]; d = sysconfig.get_path('platlib') if p == '/usr/local' else sysconfig.get_path('platlib', 'posix_prefix', vars={'base': p, 'platbase': p}); print(d[len(p) + 1:] if d.startswith(p + '/') else d)"
     ${CMAKE_INSTALL_PREFIX}
     OUTPUT_VARIABLE detected OUTPUT_STRIP_TRAILING_WHITESPACE)
-  set(TUMORVIS_PYTHON_INSTALL_DIR "${detected}" CACHE PATH "Where cmake --install puts the tumorvis Python package")
+  set(TUMORVIS_PYTHON_INSTALL_DIR "${detected}" CACHE PATH
+    "Where cmake --install puts the tumorvis Python package (relative: under the install prefix)")
 endif()
 install(TARGETS tv_python LIBRARY DESTINATION ${TUMORVIS_PYTHON_INSTALL_DIR}/tumorvis)
 foreach(file IN LISTS TUMORVIS_PYTHON_SOURCES)

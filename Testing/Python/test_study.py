@@ -79,6 +79,20 @@ def test_ellipsoids_one_per_designed_component(index, truth):
                 assert e["radii"][0] >= e["radii"][1] >= e["radii"][2] > 0
 
 
+def test_ellipsoids_equal_the_cli_ellipsoids_json(index, cli, tmp_path):
+    path = str(tmp_path / "index.nii.gz")
+    index.save(path)
+    out = subprocess.run([cli, "ellipsoids", path, "--json"], check=True, capture_output=True, text=True).stdout
+    expected = json.loads(out)["components"]
+    mine = index.ellipsoids()
+    assert [(e["region"], e["voxels"]) for e in mine] == [(e["region"], e["voxels"]) for e in expected]
+    for m, e in zip(mine, expected):
+        assert np.allclose(m["center"], e["center"], rtol=0, atol=1e-9)
+        assert np.allclose(m["radii"], e["radii"], rtol=1e-9)
+        assert m["volume_mm3"] == pytest.approx(e["volume_mm3"], rel=1e-9)
+        assert np.allclose(m["axes"].T.reshape(-1), e["axes"], atol=1e-9)  # rows of the CLI's list: the axes
+
+
 def test_components_are_largest_first_and_add_up_to_the_mask(index, truth):
     comps = index.components("PET")
     assert [c["voxels"] for c in comps] == sorted((c["voxels"] for c in comps), reverse=True)

@@ -55,6 +55,19 @@ int kindOf(const std::string& role) {
 
 const ImageU8& indexImage(const TumorIndex& t) { return t.index->maskImage("tumor index"); }
 
+/// The index cut to the box around its tumor voxels (world positions unchanged): components of
+/// a region then cost the box, not the whole reference grid (0.7 s per region on the sample).
+struct TumorBox {
+  ImageU8 part;
+  VoxelBox box;
+};
+TumorBox tumorBox(const ImageU8& index) {
+  TumorBox b{{}, boundingBox(index, 1)};
+  if (b.box.empty()) b.box = VoxelBox{{0, 0, 0}, {0, 0, 0}};
+  b.part = crop(index, b.box);
+  return b;
+}
+
 py::dict ellipsoidDict(const std::string& region, std::size_t voxels, const Ellipsoid& e) {
   py::dict d; // the keys of `tumorvis ellipsoids --json`, plus the axes as a matrix
   d["region"] = region;
@@ -73,7 +86,6 @@ py::list ellipsoidsOf(const TumorIndex& t, const py::object& region, double tole
   settings.tolerance = tolerance;
   const std::vector<IndexRegion> regions =
       region.is_none() ? indexRegions() : std::vector<IndexRegion>{indexRegion(region.cast<std::string>())};
-  const ImageU8& index = indexImage(t);
   struct Found {
     std::string region;
     std::size_t voxels;
@@ -82,6 +94,7 @@ py::list ellipsoidsOf(const TumorIndex& t, const py::object& region, double tole
   std::vector<Found> found;
   {
     py::gil_scoped_release release;
+    const ImageU8 index = tumorBox(indexImage(t)).part;
     for (const IndexRegion& r : regions)
       for (const Component& c : connectedComponents(regionMask(index, r))) {
         try {
@@ -101,9 +114,12 @@ py::list componentsOf(const TumorIndex& t, const std::string& region) {
   const ImageU8& index = indexImage(t);
   const IndexRegion r = indexRegion(region);
   std::vector<Component> components;
+  VoxelBox box;
   {
     py::gil_scoped_release release;
-    components = connectedComponents(regionMask(index, r));
+    const TumorBox b = tumorBox(index);
+    box = b.box;
+    components = connectedComponents(regionMask(b.part, r));
   }
   py::list out;
   for (const Component& c : components) {
@@ -111,8 +127,8 @@ py::list componentsOf(const TumorIndex& t, const std::string& region) {
     py::array_t<int> ijk({n, py::ssize_t(3)});
     glm::dvec3 sum(0.0);
     for (py::ssize_t v = 0; v < n; ++v) {
-      const auto& p = c.voxels[std::size_t(v)];
-      for (int a = 0; a < 3; ++a) ijk.mutable_at(v, a) = p[std::size_t(a)];
+      std::array<int, 3> p = c.voxels[std::size_t(v)];
+      for (int a = 0; a < 3; ++a) ijk.mutable_at(v, a) = p[std::size_t(a)] += box.lo[std::size_t(a)]; // full-grid indices
       sum += index.geometry.indexToWorld(glm::dvec3(p[0], p[1], p[2]));
     }
     py::dict d;
