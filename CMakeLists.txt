@@ -28,6 +28,7 @@ if(pybind11_FOUND)
   option(TUMORVIS_BUILD_PYTHON "Build the tumorvis Python module (pybind11)" ON)
 else()
   option(TUMORVIS_BUILD_PYTHON "Build the tumorvis Python module (pybind11)" OFF)
+  message(STATUS "Python module off: pybind11 or Python's headers not found (Debian: pybind11-dev python3-dev)")
 endif()
 
 option(TUMORVIS_FUZZ "Build only Logic and the libFuzzer targets of Testing/Fuzz (clang)" OFF)
