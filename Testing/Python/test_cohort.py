@@ -2,6 +2,7 @@
 workers and on a dask-scheduler with two dask-worker processes started here (127.0.0.1, free
 ports, stopped by process id); the table equals `tumorvis stats --json` of each study."""
 import csv
+import json
 import os
 import signal
 import socket
@@ -36,7 +37,13 @@ def studies(data_dir):
 def expected(cli, studies, tmp_path_factory):
     """Per study: the CLI's statistics of the index built with the truth transforms."""
     tmp = tmp_path_factory.mktemp("cli")
-    return {s: cli_stats(cli, s, tmp, os.path.basename(s) + ".nii.gz") for s in studies[:3]}
+    stats = {s: cli_stats(cli, s, tmp, os.path.basename(s) + ".nii.gz") for s in studies[:3]}
+    for s in studies[:3]:  # each generated patient's index holds what its own truth.json says
+        with open(os.path.join(s, "truth.json")) as f:
+            truth = json.load(f)
+        for t, st in zip(truth["timepoints"], stats[s]["timepoints"]):
+            assert {k: v["voxels"] for k, v in t["regions"].items()} == {k: v["voxels"] for k, v in st["regions"].items()}
+    return stats
 
 
 def read_table(path):
@@ -76,7 +83,7 @@ def test_cohort_on_a_local_cluster_of_two_workers(studies, expected, tmp_path):
     assert "failed: " + studies[3] in result.stdout
 
 
-def test_cohort_on_an_external_scheduler_and_two_workers(studies, expected, tmp_path):
+def test_cohort_on_an_external_scheduler_and_two_workers_one_of_which_dies(studies, expected, tmp_path):
     port = free_port()
     address = "tcp://127.0.0.1:%d" % port
     env = dict(os.environ)
@@ -86,13 +93,21 @@ def test_cohort_on_an_external_scheduler_and_two_workers(studies, expected, tmp_
                                            "--dashboard-address", ":0", "--no-show"], env=env,
                                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
         for _ in range(2):
+            # No nanny: the process id is the worker's own, so the test can kill it mid-task.
             processes.append(subprocess.Popen(["dask-worker", address, "--host", "127.0.0.1", "--nthreads", "1",
-                                               "--no-dashboard", "--death-timeout", "60"], env=env,
+                                               "--no-nanny", "--no-dashboard", "--death-timeout", "60"], env=env,
                                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
         wait_for_workers(address, 2)
         out = str(tmp_path / "external.csv")
-        result = run_cohort(studies, out, "--scheduler", address)
-        assert result.returncode == 0, result.stderr
+        cohort = subprocess.Popen([sys.executable, "-m", "tumorvis.cohort", *studies, "-o", out, "--transforms",
+                                   "truth", "--scheduler", address], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                  text=True)
+        # A worker dies while the studies run (each takes seconds): its task is retried on the other.
+        time.sleep(4.0)
+        os.kill(processes[1].pid, signal.SIGKILL)
+        processes[1].wait()
+        stdout, stderr = cohort.communicate(timeout=300)
+        assert cohort.returncode == 0, stderr
         check_table(read_table(out), studies, expected)
     finally:
         for p in reversed(processes):  # by process id, whatever happened above
