@@ -22,9 +22,17 @@ def t1(sample_study):
     return tumorvis.Study.open(sample_study).series(0, "T1")
 
 
+@pytest.fixture(scope="module")
+def small_t1(t1):
+    """The T1 at half resolution (every second voxel, twice the spacing): the models' volume
+    builds take a fraction of the time, the head is the same."""
+    half = np.ascontiguousarray(t1.array[::2, ::2, ::2])
+    return tumorvis.Volume.from_array(half, spacing=t1.spacing * 2, origin=t1.origin, direction=t1.direction)
+
+
 @pytest.mark.parametrize("model", MODELS)
-def test_every_model_renders_and_reports_its_frame(t1, model):
-    r = tumorvis.render(t1, model=model, size=(48, 40), view=(30, 15), light=(-40, 30), knobs=QUICK.get(model),
+def test_every_model_renders_and_reports_its_frame(small_t1, model):
+    r = tumorvis.render(small_t1, model=model, size=(48, 40), view=(30, 15), light=(-40, 30), knobs=QUICK.get(model),
                         threads=2)
     assert r.image.shape == (40, 48, 4) and r.image.dtype == np.uint8
     frame = r.frame

@@ -58,14 +58,19 @@ def test_statistics_match_the_ground_truth_of_the_sample(index, truth):
             assert s["masks"][mask]["voxels"] == size["voxels"], mask
 
 
-def test_statistics_equal_the_cli_stats_json(index, cli, sample_study, tmp_path):
-    assert index.statistics() == cli_stats(cli, sample_study, tmp_path)
+@pytest.fixture(scope="module")
+def cli_statistics(cli, sample_study, tmp_path_factory):
+    return cli_stats(cli, sample_study, tmp_path_factory.mktemp("cli"))
 
 
-def test_saved_index_is_the_one_the_cli_builds(index, cli, sample_study, tmp_path):
+def test_statistics_equal_the_cli_stats_json(index, cli_statistics):
+    assert index.statistics() == cli_statistics
+
+
+def test_saved_index_is_the_one_the_cli_builds(index, cli_statistics, tmp_path):
     path = str(tmp_path / "py.nii.gz")
     index.save(path)
-    assert tumorvis.TumorIndex.load(path).statistics() == cli_stats(cli, sample_study, tmp_path)
+    assert tumorvis.TumorIndex.load(path).statistics() == cli_statistics
 
 
 def test_ellipsoids_one_per_designed_component(index, truth):
