@@ -119,3 +119,13 @@ def test_illumination_lab_keeps_one_graph_per_model(t1):
     b = lab.render("phong", (32, 32))
     assert lab.counters("phong") == phong_builds  # switching models and orbiting rebuilt nothing
     assert b.frame["built"] == [] and np.abs(a.image.astype(int) - b.image.astype(int)).mean() > 2
+
+
+def test_illumination_lab_measure_finds_finer_settings_more_accurate(small_t1):
+    rows = tumorvis.IlluminationLab(small_t1).measure("phong")
+    for knob, larger_is_finer in (("step_mm", False), ("early_termination", True)):
+        sweep = sorted((r for r in rows if r["knob"] == knob), key=lambda r: r["value"], reverse=not larger_is_finer)
+        # From the coarsest to the finest setting, the error against the converged reference falls.
+        errors = [r["rmse"] for r in sweep]
+        assert len(errors) >= 3 and errors == sorted(errors, reverse=True), (knob, errors)
+        assert all(r["model"] == "phong" and r["time_ms"] > 0 for r in sweep)

@@ -237,6 +237,26 @@ void bindRendering(py::module_& m) {
       }, py::arg("model"), py::arg("knobs"))
       .def("counters", [](IlluminationLab& lab, const std::string& model) { return countersOf(lab.graph(modelOf(model))); },
            py::arg("model"))
+      .def("measure", [](const IlluminationLab& lab, const std::string& model, const py::object& progress) {
+        const IlluminationModel mo = modelOf(model);
+        const std::vector<bench::AccuracyRow> rows =
+            withProgress(progress, [&](ProgressReporter& p) { return lab.measure(mo, p); });
+        py::list out;
+        for (const bench::AccuracyRow& r : rows) {
+          py::dict d; // the rows of `tumorvis bench accuracy --json`
+          d["model"] = r.model;
+          d["knob"] = r.knob;
+          d["value"] = r.value;
+          d["time_ms"] = r.timeMs;
+          d["build_ms"] = r.buildMs;
+          d["memory_mb"] = r.memoryMb;
+          d["rmse"] = r.rmse;
+          d["psnr"] = r.psnr;
+          out.append(d);
+        }
+        return out;
+      }, py::arg("model"), py::kw_only(), py::arg("progress") = py::none(),
+         "the accuracy bench of one model at a small size: each knob setting's time, build, memory and error")
       .def("render", [](IlluminationLab& lab, const std::string& model, const py::object& size, const py::object& progress) {
         const IlluminationModel mo = modelOf(model);
         const auto [w, h] = sizeOf(size);
