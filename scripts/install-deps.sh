@@ -18,6 +18,9 @@ packages=(
   dicom3tools                              # dciodvfy: conformance test of the DICOM Tumorvis writes
   python3-pydicom                          # real SEG and RTSTRUCT test files (pydicom/data/test_files)
   orthanc                                  # the real PACS the PACS tests start on loopback ports
+  pybind11-dev python3-dev python3-numpy   # the tumorvis Python module
+  python3-pytest                           # scripted module tests (Testing/Python)
+  python3-dask python3-distributed         # cohorts on Dask (python3 -m tumorvis.cohort)
 )
 missing=()
 for p in "${packages[@]}"; do
