@@ -35,8 +35,10 @@ add_library(tv_logic STATIC
   Comparison/TumorComparison.cpp
   Comparison/TumorViewRenderer.cpp
   Slicing/BitmapFont.cpp
+  Slicing/DisplayVolume.cpp
   Slicing/PatientSlicer.cpp
   Slicing/SliceAnnotation.cpp
+  Slicing/WindowPresets.cpp
   Bench/AccuracyBench.cpp
   Bench/RegistrationBench.cpp
   Tumor/Components.cpp

@@ -8,6 +8,7 @@
 #include "IO/DicomAttributes.h"
 #include "IO/DicomSeriesWriter.h"
 #include "IO/DicomUid.h"
+#include "Slicing/WindowPresets.h"
 #include "IO/NiftiIO.h"
 #include "IO/StudyManifest.h"
 #include "SampleStudyDesign.h"
@@ -172,7 +173,13 @@ void generateSampleStudy(const std::string& outputFolder, const SampleStudyOptio
       const SeriesDesign& series = t.series[std::size_t(s)];
       progress.step((tp * 3 + s) / 7.0, "generating " + t.name + " " + series.name);
       SeriesContent content = makeSeries(t1, design, tp, s, 1000 + std::uint64_t(tp * 10 + s));
-      const DicomWriteOptions o = writeOptions(design, tp, s);
+      DicomWriteOptions o = writeOptions(design, tp, s);
+      // The MR series carry a display window as scanners write one (the 2D views' default).
+      if (s != MaskPet) {
+        const ValueWindow w = windowPreset(s == MaskT1 ? "brain" : "t2", content.image, false);
+        o.windowCenter = std::round(w.level());
+        o.windowWidth = std::round(w.width());
+      }
       writeDicomSeries(content.image, (root / relative(tp, series.name)).string(), o, progress);
       const std::string maskFile = "masks/" + t.name + "_" + series.name + ".nii.gz";
       writeNifti(content.mask, (root / maskFile).string());

@@ -7,6 +7,10 @@
 
 namespace tv {
 
+/// What the 2D views show under the masks: a series of the shown time point, or the PET
+/// fused over the T1 (hot colour map, its own window and opacity).
+enum class SliceBackground { T1 = 0, T2 = 1, Pet = 2, PetOverT1 = 3 };
+
 struct ComparisonState {
   int timePoint = 0;                 ///< 0 or 1: which time point's masks are shown
   glm::dvec3 lensCentre{0.0};        ///< LPS mm
@@ -17,7 +21,16 @@ struct ComparisonState {
   bool cursorValid = false;
   double azimuthDeg = 30, elevationDeg = 15; ///< camera orbit shared by TCV, TIC and ellipsoids
   double zoom = 1.0;
-  bool showAxialPlane = false;       ///< the current axial slice as a plane in the TIC
+  bool showAxialPlane = false;       ///< the current axial slice as a plane in the TIC (the patient axial plane)
+  // 2D views
+  SliceBackground background = SliceBackground::T1;
+  bool nearestBackground = false;    ///< nearest-neighbour background (linear by default); masks are always nearest
+  double maskOpacity = 0.45;         ///< filled masks over the background
+  bool maskContours = false;         ///< masks as outlines instead of filled
+  double fusionOpacity = 0.5;        ///< PET over T1
+  /// The mask of the surface-change view whose two time points' outlines the 2D views draw
+  /// (time point 1 solid, time point 2 dashed): 1 T1, 2 T2, 4 PET; 0 none.
+  int changeMask = 0;
 
   static ComparisonState allSelected() {
     ComparisonState s;

@@ -1,6 +1,7 @@
 #include "Comparison/SliceImage.h"
 
 #include "Core/Error.h"
+#include "Slicing/SliceColours.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -11,12 +12,36 @@
 
 namespace tv {
 
+namespace {
+
+/// Whether pixel (u, v) holds `bits` and one of its four neighbours does not (outside the
+/// image counts as not): the outline of a mask, one pixel wide, inside the mask.
+bool onOutline(const std::vector<std::uint8_t>& labels, int width, int height, int u, int v, int bits) {
+  auto has = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < width && y < height && (labels[std::size_t(y) * std::size_t(width) + std::size_t(x)] & bits) == bits;
+  };
+  if (!has(u, v)) return false;
+  return !has(u - 1, v) || !has(u + 1, v) || !has(u, v - 1) || !has(u, v + 1);
+}
+
+/// The overlap code of pixel (u, v) differs from a neighbour's (the outline of each region).
+bool onRegionOutline(const std::vector<std::uint8_t>& labels, int width, int height, int u, int v, int shift) {
+  auto code = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < width && y < height ? (labels[std::size_t(y) * std::size_t(width) + std::size_t(x)] >> shift) & 7 : 0;
+  };
+  const int c = code(u, v);
+  return c && (code(u - 1, v) != c || code(u + 1, v) != c || code(u, v - 1) != c || code(u, v + 1) != c);
+}
+
+} // namespace
+
 SliceResult renderSlice(const SliceRequest& r) {
   if (!r.background) throw InputError("slice view", "no background volume");
   SliceResult result;
-  result.grid = patientSliceGrid(r.background->geometry, r.axis, r.through, r.pixelSpacing, r.longSide);
+  result.grid = patientSliceGrid(r.frame ? *r.frame : r.background->geometry, r.axis, r.through, r.pixelSpacing, r.longSide);
   const PatientSliceGrid& grid = result.grid;
-  const std::vector<float> values = resliceValues(*r.background, grid, r.interpolation);
+  const std::vector<float> values = resliceValues(*r.background, grid, r.interpolation, r.backgroundTransform);
+  const std::vector<float> fused = r.fusion ? resliceValues(*r.fusion, grid, r.interpolation, r.fusionTransform) : std::vector<float>();
   const std::vector<std::uint8_t> labels = r.index ? resliceLabels(*r.index, grid) : std::vector<std::uint8_t>();
   result.valueMin = std::numeric_limits<float>::quiet_NaN();
   result.valueMax = std::numeric_limits<float>::quiet_NaN();
@@ -30,20 +55,35 @@ SliceResult renderSlice(const SliceRequest& r) {
   out.height = grid.height;
   out.rgb.assign(values.size() * 3, 0);
   const float lo = float(r.windowLo), scale = float(1.0 / std::max(1e-12, r.windowHi - r.windowLo));
-  const float opacity = float(r.maskOpacity);
+  const float fusionLo = float(r.fusionLo), fusionScale = float(1.0 / std::max(1e-12, r.fusionHi - r.fusionLo));
+  const float fusionOpacity = float(std::clamp(r.fusionOpacity, 0.0, 1.0));
+  const float opacity = float(std::clamp(r.maskOpacity, 0.0, 1.0));
+  const int shift = 3 * r.timePoint;
+  const int changeBits = r.changeMask & 7;
+  const glm::vec3 changeColour = overlapColour(changeBits);
   // The lens circle: |d - radius| <= half a pixel, compared squared (no root per pixel).
   const double half = 0.5 * grid.pixelSpacing;
   const double inner = std::max(0.0, r.lensRadiusMm - half), outer = r.lensRadiusMm + half;
+  const int w = grid.width, h = grid.height;
   // Rows in parallel: a 2D view update must stay a few ms at 512 x 512 while scrolling.
-  tbb::parallel_for(tbb::blocked_range<int>(0, grid.height), [&](const tbb::blocked_range<int>& rows) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
     for (int v = rows.begin(); v != rows.end(); ++v)
-      for (int u = 0; u < grid.width; ++u) {
-        const std::size_t n = std::size_t(v) * std::size_t(grid.width) + std::size_t(u);
+      for (int u = 0; u < w; ++u) {
+        const std::size_t n = std::size_t(v) * std::size_t(w) + std::size_t(u);
         // Outside the volume stays black (NaN fails the test).
         glm::vec3 c(std::isfinite(values[n]) ? std::clamp((values[n] - lo) * scale, 0.f, 1.f) : 0.f);
+        if (r.fusion && std::isfinite(fused[n])) c = glm::mix(c, hotColour((fused[n] - fusionLo) * fusionScale), fusionOpacity);
         if (r.index) {
-          const int code = (labels[n] >> (3 * r.timePoint)) & 7;
-          if (code) c = glm::mix(c, overlapColour(code), opacity);
+          const int code = (labels[n] >> shift) & 7;
+          if (code) {
+            if (!r.maskContours) c = glm::mix(c, overlapColour(code), opacity);
+            else if (onRegionOutline(labels, w, h, u, v, shift)) c = overlapColour(code);
+          }
+          if (changeBits) {
+            if (onOutline(labels, w, h, u, v, changeBits)) c = changeColour;
+            // Dashes of 4 pixels along any axis-aligned run of the outline.
+            if (((u + v) / 4) % 2 == 0 && onOutline(labels, w, h, u, v, changeBits << 3)) c = glm::mix(changeColour, glm::vec3(1.f), 0.5f);
+          }
         }
         if (r.lensRadiusMm > 0) {
           const glm::dvec3 d = grid.pixelToWorld(u, v) - r.lensCentre;

@@ -1,9 +1,12 @@
 #pragma once
 /// The 2D views: a background volume resliced along the patient axes (PatientSlicer; grey,
-/// windowed, linear or nearest), the masks of one time point of a tumor index overlaid in the
-/// overlap colours (nearest; the index may lie on any grid), the lens drawn as its circle of
-/// intersection with the plane (red), and optionally the annotations burnt in. Used by
-/// TumorComparison (workstation, `tumorvis compare`) and `tumorvis slice`.
+/// windowed, linear or nearest), optionally a PET fused over it (hot colour map, its own
+/// window and opacity: pixel = (1 - opacity) * grey + opacity * hot(PET)), the masks of one
+/// time point of a tumor index overlaid in the overlap colours (nearest; the index may lie on
+/// any grid; filled with an opacity, or as outlines), the two time points' outlines of one
+/// mask (time point 1 solid, time point 2 dashed: the surface-change view's mask), the lens
+/// drawn as its circle of intersection with the plane (red), and optionally the annotations
+/// burnt in. Used by TumorComparison (workstation, `tumorvis compare`) and `tumorvis slice`.
 #include "Comparison/ComparisonState.h"
 #include "Core/Image.h"
 #include "IO/PngIO.h"
@@ -14,6 +17,12 @@ namespace tv {
 
 struct SliceRequest {
   const ImageF* background = nullptr;
+  RigidTransform backgroundTransform;  ///< plane world (the index's, the reference) -> background's world
+  const Geometry* frame = nullptr;     ///< the plane covers this grid's extent; null: the background's
+  const ImageF* fusion = nullptr;      ///< PET drawn over the background; may be null
+  RigidTransform fusionTransform;      ///< plane world -> fusion's world
+  double fusionLo = 0, fusionHi = 6;   ///< fusion window (SUV 0..6 by default)
+  double fusionOpacity = 0.5;
   const ImageU8* index = nullptr;  ///< tumor index (bits as in DESIGN.md); may be null
   int timePoint = 0;
   SliceAxis axis = SliceAxis::Axial;
@@ -23,6 +32,8 @@ struct SliceRequest {
   SliceInterpolation interpolation = SliceInterpolation::Linear;
   double windowLo = 0, windowHi = 1;
   double maskOpacity = 0.45;
+  bool maskContours = false;       ///< masks as outlines (full colour) instead of filled
+  int changeMask = 0;              ///< 1 T1, 2 T2, 4 PET: outlines of that mask, time point 1 solid, 2 dashed; 0 off
   glm::dvec3 lensCentre{0.0};
   double lensRadiusMm = 0;         ///< 0: no lens circle
   bool annotate = false;           ///< burn letters, position and scale bar into the image

@@ -20,14 +20,84 @@ TumorComparison::StudyData TumorComparison::readStudy(const std::string& folder,
   if (cached) options.transformsFolder = cacheFolder;
   StudyTumorIndex built = buildStudyTumorIndex(study, options, progress);
   if (transformsFolder.empty() && !cached && !cacheFolder.empty()) writeStudyTransforms(study, built, cacheFolder);
+  StudyData data;
   const StudySeriesEntry& t1 = study.timePoints[0].series[SeriesT1];
-  ImageF context = loadVolume(describeVolumes(t1.folder, progress), t1.uid, progress);
-  return {std::move(context), std::move(built.index)};
+  DisplayVolume context = loadDisplayVolume(t1.folder, t1.uid, progress);
+  data.context = std::move(context.image);
+  data.contextWindow = context.dicomWindow;
+  data.index = std::move(built.index);
+  // The other series for the 2D views: each stays on its own grid, sampled through its
+  // reference-to-series transform (no resampling, no second copy).
+  for (int tp = 0; tp < 2; ++tp)
+    for (int kind = 0; kind < 3; ++kind) {
+      if (tp == 0 && kind == SeriesT1) continue;
+      const StudySeriesEntry& entry = study.timePoints[std::size_t(tp)].series[std::size_t(kind)];
+      if (entry.folder.empty()) continue;
+      data.series.push_back({tp, kind, loadDisplayVolume(entry.folder, entry.uid, progress),
+                             built.referenceToSeries[std::size_t(kind + 3 * tp)]});
+    }
+  return data;
 }
 
 void TumorComparison::loadStudy(const std::string& folder, const std::string& transformsFolder, ProgressReporter& progress) {
-  StudyData data = readStudy(folder, transformsFolder, progress);
-  load(std::move(data.context), std::move(data.index)); // only now: a failure above keeps the old study
+  load(readStudy(folder, transformsFolder, progress)); // only now: a failure above keeps the old study
+}
+
+void TumorComparison::load(StudyData data) {
+  load(std::move(data.context), std::move(data.index));
+  if (data.contextWindow) windows_[SeriesT1] = *data.contextWindow;
+  for (SeriesVolume& s : data.series) addSeries(std::move(s));
+}
+
+void TumorComparison::addSeries(SeriesVolume s) {
+  if (s.kind < 0 || s.kind > 2 || s.timePoint < 0 || s.timePoint > 1)
+    throw InputError("tumor comparison", "series of an unknown kind or time point");
+  // The first series of a kind sets its window (the DICOM one, or its range / SUV 0..6).
+  bool first = true;
+  for (const SeriesVolume& o : series_) first &= o.kind != s.kind;
+  if (first && s.kind != SeriesT1) windows_[std::size_t(s.kind)] = defaultWindow(s.volume);
+  series_.erase(std::remove_if(series_.begin(), series_.end(), [&](const SeriesVolume& o) { return o.timePoint == s.timePoint && o.kind == s.kind; }),
+                series_.end());
+  series_.push_back(std::move(s));
+}
+
+const TumorComparison::SeriesVolume* TumorComparison::series(int timePoint, int kind) const {
+  for (const SeriesVolume& s : series_)
+    if (s.timePoint == timePoint && s.kind == kind) return &s;
+  return nullptr;
+}
+
+const ImageF* TumorComparison::volumeOf(int kind, RigidTransform& fromReference) const {
+  fromReference = RigidTransform();
+  if (kind == SeriesT1 && state_.timePoint == 0) return context_.get();
+  const SeriesVolume* s = series(state_.timePoint, kind);
+  if (!s) return kind == SeriesT1 ? context_.get() : nullptr; // no second T1: the reference
+  fromReference = s->fromReference;
+  return &s->volume.image;
+}
+
+int TumorComparison::backgroundKind() const {
+  RigidTransform unused;
+  switch (state_.background) {
+  case SliceBackground::T2: return volumeOf(SeriesT2, unused) ? SeriesT2 : SeriesT1;
+  case SliceBackground::Pet: return volumeOf(SeriesPet, unused) ? SeriesPet : SeriesT1;
+  default: return SeriesT1;
+  }
+}
+
+void TumorComparison::setWindow(int kind, ValueWindow w) {
+  if (kind < 0 || kind > 2) throw InputError("window", "unknown series kind");
+  if (!std::isfinite(w.lo) || !std::isfinite(w.hi) || !(w.hi > w.lo)) throw InputError("window", "needs finite values with hi > lo");
+  windows_[std::size_t(kind)] = w;
+}
+
+void TumorComparison::applyWindowPreset(const std::string& name) {
+  const int kind = name == "pet-suv" ? SeriesPet : backgroundKind();
+  RigidTransform unused;
+  const ImageF* volume = volumeOf(kind, unused);
+  if (!volume) throw InputError("window preset " + name, "no PET loaded");
+  const SeriesVolume* s = kind == SeriesT1 && state_.timePoint == 0 ? nullptr : series(state_.timePoint, kind);
+  setWindow(kind, windowPreset(name, *volume, s && s->volume.suv));
 }
 
 void TumorComparison::load(ImageF context, ImageU8 index) {
@@ -41,8 +111,10 @@ void TumorComparison::load(ImageF context, ImageU8 index) {
   graph_ = EffectGraph();
   const ValueRange range = valueRange(*context_);
   // Window and TF from the data's range: the T1 presets are for 0..255 data, so scale them.
-  windowLo_ = range.min;
-  windowHi_ = range.max;
+  windows_[SeriesT1] = {range.min, std::max(double(range.max), double(range.min) + 1e-6)};
+  windows_[SeriesT2] = windows_[SeriesT1];
+  windows_[SeriesPet] = {0, 6};
+  series_.clear();
   contextTf_ = TransferFunction::load("t1-brain");
   const double scale = range.max > range.min ? (range.max - range.min) / 255.0 : 1.0;
   for (auto& p : contextTf_.color) p.x = range.min + p.x * scale;
@@ -164,10 +236,12 @@ CloseupRequest TumorComparison::closeupRequest(int width, int height, double ste
   r.lensRadiusMm = state_.lensRadiusMm;
   r.box = boxes_[std::size_t(state_.timePoint)];
   if (state_.showAxialPlane) {
-    r.axialPlane = slices().z;
+    // The patient axial plane the axial 2D view shows (snapped to its slice grid).
+    const PatientSliceGrid grid = patientSliceGrid(context_->geometry, SliceAxis::Axial, slicePoint());
+    r.axialPlaneMm = grid.firstSlice + std::clamp(grid.sliceIndex(), 0, grid.sliceCount - 1) * grid.sliceStep;
     r.context = context_.get();
-    r.windowLo = windowLo_;
-    r.windowHi = windowHi_;
+    r.windowLo = windows_[SeriesT1].lo;
+    r.windowHi = windows_[SeriesT1].hi;
   }
   r.camera = closeupCamera();
   r.width = width;
@@ -192,26 +266,42 @@ CloseupResult TumorComparison::renderCloseup(int width, int height, double stepM
 
 glm::ivec3 TumorComparison::slices() const { return slicesThrough(context_->geometry, slicePoint()); }
 
-void TumorComparison::setWindow(double lo, double hi) {
-  if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo)) throw InputError("window", "needs finite values with hi > lo");
-  windowLo_ = lo;
-  windowHi_ = hi;
-}
+void TumorComparison::setWindow(double lo, double hi) { setWindow(backgroundKind(), ValueWindow{lo, hi}); }
 
 TumorComparison::PointValue TumorComparison::valueAt(const glm::dvec3& world) const {
-  return {sampleAt(*context_, world, SliceInterpolation::Nearest), (labelAt(*index_, world) >> (3 * state_.timePoint)) & 7};
+  PointValue p{sampleAt(*context_, world, SliceInterpolation::Nearest), (labelAt(*index_, world) >> (3 * state_.timePoint)) & 7, {}};
+  for (int kind = 0; kind < 3; ++kind) {
+    RigidTransform fromReference;
+    const ImageF* volume = volumeOf(kind, fromReference);
+    if (!volume) continue;
+    const SeriesVolume* s = volume == context_.get() ? nullptr : series(state_.timePoint, kind);
+    p.series.push_back({seriesKindName(kind), sampleAt(*volume, world, SliceInterpolation::Nearest, fromReference), s ? s->volume.unit : ""});
+  }
+  return p;
 }
 
 SliceResult TumorComparison::renderSlice(SliceAxis axis, bool annotate, int longSide) const {
   SliceRequest r;
-  r.background = context_.get();
+  r.frame = &context_->geometry; // the plane covers the reference, whatever the background
+  const int kind = backgroundKind();
+  r.background = volumeOf(kind, r.backgroundTransform);
+  if (state_.background == SliceBackground::PetOverT1) {
+    r.fusion = volumeOf(SeriesPet, r.fusionTransform);
+    r.fusionLo = windows_[SeriesPet].lo;
+    r.fusionHi = windows_[SeriesPet].hi;
+    r.fusionOpacity = state_.fusionOpacity;
+  }
   r.index = index_.get();
   r.timePoint = state_.timePoint;
   r.axis = axis;
   r.through = slicePoint();
   r.longSide = longSide;
-  r.windowLo = windowLo_;
-  r.windowHi = windowHi_;
+  r.interpolation = state_.nearestBackground ? SliceInterpolation::Nearest : SliceInterpolation::Linear;
+  r.windowLo = windows_[std::size_t(kind)].lo;
+  r.windowHi = windows_[std::size_t(kind)].hi;
+  r.maskOpacity = state_.maskOpacity;
+  r.maskContours = state_.maskContours;
+  r.changeMask = state_.changeMask;
   r.lensCentre = state_.lensCentre;
   r.lensRadiusMm = state_.lensRadiusMm;
   r.annotate = annotate;

@@ -8,7 +8,9 @@
 #include "Comparison/TumorViewRenderer.h"
 #include "Core/Image.h"
 #include "Core/Progress.h"
+#include "IO/StudyManifest.h"
 #include "Rendering/EffectGraph.h"
+#include "Slicing/DisplayVolume.h"
 #include "Tumor/MinimumVolumeEllipsoid.h"
 #include "Tumor/OverlapStatistics.h"
 
@@ -22,9 +24,19 @@ namespace tv {
 
 class TumorComparison {
 public:
+  /// A series of the study besides the context (T2 and PET of both time points, the T1 of
+  /// the second): the 2D views' other backgrounds and the hover readout.
+  struct SeriesVolume {
+    int timePoint = 0;
+    int kind = SeriesT2; ///< SeriesKind
+    DisplayVolume volume;
+    RigidTransform fromReference; ///< reference (context) world -> the series' world
+  };
   struct StudyData {
     ImageF context;
     ImageU8 index;
+    std::optional<ValueWindow> contextWindow; ///< the reference T1's DICOM window, if it has one
+    std::vector<SeriesVolume> series;
   };
   /// The reference T1 and the tumor index of a study folder (study.json); see loadStudy.
   /// Touches no module: a worker thread may read while the views keep showing the old one.
@@ -39,6 +51,13 @@ public:
   void loadStudy(const std::string& folder, const std::string& transformsFolder = "", ProgressReporter& progress = silentProgress());
   /// A context volume and a tumor index on its grid (synthetic scenes, tests).
   void load(ImageF context, ImageU8 index);
+  /// A study as readStudy gives it: the context, the index and the other series.
+  void load(StudyData data);
+  /// Adds (or replaces) a series of a time point (tests, synthetic scenes); after load().
+  void addSeries(SeriesVolume series);
+  /// The loaded series of a time point and kind; the first time point's T1 is the context
+  /// (returned as a SeriesVolume-less null: use context()). Null when not loaded.
+  const SeriesVolume* series(int timePoint, int kind) const;
   bool loaded() const { return context_ != nullptr; }
 
   ComparisonState& state() { return state_; }
@@ -89,15 +108,33 @@ public:
   /// The value of the context voxel nearest to a world point (a stored value, as clinical
   /// readouts show) and the shown time point's overlap code there: the 2D views' hover
   /// readout. NaN and 0 outside the volume.
+  struct SeriesValue {
+    std::string name; ///< "T1", "T2", "PET"
+    float value = 0;  ///< NaN outside the series
+    std::string unit; ///< "SUV", "Bq/ml" or "" (MR)
+  };
   struct PointValue {
     float value = 0;
     int code = 0;
+    std::vector<SeriesValue> series; ///< every loaded series of the shown time point (nearest voxel)
   };
   PointValue valueAt(const glm::dvec3& world) const;
-  /// Window of the grey context in the 2D views and the TIC's plane (value lo..hi -> black..white).
+  /// Window of the shown background's series kind in the 2D views (value lo..hi ->
+  /// black..white; the T1's for PET over T1, whose PET has fusionWindow()); the T1's window
+  /// also greys the TIC's plane. Each kind keeps its own window.
   void setWindow(double lo, double hi);
-  double windowLo() const { return windowLo_; }
-  double windowHi() const { return windowHi_; }
+  double windowLo() const { return windows_[std::size_t(backgroundKind())].lo; }
+  double windowHi() const { return windows_[std::size_t(backgroundKind())].hi; }
+  ValueWindow window(int kind) const { return windows_[std::size_t(kind)]; }
+  void setWindow(int kind, ValueWindow window);
+  /// The PET's window when fused over the T1.
+  ValueWindow fusionWindow() const { return windows_[SeriesPet]; }
+  /// A preset (WindowPresets: brain, t2, pet-suv) for the shown background (pet-suv: the PET,
+  /// also when fused). Throws InputError when it does not apply.
+  void applyWindowPreset(const std::string& name);
+  /// The series kind whose window the background uses (T1 for PET over T1; T1 when the
+  /// chosen series is not loaded).
+  int backgroundKind() const;
 
 private:
   std::unique_ptr<ImageF> context_;
@@ -108,7 +145,11 @@ private:
   ComparisonState state_ = ComparisonState::allSelected();
   EffectGraph graph_;
   TransferFunction contextTf_;
-  double windowLo_ = 0, windowHi_ = 1;
+  std::array<ValueWindow, 3> windows_{}; ///< by SeriesKind
+  std::vector<SeriesVolume> series_;
+  /// The volume of a kind at the shown time point and its transform from the reference; the
+  /// context for the first T1; null when not loaded.
+  const ImageF* volumeOf(int kind, RigidTransform& fromReference) const;
 };
 
 } // namespace tv

@@ -183,7 +183,7 @@ CloseupResult renderCloseup(const CloseupRequest& r, ProgressReporter& progress)
   const glm::dvec3 boxLo = glm::dvec3(r.box.lo[0], r.box.lo[1], r.box.lo[2]) - 1.0,
                    boxHi = glm::dvec3(r.box.hi[0], r.box.hi[1], r.box.hi[2]) + 1.0;
   std::optional<VolumeSampler<float>> plane;
-  if (r.axialPlane >= 0 && r.context && r.context->geometry.size == r.index->geometry.size) plane.emplace(*r.context);
+  if (r.axialPlaneMm && r.context && r.context->geometry.size == r.index->geometry.size) plane.emplace(*r.context);
   const double window = std::max(1e-12, r.windowHi - r.windowLo);
   forEachPixelRay(r.camera, r.width, r.height, space, progress, [&](const PixelRay& p) {
     const Ray& ray = p.ray;
@@ -217,9 +217,10 @@ CloseupResult renderCloseup(const CloseupRequest& r, ProgressReporter& progress)
       if (!std::isfinite(out.outerDepth[n])) out.outerDepth[n] = float(t);
       compositeFrontToBack(outer, overlapColour(code), outside);
     }
-    if (plane && qd.z != 0.0) {
-      // The axial plane, inside the lens, in front of whatever the ray ended on.
-      const double t = (double(r.axialPlane) - qo.z) / qd.z;
+    if (plane && ray.direction.z != 0.0) {
+      // The patient axial plane (world S = const), inside the lens, in front of whatever the
+      // ray ended on; the ray's t is the same in world and index space.
+      const double t = (*r.axialPlaneMm - ray.origin.z) / ray.direction.z;
       const glm::dvec3 world = ray.origin + ray.direction * t;
       const bool inFront = !std::isfinite(result.depth[n]) || t < double(result.depth[n]);
       if (t > p.volume.enter && t < p.volume.exit && inFront && glm::dot(world - r.lensCentre, world - r.lensCentre) <= radius2) {

@@ -17,6 +17,7 @@
 #include "Rendering/RenderResult.h"
 
 #include <array>
+#include <optional>
 
 namespace tv {
 
@@ -48,9 +49,11 @@ struct CloseupRequest {
   double lensRadiusMm = 20;
   double outsideOpacityPerMm = 0.03; ///< tumor outside the lens (and unselected inside)
   IndexBox box;                      ///< around all tumor of the time point (empty: no limit)
-  /// The current axial slice as a semi-transparent plane within the lens (thesis 7.3):
-  /// its voxel index k, or -1 for none; grey values of `context` windowed to [lo, hi].
-  int axialPlane = -1;
+  /// The current axial slice as a semi-transparent plane within the lens (thesis 7.3): the
+  /// patient axial plane at this LPS S coordinate (mm), whatever the volume's direction
+  /// matrix, as the 2D axial view shows it; none when empty. Grey values of `context`
+  /// windowed to [lo, hi].
+  std::optional<double> axialPlaneMm;
   const ImageF* context = nullptr;
   double windowLo = 0, windowHi = 1, planeOpacity = 0.45;
   Camera camera;

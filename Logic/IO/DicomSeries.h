@@ -50,6 +50,10 @@ struct DicomSeries {
   Geometry geometry;
   std::vector<std::string> warnings;
   std::optional<PetAttributes> pet; ///< PT series only
+  /// The first WindowCenter/WindowWidth (0028,1050/1051) of the first slice, in rescaled
+  /// values (the VOI window applies after the modality rescale); absent when missing,
+  /// not finite or the width is not positive.
+  std::optional<double> windowCenter, windowWidth;
 };
 
 } // namespace tv

@@ -199,6 +199,10 @@ bool readHeader(const std::string& path, FileHeader& out, std::string& reason, b
   c.bitsStored = int(dicom::getInt(ds, DCM_BitsStored).value_or(*bitsAllocated));
   c.pixelRepresentation = int(dicom::getInt(ds, DCM_PixelRepresentation).value_or(0));
   c.transferSyntax = DcmXfer(ds.getOriginalXfer()).getXferName();
+  {
+    const auto centre = dicom::getDouble(ds, DCM_WindowCenter), width = dicom::getDouble(ds, DCM_WindowWidth);
+    if (centre && width && *width > 0) c.windowCenter = centre, c.windowWidth = width;
+  }
   out.echo = dicom::getString(ds, DCM_EchoNumbers);
   if (dicom::getString(ds, DCM_PhotometricInterpretation) == "MONOCHROME1")
     out.notes.push_back("MONOCHROME1: low values display bright; values are kept as stored");

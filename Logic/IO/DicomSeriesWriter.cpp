@@ -121,6 +121,10 @@ void putCommon(DcmItem& ds, const DicomWriteOptions& o, const std::string& study
   if (o.modality != "PT" && o.modality != "NM") ds.putAndInsertString(DCM_PatientPosition, o.patientPosition.c_str());
   ds.putAndInsertString(DCM_Manufacturer, o.manufacturer.c_str());
   ds.putAndInsertString(DCM_ManufacturerModelName, o.manufacturerModelName.c_str());
+  if (o.windowWidth > 0) {
+    ds.putAndInsertString(DCM_WindowCenter, dicom::decimalText(o.windowCenter).c_str());
+    ds.putAndInsertString(DCM_WindowWidth, dicom::decimalText(o.windowWidth).c_str());
+  }
   const std::string imageType = !o.imageType.empty() ? o.imageType
                                 : o.modality == "MR" ? "ORIGINAL\\PRIMARY\\OTHER" : "ORIGINAL\\PRIMARY";
   ds.putAndInsertString(DCM_ImageType, imageType.c_str());

@@ -48,6 +48,9 @@ struct DicomWriteOptions {
   Encoding encoding = Encoding::LittleEndianExplicit;
   bool multiFrame = false;          ///< one file with per-frame functional groups
   std::string fileNamePrefix = "IM";
+  /// WindowCenter/WindowWidth (VOI LUT module, rescaled values) of every slice; written when
+  /// the width is > 0.
+  double windowCenter = 0, windowWidth = 0;
   /// Called for every slice's dataset (single-frame) or once (multi-frame, slice -1).
   std::function<void(DcmItem& dataset, int slice)> extraAttributes;
 };

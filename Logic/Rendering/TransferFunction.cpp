@@ -127,6 +127,20 @@ TransferFunction TransferFunction::fromJson(const std::string& text, const std::
   return tf;
 }
 
+std::string TransferFunction::toJson() const {
+  nlohmann::json j;
+  j["color"] = nlohmann::json::array();
+  for (const ColorPoint& p : color) j["color"].push_back({p.x, p.rgb.r, p.rgb.g, p.rgb.b});
+  j["opacity"] = nlohmann::json::array();
+  for (const OpacityPoint& p : opacity) j["opacity"].push_back({p.x, p.alpha});
+  // One point per line: presets stay readable and diff well.
+  std::string out = "{\"color\": [";
+  for (std::size_t i = 0; i < j["color"].size(); ++i) out += (i ? ",\n           " : "") + j["color"][i].dump();
+  out += "],\n \"opacity\": [";
+  for (std::size_t i = 0; i < j["opacity"].size(); ++i) out += (i ? ",\n             " : "") + j["opacity"][i].dump();
+  return out + "]}\n";
+}
+
 TransferFunction TransferFunction::load(const std::string& presetOrPath) {
   std::string path = presetOrPath;
   std::error_code ec;
@@ -139,6 +153,15 @@ TransferFunction TransferFunction::load(const std::string& presetOrPath) {
   std::stringstream s;
   s << in.rdbuf();
   return fromJson(s.str(), path);
+}
+
+std::vector<std::string> TransferFunction::presetNames() {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(TUMORVIS_RESOURCES_DIR) + "/TransferFunctions", ec))
+    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 TransferFunctionTable TransferFunctionTable::build(const TransferFunction& tf, double lo, double hi, int size) {

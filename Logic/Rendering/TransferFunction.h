@@ -34,8 +34,13 @@ struct TransferFunction {
   std::uint64_t fingerprint() const;
 
   static TransferFunction fromJson(const std::string& text, const std::string& source);
+  /// The JSON fromJson reads (and `render --tf FILE`): numbers written so that they read back
+  /// exactly (shortest round-trip decimal).
+  std::string toJson() const;
   /// A preset name (Resources/TransferFunctions/NAME.json) or a file path.
   static TransferFunction load(const std::string& presetOrPath);
+  /// The names of the presets in Resources/TransferFunctions, sorted.
+  static std::vector<std::string> presetNames();
 };
 
 /// The TF sampled into a table over [lo, hi], for the per-sample loop.

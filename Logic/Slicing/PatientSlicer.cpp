@@ -62,9 +62,9 @@ float sampleIndex(const ImageF& volume, const glm::dvec3& q, SliceInterpolation 
 /// Each pixel's continuous voxel index is affine in (u, v): the start and the two steps.
 struct IndexWalk {
   glm::dvec3 start, du, dv;
-  IndexWalk(const Geometry& g, const PatientSliceGrid& grid) {
-    const glm::dmat3 toIndex = glm::inverse(g.direction);
-    start = g.worldToIndex(grid.origin);
+  IndexWalk(const Geometry& g, const PatientSliceGrid& grid, const RigidTransform& gridToVolume) {
+    const glm::dmat3 toIndex = glm::inverse(g.direction) * gridToVolume.rotation;
+    start = g.worldToIndex(gridToVolume.apply(grid.origin));
     du = (toIndex * (grid.right * grid.pixelSpacing)) / g.spacing;
     dv = (toIndex * (grid.down * grid.pixelSpacing)) / g.spacing;
   }
@@ -131,8 +131,9 @@ PatientSliceGrid patientSliceGrid(const Geometry& volume, SliceAxis axis, const 
   return grid;
 }
 
-std::vector<float> resliceValues(const ImageF& volume, const PatientSliceGrid& grid, SliceInterpolation interpolation) {
-  const IndexWalk walk(volume.geometry, grid);
+std::vector<float> resliceValues(const ImageF& volume, const PatientSliceGrid& grid, SliceInterpolation interpolation,
+                                 const RigidTransform& gridToVolume) {
+  const IndexWalk walk(volume.geometry, grid, gridToVolume);
   std::vector<float> out;
   if (interpolation == SliceInterpolation::Nearest) {
     forEachRow(grid, out, 0.f, [&](int u, int v) { return sampleIndex(volume, walk.at(u, v), interpolation); });
@@ -158,8 +159,8 @@ std::vector<float> resliceValues(const ImageF& volume, const PatientSliceGrid& g
   return out;
 }
 
-std::vector<std::uint8_t> resliceLabels(const ImageU8& labels, const PatientSliceGrid& grid) {
-  const IndexWalk walk(labels.geometry, grid);
+std::vector<std::uint8_t> resliceLabels(const ImageU8& labels, const PatientSliceGrid& grid, const RigidTransform& gridToVolume) {
+  const IndexWalk walk(labels.geometry, grid, gridToVolume);
   std::vector<std::uint8_t> out;
   forEachRow(grid, out, std::uint8_t(0), [&](int u, int v) {
     std::size_t voxel = 0;
@@ -168,8 +169,8 @@ std::vector<std::uint8_t> resliceLabels(const ImageU8& labels, const PatientSlic
   return out;
 }
 
-float sampleAt(const ImageF& volume, const glm::dvec3& world, SliceInterpolation interpolation) {
-  return sampleIndex(volume, volume.geometry.worldToIndex(world), interpolation);
+float sampleAt(const ImageF& volume, const glm::dvec3& world, SliceInterpolation interpolation, const RigidTransform& worldToVolume) {
+  return sampleIndex(volume, volume.geometry.worldToIndex(worldToVolume.apply(world)), interpolation);
 }
 
 std::uint8_t labelAt(const ImageU8& labels, const glm::dvec3& world) {

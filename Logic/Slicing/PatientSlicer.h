@@ -10,6 +10,7 @@
 /// coordinate (patient right, anterior, inferior) in steps of the volume's spacing along the
 /// normal (the spacing of the voxel axis closest to the normal).
 #include "Core/Image.h"
+#include "Core/RigidTransform.h"
 
 #include <array>
 #include <cstdint>
@@ -55,14 +56,20 @@ PatientSliceGrid patientSliceGrid(const Geometry& volume, SliceAxis axis, const 
 
 /// The volume's values on the grid (row-major, top row first); NaN outside the volume (more
 /// than half a voxel beyond its corner voxel centres). Rows run in parallel.
+/// `gridToVolume` maps the grid's world (e.g. the reference T1's) to the volume's world (a
+/// registration's reference-to-series transform); identity by default. Rigid, so each
+/// pixel's voxel index stays affine in (u, v) and the fast path holds.
 std::vector<float> resliceValues(const ImageF& volume, const PatientSliceGrid& grid,
-                                 SliceInterpolation interpolation = SliceInterpolation::Linear);
+                                 SliceInterpolation interpolation = SliceInterpolation::Linear,
+                                 const RigidTransform& gridToVolume = {});
 /// A label volume (masks, tumor index) on the grid, nearest voxel; 0 outside. Its own grid
 /// need not be the background's.
-std::vector<std::uint8_t> resliceLabels(const ImageU8& labels, const PatientSliceGrid& grid);
+std::vector<std::uint8_t> resliceLabels(const ImageU8& labels, const PatientSliceGrid& grid,
+                                        const RigidTransform& gridToVolume = {});
 
 /// One value at a world point (hover readout); NaN outside the volume.
-float sampleAt(const ImageF& volume, const glm::dvec3& world, SliceInterpolation interpolation = SliceInterpolation::Linear);
+float sampleAt(const ImageF& volume, const glm::dvec3& world, SliceInterpolation interpolation = SliceInterpolation::Linear,
+               const RigidTransform& worldToVolume = {});
 /// The label of the voxel nearest to a world point; 0 outside.
 std::uint8_t labelAt(const ImageU8& labels, const glm::dvec3& world);
 

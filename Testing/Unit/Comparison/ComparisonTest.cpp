@@ -156,9 +156,9 @@ TEST(TumorIntersectionCloseup, Selected_regions_in_the_lens_are_opaque_and_disca
   CloseupResult none = renderCloseup(r);
   EXPECT_LT(none.image.color[0].a, 0.5f);
   EXPECT_FALSE(std::isfinite(none.image.depth[0]));
-  // The axial plane (k = 22, inside the lens) seen from above: with every region deselected
+  // The axial plane (S = 22 mm, k = 22 on this identity grid, inside the lens) seen from above: with every region deselected
   // it is the nearest thing the ray meets, and lays the context's grey over the faint tumor.
-  r.axialPlane = 22;
+  r.axialPlaneMm = 22;
   r.context = &scene.context;
   r.windowLo = 0;
   r.windowHi = 20; // the faint context (10) is mid-grey
@@ -166,7 +166,7 @@ TEST(TumorIntersectionCloseup, Selected_regions_in_the_lens_are_opaque_and_disca
   r.camera.target = glm::dvec3(20, 20, 0);
   r.camera.up = glm::dvec3(0, 1, 0);
   const CloseupResult withPlane = renderCloseup(r);
-  r.axialPlane = -1;
+  r.axialPlaneMm.reset();
   const CloseupResult without = renderCloseup(r);
   EXPECT_GT(withPlane.image.color[0].g, without.image.color[0].g + 0.1f); // grey over red adds green
   EXPECT_NEAR(withPlane.image.color[0].g, 0.45f * 0.5f, 0.05f);
