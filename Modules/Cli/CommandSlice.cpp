@@ -1,5 +1,7 @@
 // tumorvis slice --volume V [--overlay INDEX] [--timepoint 1|2] [--plane axial|coronal|sagittal]
-//   [--position X,Y,Z] [--window W,L] [--size N] [--nearest] [--no-annotations] -o OUT.png [--json]
+//   [--position X,Y,Z] [--window W,L | --preset brain|t2|pet-suv] [--size N] [--nearest]
+//   [--fuse PET_VOLUME [--fuse-window W,L] [--fuse-opacity A] [--fuse-transform T.tfm]]
+//   [--opacity A] [--contours] [--change-mask T1|T2|PET] [--no-annotations] -o OUT.png [--json]
 // One 2D view headless, resliced along the patient axes in the radiological convention (the
 // code the workstation and `tumorvis compare` use).
 #include "Arguments.h"
@@ -9,11 +11,14 @@
 #include "Comparison/SliceImage.h"
 #include "Core/Error.h"
 #include "Core/PendingFile.h"
+#include "Core/RigidTransform.h"
 #include "IO/NiftiIO.h"
 #include "IO/VolumeSource.h"
+#include "Slicing/DisplayVolume.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -29,8 +34,10 @@ nlohmann::json numberOrNull(float v) { return std::isfinite(v) ? nlohmann::json(
 } // namespace
 
 int runSlice(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {"--volume", "--overlay", "--timepoint", "--plane", "--position", "--window", "--size", "-o"},
-                 {"--json", "--nearest", "--no-annotations"});
+  Arguments args(argc, argv, 2,
+                 {"--volume", "--overlay", "--timepoint", "--plane", "--position", "--window", "--preset", "--size", "--fuse", "--fuse-window",
+                  "--fuse-opacity", "--fuse-transform", "--opacity", "--change-mask", "-o"},
+                 {"--json", "--nearest", "--no-annotations", "--contours"});
   const auto volumePath = args.value("--volume");
   const auto output = args.value("-o");
   if (!volumePath || !output) throw UsageError{"slice needs --volume V and -o OUT.png"};
@@ -60,10 +67,43 @@ int runSlice(int argc, char** argv) {
   }
   if (args.flag("--nearest")) request.interpolation = SliceInterpolation::Nearest;
   request.annotate = !args.flag("--no-annotations");
+  const std::optional<std::string> preset = args.value("--preset");
+  if (preset && window) throw UsageError{"--window and --preset exclude each other"};
+  if (preset && std::find(windowPresetNames().begin(), windowPresetNames().end(), *preset) == windowPresetNames().end())
+    throw UsageError{"--preset takes brain, t2 or pet-suv, not '" + *preset + "'"};
+  const std::optional<std::string> fusePath = args.value("--fuse");
+  std::optional<std::pair<double, double>> fuseWindow;
+  if (auto w = args.value("--fuse-window")) {
+    fuseWindow = parsePair(*w, "--fuse-window", -1e9, 1e9);
+    if (fuseWindow->first <= 0) throw UsageError{"--fuse-window takes WIDTH,LEVEL with a width > 0"};
+  }
+  if (auto a = args.value("--fuse-opacity")) request.fusionOpacity = parseNumber(*a, "--fuse-opacity", 0, 1);
+  if (!fusePath && (fuseWindow || args.value("--fuse-opacity") || args.value("--fuse-transform")))
+    throw UsageError{"--fuse-window, --fuse-opacity and --fuse-transform need --fuse PET_VOLUME"};
+  if (auto a = args.value("--opacity")) request.maskOpacity = parseNumber(*a, "--opacity", 0, 1);
+  request.maskContours = args.flag("--contours");
+  if (auto m = args.value("--change-mask")) {
+    if (*m == "T1") request.changeMask = 1;
+    else if (*m == "T2") request.changeMask = 2;
+    else if (*m == "PET") request.changeMask = 4;
+    else throw UsageError{"--change-mask takes T1, T2 or PET, not '" + *m + "'"};
+  }
+  if ((request.maskContours || request.changeMask || args.value("--opacity")) && !args.value("--overlay"))
+    throw UsageError{"--opacity, --contours and --change-mask need --overlay INDEX"};
 
   TerminalProgress progress;
-  const ImageF volume = loadVolume(describeVolumes(*volumePath, progress), "", progress);
+  const DisplayVolume display = loadDisplayVolume(*volumePath, "", progress);
+  const ImageF& volume = display.image;
   const Geometry& g = volume.geometry;
+  std::optional<DisplayVolume> fusion;
+  if (fusePath) {
+    if (auto t = args.value("--fuse-transform")) request.fusionTransform = readItkTransform(*t);
+    fusion = loadDisplayVolume(*fusePath, "", progress);
+    request.fusion = &fusion->image;
+    const ValueWindow fw = fuseWindow ? ValueWindow::fromWidthLevel(fuseWindow->first, fuseWindow->second) : defaultWindow(*fusion);
+    request.fusionLo = fw.lo;
+    request.fusionHi = fw.hi;
+  }
   std::optional<ImageU8> overlay;
   if (auto path = args.value("--overlay")) {
     if (!isNiftiPath(*path)) throw InputError(*path, "the overlay must be a NIfTI tumor index or mask (.nii, .nii.gz)");
@@ -79,9 +119,19 @@ int runSlice(int argc, char** argv) {
   if (request.through[axis] < lo || request.through[axis] > hi)
     throw InputError("--position", "the " + plane + " plane at " + std::to_string(request.through[axis]) + " mm (LPS " + "xyz"[axis] +
                                        ") lies outside the volume (" + std::to_string(lo) + ".." + std::to_string(hi) + " mm)");
-  const ValueRange range = valueRange(volume);
-  request.windowLo = window ? window->second - 0.5 * window->first : range.min;
-  request.windowHi = window ? window->second + 0.5 * window->first : std::max(range.max, range.min + 1e-6f);
+  std::string windowSource = display.dicomWindow ? "dicom" : display.suv ? "preset pet-suv" : "value range";
+  ValueWindow shown = defaultWindow(display);
+  if (window) shown = ValueWindow::fromWidthLevel(window->first, window->second), windowSource = "option";
+  if (preset) {
+    try {
+      shown = windowPreset(*preset, volume, display.suv);
+    } catch (const InputError& e) {
+      throw InputError(*volumePath, "--preset " + e.problem());
+    }
+    windowSource = "preset " + *preset;
+  }
+  request.windowLo = shown.lo;
+  request.windowHi = shown.hi;
   const SliceResult slice = renderSlice(request);
   writePng(slice.image, *output);
 
@@ -101,7 +151,19 @@ int runSlice(int argc, char** argv) {
   report["right_lps"] = point(grid.right);
   report["down_lps"] = point(grid.down);
   report["value_range"] = {numberOrNull(slice.valueMin), numberOrNull(slice.valueMax)};
-  report["window"] = {{"width", request.windowHi - request.windowLo}, {"level", 0.5 * (request.windowLo + request.windowHi)}};
+  report["window"] = {{"width", request.windowHi - request.windowLo}, {"level", 0.5 * (request.windowLo + request.windowHi)},
+                      {"source", windowSource}};
+  report["value_unit"] = display.unit;
+  if (fusion)
+    report["fusion"] = {{"volume", *fusePath},
+                        {"unit", fusion->unit},
+                        {"window", {{"width", request.fusionHi - request.fusionLo}, {"level", 0.5 * (request.fusionLo + request.fusionHi)}}},
+                        {"opacity", request.fusionOpacity},
+                        {"colour_map", "hot"}};
+  if (request.index)
+    report["masks"] = {{"opacity", request.maskOpacity},
+                       {"contours", request.maskContours},
+                       {"change_mask", request.changeMask == 1 ? "T1" : request.changeMask == 2 ? "T2" : request.changeMask == 4 ? "PET" : ""}};
   const SliceAnnotation& a = slice.annotation;
   report["edges"] = {{"left", std::string(1, a.left)}, {"right", std::string(1, a.right)}, {"top", std::string(1, a.top)},
                      {"bottom", std::string(1, a.bottom)}};

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace tv;
@@ -90,8 +91,11 @@ TEST(CliSlice, Bad_numbers_and_a_plane_outside_the_volume_exit_2_with_one_line_a
   test::TempFolder folder;
   writeScene(folder);
   const std::string base = kTumorvis + " slice --volume " + folder / "t1.nii.gz" + " -o " + folder / "out.png";
-  for (const std::string bad : {" --position nan,0,0", " --position 0,0", " --position 0,0,99", " --window 0,10", " --window inf,1",
-                                " --size 5", " --size 20.5", " --plane oblique", " --timepoint 3"}) {
+  for (const std::string& bad : std::vector<std::string>{" --position nan,0,0", " --position 0,0", " --position 0,0,99", " --window 0,10", " --window inf,1",
+                                " --size 5", " --size 20.5", " --plane oblique", " --timepoint 3", " --fuse-opacity 0.5",
+                                " --fuse " + folder / "t1.nii.gz" + " --fuse-opacity 1.5", " --fuse " + folder / "t1.nii.gz" + " --fuse-window -1,2",
+                                " --preset lung", " --preset brain --window 10,5", " --contours", " --overlay " + folder / "index.nii.gz" + " --change-mask CT",
+                                " --overlay " + folder / "index.nii.gz" + " --opacity nan", " --preset pet-suv"}) {
     const auto r = test::runCommand(base + bad);
     EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
     EXPECT_EQ(test::lineCount(r.err), 1u) << bad << ": " << r.err;
@@ -105,4 +109,38 @@ TEST(CliSlice, Bad_numbers_and_a_plane_outside_the_volume_exit_2_with_one_line_a
   const auto sized = test::runCommand(base + " --plane coronal --size 64 --json");
   ASSERT_EQ(sized.status, 0) << sized.err;
   EXPECT_EQ(nlohmann::json::parse(sized.out)["width"].get<int>(), 64);
+}
+
+TEST(CliSlice, Fuse_draws_the_PET_over_the_T1_as_the_analytic_blend_and_the_json_states_the_fusion_and_the_window_source) {
+  test::TempFolder folder;
+  writeScene(folder);
+  // A PET on the T1's grid whose value rises along LPS x: 0.2 per mm from 3 at the centre.
+  const ImageF t1 = readNiftiFloat(folder / "t1.nii.gz");
+  ImageF pet(t1.geometry);
+  for (std::size_t k = 0; k < pet.geometry.size[2]; ++k)
+    for (std::size_t j = 0; j < pet.geometry.size[1]; ++j)
+      for (std::size_t i = 0; i < pet.geometry.size[0]; ++i)
+        pet.at(i, j, k) = float(3 + 0.2 * pet.geometry.indexToWorld(glm::dvec3(double(i), double(j), double(k))).x);
+  writeNifti(pet, folder / "pet.nii.gz");
+  const std::string png = folder / "fused.png";
+  const auto r = test::runCommand(kTumorvis + " slice --volume " + folder / "t1.nii.gz" + " --fuse " + folder / "pet.nii.gz" +
+                                  " --fuse-window 6,3 --fuse-opacity 0.3 --position 0,0,-6 --window 800,0 --no-annotations --json -o " + png);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["window"]["source"], "option");
+  EXPECT_DOUBLE_EQ(j["fusion"]["opacity"].get<double>(), 0.3);
+  EXPECT_DOUBLE_EQ(j["fusion"]["window"]["width"].get<double>(), 6);
+  const RgbImage image = readPng(png);
+  // Axial plane S = -6 misses the ball: the T1 is 100 everywhere, grey 100 / 800 + 0.5.
+  const double grey = 100.0 / 800 + 0.5;
+  const double left = j["first_pixel_centre_lps"][0].get<double>();
+  for (int u : {3, 15, 27}) {
+    const double t = (3 + 0.2 * (left + u)) / 6; // fusion window 0..6
+    const double hot[3] = {std::clamp(3 * t, 0.0, 1.0), std::clamp(3 * t - 1, 0.0, 1.0), std::clamp(3 * t - 2, 0.0, 1.0)};
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(pixel(image, u, 10)[c], (0.7 * grey + 0.3 * hot[c]) * 255, 1.0) << u << " " << c;
+  }
+  // Without --window the value range is the window; a preset names itself.
+  const auto preset = test::runCommand(kTumorvis + " slice --volume " + folder / "t1.nii.gz" + " --preset brain --json -o " + png);
+  ASSERT_EQ(preset.status, 0) << preset.err;
+  EXPECT_EQ(nlohmann::json::parse(preset.out)["window"]["source"], "preset brain");
 }
