@@ -2,6 +2,7 @@
 add_library(tv_logic STATIC
   Core/Geometry.cpp
   Core/GeometryValidation.cpp
+  Core/MaskedVolume.cpp
   Core/MemoryLimits.cpp
   Core/PendingFile.cpp
   Core/PendingFolder.cpp

@@ -193,6 +193,19 @@ void generateSampleStudy(const std::string& outputFolder, const SampleStudyOptio
     manifest["timepoints"].push_back(tpJson);
   }
 
+  if (!options.brainPath.empty()) {
+    // The brain of the reference T1: ch2bet's non-zero voxels, moved with the T1 onto the
+    // reference series' grid (nearest neighbour, as masks are).
+    const ImageF bet = readNiftiFloat(options.brainPath);
+    if (bet.geometry.size != t1.geometry.size || glm::length(bet.geometry.spacing - t1.geometry.spacing) > 1e-6)
+      throw InputError(options.brainPath, "the brain-extracted T1 is not on the T1's grid");
+    ImageU8 brain(bet.geometry, 0);
+    for (std::size_t n = 0; n < brain.voxels.size(); ++n) brain.voxels[n] = bet.voxels[n] > 0 ? 1 : 0;
+    brain.geometry = t1.geometry;
+    const SeriesDesign& reference = design.timePoints[0].series[MaskT1];
+    writeNifti(resampleNearest(brain, reference.grid, reference.fromReference.inverse()), (root / "masks/tp1_brain.nii.gz").string());
+    manifest["brain_mask"] = "masks/tp1_brain.nii.gz";
+  }
   progress.step(6.0 / 7.0, "computing the truth");
   nlohmann::json truth = computeSampleTruth(design, masks, t1.geometry, root);
   writeJson(truth, root / "truth.json");

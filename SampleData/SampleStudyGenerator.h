@@ -17,6 +17,9 @@ namespace tv::sample {
 
 struct SampleStudyOptions {
   std::string t1Path; ///< the Colin27 T1 (ch2.nii.gz of Debian's mricron-data)
+  /// The brain-extracted T1 on the same grid (ch2bet.nii.gz): its non-zero voxels become the
+  /// reference T1's brain mask (masks/tp1_brain.nii.gz, study.json "brain_mask"); empty: none.
+  std::string brainPath = TUMORVIS_CH2BET_PATH;
 };
 
 void generateSampleStudy(const std::string& outputFolder, const SampleStudyOptions& options,

@@ -30,13 +30,17 @@ tv_add_test(tv_rendering_tests SOURCES Unit/Rendering/RenderingTest.cpp Unit/Ren
   Unit/Rendering/IlluminationTest.cpp Unit/Rendering/SlicingTest.cpp Unit/Rendering/NormalShadingTest.cpp
   Unit/Rendering/AmbientOcclusionTest.cpp Unit/Rendering/AutoModelTest.cpp)
 target_compile_definitions(tv_rendering_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
-tv_add_test(tv_comparison_tests SOURCES Unit/Comparison/ComparisonTest.cpp Unit/Slicing/PatientSlicerTest.cpp Unit/Slicing/SliceDisplayTest.cpp LIBS tv_sampledata)
+tv_add_test(tv_comparison_tests SOURCES Unit/Comparison/ComparisonTest.cpp Unit/Slicing/PatientSlicerTest.cpp Unit/Slicing/SliceDisplayTest.cpp
+  Unit/Comparison/ContextViewTest.cpp LIBS tv_sampledata)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
 tv_add_test(tv_widget_tests SOURCES Widgets/WidgetTest.cpp Widgets/StudyBrowserTest.cpp LIBS tv_TumorComparison_panel tv_IlluminationLab_panel tv_sampledata
   Qt5::Test)
 target_compile_definitions(tv_widget_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines"
   TUMORVIS_WORKSTATION="$<TARGET_FILE:tumorvis-workstation>")
 add_dependencies(tv_widget_tests tumorvis-workstation TumorComparison IlluminationLab)
+# The 2D views' and the transfer-function editor's interaction (offscreen Qt).
+tv_add_test(tv_view_tests SOURCES Widgets/SliceViewTest.cpp Widgets/TransferFunctionEditorTest.cpp
+  LIBS tv_TumorComparison_panel Qt5::Test)
 # OpenGL (VTK) under Xvfb + Mesa: one CTest entry that starts its own X server.
 add_executable(tv_gl_tests Widgets/EllipsoidGlTest.cpp Widgets/WaitForDisplay.cpp)
 find_package(X11 REQUIRED)

@@ -9,6 +9,7 @@ add_library(tv_widgets STATIC
   RingDiagramWidget.cpp
   SliceView.cpp
   StudyBrowserDialog.cpp
+  TransferFunctionEditor.cpp
 )
 target_include_directories(tv_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tv_widgets PUBLIC tv_logic Qt5::Widgets Qt5::Concurrent

@@ -1,5 +1,7 @@
 #include "ComparisonStateModel.h"
 
+#include "Core/Error.h"
+
 #include <algorithm>
 
 namespace tv {
@@ -39,6 +41,71 @@ void ComparisonStateModel::setShowAxialPlane(bool show) {
 void ComparisonStateModel::setWindow(double lo, double hi) {
   module_.setWindow(lo, std::max(hi, lo + 1e-6));
   emit windowChanged();
+}
+
+bool ComparisonStateModel::applyWindowPreset(const std::string& name, std::string* why) {
+  try {
+    module_.applyWindowPreset(name);
+  } catch (const InputError& e) {
+    if (why) *why = e.what();
+    return false;
+  }
+  emit windowChanged();
+  return true;
+}
+
+void ComparisonStateModel::setFusionWindow(double lo, double hi) {
+  module_.setWindow(SeriesPet, ValueWindow{lo, std::max(hi, lo + 1e-6)});
+  emit windowChanged();
+}
+
+void ComparisonStateModel::setBackground(SliceBackground background) {
+  module_.state().background = background;
+  emit windowChanged();
+}
+
+void ComparisonStateModel::setMaskOpacity(double opacity) {
+  module_.state().maskOpacity = std::clamp(opacity, 0.0, 1.0);
+  emit windowChanged();
+}
+
+void ComparisonStateModel::setMaskContours(bool contours) {
+  module_.state().maskContours = contours;
+  emit windowChanged();
+}
+
+void ComparisonStateModel::setFusionOpacity(double opacity) {
+  module_.state().fusionOpacity = std::clamp(opacity, 0.0, 1.0);
+  emit windowChanged();
+}
+
+void ComparisonStateModel::setNearestBackground(bool nearest) {
+  module_.state().nearestBackground = nearest;
+  emit windowChanged();
+}
+
+void ComparisonStateModel::setChangeMask(int mask) {
+  module_.state().changeMask = (mask == 1 || mask == 2 || mask == 4) ? mask : 0;
+  emit windowChanged();
+}
+
+void ComparisonStateModel::setContextTf(const TransferFunction& tf) {
+  module_.state().contextTf = tf;
+  emit contextChanged();
+}
+
+void ComparisonStateModel::setContextInBrain(bool inBrain) {
+  module_.state().contextInBrain = inBrain && module_.hasBrainMask();
+  emit contextChanged();
+}
+
+void ComparisonStateModel::setContextClip(int mode) {
+  if (!module_.loaded()) return;
+  clipMode_ = std::clamp(mode, 0, 5);
+  module_.state().clipInFrontOfLens = clipMode_ == 1;
+  static const int axis[6] = {-1, -1, 2, 0, 1, 0}, sign[6] = {0, 0, 1, 1, -1, -1};
+  module_.clipHalf(axis[clipMode_], sign[clipMode_]);
+  emit contextChanged();
 }
 
 void ComparisonStateModel::setTimePoint(int timePoint) {

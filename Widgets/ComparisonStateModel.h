@@ -24,6 +24,24 @@ public:
   void setShowAxialPlane(bool show);
   /// The grey window of the 2D views (value lo..hi -> black..white); hi > lo.
   void setWindow(double lo, double hi);
+  /// A window preset (brain, t2, pet-suv) for the shown background; false (and the reason in
+  /// `why`) when it does not apply.
+  bool applyWindowPreset(const std::string& name, std::string* why = nullptr);
+  void setFusionWindow(double lo, double hi);
+  void setBackground(SliceBackground background);
+  void setMaskOpacity(double opacity);
+  void setMaskContours(bool contours);
+  void setFusionOpacity(double opacity);
+  void setNearestBackground(bool nearest);
+  /// The surface-change mask whose two time points' outlines the 2D views draw (0, 1, 2, 4).
+  void setChangeMask(int mask);
+  /// The tumor context view's TF, its restriction to the brain mask, and its clipping.
+  void setContextTf(const TransferFunction& tf);
+  void setContextInBrain(bool inBrain);
+  /// Clip mode: 0 none, 1 in front of the lens, 2 superior half, 3 patient-left half,
+  /// 4 anterior half, 5 patient-right half (cut away).
+  void setContextClip(int mode);
+  int contextClip() const { return clipMode_; }
   /// After TumorComparison::load / loadStudy.
   void studyLoaded() { emit studyChanged(); }
 
@@ -36,9 +54,11 @@ signals:
   void modeChanged();
   void planeChanged();
   void windowChanged();
+  void contextChanged();
 
 private:
   TumorComparison& module_;
+  int clipMode_ = 0;
 };
 
 } // namespace tv

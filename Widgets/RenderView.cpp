@@ -28,6 +28,7 @@ RenderView::RenderView(ComparisonStateModel& model, Kind kind, QWidget* parent) 
   connect(&model_, &ComparisonStateModel::studyChanged, this, full);
   connect(&model_, &ComparisonStateModel::lensChanged, this, full);
   connect(&model_, &ComparisonStateModel::cameraChanged, this, full);
+  if (kind_ == Kind::Context) connect(&model_, &ComparisonStateModel::contextChanged, this, full);
   if (kind_ == Kind::Closeup) {
     connect(&model_, &ComparisonStateModel::selectionChanged, this, full);
     connect(&model_, &ComparisonStateModel::planeChanged, this, full);

@@ -42,12 +42,42 @@ void SliceView::refresh() {
   update();
 }
 
-QRectF SliceView::imageRect() const {
+QRectF SliceView::fittedRect() const {
   if (image_.isNull()) return {};
   // Square pixels: the physical aspect ratio is the image's.
   const double w = image_.width(), h = image_.height();
   const double s = std::min(width() / w, height() / h);
   return {(width() - w * s) / 2, (height() - h * s) / 2, w * s, h * s};
+}
+
+QRectF SliceView::imageRect() const {
+  const QRectF fitted = fittedRect();
+  if (fitted.isEmpty()) return fitted;
+  // Zoomed about the widget centre, then panned.
+  const QPointF c = QRectF(rect()).center();
+  return {c + (fitted.topLeft() - c) * zoom_ + pan_, fitted.size() * zoom_};
+}
+
+void SliceView::setZoom(double zoom, const QPointF& anchor) {
+  const QRectF fitted = fittedRect();
+  const double z = std::clamp(zoom, 1.0, 16.0);
+  if (fitted.isEmpty()) {
+    zoom_ = z;
+    return;
+  }
+  const QPointF topLeft = imageRect().topLeft();
+  const QPointF newTopLeft = anchor - (anchor - topLeft) * (z / zoom_);
+  const QPointF c = QRectF(rect()).center();
+  zoom_ = z;
+  pan_ = z == 1.0 ? QPointF(0, 0) : newTopLeft - c - (fitted.topLeft() - c) * z;
+  if (hoverAt_) updateHover(*hoverAt_);
+  update();
+}
+
+void SliceView::resetView() {
+  zoom_ = 1;
+  pan_ = QPointF(0, 0);
+  update();
 }
 
 std::optional<glm::dvec3> SliceView::worldAt(const QPointF& p) const {
@@ -80,21 +110,29 @@ void SliceView::wheelEvent(QWheelEvent* event) {
   wheelRemainder_ += event->angleDelta().y();
   const int notches = wheelRemainder_ / 120;
   wheelRemainder_ -= notches * 120;
-  scroll(notches);
+  if (event->modifiers() & Qt::ControlModifier) {
+    if (notches) setZoom(zoom_ * std::pow(1.25, notches), event->position());
+  } else scroll(notches);
   event->accept();
 }
 
 void SliceView::keyPressEvent(QKeyEvent* event) {
   if (event->key() == Qt::Key_PageUp) scroll(1);
   else if (event->key() == Qt::Key_PageDown) scroll(-1);
+  else if (event->key() == Qt::Key_Home) resetView();
   else QWidget::keyPressEvent(event);
 }
 
 void SliceView::mousePressEvent(QMouseEvent* event) {
   if (event->button() == Qt::RightButton && model_.module().loaded()) {
     windowDragStart_ = event->pos();
-    dragLo_ = model_.module().windowLo();
-    dragHi_ = model_.module().windowHi();
+    dragFusion_ = (event->modifiers() & Qt::ShiftModifier) && model_.state().background == SliceBackground::PetOverT1;
+    const ValueWindow w = dragFusion_ ? model_.module().fusionWindow() : ValueWindow{model_.module().windowLo(), model_.module().windowHi()};
+    dragLo_ = w.lo;
+    dragHi_ = w.hi;
+  } else if (event->button() == Qt::MiddleButton) {
+    panDragStart_ = event->pos();
+    panAtDragStart_ = pan_;
   } else if (event->button() == Qt::LeftButton) {
     if (auto world = worldAt(event->pos())) model_.setCursor(*world);
   }
@@ -106,7 +144,11 @@ void SliceView::mouseMoveEvent(QMouseEvent* event) {
     const QPoint d = event->pos() - *windowDragStart_;
     const double width = (dragHi_ - dragLo_) * std::pow(2.0, double(d.x()) / std::max(1, this->width()));
     const double level = 0.5 * (dragLo_ + dragHi_) + (dragHi_ - dragLo_) * double(d.y()) / std::max(1, height());
-    model_.setWindow(level - 0.5 * width, level + 0.5 * width);
+    if (dragFusion_) model_.setFusionWindow(level - 0.5 * width, level + 0.5 * width);
+    else model_.setWindow(level - 0.5 * width, level + 0.5 * width);
+  } else if (panDragStart_ && (event->buttons() & Qt::MiddleButton)) {
+    pan_ = panAtDragStart_ + QPointF(event->pos() - *panDragStart_);
+    update();
   } else if (event->buttons() & Qt::LeftButton) {
     if (auto world = worldAt(event->pos())) model_.setCursor(*world);
   }
@@ -115,6 +157,7 @@ void SliceView::mouseMoveEvent(QMouseEvent* event) {
 
 void SliceView::mouseReleaseEvent(QMouseEvent* event) {
   if (event->button() == Qt::RightButton) windowDragStart_.reset();
+  if (event->button() == Qt::MiddleButton) panDragStart_.reset();
 }
 
 void SliceView::leaveEvent(QEvent*) {
@@ -132,9 +175,14 @@ void SliceView::updateHover(const QPointF& position) {
     auto coordinate = [](double x, char positive, char negative) {
       return QString("%1 %2").arg(x >= 0 ? positive : negative).arg(std::abs(x), 0, 'f', 1);
     };
+    QStringList values;
+    for (const TumorComparison::SeriesValue& s : v.series)
+      values << QString::fromStdString(s.name) + " " +
+                    (!std::isfinite(s.value) ? QString("outside")
+                     : s.unit == "SUV"       ? QString::number(double(s.value), 'f', 2) + " SUV"
+                                             : QString::number(double(s.value), 'g', 6) + (s.unit.empty() ? "" : " " + QString::fromStdString(s.unit)));
     text = coordinate(world->x, 'L', 'R') + " " + coordinate(world->y, 'P', 'A') + " " + coordinate(world->z, 'S', 'I') + " mm: " +
-           (std::isfinite(v.value) ? QString::number(double(v.value), 'g', 5) : QString("outside")) +
-           (v.code ? "  " + regionName(v.code) : QString());
+           values.join("  ") + (v.code ? "  in " + regionName(v.code) : QString());
   }
   if (text != hover_) {
     hover_ = text;
@@ -148,6 +196,7 @@ void SliceView::paintEvent(QPaintEvent*) {
   if (image_.isNull()) return;
   const QRectF target = imageRect();
   painter.drawImage(target, image_);
+  // Zoomed in, the letters and the scale bar stay at the widget's edges.
   // The annotations in Qt text rather than burnt into the image (as the CLI's PNGs have
   // them): sharp at any widget size. The content is Logic's (annotateSlice).
   painter.setPen(Qt::white);
@@ -167,11 +216,13 @@ void SliceView::paintEvent(QPaintEvent*) {
   painter.setFont(font());
   painter.drawText(QPointF(margin, margin + line), QString::fromStdString(annotation_.position).replace("MM", "mm"));
   painter.drawText(QPointF(margin, margin + 2 * line), QString("slice %1").arg(QString::fromStdString(annotation_.slice)));
-  // Scale bar, bottom-left of the image, in widget pixels.
-  const double bar = annotation_.scaleBarPixels * target.width() / image_.width();
-  const QPointF start(target.left() + margin, target.bottom() - margin - 2);
+  // Scale bar, bottom-left of the visible image, in widget pixels; halved while zoomed in
+  // past 40 % of the visible width.
+  double bar = annotation_.scaleBarPixels * target.width() / image_.width(), barMm = annotation_.scaleBarMm;
+  while (bar > 0.4 * area.width() && barMm > 1) bar /= 2, barMm /= 2;
+  const QPointF start(area.left() + margin, area.bottom() - margin - 2);
   painter.fillRect(QRectF(start, QSizeF(bar, 3)), Qt::white);
-  painter.drawText(QPointF(start.x(), start.y() - 4), QString("%1 mm").arg(annotation_.scaleBarMm));
+  painter.drawText(QPointF(start.x(), start.y() - 4), QString("%1 mm").arg(barMm));
   if (!hover_.isEmpty()) painter.drawText(QRectF(rect()).adjusted(margin, margin, -margin, -margin - line - 6), Qt::AlignRight | Qt::AlignBottom, hover_);
 }
 

@@ -5,8 +5,12 @@
 /// plane's position (mm) and slice number, a scale bar, and the value under the mouse.
 ///  - mouse wheel, Page Up / Page Down: one slice (the context's spacing along the normal);
 ///  - left press / drag: the cursor moves there (the other views follow);
-///  - right drag: window (horizontal, wider to the right) and level (vertical, higher down);
-///  - hover: the context's value and the regions at that point.
+///  - right drag: window (horizontal, wider to the right) and level (vertical, higher down) of
+///    the background; with Shift, of the PET fused over the T1;
+///  - Ctrl + wheel: zoom (x1.25 a notch, 1..16, about the mouse); middle drag: pan;
+///    Home: fit again;
+///  - hover: the value of every loaded series of the shown time point at that point (T1, T2,
+///    PET in SUV when available) and the regions there.
 /// The slice passes through the module's slicePoint() (cursor, else the lens centre).
 #include "ComparisonStateModel.h"
 
@@ -29,10 +33,18 @@ public:
   std::optional<glm::dvec3> worldAt(const QPointF& position) const;
   /// The widget position of a world point's projection onto the plane.
   QPointF toWidget(const glm::dvec3& world) const;
-  /// The hover readout ("L 3.0 P 12.0 S 40.0 mm: 87.2 T1+T2"), empty when not over the image.
+  /// The hover readout ("L 3.0 P 12.0 S 40.0 mm: T1 87.2  T2 310  PET 2.41 SUV  in T1+T2"),
+  /// empty when not over the image.
   const QString& hoverText() const { return hover_; }
   /// Scrolls by `slices` slices along the plane normal (positive toward L, P or S).
   void scroll(int slices);
+  /// Zoom (1 = the image fitted to the widget) and pan (widget pixels).
+  double zoom() const { return zoom_; }
+  QPointF pan() const { return pan_; }
+  /// Zooms to `zoom` (clamped to 1..16) keeping the image point under `anchor` (widget
+  /// coordinates) where it is.
+  void setZoom(double zoom, const QPointF& anchor);
+  void resetView();
 
 protected:
   void paintEvent(QPaintEvent*) override;
@@ -46,6 +58,7 @@ protected:
 private:
   void refresh();
   QRectF imageRect() const;
+  QRectF fittedRect() const;
   void updateHover(const QPointF& position);
   ComparisonStateModel& model_;
   SliceAxis axis_;
@@ -58,6 +71,11 @@ private:
   /// Right drag: where it started and the window then.
   std::optional<QPoint> windowDragStart_;
   double dragLo_ = 0, dragHi_ = 1;
+  bool dragFusion_ = false;
+  std::optional<QPoint> panDragStart_;
+  QPointF panAtDragStart_;
+  double zoom_ = 1;
+  QPointF pan_{0, 0};
   int wheelRemainder_ = 0;
 };
 

@@ -25,6 +25,10 @@ for s in T1 T2 PET; do "$tumorvis" convert "out/sample-study/tp1/$s" -o "out/tp1
   -o out/render_t1_face.png --json > out/render_t1_face.json
 "$tumorvis" render --volume out/sample-study/tp1/T1 --tf t1-brain --view 90,0 --depth-darkening \
   -o out/render_t1_side.png --json > out/render_t1_side.json
+"$tumorvis" render --volume out/sample-study/tp1/T1 --tf t1-brain --brain-mask out/sample-study/masks/tp1_brain.nii.gz \
+  --view 30,15 --ssao -o out/render_t1_brain.png --json > out/render_t1_brain.json
+"$tumorvis" slice --volume out/sample-study/tp1/T1 --overlay out/tumor_index.nii.gz --fuse out/sample-study/tp1/PET \
+  --fuse-transform out/transforms/tp1_PET_from_reference.tfm --position -28,-15,22 --size 512 -o out/slice_fused.png --json > out/slice_fused.json
 "$tumorvis" render --volume out/sample-study/tp1/T1 --tf t1-skin --view 30,15 --light -40,30 --model auto \
   -o out/render_t1_auto.png --json > out/render_t1_auto.json
 "$tumorvis" compare --study out/sample-study --transforms out/transforms -o out/compare_ --json > out/compare.json

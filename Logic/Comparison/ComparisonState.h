@@ -1,6 +1,8 @@
 #pragma once
 /// The linked state of the TumorComparison views (thesis ch. 7): every view reads it and
 /// edits it; nothing else links them. Plain data, so scripted tests and the GUI share it.
+#include "Rendering/TransferFunction.h"
+
 #include <glm/glm.hpp>
 
 #include <array>
@@ -10,6 +12,16 @@ namespace tv {
 /// What the 2D views show under the masks: a series of the shown time point, or the PET
 /// fused over the T1 (hot colour map, its own window and opacity).
 enum class SliceBackground { T1 = 0, T2 = 1, Pet = 2, PetOverT1 = 3 };
+
+/// What of the context the TCV draws (the tumor is never clipped): the part inside a box of
+/// the volume's extent (fractions 0..1 of each voxel axis) and on the kept side of a plane.
+struct ContextClip {
+  glm::dvec3 boxLo{0.0}, boxHi{1.0}; ///< fractions of the index extent, per voxel axis
+  bool plane = false;
+  glm::dvec3 planePoint{0.0};        ///< LPS mm
+  glm::dvec3 planeNormal{0, -1, 0};  ///< LPS; the context on this side of the plane is removed
+  bool active() const { return plane || boxLo != glm::dvec3(0.0) || boxHi != glm::dvec3(1.0); }
+};
 
 struct ComparisonState {
   int timePoint = 0;                 ///< 0 or 1: which time point's masks are shown
@@ -31,6 +43,11 @@ struct ComparisonState {
   /// The mask of the surface-change view whose two time points' outlines the 2D views draw
   /// (time point 1 solid, time point 2 dashed): 1 T1, 2 T2, 4 PET; 0 none.
   int changeMask = 0;
+  // Tumor context view
+  TransferFunction contextTf;        ///< set from the t1-brain preset at load; edited in the TF editor
+  bool contextInBrain = false;       ///< context restricted to the study's brain mask (when it has one)
+  ContextClip clip;
+  bool clipInFrontOfLens = false;    ///< cut away the context between the camera and the lens centre (follows the camera)
 
   static ComparisonState allSelected() {
     ComparisonState s;

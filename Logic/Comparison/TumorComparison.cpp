@@ -1,6 +1,8 @@
 #include "Comparison/TumorComparison.h"
 
 #include "Core/Error.h"
+#include "Core/MaskedVolume.h"
+#include "IO/NiftiIO.h"
 #include "IO/StudyManifest.h"
 #include "IO/VolumeSource.h"
 #include "Tumor/Components.h"
@@ -26,6 +28,7 @@ TumorComparison::StudyData TumorComparison::readStudy(const std::string& folder,
   data.context = std::move(context.image);
   data.contextWindow = context.dicomWindow;
   data.index = std::move(built.index);
+  if (!study.brainMask.empty()) data.brainMask = readNiftiMask(study.brainMask);
   // The other series for the 2D views: each stays on its own grid, sampled through its
   // reference-to-series transform (no resampling, no second copy).
   for (int tp = 0; tp < 2; ++tp)
@@ -47,6 +50,29 @@ void TumorComparison::load(StudyData data) {
   load(std::move(data.context), std::move(data.index));
   if (data.contextWindow) windows_[SeriesT1] = *data.contextWindow;
   for (SeriesVolume& s : data.series) addSeries(std::move(s));
+  if (data.brainMask) {
+    setBrainMask(*data.brainMask);
+    state_.contextInBrain = true; // a study with a brain mask opens on the brain
+  }
+}
+
+void TumorComparison::clipHalf(int lpsAxis, int sign) {
+  state_.clip.boxLo = glm::dvec3(0.0);
+  state_.clip.boxHi = glm::dvec3(1.0);
+  if (lpsAxis < 0 || lpsAxis > 2) return;
+  const Geometry& g = context_->geometry;
+  int closest = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::abs(g.direction[a][lpsAxis]) > std::abs(g.direction[closest][lpsAxis])) closest = a;
+  // Along that voxel axis, +index runs toward +LPS when the direction's component is positive.
+  const bool removeHighIndices = (g.direction[closest][lpsAxis] > 0) == (sign > 0);
+  if (removeHighIndices) state_.clip.boxHi[closest] = 0.5;
+  else state_.clip.boxLo[closest] = 0.5;
+}
+
+void TumorComparison::setBrainMask(const ImageU8& mask) {
+  brainContext_ = std::make_unique<ImageF>(maskedVolume(*context_, mask));
+  graph_ = EffectGraph(); // a new context volume for the caches
 }
 
 void TumorComparison::addSeries(SeriesVolume s) {
@@ -115,11 +141,15 @@ void TumorComparison::load(ImageF context, ImageU8 index) {
   windows_[SeriesT2] = windows_[SeriesT1];
   windows_[SeriesPet] = {0, 6};
   series_.clear();
-  contextTf_ = TransferFunction::load("t1-brain");
-  const double scale = range.max > range.min ? (range.max - range.min) / 255.0 : 1.0;
-  for (auto& p : contextTf_.color) p.x = range.min + p.x * scale;
-  for (auto& p : contextTf_.opacity) p.x = range.min + p.x * scale;
+  brainContext_.reset();
   state_ = ComparisonState::allSelected();
+  state_.contextTf = TransferFunction::load("t1-brain");
+  // The T1 presets are for 0..255 data: other ranges get them scaled.
+  if (range.min < -1 || range.max > 512 || range.max < 64) {
+    const double scale = range.max > range.min ? (range.max - range.min) / 255.0 : 1.0;
+    for (auto& p : state_.contextTf.color) p.x = range.min + p.x * scale;
+    for (auto& p : state_.contextTf.opacity) p.x = range.min + p.x * scale;
+  }
   const glm::dvec3 centre = unionCentre();
   state_.lensCentre = centre;
   state_.cursor = centre;
@@ -215,8 +245,14 @@ Camera TumorComparison::closeupCamera() const {
 
 ContextViewRequest TumorComparison::contextViewRequest(int width, int height, double stepMm) const {
   ContextViewRequest r;
-  r.context = context_.get();
-  r.contextTf = contextTf_;
+  r.context = state_.contextInBrain && brainContext_ ? brainContext_.get() : context_.get();
+  r.contextTf = state_.contextTf;
+  r.clip = state_.clip;
+  if (state_.clipInFrontOfLens) {
+    r.clip.plane = true;
+    r.clip.planePoint = state_.lensCentre;
+    r.clip.planeNormal = glm::normalize(contextCamera().eye - state_.lensCentre);
+  }
   r.index = index_.get();
   r.timePoint = state_.timePoint;
   r.box = boxes_[std::size_t(state_.timePoint)];

@@ -37,6 +37,7 @@ public:
     ImageU8 index;
     std::optional<ValueWindow> contextWindow; ///< the reference T1's DICOM window, if it has one
     std::vector<SeriesVolume> series;
+    std::optional<ImageU8> brainMask; ///< of the reference T1 (study.json "brain_mask")
   };
   /// The reference T1 and the tumor index of a study folder (study.json); see loadStudy.
   /// Touches no module: a worker thread may read while the views keep showing the old one.
@@ -55,6 +56,14 @@ public:
   void load(StudyData data);
   /// Adds (or replaces) a series of a time point (tests, synthetic scenes); after load().
   void addSeries(SeriesVolume series);
+  /// The brain mask of the context (its grid); the TCV can restrict the context to it
+  /// (state().contextInBrain). Throws InputError when it is not on the context's grid.
+  void setBrainMask(const ImageU8& mask);
+  bool hasBrainMask() const { return brainContext_ != nullptr; }
+  /// Clips the context to one half of the volume: the half toward the patient's `side` (an
+  /// LPS axis 0..2 and its sign, e.g. (2, +1) keeps the superior half removed) is cut away,
+  /// on the voxel axis closest to that patient axis. `lpsAxis` < 0: no box clip.
+  void clipHalf(int lpsAxis, int sign);
   /// The loaded series of a time point and kind; the first time point's T1 is the context
   /// (returned as a SeriesVolume-less null: use context()). Null when not loaded.
   const SeriesVolume* series(int timePoint, int kind) const;
@@ -144,7 +153,7 @@ private:
   std::array<std::optional<std::vector<ComponentEllipsoid>>, 2> ellipsoids_; ///< around the union of each time point's masks
   ComparisonState state_ = ComparisonState::allSelected();
   EffectGraph graph_;
-  TransferFunction contextTf_;
+  std::unique_ptr<ImageF> brainContext_; ///< the context masked by the brain mask
   std::array<ValueWindow, 3> windows_{}; ///< by SeriesKind
   std::vector<SeriesVolume> series_;
   /// The volume of a kind at the shown time point and its transform from the reference; the

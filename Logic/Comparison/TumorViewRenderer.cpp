@@ -117,6 +117,28 @@ RenderResult renderContextView(const ContextViewRequest& r, EffectGraph& graph, 
   const glm::dvec3 boxLo = glm::dvec3(r.box.lo[0], r.box.lo[1], r.box.lo[2]) - 0.5,
                    boxHi = glm::dvec3(r.box.hi[0], r.box.hi[1], r.box.hi[2]) + 0.5;
   const double step = r.stepMm;
+  // Clipping narrows each ray's span through the context: the box in index space, the plane
+  // in world space (the ray's t is the same in both).
+  const bool clipped = r.clip.active();
+  const glm::dvec3 clipLo = glm::clamp(r.clip.boxLo, 0.0, 1.0) * space.boxHi, clipHi = glm::clamp(r.clip.boxHi, 0.0, 1.0) * space.boxHi;
+  auto clipContext = [&](const Ray& ray, const glm::dvec3& qo, const glm::dvec3& qd, double& from, double& to) {
+    const RaySpan box = intersectBox(qo, qd, clipLo, clipHi);
+    if (box.empty()) return false;
+    from = std::max(from, box.enter);
+    to = std::min(to, box.exit);
+    if (r.clip.plane) {
+      const double facing = glm::dot(ray.direction, r.clip.planeNormal);
+      const double side = glm::dot(ray.origin - r.clip.planePoint, r.clip.planeNormal); // > 0: removed side
+      if (facing == 0.0) {
+        if (side > 0) return false;
+      } else {
+        const double t = -side / facing;
+        if (facing > 0) to = std::min(to, t); // heading into the removed side
+        else from = std::max(from, t);
+      }
+    }
+    return from < to;
+  };
   forEachPixelRay(r.camera, r.width, r.height, space, progress, [&](const PixelRay& p) {
     const Ray& ray = p.ray;
     const glm::dvec3 &qo = p.qo, &qd = p.qd;
@@ -142,12 +164,14 @@ RenderResult renderContextView(const ContextViewRequest& r, EffectGraph& graph, 
       if (hit) return;
       contextFrom = box.exit; // the context in front of the box is skipped
     }
+    double contextTo = volume.exit;
+    if (clipped && !clipContext(ray, qo, qd, contextFrom, contextTo)) return;
     // Sample k covers [contextFrom + k step, + step); air is leaped over as in the ray caster.
-    SampleLeaper leap(bricks, qo, reciprocal(qd), contextFrom, volume.exit, step);
+    SampleLeaper leap(bricks, qo, reciprocal(qd), contextFrom, contextTo, step);
     for (std::int64_t k = 0;;) {
       const double t = contextFrom + double(k) * step;
-      if (!(t < volume.exit)) break;
-      const double length = std::min(step, volume.exit - t);
+      if (!(t < contextTo)) break;
+      const double length = std::min(step, contextTo - t);
       const glm::vec3 q(qo + qd * (t + 0.5 * length));
       if (leap.skip(k, q)) continue; // k now past the air
       ++k;

@@ -30,7 +30,9 @@ struct IndexBox {
 IndexBox boundingBoxOf(const ImageU8& index, std::uint8_t bits);
 
 struct ContextViewRequest {
+  /// The context; restricted to the brain, it is the T1 masked by maskedVolume().
   const ImageF* context = nullptr;
+  ContextClip clip;
   TransferFunction contextTf;
   const ImageU8* index = nullptr; ///< on the context's grid
   int timePoint = 0;

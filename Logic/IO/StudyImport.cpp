@@ -296,6 +296,15 @@ StudyImportPlan planStudyImport(const ImportCandidates& candidates, const StudyI
         throw InputError(s.maskFile, "mask grid " + describe(mask) + " differs from its series " + s.series.uid + " (" +
                                          describe(s.series.geometry) + ")");
     }
+  if (!options.brainMask.empty()) {
+    const ImportSeries& reference = *plan.timePoints[0].series[0];
+    const Geometry mask = readNiftiGeometry(options.brainMask);
+    if (!mask.sameGrid(reference.series.geometry, 1e-3))
+      throw InputError(options.brainMask, "brain mask grid " + describe(mask) + " differs from the reference T1 " + reference.series.uid +
+                                              " (" + describe(reference.series.geometry) + ")");
+    plan.brainMask = options.brainMask;
+    plan.notes.push_back("brain mask of the reference T1: " + options.brainMask);
+  }
   for (const ImportSeries& s : plan.series)
     if (!s.maskFile.empty() && roleIndex(s.role) < 0)
       throw InputError(s.maskFile, "--mask names series " + s.series.uid + ", which has no role in the study");
@@ -386,6 +395,12 @@ nlohmann::json writeImportedStudy(const StudyImportPlan& plan, const std::string
       tpJson["series"][kRoles[k]] = entry;
     }
     manifest["timepoints"].push_back(tpJson);
+  }
+  if (!plan.brainMask.empty()) {
+    fs::create_directories(root / "masks");
+    writeNifti(readNiftiMask(plan.brainMask), (root / "masks/tp1_brain.nii.gz").string());
+    manifest["brain_mask"] = "masks/tp1_brain.nii.gz";
+    manifest["brain_mask_source"] = fs::absolute(plan.brainMask).lexically_normal().string();
   }
   nlohmann::json files = nlohmann::json::array({"study.json"});
   for (const std::string& entry : listFolderEntries(root.string()))

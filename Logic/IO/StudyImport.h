@@ -34,6 +34,7 @@ struct StudyImportOptions {
   std::map<std::string, std::string> segments; ///< series UID -> segment number or label of its SEG/RTSTRUCT
   std::string patientId;                     ///< needed when the folder holds several patients
   std::string referenceDate, followUpDate;   ///< YYYYMMDD; needed when there are more than two dates
+  std::string brainMask;                     ///< NIfTI brain mask on the reference T1's grid (study.json "brain_mask")
 };
 
 /// One image series as import sees it: scanned headers plus what decides its role.
@@ -61,6 +62,7 @@ struct StudyImportPlan {
   std::vector<std::string> skipped;   ///< "FILE: reason", as `info` lists them
   std::vector<SegmentationObject> segmentations; ///< every SEG/RTSTRUCT found (ImportSeries::segmentation)
   std::vector<std::string> notes;     ///< what was decided and why (one line each)
+  std::string brainMask;              ///< NIfTI brain mask of the reference T1, checked against its grid; empty: none
 };
 
 /// Every image series of an archive folder with its guessed role, before any decision: what a

@@ -28,6 +28,7 @@ StudyManifest readStudyManifest(const std::string& folder) {
   try {
     m.patientName = j.at("patient").value("name", "");
     m.patientId = j.at("patient").value("id", "");
+    if (j.contains("brain_mask")) m.brainMask = (fs::path(m.root) / j.at("brain_mask").get<std::string>()).string();
     const auto& tps = j.at("timepoints");
     if (tps.size() != 2) throw InputError(file.string(), "expected 2 time points, found " + std::to_string(tps.size()));
     for (std::size_t t = 0; t < 2; ++t) {

@@ -29,6 +29,9 @@ struct StudyManifest {
   std::string root;
   std::string patientName, patientId;
   std::array<StudyTimePoint, 2> timePoints;
+  /// Absolute path of the reference T1's brain mask (NIfTI, its grid; study.json
+  /// "brain_mask", relative to the folder), empty if none.
+  std::string brainMask;
 };
 
 /// The entries of the study folder at `folder` that a new run of its writer may replace: empty

@@ -41,7 +41,7 @@ RenderRequest IlluminationLab::request(IlluminationModel model, int width, int h
   RenderRequest r = it != settings_.end() ? it->second : RenderRequest{};
   r.model = model;
   r.volume = volume_.get();
-  r.transferFunction = TransferFunction::load(transferFunction);
+  r.transferFunction = editedTransferFunction ? *editedTransferFunction : TransferFunction::load(transferFunction);
   const Geometry& g = volume_->geometry;
   const glm::dvec3 centre = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
   r.camera = Camera::orbit(centre, 0.5 * glm::length(g.extent()) / std::sin(glm::radians(15.0)), azimuthDeg, elevationDeg);

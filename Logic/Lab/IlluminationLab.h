@@ -12,6 +12,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,8 @@ public:
   double azimuthDeg = 30, elevationDeg = 15;
   double lightAzimuthDeg = -40, lightElevationDeg = 30; ///< relative to the first view
   std::string transferFunction = "t1-skin";
+  /// An edited TF (the panel's editor) instead of the preset `transferFunction` names.
+  std::optional<TransferFunction> editedTransferFunction;
 
   /// The request a model renders with (its knobs set through knobs.h names).
   RenderRequest& settings(IlluminationModel model);

@@ -6,9 +6,11 @@
 #include "TerminalProgress.h"
 
 #include "Core/Error.h"
+#include "Core/MaskedVolume.h"
 #include "Core/MemoryLimits.h"
 #include "Core/PendingFile.h"
 #include "IO/PngIO.h"
+#include "IO/NiftiIO.h"
 #include "IO/VolumeSource.h"
 #include "Rendering/Illumination/Knobs.h"
 #include "Rendering/Illumination/Models.h"
@@ -52,7 +54,7 @@ Camera framingCamera(const Geometry& g, double azimuth, double elevation, double
 int runRender(int argc, char** argv) {
   Arguments args(argc, argv, 2,
                  {"--volume", "--tf", "--model", "--step", "--size", "--view", "--zoom", "--light", "--orbit", "--threads",
-                  "--early-termination", "--set", "--task", "-o"},
+                  "--early-termination", "--set", "--task", "--brain-mask", "-o"},
                  {"--ssao", "--depth-darkening", "--contours", "--json", "--last", "--no-skipping"});
   const auto volumePath = args.value("--volume");
   const auto output = args.value("-o");
@@ -93,7 +95,13 @@ int runRender(int argc, char** argv) {
   checkAllocation("--size " + std::to_string(size.width) + "x" + std::to_string(size.height),
                   {std::size_t(size.width), std::size_t(size.height), 1}, kRenderBytesPerPixel);
   TerminalProgress progress;
-  const ImageF volume = loadVolume(describeVolumes(*volumePath, progress), "", progress);
+  ImageF volume = loadVolume(describeVolumes(*volumePath, progress), "", progress);
+  // --brain-mask: only the brain is drawn (the context outside the mask takes the minimum),
+  // so a T1 preset shows the brain surface instead of the scalp.
+  if (auto mask = args.value("--brain-mask")) {
+    if (!isNiftiPath(*mask)) throw InputError(*mask, "the brain mask must be a NIfTI mask (.nii, .nii.gz)");
+    volume = maskedVolume(volume, readNiftiMask(*mask), *mask);
+  }
   request.volume = &volume;
 
   if (request.model == IlluminationModel::ShadowVolume || request.model == IlluminationModel::SphericalHarmonics) {

@@ -1,4 +1,4 @@
-// tumorvis sample-data OUTDIR [--t1 CH2.nii.gz]
+// tumorvis sample-data OUTDIR [--t1 CH2.nii.gz [--brain CH2BET.nii.gz]]
 #include "Arguments.h"
 #include "Commands.h"
 #include "TerminalProgress.h"
@@ -10,10 +10,12 @@
 namespace tv::cli {
 
 int runSampleData(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {"--t1"}, {});
+  Arguments args(argc, argv, 2, {"--t1", "--brain"}, {});
   if (args.positional().size() != 1) throw UsageError{"sample-data takes one OUTDIR"};
   sample::SampleStudyOptions options;
   options.t1Path = args.value("--t1").value_or(TUMORVIS_CH2_PATH);
+  // Another T1 has no brain of its own unless one is given.
+  options.brainPath = args.value("--brain").value_or(args.value("--t1") ? "" : TUMORVIS_CH2BET_PATH);
   TerminalProgress progress;
   sample::generateSampleStudy(args.positional()[0], options, progress);
   std::printf("sample study written to %s\n", args.positional()[0].c_str());

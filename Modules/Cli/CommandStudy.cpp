@@ -1,4 +1,5 @@
 // tumorvis study import DIR -o STUDY [--role UID=T1|T2|PET|none ...] [--mask UID=FILE ...] [--segment UID=N|LABEL ...]
+//   [--brain-mask FILE]
 //   [--patient ID] [--reference-date YYYYMMDD] [--followup-date YYYYMMDD] [--json]
 // An archive export (any layout of DICOM files) to a study folder that index, stats,
 // change, compare and the workstation open unchanged.
@@ -42,7 +43,7 @@ bool isDate(const std::string& text) {
 }
 
 int runImport(int argc, char** argv) {
-  Arguments args(argc, argv, 3, {"-o", "--role", "--mask", "--segment", "--patient", "--reference-date", "--followup-date"},
+  Arguments args(argc, argv, 3, {"-o", "--role", "--mask", "--segment", "--patient", "--reference-date", "--followup-date", "--brain-mask"},
                  {"--json"});
   if (args.positional().size() != 1 || !args.value("-o")) throw UsageError{"study import takes DIR -o STUDY"};
   StudyImportOptions options;
@@ -50,6 +51,7 @@ int runImport(int argc, char** argv) {
   options.masks = uidPairs(args, "--mask");
   options.segments = uidPairs(args, "--segment");
   options.patientId = args.value("--patient").value_or("");
+  options.brainMask = args.value("--brain-mask").value_or("");
   options.referenceDate = args.value("--reference-date").value_or("");
   options.followUpDate = args.value("--followup-date").value_or("");
   for (const std::string* date : {&options.referenceDate, &options.followUpDate})

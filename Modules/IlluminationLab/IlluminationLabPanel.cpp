@@ -16,6 +16,8 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
+
+#include "TransferFunctionEditor.h"
 #include <QtConcurrent>
 
 namespace tv {
@@ -56,6 +58,15 @@ IlluminationLabPanel::IlluminationLabPanel(QWidget* parent) : ModuleWidget(paren
   knobBox_ = new QWidget;
   knobs_ = new QFormLayout(knobBox_);
   sideLayout->addWidget(knobBox_);
+  // The TF of all four views; the same JSON `render --tf` reads.
+  sideLayout->addWidget(new QLabel("Transfer function (all views)"));
+  tfEditor_ = new TransferFunctionEditor;
+  tfEditor_->setTransferFunction(TransferFunction::load(lab_.transferFunction));
+  connect(tfEditor_, &TransferFunctionEditor::transferFunctionChanged, this, [this] {
+    lab_.editedTransferFunction = tfEditor_->transferFunction();
+    schedule(true);
+  });
+  sideLayout->addWidget(tfEditor_);
   measureButton_ = new QPushButton("Measure its knobs (accuracy bench)");
   connect(measureButton_, &QPushButton::clicked, this, &IlluminationLabPanel::measure);
   sideLayout->addWidget(measureButton_);
@@ -89,6 +100,7 @@ IlluminationLabPanel::IlluminationLabPanel(QWidget* parent) : ModuleWidget(paren
     measuring_.waitForFinished(); // a measurement reads the volume being replaced
     lab_.load(std::move(*loaded_));
     loaded_.reset();
+    tfEditor_->setVolume(lab_.volume());
     rebuildKnobs();
     schedule();
     emit studyOpened(loadingFolder_);

@@ -22,6 +22,8 @@ class QTableWidget;
 
 namespace tv {
 
+class TransferFunctionEditor;
+
 class IlluminationLabPanel : public ModuleWidget {
   Q_OBJECT
 public:
@@ -43,6 +45,7 @@ protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+  TransferFunctionEditor* tfEditor_ = nullptr;
   struct Frames {
     std::array<QImage, kSlots> images;
     std::array<double, kSlots> ms{};

@@ -11,6 +11,9 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMetaObject>
+#include <QSettings>
+#include <QSignalBlocker>
+#include <QSlider>
 #include <QSplitter>
 #include <QVBoxLayout>
 #include <QtConcurrent>
@@ -63,6 +66,60 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
   auto* plane = new QCheckBox("axial slice in the closeup");
   connect(plane, &QCheckBox::toggled, &model_, &ComparisonStateModel::setShowAxialPlane);
 
+  // The 2D views' display: background, window preset, masks, fusion, change outlines.
+  auto* background = new QComboBox;
+  background->addItems({"T1", "T2", "PET", "PET over T1"});
+  connect(background, qOverload<int>(&QComboBox::currentIndexChanged), &model_,
+          [this](int i) { model_.setBackground(SliceBackground(i)); });
+  auto* preset = new QComboBox;
+  preset->addItem("window preset…");
+  for (const std::string& name : windowPresetNames()) preset->addItem(QString::fromStdString(name));
+  connect(preset, qOverload<int>(&QComboBox::currentIndexChanged), this, [this, preset](int i) {
+    if (i <= 0) return;
+    std::string why;
+    if (!model_.applyWindowPreset(preset->itemText(i).toStdString(), &why)) emit failed(QString::fromStdString(why));
+    preset->setCurrentIndex(0);
+  });
+  auto slider = [](int value) {
+    auto* s = new QSlider(Qt::Horizontal);
+    s->setRange(0, 100);
+    s->setValue(value);
+    return s;
+  };
+  auto* maskOpacity = slider(45);
+  connect(maskOpacity, &QSlider::valueChanged, &model_, [this](int v) { model_.setMaskOpacity(v / 100.0); });
+  auto* fusionOpacity = slider(50);
+  connect(fusionOpacity, &QSlider::valueChanged, &model_, [this](int v) { model_.setFusionOpacity(v / 100.0); });
+  auto* contours = new QCheckBox("mask outlines only");
+  connect(contours, &QCheckBox::toggled, &model_, &ComparisonStateModel::setMaskContours);
+  auto* nearest = new QCheckBox("nearest background");
+  connect(nearest, &QCheckBox::toggled, &model_, &ComparisonStateModel::setNearestBackground);
+  auto* change = new QComboBox;
+  change->addItems({"no change outlines", "T1 outlines (1 solid, 2 dashed)", "T2 outlines (1 solid, 2 dashed)",
+                    "PET outlines (1 solid, 2 dashed)"});
+  connect(change, qOverload<int>(&QComboBox::currentIndexChanged), &model_,
+          [this](int i) { model_.setChangeMask(i == 0 ? 0 : 1 << (i - 1)); });
+
+  // The tumor context view: its TF, the brain restriction and clipping (saved per study).
+  contextTf_ = new TransferFunctionEditor;
+  connect(contextTf_, &TransferFunctionEditor::transferFunctionChanged, this, [this] {
+    model_.setContextTf(contextTf_->transferFunction());
+    saveContextSettings();
+  });
+  brainOnly_ = new QCheckBox("context: brain only");
+  brainOnly_->setEnabled(false);
+  connect(brainOnly_, &QCheckBox::toggled, this, [this](bool on) {
+    model_.setContextInBrain(on);
+    saveContextSettings();
+  });
+  clip_ = new QComboBox;
+  clip_->addItems({"no clipping", "clip: in front of the lens", "clip: superior half", "clip: left half", "clip: anterior half",
+                   "clip: right half"});
+  connect(clip_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int mode) {
+    model_.setContextClip(mode);
+    saveContextSettings();
+  });
+
   auto* grid = new QGridLayout(this);
   grid->setContentsMargins(4, 4, 4, 4);
   grid->addWidget(titled("Tumor context view", tcv_), 0, 0, 1, 3);
@@ -82,10 +139,25 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
   sideLayout->addWidget(ring_, 1);
   sideLayout->addWidget(overlap);
   sideLayout->addWidget(plane);
+  sideLayout->addWidget(new QLabel("Context view"));
+  sideLayout->addWidget(contextTf_);
+  sideLayout->addWidget(brainOnly_);
+  sideLayout->addWidget(clip_);
+  sideLayout->addWidget(new QLabel("2D views"));
+  sideLayout->addWidget(background);
+  sideLayout->addWidget(preset);
+  sideLayout->addWidget(new QLabel("mask opacity"));
+  sideLayout->addWidget(maskOpacity);
+  sideLayout->addWidget(contours);
+  sideLayout->addWidget(new QLabel("PET opacity (fused)"));
+  sideLayout->addWidget(fusionOpacity);
+  sideLayout->addWidget(nearest);
+  sideLayout->addWidget(change);
   grid->addWidget(side, 0, 6, 2, 1);
   grid->setRowStretch(0, 3);
   grid->setRowStretch(1, 2);
 
+  connect(&model_, &ComparisonStateModel::studyChanged, this, &TumorComparisonPanel::showLoadedStudy);
   connect(&loading_, &QFutureWatcher<std::shared_ptr<Loaded>>::finished, this, [this] {
     const std::shared_ptr<Loaded> result = loading_.result();
     if (!result || result->cancelled) {
@@ -99,7 +171,9 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
     // The views hold pointers into the old study: stop their renders before replacing it.
     tcv_->cancelRender();
     tic_->cancelRender();
-    module_.load(std::move(result->data->context), std::move(result->data->index));
+    module_.load(std::move(*result->data));
+    studyFolder_ = loadingFolder_;
+    restoreContextSettings();
     model_.studyLoaded();
     emit studyOpened(loadingFolder_);
   });
@@ -152,6 +226,47 @@ void TumorComparisonPanel::finishRendering() {
   tcv_->renderNow();
   tic_->renderNow();
   ellipsoids_->renderNow();
+}
+
+void TumorComparisonPanel::showLoadedStudy() {
+  contextTf_->setVolume(module_.context());
+  {
+    const QSignalBlocker blockTf(contextTf_), blockBrain(brainOnly_), blockClip(clip_);
+    contextTf_->setTransferFunction(module_.state().contextTf);
+    brainOnly_->setEnabled(module_.hasBrainMask());
+    brainOnly_->setChecked(module_.state().contextInBrain);
+    clip_->setCurrentIndex(model_.contextClip());
+  }
+}
+
+namespace {
+/// The settings group of one study (its folder): the context view's TF and clipping.
+QString studyGroup(const QString& folder) {
+  return "TumorComparison/studies/" + QString::number(qHash(QFileInfo(folder).absoluteFilePath()), 16);
+}
+} // namespace
+
+void TumorComparisonPanel::restoreContextSettings() {
+  QSettings settings;
+  settings.beginGroup(studyGroup(studyFolder_));
+  if (settings.contains("contextTf")) {
+    try {
+      model_.setContextTf(TransferFunction::fromJson(settings.value("contextTf").toString().toStdString(), "settings"));
+    } catch (const InputError&) {
+      // A damaged setting: the preset stays.
+    }
+  }
+  if (settings.contains("contextInBrain")) model_.setContextInBrain(settings.value("contextInBrain").toBool());
+  model_.setContextClip(settings.value("contextClip", 0).toInt());
+}
+
+void TumorComparisonPanel::saveContextSettings() {
+  if (studyFolder_.isEmpty()) return;
+  QSettings settings;
+  settings.beginGroup(studyGroup(studyFolder_));
+  settings.setValue("contextTf", QString::fromStdString(module_.state().contextTf.toJson()));
+  settings.setValue("contextInBrain", module_.state().contextInBrain);
+  settings.setValue("contextClip", model_.contextClip());
 }
 
 QString TumorComparisonPanel::status() const {

@@ -10,8 +10,12 @@
 #include "RenderView.h"
 #include "RingDiagramWidget.h"
 #include "SliceView.h"
+#include "TransferFunctionEditor.h"
 
 #include <QFutureWatcher>
+
+class QCheckBox;
+class QComboBox;
 
 #include <array>
 #include <memory>
@@ -35,6 +39,7 @@ public:
   RingDiagramWidget& ring() { return *ring_; }
   SliceView& slice(SliceAxis axis) { return *slices_[std::size_t(int(axis))]; }
   EllipsoidDiagramView& ellipsoids() { return *ellipsoids_; }
+  TransferFunctionEditor& contextTransferFunction() { return *contextTf_; }
 
 private:
   TumorComparison module_;
@@ -44,6 +49,14 @@ private:
   RingDiagramWidget* ring_;
   std::array<SliceView*, 3> slices_{};
   EllipsoidDiagramView* ellipsoids_;
+  TransferFunctionEditor* contextTf_;
+  QCheckBox* brainOnly_;
+  QComboBox* clip_;
+  QString studyFolder_;
+  /// The editors follow the module's state after a load (or a time-point change).
+  void showLoadedStudy();
+  void restoreContextSettings();
+  void saveContextSettings();
   struct Loaded;
   QFutureWatcher<std::shared_ptr<Loaded>> loading_;
   std::unique_ptr<ProgressReporter> loadProgress_;
