@@ -72,7 +72,9 @@ SliceResult renderSlice(const SliceRequest& r) {
         const std::size_t n = std::size_t(v) * std::size_t(w) + std::size_t(u);
         // Outside the volume stays black (NaN fails the test).
         glm::vec3 c(std::isfinite(values[n]) ? std::clamp((values[n] - lo) * scale, 0.f, 1.f) : 0.f);
-        if (r.fusion && std::isfinite(fused[n])) c = glm::mix(c, hotColour((fused[n] - fusionLo) * fusionScale), fusionOpacity);
+        // Below the fusion window's low end the PET is transparent (the clinical "threshold"):
+        // the anatomy stays readable where there is no uptake of interest.
+        if (r.fusion && fused[n] > fusionLo) c = glm::mix(c, hotColour((fused[n] - fusionLo) * fusionScale), fusionOpacity);
         if (r.index) {
           const int code = (labels[n] >> shift) & 7;
           if (code) {

@@ -1,7 +1,8 @@
 #pragma once
 /// The 2D views: a background volume resliced along the patient axes (PatientSlicer; grey,
 /// windowed, linear or nearest), optionally a PET fused over it (hot colour map, its own
-/// window and opacity: pixel = (1 - opacity) * grey + opacity * hot(PET)), the masks of one
+/// window and opacity: pixel = (1 - opacity) * grey + opacity * hot(PET) where the PET lies
+/// above the window's low end, the grey alone below it), the masks of one
 /// time point of a tumor index overlaid in the overlap colours (nearest; the index may lie on
 /// any grid; filled with an opacity, or as outlines), the two time points' outlines of one
 /// mask (time point 1 solid, time point 2 dashed: the surface-change view's mask), the lens

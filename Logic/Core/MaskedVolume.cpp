@@ -15,7 +15,8 @@ ImageF maskedVolume(const ImageF& volume, const ImageU8& mask, const std::string
   if (!same) throw InputError(maskSource, "not on the volume's grid (size, spacing, origin and direction must match)");
   if (std::none_of(mask.voxels.begin(), mask.voxels.end(), [](std::uint8_t v) { return v != 0; }))
     throw InputError(maskSource, "the mask is empty");
-  float lowest = INFINITY;
+  // The volume's minimum, or 0 when all of it lies above (a TF's air): below every tissue.
+  float lowest = 0.f;
   for (float v : volume.voxels)
     if (std::isfinite(v)) lowest = std::min(lowest, v);
   ImageF out = volume;

@@ -133,6 +133,7 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
   row->addWidget(titled("Ellipsoids", ellipsoids_), 1);
   grid->addWidget(bottom, 1, 0, 1, 6);
   auto* side = new QWidget;
+  side->setMaximumWidth(340); // the views keep the space; the controls wrap into a column
   auto* sideLayout = new QVBoxLayout(side);
   sideLayout->addWidget(timePoint);
   sideLayout->addWidget(new QLabel("Overlap ring"));

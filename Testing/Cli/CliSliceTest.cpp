@@ -144,3 +144,37 @@ TEST(CliSlice, Fuse_draws_the_PET_over_the_T1_as_the_analytic_blend_and_the_json
   ASSERT_EQ(preset.status, 0) << preset.err;
   EXPECT_EQ(nlohmann::json::parse(preset.out)["window"]["source"], "preset brain");
 }
+
+TEST(CliRender, Brain_mask_draws_only_the_masked_voxels_and_a_mask_on_another_grid_or_empty_exits_2) {
+  test::TempFolder folder;
+  writeScene(folder);
+  const ImageF t1 = readNiftiFloat(folder / "t1.nii.gz");
+  ImageU8 all(t1.geometry, 1), none(t1.geometry, 0), half(t1.geometry, 0);
+  for (std::size_t k = 0; k < half.geometry.size[2] / 2; ++k)
+    for (std::size_t j = 0; j < half.geometry.size[1]; ++j)
+      for (std::size_t i = 0; i < half.geometry.size[0]; ++i) half.at(i, j, k) = 1;
+  writeNifti(all, folder / "all.nii.gz");
+  writeNifti(none, folder / "none.nii.gz");
+  writeNifti(half, folder / "half.nii.gz");
+  writeNifti(ImageU8(test::makeGeometry(8, 8, 8), 1), folder / "other.nii.gz");
+  const std::string base = kTumorvis + " render --volume " + folder / "t1.nii.gz" + " --tf t1-skin --size 64x64 --view 0,0";
+  ASSERT_EQ(test::runCommand(base + " -o " + folder / "plain.png").status, 0);
+  const auto r = test::runCommand(base + " --brain-mask " + folder / "all.nii.gz" + " -o " + folder / "all.png");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(readPng(folder / "all.png").rgb, readPng(folder / "plain.png").rgb); // a mask of everything changes nothing
+  ASSERT_EQ(test::runCommand(base + " --brain-mask " + folder / "half.nii.gz" + " -o " + folder / "half.png").status, 0);
+  // Seen from the front (superior up), the inferior half only: the image's top rows are empty.
+  const RgbImage plain = readPng(folder / "plain.png"), halfImage = readPng(folder / "half.png");
+  int plainTop = 0, halfTop = 0;
+  for (int v = 0; v < 24; ++v)
+    for (int u = 0; u < 64; ++u) plainTop += pixel(plain, u, v)[0] > 0, halfTop += pixel(halfImage, u, v)[0] > 0;
+  EXPECT_GT(plainTop, 100);
+  EXPECT_EQ(halfTop, 0);
+  for (const std::string bad : {"none.nii.gz", "other.nii.gz", "missing.nii.gz"}) {
+    const auto refused = test::runCommand(base + " --brain-mask " + folder / bad + " -o " + folder / "bad.png");
+    EXPECT_EQ(refused.status, 2) << bad << ": " << refused.err;
+    EXPECT_EQ(test::lineCount(refused.err), 1u) << refused.err;
+    EXPECT_NE(refused.err.find(bad), std::string::npos) << refused.err;
+    EXPECT_FALSE(std::filesystem::exists(folder / "bad.png"));
+  }
+}

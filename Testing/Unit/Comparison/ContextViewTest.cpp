@@ -114,5 +114,5 @@ TEST(ContextView, A_brain_mask_on_another_grid_or_an_empty_one_is_refused) {
   for (std::size_t n = 0; n < 256; ++n) half.voxels[n] = 1;
   const ImageF masked = maskedVolume(volume, half);
   EXPECT_EQ(masked.voxels[10], 13.f);  // inside: kept
-  EXPECT_EQ(masked.voxels[300], 3.f);  // outside: the volume's minimum
+  EXPECT_EQ(masked.voxels[300], 0.f);  // outside: 0, below the volume's minimum 3
 }

@@ -85,6 +85,30 @@ TEST_F(SampleStudy, The_baseline_T1_is_the_Colin27_brain_voxel_for_voxel) {
   EXPECT_EQ(t1.voxels, ch2.voxels);
 }
 
+TEST_F(SampleStudy, The_brain_mask_is_ch2bets_brain_on_the_reference_T1_grid_and_the_MR_series_carry_a_display_window) {
+  const json manifest = readJson(root() + "/study.json");
+  ASSERT_EQ(manifest["brain_mask"], "masks/tp1_brain.nii.gz");
+  const DicomSeries t1 = scanDicom(root() + "/tp1/T1").series.at(0);
+  const ImageU8 brain = readNiftiMask(root() + "/masks/tp1_brain.nii.gz");
+  EXPECT_TRUE(brain.geometry.sameGrid(t1.geometry, 1e-3));
+  // The baseline T1 is Colin27 voxel for voxel, so the mask is ch2bet's non-zero voxels exactly.
+  const ImageF bet = readNiftiFloat(TUMORVIS_CH2BET_PATH);
+  std::size_t expected = 0, got = 0, disagree = 0;
+  for (std::size_t n = 0; n < bet.voxels.size(); ++n) {
+    expected += bet.voxels[n] > 0;
+    got += brain.voxels[n] != 0;
+    disagree += (bet.voxels[n] > 0) != (brain.voxels[n] != 0);
+  }
+  EXPECT_GT(expected, 1000000u); // about 1.1 L of brain at 1 mm
+  EXPECT_EQ(got, expected);
+  EXPECT_EQ(disagree, 0u);
+  // The DICOM window the 2D views start with.
+  ASSERT_TRUE(t1.windowCenter && t1.windowWidth);
+  EXPECT_GT(*t1.windowWidth, 10);
+  EXPECT_TRUE(scanDicom(root() + "/tp1/T2").series.at(0).windowWidth.has_value());
+  EXPECT_FALSE(scanDicom(root() + "/tp1/PET").series.at(0).windowWidth.has_value());
+}
+
 TEST_F(SampleStudy, The_follow_up_T1_is_the_same_head_moved_by_the_true_transform) {
   const json truth = readJson(root() + "/truth.json");
   const RigidTransform motion = transformOf(truth["timepoints"][1]["transforms"]["T1"]["from_reference"]);

@@ -48,14 +48,16 @@ TEST(SliceDisplay, A_fused_PET_pixel_is_the_analytic_blend_of_the_windowed_grey_
   SliceRequest r = axialRequest(t1);
   r.fusion = &pet;
   r.fusionTransform.translation = glm::dvec3(5, 0, 0);
-  r.fusionLo = 0;
-  r.fusionHi = 6;
+  r.fusionLo = 1.6;
+  r.fusionHi = 7.6;
   r.fusionOpacity = 0.4;
   const SliceResult result = renderSlice(r);
+  // Below the window's low end the PET is transparent: at x = 0 the PET is 1.5, the grey stays.
+  EXPECT_EQ(pixel(result.image, 0, 17), glm::ivec3(128));
   for (int u : {2, 9, 20, 31}) {
     // PET at reference x = u: its world x is u + 5, its value 0.1 (u + 15) SUV.
     const double suv = 0.1 * (u + 5 + 10);
-    const double t = suv / 6;
+    const double t = (suv - 1.6) / 6;
     const glm::dvec3 hot(std::clamp(3 * t, 0.0, 1.0), std::clamp(3 * t - 1, 0.0, 1.0), std::clamp(3 * t - 2, 0.0, 1.0));
     const glm::dvec3 expected = 0.6 * glm::dvec3(0.5) + 0.4 * hot;
     const glm::ivec3 got = pixel(result.image, u, 17);
