@@ -211,6 +211,33 @@ TEST(StudyImport, A_NIfTI_mask_must_lie_on_its_series_grid_and_is_copied_unchang
   EXPECT_EQ(readNiftiMask(m.timePoints[0].series[SeriesT2].mask).voxels, mask.voxels);
 }
 
+TEST(StudyImport, A_brain_mask_must_lie_on_the_reference_T1_grid_and_is_named_in_the_manifest) {
+  TempFolder archive, out;
+  writeTwoTimePoints(archive.path());
+  const StudyImportPlan plain = planStudyImport(archive.path(), {});
+  const Geometry t1 = plain.timePoints[0].series[SeriesT1]->series.geometry;
+  ImageU8 brain(t1);
+  for (std::size_t n = 0; n < brain.voxels.size(); n += 2) brain.voxels[n] = 1;
+  writeNifti(brain, archive / "brain.nii.gz");
+  Geometry shifted = t1;
+  shifted.origin.z += 2.0;
+  writeNifti(ImageU8(shifted, 1), archive / "shifted.nii.gz");
+  StudyImportOptions options;
+  {
+    const std::string wrong = "shifted.nii.gz";
+    options.brainMask = archive / wrong;
+    const std::string error = test::inputErrorOf([&] { planStudyImport(archive.path(), options); });
+    EXPECT_NE(error.find(wrong), std::string::npos) << error;
+    EXPECT_NE(error.find("differs from the reference T1"), std::string::npos) << error;
+  }
+  EXPECT_TRUE(plain.brainMask.empty());
+  options.brainMask = archive / "brain.nii.gz";
+  writeImportedStudy(planStudyImport(archive.path(), options), out / "study");
+  const StudyManifest m = readStudyManifest(out / "study");
+  ASSERT_FALSE(m.brainMask.empty());
+  EXPECT_EQ(readNiftiMask(m.brainMask).voxels, brain.voxels);
+}
+
 TEST(StudyImport, Importing_again_replaces_the_study_only_while_it_holds_nothing_but_its_own_files) {
   TempFolder archive, out;
   writeTwoTimePoints(archive.path());
