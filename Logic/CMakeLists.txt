@@ -3,6 +3,7 @@ add_library(tv_logic STATIC
   Core/ErrorText.cpp
   Core/Geometry.cpp
   Core/GeometryValidation.cpp
+  Core/MaskedVolume.cpp
   Core/MemoryLimits.cpp
   Core/PendingFile.cpp
   Core/PendingFolder.cpp
@@ -49,8 +50,10 @@ add_library(tv_logic STATIC
   Comparison/TumorComparison.cpp
   Comparison/TumorViewRenderer.cpp
   Slicing/BitmapFont.cpp
+  Slicing/DisplayVolume.cpp
   Slicing/PatientSlicer.cpp
   Slicing/SliceAnnotation.cpp
+  Slicing/WindowPresets.cpp
   Bench/AccuracyBench.cpp
   Bench/RegistrationBench.cpp
   Tumor/Components.cpp

@@ -20,6 +20,9 @@ struct SampleStudyOptions {
   std::string t1Path; ///< the Colin27 T1 (ch2.nii.gz of Debian's mricron-data)
   /// 0: the sample study; another: another synthetic patient (see makeSampleStudyDesign).
   std::uint64_t seed = 0;
+  /// The brain-extracted T1 on the same grid (ch2bet.nii.gz): its non-zero voxels become the
+  /// reference T1's brain mask (masks/tp1_brain.nii.gz, study.json "brain_mask"); empty: none.
+  std::string brainPath = TUMORVIS_CH2BET_PATH;
 };
 
 void generateSampleStudy(const std::string& outputFolder, const SampleStudyOptions& options,

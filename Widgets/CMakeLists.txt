@@ -13,6 +13,7 @@ add_library(tv_widgets STATIC
   RingDiagramWidget.cpp
   SliceView.cpp
   StudyBrowserDialog.cpp
+  TransferFunctionEditor.cpp
 )
 target_include_directories(tv_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # No VTK rendering here: every view (the ellipsoid diagram too) is Logic's CPU renderer, so

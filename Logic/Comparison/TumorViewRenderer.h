@@ -18,6 +18,7 @@
 #include "Rendering/RenderResult.h"
 
 #include <array>
+#include <optional>
 
 namespace tv {
 
@@ -30,7 +31,9 @@ struct IndexBox {
 IndexBox boundingBoxOf(const ImageU8& index, std::uint8_t bits);
 
 struct ContextViewRequest {
+  /// The context; restricted to the brain, it is the T1 masked by maskedVolume().
   const ImageF* context = nullptr;
+  ContextClip clip;
   TransferFunction contextTf;
   const ImageU8* index = nullptr; ///< on the context's grid
   int timePoint = 0;
@@ -55,9 +58,11 @@ struct CloseupRequest {
   double lensRadiusMm = 20;
   double outsideOpacityPerMm = 0.03; ///< tumor outside the lens (and unselected inside)
   IndexBox box;                      ///< around all tumor of the time point (empty: no limit)
-  /// The current axial slice as a semi-transparent plane within the lens (thesis 7.3):
-  /// its voxel index k, or -1 for none; grey values of `context` windowed to [lo, hi].
-  int axialPlane = -1;
+  /// The current axial slice as a semi-transparent plane within the lens (thesis 7.3): the
+  /// patient axial plane at this LPS S coordinate (mm), whatever the volume's direction
+  /// matrix, as the 2D axial view shows it; none when empty. Grey values of `context`
+  /// windowed to [lo, hi].
+  std::optional<double> axialPlaneMm;
   const ImageF* context = nullptr;
   double windowLo = 0, windowHi = 1, planeOpacity = 0.45;
   Camera camera;

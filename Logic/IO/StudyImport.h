@@ -40,6 +40,7 @@ struct StudyImportOptions {
   /// Study dates within this many days of a visit's first date belong to that visit (MR and
   /// PET of one time point are often a few days apart); 0: every date is its own visit.
   int visitWindowDays = 7;
+  std::string brainMask;                     ///< NIfTI brain mask on the reference T1's grid (study.json "brain_mask")
 };
 
 /// One image series as import sees it: scanned headers plus what decides its role.
@@ -68,6 +69,7 @@ struct StudyImportPlan {
   std::vector<std::string> skipped;   ///< "FILE: reason", as `info` lists them
   std::vector<SegmentationObject> segmentations; ///< every SEG/RTSTRUCT found (ImportSeries::segmentation)
   std::vector<std::string> notes;     ///< what was decided and why (one line each)
+  std::string brainMask;              ///< NIfTI brain mask of the reference T1, checked against its grid; empty: none
 };
 
 /// Every image series of an archive folder with its guessed role, before any decision: what a

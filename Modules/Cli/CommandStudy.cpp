@@ -1,4 +1,5 @@
 // tumorvis study import DIR|--from-pacs STUDY_UID [PACS options] [--cache DIR] -o STUDY [--role UID=T1|T2|PET|none ...] [--mask UID=FILE ...] [--segment UID=N|LABEL ...]
+//   [--brain-mask FILE]
 //   [--patient ID] [--reference-date YYYYMMDD] [--followup-date YYYYMMDD] [--visit-days N] [--json]
 // An archive export (any layout of DICOM files) to a study folder that index, stats,
 // change, compare and the workstation open unchanged.
@@ -76,7 +77,7 @@ bool isDate(const std::string& text) {
 
 int runImport(int argc, char** argv) {
   std::set<std::string> valued = {"-o", "--role", "--mask", "--segment", "--patient", "--reference-date",
-                                  "--followup-date", "--from-pacs", "--cache", "--visit-days"};
+                                  "--followup-date", "--from-pacs", "--cache", "--visit-days", "--brain-mask"};
   for (const auto& option : pacsConnectionOptions()) valued.insert(option);
   Arguments args(argc, argv, 3, valued, {"--json"});
   const bool fromPacs = args.value("--from-pacs").has_value();
@@ -88,6 +89,7 @@ int runImport(int argc, char** argv) {
   options.masks = uidPairs(args, "--mask");
   options.segments = uidPairs(args, "--segment");
   options.patientId = args.value("--patient").value_or("");
+  options.brainMask = args.value("--brain-mask").value_or("");
   options.referenceDate = args.value("--reference-date").value_or("");
   options.followUpDate = args.value("--followup-date").value_or("");
   if (auto days = args.value("--visit-days")) options.visitWindowDays = parseInteger(*days, "--visit-days", 0, 365);

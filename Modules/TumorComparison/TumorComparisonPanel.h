@@ -14,8 +14,12 @@
 #include "RenderView.h"
 #include "RingDiagramWidget.h"
 #include "SliceView.h"
+#include "TransferFunctionEditor.h"
 
 #include <QFutureWatcher>
+
+class QCheckBox;
+class QComboBox;
 
 #include <array>
 #include <memory>
@@ -41,6 +45,7 @@ public:
   EllipsoidDiagramView& ellipsoids() { return *ellipsoids_; }
   OverlapTableWidget& table() { return *table_; }
   ChangeView& changeView() { return *change_; }
+  TransferFunctionEditor& contextTransferFunction() { return *contextTf_; }
 
 private:
   TumorComparison module_;
@@ -52,6 +57,14 @@ private:
   EllipsoidDiagramView* ellipsoids_;
   OverlapTableWidget* table_;
   ChangeView* change_;
+  TransferFunctionEditor* contextTf_;
+  QCheckBox* brainOnly_;
+  QComboBox* clip_;
+  QString studyFolder_;
+  /// The editors follow the module's state after a load (or a time-point change).
+  void showLoadedStudy();
+  void restoreContextSettings();
+  void saveContextSettings();
   struct Loaded;
   QFutureWatcher<std::shared_ptr<Loaded>> loading_;
   std::unique_ptr<ProgressReporter> loadProgress_;
