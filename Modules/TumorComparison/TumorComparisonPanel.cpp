@@ -134,7 +134,7 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
   row->addWidget(titled("Ellipsoids", ellipsoids_), 1);
   grid->addWidget(bottom, 1, 0, 1, 6);
   auto* side = new QWidget;
-  side->setMaximumWidth(340); // the views keep the space; the controls wrap into a column
+  side->setMaximumWidth(390); // the views keep the space; the controls wrap into a column
   auto* sideLayout = new QVBoxLayout(side);
   sideLayout->addWidget(timePoint);
   sideLayout->addWidget(new QLabel("Overlap ring"));
@@ -244,6 +244,7 @@ TumorComparisonPanel::~TumorComparisonPanel() {
   // (children would otherwise die in ~QWidget, after the members).
   tcv_->cancelRender();
   tic_->cancelRender();
+  ellipsoids_->cancelRender();
   change_->cancelRender();
   qDeleteAll(findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly));
 }
