@@ -117,7 +117,7 @@ const LightVolume& EffectGraph::lightVolume(const RenderRequest& r, std::vector<
     const Geometry& g = *volumeGeometry(r.volume);
     const glm::dvec3 toLightIndex = IndexSpace::of(g).vector(toLight);
     lightVolume_.value = std::make_unique<LightVolume>(
-        std::visit([&](auto* image) { return LightVolume::build(*image, t, toLightIndex, g, s); }, r.volume));
+        std::visit([&](auto* image) { return LightVolume::build(*image, t, toLightIndex, g, s, progress_ ? *progress_ : silentProgress()); }, r.volume));
     lightVolume_.volume = key;
     lightVolume_.tf = tf;
     lightDirection_ = toLight;
@@ -156,7 +156,7 @@ const LocalHistograms& EffectGraph::aoHistograms(const RenderRequest& r, std::ve
                     s.layers == aoSettings_.layers && s.bins == aoSettings_.bins && s.clusters == aoSettings_.clusters &&
                     s.resolutionScale == aoSettings_.resolutionScale;
   if (!same) {
-    aoHistograms_.value = std::make_unique<LocalHistograms>(std::visit([&](auto* image) { return LocalHistograms::build(*image, s); }, r.volume));
+    aoHistograms_.value = std::make_unique<LocalHistograms>(std::visit([&](auto* image) { return LocalHistograms::build(*image, s, progress_ ? *progress_ : silentProgress()); }, r.volume));
     aoHistograms_.volume = key;
     aoSettings_ = s;
     ++counters_.aoHistogramBuilds;

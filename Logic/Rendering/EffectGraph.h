@@ -53,7 +53,8 @@ public:
 
   const Counters& counters() const { return counters_; }
 
-  /// While it lives, long builds (the SH volume) poll `progress` and stop with tv::Cancelled.
+  /// While it lives, long builds (the SH volume, the light volume, the AO histograms) poll
+  /// `progress` and stop with tv::Cancelled.
   class ProgressScope {
   public:
     ProgressScope(EffectGraph& graph, ProgressReporter& progress) : graph_(graph) { graph_.progress_ = &progress; }

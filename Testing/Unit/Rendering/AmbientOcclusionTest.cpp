@@ -1,11 +1,15 @@
 // Dynamic ambient occlusion (local histograms, k-means clusters, per-TF table) against
 // geometric ground truth: an empty radius occludes nothing, a closed opaque shell everything,
 // a planar surface about half; a TF change redoes only the table.
+#include "Fixtures/CountingCancel.h"
 #include "Fixtures/TestFixtures.h"
 
 #include "Rendering/VolumeRenderer.h"
 
+#include "Core/Error.h"
+
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 
@@ -113,4 +117,23 @@ TEST(AmbientOcclusion, A_transfer_function_change_recomputes_only_the_cluster_ta
   EXPECT_EQ(graph.counters().aoTableBuilds, 2);
   EXPECT_EQ(std::count(second.built.begin(), second.built.end(), "ao-histograms"), 0);
   EXPECT_EQ(std::count(second.built.begin(), second.built.end(), "ao-table"), 1);
+}
+
+TEST(AmbientOcclusion, A_cancelled_histogram_build_stops_within_the_points_in_flight) {
+  // Issue 14, defect 8: the build polled no one. It asks once per grid point (and per 256
+  // training candidates, per k-means step); after the first "yes" each worker stops at its
+  // next point, so the questions asked are bounded by the work items, whatever the clock.
+  const ImageF v = hollowShell();
+  const int workers = tbb::this_task_arena::max_concurrency();
+  for (int clusters : {0, 64}) {
+    SCOPED_TRACE(clusters);
+    AmbientOcclusionSettings s;
+    s.clusters = clusters;
+    s.resolutionScale = 1.0; // 41^3 = 68,921 grid points
+    for (int after : {0, 40}) {
+      test::CountingCancel cancel(after);
+      EXPECT_THROW(LocalHistograms::build(v, s, cancel), Cancelled);
+      EXPECT_LE(cancel.asked(), after + 1 + workers) << "of 68,921 points";
+    }
+  }
 }

@@ -1,5 +1,8 @@
 // Illumination models on an opaque ball above an opaque floor, with and without the ball.
+#include "Fixtures/CountingCancel.h"
 #include "Fixtures/TestFixtures.h"
+
+#include "Core/Error.h"
 
 #include "Rendering/Illumination/Models.h"
 #include "Rendering/VolumeRenderer.h"
@@ -154,6 +157,23 @@ TEST(Illumination, A_cancel_stops_the_SH_volume_build_itself_not_only_the_frame_
   test::CancelAfter cancel;
   EXPECT_THROW(renderVolume(r, graph, cancel), Cancelled);
   EXPECT_EQ(graph.counters().shVolumeBuilds, 0);
+}
+
+TEST(Illumination, A_cancelled_light_volume_build_stops_at_the_next_slice) {
+  // Issue 14, defect 8: the shadow volume's light propagation polled no one. It asks before
+  // each slice (its work item, serial): asked N times it has propagated N - 1 slices.
+  const ImageF v = ballAboveFloor(true);
+  const TransferFunctionTable table = TransferFunctionTable::build(scene(v, IlluminationModel::ShadowVolume).transferFunction, 0, 100);
+  ShadowVolumeSettings s;
+  s.resolutionScale = 1.0; // 48 to 64 slices, whichever axis the light travels along
+  for (int after : {0, 5}) {
+    test::CountingCancel cancel(after);
+    EXPECT_THROW(LightVolume::build(v, table, glm::dvec3(1, 0, 1.2), v.geometry, s, cancel), Cancelled);
+    EXPECT_EQ(cancel.asked(), after + 1);
+  }
+  test::CountingCancel never(1000000);
+  const LightVolume lv = LightVolume::build(v, table, glm::dvec3(1, 0, 1.2), v.geometry, s, never);
+  EXPECT_EQ(never.asked(), lv.size[2]); // slices along z: the light comes mostly from above (+z)
 }
 
 TEST(Illumination, An_empty_scene_sees_the_whole_sphere) {

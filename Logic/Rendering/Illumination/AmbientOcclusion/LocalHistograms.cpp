@@ -1,5 +1,6 @@
 #include "Rendering/Illumination/AmbientOcclusion/LocalHistograms.h"
 
+#include "Core/Error.h"
 #include "Rendering/Compositing.h"
 #include "Rendering/GridInterpolation.h"
 #include "Rendering/VolumeSampler.h"
@@ -7,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -43,7 +45,9 @@ std::vector<Offset> neighbourhood(const Geometry& g, double radiusMm, int layers
 }
 
 /// k-means (Lloyd) with k-means++ seeding from a fixed seed; deterministic.
-std::vector<float> kMeans(const std::vector<float>& points, std::size_t dimension, int k, int iterations) {
+/// `checkCancel` runs before each seeding step and iteration (it throws to stop).
+template <typename CheckCancel>
+std::vector<float> kMeans(const std::vector<float>& points, std::size_t dimension, int k, int iterations, CheckCancel checkCancel) {
   const std::size_t n = points.size() / dimension;
   std::vector<float> centres;
   if (n == 0) return centres;
@@ -57,6 +61,7 @@ std::vector<float> kMeans(const std::vector<float>& points, std::size_t dimensio
   centres.insert(centres.end(), points.begin(), points.begin() + std::ptrdiff_t(dimension));
   std::vector<float> nearest(n, std::numeric_limits<float>::infinity());
   for (int c = 1; c < k; ++c) {
+    checkCancel();
     const float* last = &centres[std::size_t(c - 1) * dimension];
     double total = 0;
     for (std::size_t p = 0; p < n; ++p) total += nearest[p] = std::min(nearest[p], distance(&points[p * dimension], last));
@@ -69,6 +74,7 @@ std::vector<float> kMeans(const std::vector<float>& points, std::size_t dimensio
   const std::size_t clusters = centres.size() / dimension;
   std::vector<std::uint32_t> assignment(n);
   for (int iteration = 0; iteration < iterations; ++iteration) {
+    checkCancel();
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t p) {
       float best = std::numeric_limits<float>::infinity();
       for (std::size_t c = 0; c < clusters; ++c) {
@@ -89,10 +95,31 @@ std::vector<float> kMeans(const std::vector<float>& points, std::size_t dimensio
   return centres;
 }
 
+/// Cancel for parallel loops: the first "yes" of the reporter is remembered, so each worker
+/// asks once per item until then and never again after it.
+class CancelLatch {
+public:
+  explicit CancelLatch(ProgressReporter& progress) : progress_(progress) {}
+  bool stop() {
+    if (stopped_.load(std::memory_order_relaxed)) return true;
+    if (!progress_.cancelRequested()) return false;
+    stopped_.store(true);
+    return true;
+  }
+  void throwIfStopped() {
+    if (stop()) throw Cancelled();
+  }
+
+private:
+  ProgressReporter& progress_;
+  std::atomic<bool> stopped_{false};
+};
+
 } // namespace
 
 template <typename T>
-LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOcclusionSettings& s) {
+LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOcclusionSettings& s, ProgressReporter& progress) {
+  CancelLatch cancel(progress);
   const Geometry& g = volume.geometry;
   LocalHistograms h;
   h.layers = std::clamp(s.layers, 1, 16);
@@ -143,9 +170,11 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   if (s.clusters <= 0) { // one table row per point
     h.centroids.resize(points * dimension);
     tbb::parallel_for(std::size_t(0), points, [&](std::size_t n) {
+      if (cancel.stop()) return;
       histogram(n, &h.centroids[n * dimension]);
       h.cluster[n] = std::uint32_t(n);
     });
+    cancel.throwIfStopped();
     return h;
   }
   // Train on a fixed pseudo-random subset (a regular stride would alias with the grid's
@@ -161,6 +190,7 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   std::vector<float> training, candidate(dimension);
   std::size_t uniformKept = 0;
   for (std::size_t t = 0; t < order.size() && training.size() < wanted * dimension; ++t) {
+    if (t % 256 == 0) cancel.throwIfStopped();
     histogram(order[t], candidate.data());
     bool uniform = true;
     for (int l = 0; l < h.layers && uniform; ++l)
@@ -169,9 +199,10 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
     uniformKept += uniform;
     training.insert(training.end(), candidate.begin(), candidate.end());
   }
-  h.centroids = kMeans(training, dimension, s.clusters, 12);
+  h.centroids = kMeans(training, dimension, s.clusters, 12, [&] { cancel.throwIfStopped(); });
   const std::size_t clusters = h.centroids.size() / dimension;
   tbb::parallel_for(std::size_t(0), points, [&](std::size_t n) {
+    if (cancel.stop()) return;
     std::vector<float> own(dimension);
     histogram(n, own.data());
     float best = std::numeric_limits<float>::infinity();
@@ -183,6 +214,7 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
       if (d < best) best = d, h.cluster[n] = std::uint32_t(c);
     }
   });
+  cancel.throwIfStopped();
   return h;
 }
 
@@ -207,7 +239,7 @@ float LocalHistograms::visibility(const glm::vec3& volumeIndex, const std::vecto
   return trilinearGrid(size, volumeIndex * volumeToGrid, [&](int i, int j, int k) { return table[cluster[gridIndex(size, i, j, k)]]; });
 }
 
-#define TV_INSTANTIATE(T) template LocalHistograms LocalHistograms::build<T>(const Image<T>&, const AmbientOcclusionSettings&);
+#define TV_INSTANTIATE(T) template LocalHistograms LocalHistograms::build<T>(const Image<T>&, const AmbientOcclusionSettings&, ProgressReporter&);
 TV_INSTANTIATE(float)
 TV_INSTANTIATE(std::uint8_t)
 TV_INSTANTIATE(std::uint16_t)

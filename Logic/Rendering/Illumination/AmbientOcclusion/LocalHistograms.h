@@ -12,6 +12,7 @@
 /// surface (1/2) and a closed opaque shell (0), and it never darkens a flat surface by its
 /// layer count, as a product over layers would. A uniform fog is under-occluded (one layer's
 /// worth); DESIGN-level trade-off recorded in the closing note.
+#include "Core/Progress.h"
 #include "Rendering/RenderRequest.h"
 #include "Rendering/TransferFunction.h"
 
@@ -30,8 +31,12 @@ struct LocalHistograms {
   std::vector<std::uint32_t> cluster; ///< per grid point
   std::vector<float> centroids;      ///< per cluster: layers x bins fractions of the layer
 
+  /// Polls `progress` once per grid point (the work item: one neighbourhood histogram), per
+  /// 256 training candidates and per k-means iteration, and throws tv::Cancelled: a cancel
+  /// costs at most the points in flight (one per thread) or one k-means pass.
   template <typename T>
-  static LocalHistograms build(const Image<T>& volume, const AmbientOcclusionSettings& settings);
+  static LocalHistograms build(const Image<T>& volume, const AmbientOcclusionSettings& settings,
+                               ProgressReporter& progress = silentProgress());
   int clusterCount() const { return layers * bins > 0 ? int(centroids.size()) / (layers * bins) : 0; }
   /// One visibility in [0, 1] per cluster for a transfer function.
   std::vector<float> visibilityTable(const TransferFunctionTable& table) const;

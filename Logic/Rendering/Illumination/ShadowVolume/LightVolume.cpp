@@ -1,5 +1,6 @@
 #include "Rendering/Illumination/ShadowVolume/LightVolume.h"
 
+#include "Core/Error.h"
 #include "Rendering/Compositing.h"
 #include "Rendering/GridInterpolation.h"
 #include "Rendering/VolumeSampler.h"
@@ -13,7 +14,7 @@ namespace tv {
 
 template <typename T>
 LightVolume LightVolume::build(const Image<T>& volume, const TransferFunctionTable& table, const glm::dvec3& toLightIndex,
-                               const Geometry& g, const ShadowVolumeSettings& s) {
+                               const Geometry& g, const ShadowVolumeSettings& s, ProgressReporter& progress) {
   LightVolume lv;
   for (int a = 0; a < 3; ++a) {
     const int n = int(g.size[std::size_t(a)]);
@@ -65,6 +66,7 @@ LightVolume LightVolume::build(const Image<T>& volume, const TransferFunctionTab
   const int slices = lv.size[std::size_t(axis)];
   const int first = travel[axis] > 0 ? 0 : slices - 1, stepDirection = travel[axis] > 0 ? 1 : -1;
   for (int n = 0; n < slices; ++n) {
+    if (progress.cancelRequested()) throw Cancelled();
     const int slice = first + n * stepDirection;
     tbb::parallel_for(0, lv.size[std::size_t(v)], [&](int b) {
       for (int a = 0; a < lv.size[std::size_t(u)]; ++a) {
@@ -94,12 +96,16 @@ glm::vec3 LightVolume::at(const glm::vec3& volumeIndex) const {
 }
 
 template LightVolume LightVolume::build<float>(const Image<float>&, const TransferFunctionTable&, const glm::dvec3&, const Geometry&,
-                                               const ShadowVolumeSettings&);
+                                               const ShadowVolumeSettings&,
+                                               ProgressReporter&);
 template LightVolume LightVolume::build<std::uint8_t>(const Image<std::uint8_t>&, const TransferFunctionTable&, const glm::dvec3&,
-                                                      const Geometry&, const ShadowVolumeSettings&);
+                                                      const Geometry&, const ShadowVolumeSettings&,
+                                               ProgressReporter&);
 template LightVolume LightVolume::build<std::uint16_t>(const Image<std::uint16_t>&, const TransferFunctionTable&, const glm::dvec3&,
-                                                       const Geometry&, const ShadowVolumeSettings&);
+                                                       const Geometry&, const ShadowVolumeSettings&,
+                                               ProgressReporter&);
 template LightVolume LightVolume::build<std::int16_t>(const Image<std::int16_t>&, const TransferFunctionTable&, const glm::dvec3&,
-                                                      const Geometry&, const ShadowVolumeSettings&);
+                                                      const Geometry&, const ShadowVolumeSettings&,
+                                               ProgressReporter&);
 
 } // namespace tv
