@@ -1,7 +1,13 @@
 #include "Core/PendingFile.h"
 
 #include "Core/Error.h"
+#include "Core/Progress.h"
 
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
+#include <algorithm>
 #include <filesystem>
 #include <unistd.h>
 
@@ -41,7 +47,10 @@ PendingFile::~PendingFile() {
   if (!fs::is_directory(fs::symlink_status(temporary_, ec))) fs::remove(temporary_, ec);
 }
 
-void PendingFile::commit() {
+void PendingFile::commit(const ProgressReporter* cancel) {
+  if (const char* delay = std::getenv("TUMORVIS_TEST_COMMIT_DELAY_MS"))
+    std::this_thread::sleep_for(std::chrono::milliseconds(std::clamp(std::atol(delay), 0L, 60000L)));
+  if (cancel && cancel->cancelRequested()) throw Cancelled();
   std::error_code ec;
   if (fs::is_directory(fs::status(final_, ec)))
     throw InputError(final_, "is an existing folder; output not written");

@@ -7,6 +7,10 @@
 #include <string>
 
 namespace tv {
+class ProgressReporter;
+}
+
+namespace tv {
 
 /// Throws InputError naming `path` unless it can be an output file: not empty, not ending
 /// in '/', not an existing folder (or a link to one), its folder exists and is writable,
@@ -27,7 +31,12 @@ public:
   const std::string& temporaryPath() const { return temporary_; }
   /// Renames the temporary over the final path (atomic over a regular file); refuses, and
   /// keeps both untouched, when a folder has appeared at the final path meanwhile.
-  void commit();
+  /// With `cancel`: a cancel requested by then (while the file was being written) throws
+  /// tv::Cancelled instead and the temporary is removed - the rename is the last point at
+  /// which "no output written" can still be made true; after it, the file counts as written.
+  /// Test hook: TUMORVIS_TEST_COMMIT_DELAY_MS=N waits N ms before that check, as a slow
+  /// disk finishing the write would (the CLI tests send SIGINT inside that window).
+  void commit(const ProgressReporter* cancel = nullptr);
 
 private:
   std::string final_;

@@ -15,7 +15,7 @@
 
 namespace tv {
 
-void writePng(const RgbImage& image, const std::string& path) {
+void writePng(const RgbImage& image, const std::string& path, const ProgressReporter* cancel) {
   vtkNew<vtkImageData> data;
   data->SetDimensions(image.width, image.height, 1);
   data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
@@ -30,7 +30,7 @@ void writePng(const RgbImage& image, const std::string& path) {
   writer->SetFileName(pending.temporaryPath().c_str());
   writer->Write();
   if (writer->GetErrorCode() != 0) throw InputError(path, "cannot write PNG");
-  pending.commit();
+  pending.commit(cancel);
 }
 
 RgbImage readPng(const std::string& path) {

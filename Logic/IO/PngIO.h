@@ -1,5 +1,7 @@
 #pragma once
 /// 8-bit RGB PNG files through VTK's PNG reader and writer (atomically written).
+#include "Core/Progress.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -11,7 +13,9 @@ struct RgbImage {
   std::vector<std::uint8_t> rgb; ///< row-major, top row first, 3 bytes per pixel
 };
 
-void writePng(const RgbImage& image, const std::string& path);
+/// With `cancel`, a cancel requested while the file was written discards it (tv::Cancelled,
+/// nothing left at `path`); see PendingFile::commit.
+void writePng(const RgbImage& image, const std::string& path, const ProgressReporter* cancel = nullptr);
 RgbImage readPng(const std::string& path);
 
 } // namespace tv

@@ -121,7 +121,8 @@ int runRender(int argc, char** argv) {
         for (const std::string& note : result.notes) std::cerr << "tumorvis: " << note << "\n";
       if (frames == 1 || !args.flag("--last") || f == frames - 1) {
         const std::string path = frames == 1 || args.flag("--last") ? *output : framePath(*output, f);
-        writePng({result.width, result.height, toSrgb8(result)}, path);
+        // A Ctrl-C while the file is written discards it (it is not counted as kept).
+        writePng({result.width, result.height, toSrgb8(result)}, path, &progress);
         written.push_back(path);
       }
     }

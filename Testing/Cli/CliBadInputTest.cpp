@@ -13,6 +13,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace tv;
@@ -191,6 +194,25 @@ TEST(CliCancel, An_interrupted_orbit_says_how_many_frames_it_kept_and_keeps_exac
   EXPECT_GE(frames, 1u);
 }
 
+TEST(CliCancel, Ctrl_C_while_the_PNG_is_written_leaves_the_old_file_after_saying_none_was_written) {
+  // Issue 14, defect 8: a SIGINT while the final PNG was written said "no output written" and
+  // left the file. The commit waits 3 s (TUMORVIS_TEST_COMMIT_DELAY_MS: a slow disk) with the
+  // temporary complete; the signal is sent once the temporary exists (an event, not a delay).
+  test::TempFolder folder;
+  writeBall(folder / "ball.nii.gz");
+  std::ofstream(folder / "out.png") << "the old picture\n";
+  const std::string script = "TUMORVIS_TEST_COMMIT_DELAY_MS=3000 timeout -s KILL 60 " + kTumorvis + " render --volume " +
+                             folder / "ball.nii.gz --size 64x64 -o " + folder / "out.png & pid=$!; n=0; until ls " +
+                             folder.path() + "/.out.partial-* >/dev/null 2>&1 || [ $n -ge 2000 ]; do sleep 0.02; n=$((n+1)); done; " +
+                             "kill -INT $pid; wait $pid; echo status=$?";
+  const test::CommandResult r = test::runCommand("sh -c '" + script + "'");
+  EXPECT_NE(r.out.find("status=130"), std::string::npos) << r.out << r.err;
+  EXPECT_NE(r.err.find("no output written"), std::string::npos) << r.err;
+  EXPECT_EQ(test::readText(folder / "out.png"), "the old picture\n"); // not replaced
+  for (const auto& e : fs::directory_iterator(folder.path()))
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path(); // no temporary left
+}
+
 TEST(CliCancel, Bench_accuracy_stops_on_SIGTERM_with_exit_130) {
   // Runs about 3.5 min to the end; the signal arrives while it loads or renders.
   const test::CommandResult r = test::runCommand("sh -c 'timeout -s KILL 60 " + kTumorvis +
@@ -219,4 +241,100 @@ TEST(CliMessages, A_file_name_with_a_newline_stays_one_escaped_line) {
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(test::lineCount(r.err), 1u) << r.err;
   EXPECT_NE(r.err.find("two\\nlines.nii"), std::string::npos) << r.err;
+}
+
+TEST(CliMessages, The_NIfTI_library_prints_none_of_its_own_lines_on_broken_files) {
+  // Issue 14, defect 10: niftilib's "** ERROR ..." lines reached the terminal next to ours.
+  // Each file breaks a different stage: our header check, zlib inside niftilib, niftilib's
+  // extension reader.
+  test::TempFolder folder;
+  writeBall(folder / "ball.nii");
+  writeBall(folder / "ball.nii.gz");
+  const std::string plain = test::readText(folder / "ball.nii"), packed = test::readText(folder / "ball.nii.gz");
+  std::string magic = plain, extension = plain, crc = packed;
+  magic.replace(344, 4, std::string("n+2\0", 4));
+  extension[348] = 1;                               // "an extension follows" ...
+  extension.replace(352, 8, "\x10\x00\x00\x00\x07\x00\x00\x00"); // ... of 16 bytes, code 7: the voxels
+  crc[crc.size() - 6] = char(crc[crc.size() - 6] ^ 0x5a); // gzip trailer: CRC-32 of the data
+  const std::pair<std::string, std::string> files[] = {
+      {"magic.nii", magic},
+      {"extension.nii", extension},
+      {"crc.nii.gz", crc},
+      {"cut.nii.gz", packed.substr(0, packed.size() * 6 / 10)},
+      {"header-only.nii", plain.substr(0, 352)},
+  };
+  for (const auto& [name, bytes] : files) {
+    SCOPED_TRACE(name);
+    test::writeText(folder / name, bytes);
+    for (const char* command : {"info ", "stats "}) {
+      const test::CommandResult r = runBounded(command + folder / name);
+      if (r.status == 0) continue; // niftilib may accept what the change left valid; then nothing is printed on stderr
+      EXPECT_EQ(r.status, 2) << r.err;
+      EXPECT_EQ(test::lineCount(r.err), 1u) << r.err;
+      EXPECT_EQ(r.err.find("** "), std::string::npos) << r.err;
+      EXPECT_EQ(r.err.find("nifti_"), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+    }
+  }
+}
+
+TEST(CliMessages, A_read_only_output_folder_says_permission_denied_in_one_line) {
+  // Issue 14, defect 10: two niftilib lines and "No such file or directory". Root may write
+  // anywhere, so as root the command runs as nobody (setpriv).
+  test::TempFolder folder;
+  writeBall(folder / "ball.nii.gz");
+  fs::create_directory(folder / "locked");
+  fs::permissions(folder / "locked", fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                                         fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+  fs::permissions(folder.path(), fs::perms::others_exec | fs::perms::others_read, fs::perm_options::add);
+  fs::permissions(folder / "ball.nii.gz", fs::perms::others_read, fs::perm_options::add);
+  const std::string asUser = geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
+  for (const std::string output : {"out.nii.gz", "out.nii"}) {
+    SCOPED_TRACE(output);
+    const test::CommandResult r = test::runCommand(asUser + "timeout -s KILL 60 " + kTumorvis + " convert " + folder / "ball.nii.gz -o " +
+                                                   folder / ("locked/" + output));
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(test::lineCount(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find("permission denied"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("locked/" + output), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("No such file"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("** "), std::string::npos) << r.err;
+  }
+  EXPECT_TRUE(fs::is_empty(folder / "locked"));
+}
+
+namespace {
+
+/// Runs `command` (sh -c, output discarded) and returns its exit status and peak resident
+/// memory in KiB, the shell's and its children's (wait4's rusage).
+std::pair<int, long> statusAndPeakKb(const std::string& command) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", (command + " >/dev/null 2>&1").c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, usage.ru_maxrss};
+}
+
+} // namespace
+
+TEST(CliInfo, A_file_cut_inside_a_header_element_claiming_872_MB_is_skipped_without_allocating_it) {
+  // Found by tv_fuzz_rtstruct (regressions/rtstruct/timeout-f86f7e...): a DICOM file whose
+  // SOPClassUID claims 0x3400001E bytes, cut off after 40. DCMTK keeps the element; reading it
+  // to ask "is this a segmentation?" allocated the 872 MB first. A release build's malloc
+  // hands that out untouched, so the peak bites under the sanitizers (scripts/test.sh), whose
+  // allocator clears it; CorruptDicom checks the element is never loaded.
+  test::TempFolder folder;
+  std::string bytes("\x08\x00\x05\x00\x0a\x00\x00\x00ISO_IR 100", 18);            // (0008,0005), implicit VR
+  bytes += std::string("\x08\x00\x16\x00\x1e\x00\x00\x34", 8) + std::string(40, '4'); // (0008,0016), 872,415,262 bytes
+  test::writeText(folder / "cut.dcm", bytes);
+  const auto [status, peakKb] = statusAndPeakKb("timeout -s KILL 60 " + kTumorvis + " info " + folder / "cut.dcm");
+  EXPECT_EQ(status, 2);
+  EXPECT_LT(peakKb, 400L * 1024) << "the claimed length was allocated";
+  const test::CommandResult r = runBounded("info " + folder / "cut.dcm");
+  EXPECT_EQ(test::lineCount(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("cut.dcm"), std::string::npos) << r.err;
 }

@@ -164,3 +164,14 @@ TEST(Components, Components_are_26_connected_and_sorted_by_size) {
   EXPECT_EQ(components[2].voxels.size(), 1u);
   EXPECT_TRUE(connectedComponents(ImageU8(test::makeGeometry(3, 3, 3), 0)).empty());
 }
+
+TEST(Ellipsoid, Points_qhull_cannot_hull_are_an_input_error_saying_so) {
+  // Issue 14, defect 10: the message names qhull's status; the CLI adds the file, the region
+  // and the component (CommandEllipsoids). Coplanar points have no 3-D hull (qhull status 2,
+  // qh_ERRsingular, or 4 qh_ERRqhull by version): never a crash or an abort.
+  std::vector<glm::dvec3> flat;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) flat.push_back({double(i), double(j), 3.0});
+  const std::string message = test::inputErrorOf([&] { convexHullVertices(flat); });
+  EXPECT_EQ(message.rfind("convex hull: qhull failed (status ", 0), 0u) << message;
+}
