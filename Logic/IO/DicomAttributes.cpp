@@ -59,6 +59,12 @@ std::string getString(DcmItem& item, const DcmTagKey& tag, const std::string& fa
   return fallback;
 }
 
+std::string getShortString(DcmItem& item, const DcmTagKey& tag, std::uint32_t maxBytes) {
+  DcmElement* element = nullptr;
+  if (item.findAndGetElement(tag, element).bad() || !element || element->getLengthField() > maxBytes) return "";
+  return getString(item, tag);
+}
+
 std::string decimalText(double v) {
   char buffer[32];
   for (int precision = 10; precision > 0; --precision) {

@@ -118,9 +118,10 @@ void checkDeclaredPixelBytes(const std::string& path, long rows, long columns, l
 }
 
 /// SEG and RTSTRUCT objects, by SOP class (or Modality where the class is missing).
+/// Short reads only: it is asked of files that failed to parse, too.
 bool isSegmentationObject(DcmItem& ds) {
-  const std::string sopClass = dicom::getString(ds, DCM_SOPClassUID);
-  const std::string modality = dicom::getString(ds, DCM_Modality);
+  const std::string sopClass = dicom::getShortString(ds, DCM_SOPClassUID);
+  const std::string modality = dicom::getShortString(ds, DCM_Modality, 16);
   return sopClass == kSegmentationStorageUid || sopClass == kRtStructureSetStorageUid ||
          (sopClass.empty() && (modality == "SEG" || modality == "RTSTRUCT"));
 }

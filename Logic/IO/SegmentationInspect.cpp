@@ -19,9 +19,10 @@ namespace tv {
 
 namespace {
 
+/// Short reads only: it is asked of a dataset that may have failed to parse (see getShortString).
 std::string kindOf(DcmItem& ds) {
-  const std::string sopClass = dicom::getString(ds, DCM_SOPClassUID);
-  const std::string modality = dicom::getString(ds, DCM_Modality);
+  const std::string sopClass = dicom::getShortString(ds, DCM_SOPClassUID);
+  const std::string modality = dicom::getShortString(ds, DCM_Modality, 16);
   if (sopClass == kSegmentationStorageUid || (sopClass.empty() && modality == "SEG")) return "SEG";
   if (sopClass == kRtStructureSetStorageUid || (sopClass.empty() && modality == "RTSTRUCT")) return "RTSTRUCT";
   return "";

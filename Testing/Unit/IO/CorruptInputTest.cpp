@@ -4,6 +4,7 @@
 #include "Fixtures/TestFixtures.h"
 
 #include "Core/Error.h"
+#include "IO/DicomAttributes.h"
 #include "IO/DicomSeriesScanner.h"
 #include "IO/DicomSeriesWriter.h"
 #include "IO/DicomVolumeReader.h"
@@ -251,4 +252,27 @@ TEST(CorruptNifti, A_valid_sform_ITK_refuses_past_3e4_mm_is_reported_as_ITKs_ref
   patch(path, FIELD(srow_y), y);
   patch(path, FIELD(srow_z), z);
   expectRefused(readError(path), path, "ITK 5.2 refuses this valid header");
+}
+
+TEST(CorruptDicom, A_header_element_claiming_more_bytes_than_the_file_holds_is_not_loaded_to_classify_the_file) {
+  // Found by tv_fuzz_rtstruct: a file cut inside SOPClassUID, whose length field says
+  // 872,415,262 bytes. DCMTK keeps the element of a file it could not finish; asking it for
+  // its value allocated the claimed length (cleared, under ASan: 44 s per input).
+  test::TempFolder folder;
+  std::string bytes("\x08\x00\x05\x00\x0a\x00\x00\x00ISO_IR 100", 18);
+  bytes += std::string("\x08\x00\x16\x00\x1e\x00\x00\x34", 8) + std::string(40, '4');
+  test::writeText(folder / "cut.dcm", bytes);
+  DcmFileFormat file;
+  EXPECT_TRUE(file.loadFileUntilTag((folder / "cut.dcm").c_str(), EXS_Unknown, EGL_noChange, DCM_MaxReadLength, ERM_autoDetect,
+                                    DCM_PixelData)
+                  .bad());
+  DcmElement* element = nullptr;
+  ASSERT_TRUE(file.getDataset()->findAndGetElement(DCM_SOPClassUID, element).good());
+  EXPECT_EQ(element->getLengthField(), 0x3400001Eu);
+  EXPECT_EQ(dicom::getShortString(*file.getDataset(), DCM_SOPClassUID), "");
+  EXPECT_FALSE(element->valueLoaded()); // nothing was allocated for it
+  EXPECT_EQ(dicom::getShortString(*file.getDataset(), DCM_SpecificCharacterSet, 16), "ISO_IR 100");
+  // The scanner refuses it as unreadable, naming it.
+  const std::string message = test::inputErrorOf([&] { scanDicom(folder / "cut.dcm"); });
+  EXPECT_EQ(message.rfind(folder / "cut.dcm: not a readable DICOM file", 0), 0u) << message;
 }
