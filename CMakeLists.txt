@@ -25,6 +25,8 @@ if(TUMORVIS_FUZZ)
   # Debian's ITK 5.2 ships an itk_compiler_detection.h generated for GCC only ("#error
   # Unsupported compiler" under clang): clang passes as GCC 9 for ITK's (and GLM's) checks.
   add_compile_options(-U__clang__ -fgnuc-version=9 -Wno-builtin-macro-redefined)
+  # One ITK 5.2 header's pointer arithmetic on a null buffer is excluded from UBSan (see the list).
+  add_compile_options(-fsanitize-ignorelist=${CMAKE_SOURCE_DIR}/cmake/ubsan-itk-ignorelist.txt)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -10,9 +10,17 @@
 
 namespace tv::fuzz {
 
+/// Where the inputs go: /dev/shm (memory) when there is one, else /tmp. The readers take
+/// paths (ITK's NIfTI reader reads files only; the DICOM scanner's size checks compare with
+/// the file's size), so a file it is, but one that never touches a disk.
+inline const std::string& scratchFolder() {
+  static const std::string folder = ::access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
+  return folder;
+}
+
 /// A per-process file with the given extension holding exactly the input's bytes.
 inline std::string writeInput(const std::uint8_t* data, std::size_t size, const std::string& extension) {
-  const std::string path = "/tmp/tv-fuzz-" + std::to_string(getpid()) + extension;
+  const std::string path = scratchFolder() + "/tv-fuzz-" + std::to_string(getpid()) + extension;
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), std::streamsize(size));
   return path;
 }

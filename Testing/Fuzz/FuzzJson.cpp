@@ -14,10 +14,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     tv::TransferFunction::fromJson(text, "fuzz.json");
   } catch (const tv::InputError&) {
   }
-  static const std::string folder = "/tmp/tv-fuzz-study-" + std::to_string(getpid());
+  static const std::string folder = tv::fuzz::scratchFolder() + "/tv-fuzz-study-" + std::to_string(getpid());
   std::filesystem::create_directories(folder);
-  tv::fuzz::writeInput(data, size, "");
-  std::filesystem::rename("/tmp/tv-fuzz-" + std::to_string(getpid()), folder + "/study.json");
+  std::filesystem::rename(tv::fuzz::writeInput(data, size, ""), folder + "/study.json");
   try {
     tv::readStudyManifest(folder);
   } catch (const tv::InputError&) {

@@ -1,0 +1,13 @@
+// libFuzzer target: one file through the DICOM SEG reader (inspectSegmentation, then each
+// segment as a mask on a small reference series; see FuzzSegmentation.h).
+#include "FuzzSegmentation.h"
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  tv::fuzz::limitMemory();
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  tv::fuzz::runSegmentationInput(data, size, "SEG");
+  return 0;
+}
