@@ -29,3 +29,11 @@ inline std::string writeInput(const std::uint8_t* data, std::size_t size, const 
 inline void limitMemory() { setenv("TUMORVIS_MEMORY_LIMIT_MB", "512", 1); }
 
 } // namespace tv::fuzz
+
+/// ASan's defaults for every target (one translation unit per target includes this header):
+/// DCMTK sizes an element's buffer by its length field before reading it and handles a null
+/// from new(nothrow); a fuzzed length of 1.5 GB made ASan's allocator map and clear 1.5 GB
+/// per input (9 s; regressions/dicom/timeout-a652...), where a release build's malloc hands
+/// out untouched pages. Above 1 GiB - twice our own memory limit here - the allocation fails
+/// at once instead. Our code never asks for that much: its size checks refuse first.
+extern "C" const char* __asan_default_options() { return "allocator_may_return_null=1:max_allocation_size_mb=1024"; }
