@@ -30,6 +30,8 @@ endif()
 add_executable(tv_fuzz_seeds FuzzSeeds.cpp)
 target_link_libraries(tv_fuzz_seeds PRIVATE tv_fuzz_io)
 add_executable(tv_fuzz_sample_seeds FuzzSampleSeeds.cpp)
+# The generator's own files reach more of ITK's neighborhood iterators (see the list).
+target_compile_options(tv_sampledata PRIVATE -fsanitize-ignorelist=${CMAKE_SOURCE_DIR}/cmake/ubsan-itk-sampledata-ignorelist.txt)
 target_link_libraries(tv_fuzz_sample_seeds PRIVATE tv_logic tv_sampledata)
 set(seeds ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 set(sample_seeds ${CMAKE_CURRENT_BINARY_DIR}/seeds-sample)

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path out = argv[1];
-  for (const char* d : {"dicom", "json", "seg"}) fs::create_directories(out / d);
+  for (const char* d : {"dicom", "json", "seg", "tmp"}) fs::create_directories(out / d);
   const fs::path study = out / "tmp" / "study";
   sample::generateSampleStudy(study.string(), {argv[2]});
   for (const char* series : {"tp1/T1", "tp1/T2", "tp1/PET", "tp2/PET"}) {
