@@ -126,8 +126,10 @@ NiftiHeaderFacts checkNiftiFile(const std::string& path) {
   if (h.bitpix != bits)
     throw InputError(path, "bitpix: " + std::to_string(h.bitpix) + " does not match datatype " + std::to_string(h.datatype) + " (" +
                                std::to_string(bits) + " bits)");
-  if (!std::isfinite(h.vox_offset) || h.vox_offset < 352 || h.vox_offset != std::floor(h.vox_offset))
-    throw InputError(path, "vox_offset: " + shortNumber(h.vox_offset) + ", a whole number of at least 352 expected");
+  // The upper bound keeps the byte count below an integer's range (tv_fuzz_nifti: 1.1e27 made
+  // the conversion undefined); no file holds 9e15 bytes of header.
+  if (!std::isfinite(h.vox_offset) || h.vox_offset < 352 || h.vox_offset > 9e15 || h.vox_offset != std::floor(h.vox_offset))
+    throw InputError(path, "vox_offset: " + shortNumber(h.vox_offset) + ", a whole number from 352 to 9e15 expected");
   for (int a = 1; a <= std::min<int>(3, h.dim[0]); ++a) checkSpacing(path, "pixdim[" + std::to_string(a) + "]", h.pixdim[a]);
   if (h.qform_code > 0) {
     const double b = h.quatern_b, c = h.quatern_c, d = h.quatern_d;

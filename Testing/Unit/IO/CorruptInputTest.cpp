@@ -84,6 +84,15 @@ TEST(CorruptNifti, Vox_offset_beyond_the_file_a_wider_datatype_and_absurd_dims_a
   std::string path = writeSmallNifti(folder);
   patch(path, FIELD(vox_offset), 1e9f);
   expectRefused(readError(path), path, "vox_offset");
+  // Found by tv_fuzz_nifti (regressions/nifti/crash-9f9ad9...): a whole, finite 1.14e27 was
+  // converted to an integer byte count, which is undefined (UBSan stopped there).
+  for (const float huge : {1.14327e27f, 3.4e38f}) {
+    path = writeSmallNifti(folder);
+    patch(path, FIELD(vox_offset), huge);
+    const std::string message = readError(path);
+    expectRefused(message, path, "vox_offset");
+    EXPECT_NE(message.find("from 352 to 9e15"), std::string::npos) << message;
+  }
 
   path = writeSmallNifti(folder);
   patch(path, FIELD(datatype), std::int16_t(DT_FLOAT32));
