@@ -148,6 +148,10 @@ NiftiHeaderFacts checkNiftiFile(const std::string& path) {
                    std::sqrt(double(rows[0][c]) * rows[0][c] + double(rows[1][c]) * rows[1][c] + double(rows[2][c]) * rows[2][c]));
     facts.sformUsed = true;
     facts.sformTranslation = glm::dvec3(h.srow_x[3], h.srow_y[3], h.srow_z[3]);
+    glm::dvec3 axes[3];
+    for (int c = 0; c < 3; ++c) axes[c] = glm::normalize(glm::dvec3(rows[0][c], rows[1][c], rows[2][c]));
+    facts.sformOrthonormal = std::abs(glm::dot(axes[0], axes[1])) < 1e-3 && std::abs(glm::dot(axes[0], axes[2])) < 1e-3 &&
+                             std::abs(glm::dot(axes[1], axes[2])) < 1e-3;
     checkPosition(path, "sform: translation (srow_x/y/z[3])", facts.sformTranslation);
   }
   // Then the voxels: every declared byte must be there (ITK would fill the rest with zeros).

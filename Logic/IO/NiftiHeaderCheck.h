@@ -14,6 +14,8 @@ namespace tv {
 struct NiftiHeaderFacts {
   bool sformUsed = false;       ///< sform_code > 0
   glm::dvec3 sformTranslation{0.0};
+  /// The sform's three columns, each divided by its length, are orthonormal within 1e-3.
+  bool sformOrthonormal = false;
 };
 
 /// Throws InputError "PATH: FIELD: PROBLEM" for: a short or foreign header (not NIfTI-1,

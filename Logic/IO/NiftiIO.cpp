@@ -52,12 +52,13 @@ itk::NiftiImageIO::Pointer openHeader(const std::string& path) {
   } catch (const itk::ExceptionObject& e) {
     const std::string description = e.GetDescription();
     // ITK 5.2 tests the sform's orthonormality in single precision including its
-    // translation: beyond about 3e4 mm a valid sform fails the test and, without a qform,
-    // ITK refuses the file. Our own check above found the header consistent.
-    if (facts.sformUsed && description.find("orthonormal") != std::string::npos && glm::length(facts.sformTranslation) > 1e4)
+    // translation, relative to the voxel size: beyond about 3e4 mm at 1 mm voxels, or 300 mm
+    // at 1e-3 mm, a valid sform fails the test and, without a qform, ITK refuses the file.
+    // Our own check above found the header consistent and the sform's axes orthonormal.
+    if (facts.sformUsed && facts.sformOrthonormal && description.find("orthonormal") != std::string::npos)
       throw InputError(path, "ITK 5.2 refuses this valid header: its sform translation (" + std::to_string(facts.sformTranslation.x) + ", " +
                                  std::to_string(facts.sformTranslation.y) + ", " + std::to_string(facts.sformTranslation.z) +
-                                 ") mm is beyond what ITK's orthonormality test tolerates; store the origin nearer 0 or add a qform");
+                                 ") mm is beyond what ITK's orthonormality test tolerates at these voxel sizes; store the origin nearer 0 or add a qform");
     throw InputError(path, "corrupt NIfTI header (ITK: " + description + ")");
   }
   if (io->GetNumberOfDimensions() < 3 && io->GetNumberOfDimensions() != 2)

@@ -263,6 +263,27 @@ TEST(CorruptNifti, A_valid_sform_ITK_refuses_past_3e4_mm_is_reported_as_ITKs_ref
   expectRefused(readError(path), path, "ITK 5.2 refuses this valid header");
 }
 
+TEST(CorruptNifti, A_valid_sform_of_small_voxels_ITK_refuses_nearer_the_origin_is_reported_as_ITKs_refusal_not_as_corrupt) {
+  // Found while trying issue 14's qhull case: 1e-3 mm voxels 300 mm from the origin fail ITK
+  // 5.2's orthonormality test just as 1 mm voxels do past 3e4 mm; it said "corrupt NIfTI header".
+  TempFolder folder;
+  const std::string path = writeSmallNifti(folder);
+  const float x[4] = {1e-3f, 0.f, 0.f, 300.f}, y[4] = {0.f, 1e-3f, 0.f, -300.f}, z[4] = {0.f, 0.f, 1e-3f, 300.f};
+  for (const int axis : {1, 2, 3}) patch(path, FIELD(pixdim) + std::size_t(axis) * sizeof(float), 1e-3f);
+  patch(path, FIELD(qform_code), std::int16_t(0));
+  patch(path, FIELD(sform_code), std::int16_t(1));
+  patch(path, FIELD(srow_x), x);
+  patch(path, FIELD(srow_y), y);
+  patch(path, FIELD(srow_z), z);
+  const std::string message = readError(path);
+  expectRefused(message, path, "ITK 5.2 refuses this valid header");
+  EXPECT_EQ(message.find("corrupt"), std::string::npos) << message;
+  // A sform whose axes are not orthogonal is still called corrupt.
+  const float skewed[4] = {1e-3f, 1e-3f, 0.f, 300.f};
+  patch(path, FIELD(srow_x), skewed);
+  EXPECT_EQ(readError(path).find("ITK 5.2 refuses this valid header"), std::string::npos);
+}
+
 TEST(CorruptDicom, A_header_element_claiming_more_bytes_than_the_file_holds_is_not_loaded_to_classify_the_file) {
   // Found by tv_fuzz_rtstruct: a file cut inside SOPClassUID, whose length field says
   // 872,415,262 bytes. DCMTK keeps the element of a file it could not finish; asking it for
