@@ -18,7 +18,7 @@ if [ "${TUMORVIS_SKIP_SANITIZERS:-0}" != "1" ]; then
   # CliStudyImport suites) and AccuracyBench (a benchmark: minutes without sanitizers).
   # -O1 -g1: building is most of this step's time, and -O1 keeps ASan's reports exact.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTUMORVIS_SANITIZE=ON \
-        -DTUMORVIS_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" >/dev/null
+        -DTUMORVIS_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" >/dev/null
   cmake --build build-asan --parallel "$(nproc)" --target tv_io_tests tv_core_tests tv_cli_tests tv_tumor_tests \
         tv_rendering_tests tv_comparison_tests
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
