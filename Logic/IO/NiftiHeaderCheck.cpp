@@ -126,8 +126,10 @@ NiftiHeaderFacts checkNiftiFile(const std::string& path) {
   if (h.bitpix != bits)
     throw InputError(path, "bitpix: " + std::to_string(h.bitpix) + " does not match datatype " + std::to_string(h.datatype) + " (" +
                                std::to_string(bits) + " bits)");
-  if (!std::isfinite(h.vox_offset) || h.vox_offset < 352 || h.vox_offset != std::floor(h.vox_offset))
-    throw InputError(path, "vox_offset: " + shortNumber(h.vox_offset) + ", a whole number of at least 352 expected");
+  // The upper bound keeps the byte count below an integer's range (tv_fuzz_nifti: 1.1e27 made
+  // the conversion undefined); no file holds 9e15 bytes of header.
+  if (!std::isfinite(h.vox_offset) || h.vox_offset < 352 || h.vox_offset > 9e15 || h.vox_offset != std::floor(h.vox_offset))
+    throw InputError(path, "vox_offset: " + shortNumber(h.vox_offset) + ", a whole number from 352 to 9e15 expected");
   for (int a = 1; a <= std::min<int>(3, h.dim[0]); ++a) checkSpacing(path, "pixdim[" + std::to_string(a) + "]", h.pixdim[a]);
   if (h.qform_code > 0) {
     const double b = h.quatern_b, c = h.quatern_c, d = h.quatern_d;
@@ -146,6 +148,10 @@ NiftiHeaderFacts checkNiftiFile(const std::string& path) {
                    std::sqrt(double(rows[0][c]) * rows[0][c] + double(rows[1][c]) * rows[1][c] + double(rows[2][c]) * rows[2][c]));
     facts.sformUsed = true;
     facts.sformTranslation = glm::dvec3(h.srow_x[3], h.srow_y[3], h.srow_z[3]);
+    glm::dvec3 axes[3];
+    for (int c = 0; c < 3; ++c) axes[c] = glm::normalize(glm::dvec3(rows[0][c], rows[1][c], rows[2][c]));
+    facts.sformOrthonormal = std::abs(glm::dot(axes[0], axes[1])) < 1e-3 && std::abs(glm::dot(axes[0], axes[2])) < 1e-3 &&
+                             std::abs(glm::dot(axes[1], axes[2])) < 1e-3;
     checkPosition(path, "sform: translation (srow_x/y/z[3])", facts.sformTranslation);
   }
   // Then the voxels: every declared byte must be there (ITK would fill the rest with zeros).

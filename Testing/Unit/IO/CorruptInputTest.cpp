@@ -4,6 +4,7 @@
 #include "Fixtures/TestFixtures.h"
 
 #include "Core/Error.h"
+#include "IO/DicomAttributes.h"
 #include "IO/DicomSeriesScanner.h"
 #include "IO/DicomSeriesWriter.h"
 #include "IO/DicomVolumeReader.h"
@@ -83,6 +84,15 @@ TEST(CorruptNifti, Vox_offset_beyond_the_file_a_wider_datatype_and_absurd_dims_a
   std::string path = writeSmallNifti(folder);
   patch(path, FIELD(vox_offset), 1e9f);
   expectRefused(readError(path), path, "vox_offset");
+  // Found by tv_fuzz_nifti (regressions/nifti/crash-9f9ad9...): a whole, finite 1.14e27 was
+  // converted to an integer byte count, which is undefined (UBSan stopped there).
+  for (const float huge : {1.14327e27f, 3.4e38f}) {
+    path = writeSmallNifti(folder);
+    patch(path, FIELD(vox_offset), huge);
+    const std::string message = readError(path);
+    expectRefused(message, path, "vox_offset");
+    EXPECT_NE(message.find("from 352 to 9e15"), std::string::npos) << message;
+  }
 
   path = writeSmallNifti(folder);
   patch(path, FIELD(datatype), std::int16_t(DT_FLOAT32));
@@ -251,4 +261,48 @@ TEST(CorruptNifti, A_valid_sform_ITK_refuses_past_3e4_mm_is_reported_as_ITKs_ref
   patch(path, FIELD(srow_y), y);
   patch(path, FIELD(srow_z), z);
   expectRefused(readError(path), path, "ITK 5.2 refuses this valid header");
+}
+
+TEST(CorruptNifti, A_valid_sform_of_small_voxels_ITK_refuses_nearer_the_origin_is_reported_as_ITKs_refusal_not_as_corrupt) {
+  // Found while trying issue 14's qhull case: 1e-3 mm voxels 300 mm from the origin fail ITK
+  // 5.2's orthonormality test just as 1 mm voxels do past 3e4 mm; it said "corrupt NIfTI header".
+  TempFolder folder;
+  const std::string path = writeSmallNifti(folder);
+  const float x[4] = {1e-3f, 0.f, 0.f, 300.f}, y[4] = {0.f, 1e-3f, 0.f, -300.f}, z[4] = {0.f, 0.f, 1e-3f, 300.f};
+  for (const int axis : {1, 2, 3}) patch(path, FIELD(pixdim) + std::size_t(axis) * sizeof(float), 1e-3f);
+  patch(path, FIELD(qform_code), std::int16_t(0));
+  patch(path, FIELD(sform_code), std::int16_t(1));
+  patch(path, FIELD(srow_x), x);
+  patch(path, FIELD(srow_y), y);
+  patch(path, FIELD(srow_z), z);
+  const std::string message = readError(path);
+  expectRefused(message, path, "ITK 5.2 refuses this valid header");
+  EXPECT_EQ(message.find("corrupt"), std::string::npos) << message;
+  // A sform whose axes are not orthogonal is still called corrupt.
+  const float skewed[4] = {1e-3f, 1e-3f, 0.f, 300.f};
+  patch(path, FIELD(srow_x), skewed);
+  EXPECT_EQ(readError(path).find("ITK 5.2 refuses this valid header"), std::string::npos);
+}
+
+TEST(CorruptDicom, A_header_element_claiming_more_bytes_than_the_file_holds_is_not_loaded_to_classify_the_file) {
+  // Found by tv_fuzz_rtstruct: a file cut inside SOPClassUID, whose length field says
+  // 872,415,262 bytes. DCMTK keeps the element of a file it could not finish; asking it for
+  // its value allocated the claimed length (cleared, under ASan: 44 s per input).
+  test::TempFolder folder;
+  std::string bytes("\x08\x00\x05\x00\x0a\x00\x00\x00ISO_IR 100", 18);
+  bytes += std::string("\x08\x00\x16\x00\x1e\x00\x00\x34", 8) + std::string(40, '4');
+  test::writeText(folder / "cut.dcm", bytes);
+  DcmFileFormat file;
+  EXPECT_TRUE(file.loadFileUntilTag((folder / "cut.dcm").c_str(), EXS_Unknown, EGL_noChange, DCM_MaxReadLength, ERM_autoDetect,
+                                    DCM_PixelData)
+                  .bad());
+  DcmElement* element = nullptr;
+  ASSERT_TRUE(file.getDataset()->findAndGetElement(DCM_SOPClassUID, element).good());
+  EXPECT_EQ(element->getLengthField(), 0x3400001Eu);
+  EXPECT_EQ(dicom::getShortString(*file.getDataset(), DCM_SOPClassUID), "");
+  EXPECT_FALSE(element->valueLoaded()); // nothing was allocated for it
+  EXPECT_EQ(dicom::getShortString(*file.getDataset(), DCM_SpecificCharacterSet, 16), "ISO_IR 100");
+  // The scanner refuses it as unreadable, naming it.
+  const std::string message = test::inputErrorOf([&] { scanDicom(folder / "cut.dcm"); });
+  EXPECT_EQ(message.rfind(folder / "cut.dcm: not a readable DICOM file", 0), 0u) << message;
 }
