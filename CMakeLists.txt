@@ -51,7 +51,11 @@ if(TUMORVIS_FUZZ)
 endif()
 
 if(TUMORVIS_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # Every UBSan check but pointer-overflow: ITK 5.2's neighbourhood iterators
+  # (itkConstNeighborhoodIterator.hxx:705, itkConstShapedNeighborhoodIterator.hxx:82, inside
+  # ConnectedComponentImageFilter) offset a null buffer pointer they never dereference, and gcc
+  # has no ignore list to exclude just those headers (the clang fuzz build does exclude only them).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=pointer-overflow -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
