@@ -97,5 +97,4 @@ target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcm
 target_include_directories(tv_logic SYSTEM PRIVATE ${QHULL_INCLUDE_DIR})
 # The source tree's presets: the fallback of Core/Resources.h (an installed tree has its own).
 target_compile_definitions(tv_logic PRIVATE TUMORVIS_SOURCE_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/Resources")
-target_compile_definitions(tv_logic PUBLIC TUMORVIS_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/Resources")
 add_dependencies(tv_logic tv_check_logic_qt_free)

@@ -159,7 +159,7 @@ TransferFunction TransferFunction::load(const std::string& presetOrPath) {
 std::vector<std::string> TransferFunction::presetNames() {
   std::vector<std::string> names;
   std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(TUMORVIS_RESOURCES_DIR) + "/TransferFunctions", ec))
+  for (const auto& entry : std::filesystem::directory_iterator(resourcesFolder() + "/TransferFunctions", ec))
     if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
   std::sort(names.begin(), names.end());
   return names;
