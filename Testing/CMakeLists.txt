@@ -34,13 +34,13 @@ tv_add_test(tv_comparison_tests SOURCES Unit/Comparison/ComparisonTest.cpp Unit/
   Unit/Comparison/EllipsoidDiagramTest.cpp Unit/Comparison/ChangeCloseupTest.cpp Unit/Slicing/PatientSlicerTest.cpp Unit/Slicing/SliceDisplayTest.cpp
   Unit/Comparison/ContextViewTest.cpp LIBS tv_sampledata)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
-tv_add_test(tv_widget_tests SOURCES Widgets/WidgetTest.cpp Widgets/StudyBrowserTest.cpp Widgets/OverlapTableTest.cpp Widgets/ChangeViewTest.cpp LIBS tv_TumorComparison_panel tv_IlluminationLab_panel tv_sampledata
+tv_add_test(tv_widget_tests SOURCES Widgets/OffscreenQtMain.cpp Widgets/WidgetTest.cpp Widgets/StudyBrowserTest.cpp Widgets/OverlapTableTest.cpp Widgets/ChangeViewTest.cpp LIBS tv_TumorComparison_panel tv_IlluminationLab_panel tv_sampledata
   Qt5::Test)
 target_compile_definitions(tv_widget_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines"
   TUMORVIS_WORKSTATION="$<TARGET_FILE:tumorvis-workstation>")
 add_dependencies(tv_widget_tests tumorvis-workstation TumorComparison IlluminationLab)
 # The 2D views' and the transfer-function editor's interaction (offscreen Qt).
-tv_add_test(tv_view_tests SOURCES Widgets/SliceViewTest.cpp Widgets/TransferFunctionEditorTest.cpp
+tv_add_test(tv_view_tests SOURCES Widgets/OffscreenQtMain.cpp Widgets/SliceViewTest.cpp Widgets/TransferFunctionEditorTest.cpp
   LIBS tv_TumorComparison_panel Qt5::Test)
 tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp Cli/CliOutputSafetyTest.cpp Cli/CliStudyImportTest.cpp Cli/CliSegTest.cpp
   Cli/CliSliceTest.cpp Cli/CliBadInputTest.cpp Cli/CliCompareTest.cpp Cli/CliCompareChangeTest.cpp)

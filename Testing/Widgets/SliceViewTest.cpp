@@ -210,14 +210,3 @@ TEST(SliceView, The_readout_lists_T2_and_PET_in_SUV_at_a_known_voxel_and_the_PET
   EXPECT_NEAR(qRed(t2Pixel), 255 * (5 * 30) / 200.0, 1.0);
 }
 
-int main(int argc, char** argv) {
-  qputenv("QT_QPA_PLATFORM", "offscreen");
-  if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
-    static test::TempFolder runtime; // Qt wants a private runtime folder
-    std::filesystem::permissions(runtime.path(), std::filesystem::perms::owner_all);
-    qputenv("XDG_RUNTIME_DIR", runtime.path().c_str());
-  }
-  QApplication app(argc, argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

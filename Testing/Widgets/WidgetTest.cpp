@@ -2,6 +2,7 @@
 // the ring diagram selects what the TIC shows, the lens ring drags, hovering moves the 2D
 // views, the ruler measures a known distance; and a screenshot regression of the main window.
 #include "Fixtures/ImageBaseline.h"
+#include "CubeScene.h"
 #include "Fixtures/TestFixtures.h"
 
 #include "IO/PngIO.h"
@@ -21,19 +22,9 @@
 #include <fstream>
 
 using namespace tv;
+using tv::test::loadCube;
 
 namespace {
-
-/// A T1 cube (and a T1+T2 block inside it) in a faint context, 48^3 voxels of 1 mm.
-void loadCube(TumorComparison& module) {
-  const Geometry g = test::makeGeometry(48, 48, 48, {1, 1, 1});
-  ImageF context = test::makeVolume(g, [](std::size_t, std::size_t, std::size_t) { return 10.f; });
-  ImageU8 index(g, 0);
-  for (std::size_t k = 14; k < 34; ++k)
-    for (std::size_t j = 14; j < 34; ++j)
-      for (std::size_t i = 14; i < 34; ++i) index.at(i, j, k) = (i >= 20 && i < 28 && j >= 20 && k >= 20 && k < 28) ? 3 : 1;
-  module.load(std::move(context), std::move(index));
-}
 
 /// Shows a panel whose module holds a study, with no 3D render left running.
 void showLoaded(TumorComparisonPanel& panel) {
@@ -167,18 +158,6 @@ TEST(Workstation, Main_window_screenshot_matches_its_baseline) {
   ASSERT_EQ(run.status, 0) << run.err;
   const RgbImage actual = readPng(shot);
   test::expectMatchesBaseline(actual, TUMORVIS_BASELINE_DIR, "workstation-sample-study");
-}
-
-int main(int argc, char** argv) {
-  qputenv("QT_QPA_PLATFORM", "offscreen");
-  if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
-    static test::TempFolder runtime; // Qt wants a private runtime folder
-    std::filesystem::permissions(runtime.path(), std::filesystem::perms::owner_all);
-    qputenv("XDG_RUNTIME_DIR", runtime.path().c_str());
-  }
-  QApplication app(argc, argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
 }
 
 TEST(Workstation, Help_version_and_list_modules_need_no_display) {
