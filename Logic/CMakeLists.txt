@@ -89,6 +89,10 @@ add_library(tv_logic STATIC
   Core/Resources.cpp
   Rendering/VolumeRenderer.cpp
 )
+# Each illumination model's descriptor (Rendering/Illumination/<Model>/Descriptor.cpp, listed in
+# Illumination/Models.h): a new model's folder needs no line here.
+file(GLOB tv_model_descriptors CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Rendering/Illumination/*/Descriptor.cpp)
+target_sources(tv_logic PRIVATE ${tv_model_descriptors})
 target_include_directories(tv_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tv_logic SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
 target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmnet DCMTK::dcmseg DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmrt DCMTK::dcmjpeg DCMTK::dcmjpls

@@ -2,7 +2,6 @@
 
 #include "Rendering/Illumination/Knobs.h"
 #include "Rendering/Illumination/Models.h"
-#include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include <algorithm>
@@ -15,70 +14,6 @@
 namespace tv::bench {
 
 namespace {
-
-struct Knob {
-  std::string name; ///< a knob of Rendering/Illumination/Knobs.h
-  std::vector<double> values;
-  /// For knobs of the lighting, not the sampling: reference and sweep both use this step
-  /// (0 = the converged reference step), so the row isolates the knob at a bearable cost.
-  double stepMm = 0;
-};
-
-/// A model, its knobs, and the settings at which it is converged (the reference).
-struct ModelSweep {
-  IlluminationModel model;
-  std::vector<Knob> knobs;
-  void (*converge)(RenderRequest&);
-};
-
-const std::vector<ModelSweep>& sweeps() {
-  static const Knob step{"step_mm", {2.0, 1.0, 0.5, 0.25, 0.125}};
-  static const Knob termination{"early_termination", {0.8, 0.9, 0.95, 0.99, 0.999}};
-  static const std::vector<ModelSweep> all = {
-      {IlluminationModel::None, {step, termination}, [](RenderRequest&) {}},
-      {IlluminationModel::Phong, {step, termination}, [](RenderRequest&) {}},
-      {IlluminationModel::HalfAngle,
-       {{"slices", {64, 128, 256, 512}}, {"light_buffer", {32, 64, 128}}},
-       [](RenderRequest& r) {
-         r.halfAngle.slices = 1024;
-         r.halfAngle.lightBufferSize = 256;
-       }},
-      {IlluminationModel::DirectionalOcclusion,
-       {{"slices", {64, 128, 256, 512}}, {"occlusion_samples", {1, 4, 9}}, {"buffer", {32, 64, 128}}},
-       [](RenderRequest& r) {
-         r.directionalOcclusion.slices = 1024;
-         r.directionalOcclusion.samples = 32;
-         r.directionalOcclusion.bufferSize = 256;
-       }},
-      {IlluminationModel::MultidirectionalOcclusion,
-       {{"slices", {64, 128, 256, 512}}, {"occlusion_samples", {1, 4, 9}}, {"buffer", {32, 64, 128}}},
-       [](RenderRequest& r) {
-         r.multidirectionalOcclusion.slices = 1024;
-         r.multidirectionalOcclusion.samples = 32;
-         r.multidirectionalOcclusion.bufferSize = 256;
-       }},
-      {IlluminationModel::ShadowVolume,
-       {step, termination, {"light_volume_scale", {0.25, 0.5, 0.75}, 0.5}, {"cone_samples", {1, 3, 5}, 0.5}},
-       [](RenderRequest& r) {
-         r.shadowVolume.resolutionScale = 1.0;
-         r.shadowVolume.coneSamples = 9;
-       }},
-      {IlluminationModel::SphericalHarmonics,
-       {{"bands", {1, 2, 3}, 0.5}, {"samples", {16, 32, 64}, 0.5}, {"sh_scale", {0.125, 0.1875, 0.25}, 0.5}},
-       [](RenderRequest& r) {
-         r.sphericalHarmonics.samples = 128;
-         r.sphericalHarmonics.resolutionScale = 0.3125;
-       }},
-      {IlluminationModel::AmbientOcclusion,
-       {{"clusters", {16, 64, 256}, 0.5}, {"bins", {4, 8, 16}, 0.5}, {"ao_scale", {0.25, 0.375, 0.5}, 0.5}},
-       [](RenderRequest& r) {
-         r.ambientOcclusion.clusters = 0; // one table row per grid point: no clustering error
-         r.ambientOcclusion.bins = 32;
-         r.ambientOcclusion.resolutionScale = 0.625;
-       }},
-  };
-  return all;
-}
 
 void applyKnob(RenderRequest& r, const std::string& name, double value) {
   for (const ModelKnob* k : knobsOf(r.model))
@@ -102,10 +37,7 @@ RenderRequest scene(const ImageF& volume, const AccuracySettings& s) {
   const Geometry& g = volume.geometry;
   const glm::dvec3 center = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
   r.camera = Camera::orbit(center, 0.5 * glm::length(g.extent()) / std::sin(glm::radians(15.0)), 30, 15);
-  RenderLight light{25, 20, glm::dvec3(1.0), 1.0};
-  light.fixedInWorld = true; // in the scene, so the light volume is the scene's
-  light.worldToLight = glm::dvec3(worldLights({light}, r.camera).at(0).toLight);
-  r.lights = {light};
+  r.lights = {RenderLight{25, 20, glm::dvec3(1.0), 1.0}}; // placed per model by lightsFor
   r.width = s.width;
   r.height = s.height;
   return r;
@@ -115,17 +47,19 @@ RenderRequest scene(const ImageF& volume, const AccuracySettings& s) {
 
 std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySettings& s, ProgressReporter& progress) {
   std::vector<AccuracyRow> rows;
-  for (const ModelSweep& sweep : sweeps()) {
-    const std::string name = modelInfo(sweep.model).name;
+  for (const ModelDescriptor& model : illuminationModels()) {
+    const std::string name = model.name;
+    if (model.sweep.empty()) continue;
     if (!s.models.empty() && std::find(s.models.begin(), s.models.end(), name) == s.models.end()) continue;
     RenderRequest reference = scene(volume, s);
-    reference.model = sweep.model;
-    sweep.converge(reference);
+    reference.model = model.model;
+    reference.lights = lightsFor(model.model, reference.lights, reference.camera);
+    model.converge(reference);
     reference.rayCast.stepMm = s.referenceStepMm;
     reference.rayCast.earlyTerminationOpacity = 1.0;
     EffectGraph graph;
     const RenderResult converged = renderVolume(reference, graph, progress);
-    for (const Knob& knob : sweep.knobs) {
+    for (const KnobSweep& knob : model.sweep) {
       RenderRequest base = reference;
       RenderResult baseImage;
       if (knob.stepMm > 0) {

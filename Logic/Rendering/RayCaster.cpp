@@ -2,6 +2,7 @@
 
 #include "Rendering/Compositing.h"
 #include "Rendering/Illumination/Models.h"
+#include "Rendering/Illumination/ShadingPolicies.h"
 #include "Rendering/IndexSpace.h"
 #include "Rendering/RayBox.h"
 #include "Rendering/Shading/BlinnPhong.h"
@@ -26,11 +27,6 @@ struct FrameSetup {
   IndexSpace space;
   std::vector<ShadingLight> lights;
   std::shared_ptr<TransferFunctionTable> stepTable; ///< alpha corrected for one full step
-  glm::vec3 lightLookupOffset{0.f}; ///< index-space shift toward the light for light-volume reads
-  std::array<float, sh::kCoefficients> shLight{}; ///< the frame's light in SH (spherical-harmonics model)
-  glm::vec3 shLightColor{1.f};
-  float gridLookupDistance = 0.f; ///< mm, one spacing of the SH or AO grid
-  bool phong = false;             ///< Blinn-Phong per sample (else unshaded, or SH / AO grids)
   double step = 0, inverseStep = 0;
   float surface = 0, termination = 1;
 };
@@ -39,24 +35,8 @@ FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table
   FrameSetup f;
   f.space = IndexSpace::of(*volumeGeometry(r.volume));
   f.lights = worldLights(r.lights, r.camera);
-  if (!f.lights.empty()) {
-    // Read the light volume one light-volume voxel toward the light: a surface sample then
-    // reads the light that reaches the surface, not the light already dimmed by the surface.
-    const glm::dvec3 toLight = f.space.vector(glm::dvec3(f.lights.front().toLight));
-    const double longest = std::max({std::abs(toLight.x), std::abs(toLight.y), std::abs(toLight.z)});
-    if (longest > 0) f.lightLookupOffset = glm::vec3(toLight / longest / std::max(1e-3, r.shadowVolume.resolutionScale));
-  }
-  if (r.model == IlluminationModel::SphericalHarmonics && !f.lights.empty()) {
-    f.shLight = shLightCoefficients(glm::dvec3(f.lights.front().toLight), r.sphericalHarmonics, r.phong.ambient);
-    f.shLightColor = f.lights.front().color;
-  }
-  const Geometry& g = *volumeGeometry(r.volume);
-  const double gridScale = r.model == IlluminationModel::SphericalHarmonics ? r.sphericalHarmonics.resolutionScale
-                                                                           : r.ambientOcclusion.resolutionScale;
-  f.gridLookupDistance = float(std::min({g.spacing[0], g.spacing[1], g.spacing[2]}) / std::clamp(gridScale, 0.01, 1.0));
   f.stepTable = std::make_shared<TransferFunctionTable>(table);
   for (glm::vec4& e : f.stepTable->entries) e.a = correctedOpacity(e.a, float(r.rayCast.stepMm));
-  f.phong = modelInfo(r.model).normals;
   f.step = r.rayCast.stepMm;
   f.inverseStep = 1.0 / f.step;
   f.surface = float(r.rayCast.surfaceOpacity);
@@ -92,13 +72,11 @@ RaySetup setupRay(const FrameSetup& f, const Ray& ray, const glm::dvec3& qOrigin
   return s;
 }
 
-/// What a frame's samples do, fixed per frame: the ray loop is instantiated per case so the
-/// per-sample code carries no tests of frame constants.
-enum class SampleKind { Unshaded, PhongCachedNormals, Other };
-
-template <typename T, SampleKind Kind>
-PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const FrameSetup& f, const VolumeSampler<T>& volumeSampler,
-                    const BrickLookup& bricks, const glm::dvec3& qOrigin, const RaySetup& setup) {
+/// What a frame's samples do is the Policy (Shading/ShadingPolicy.h), fixed per frame: the ray
+/// loop is instantiated per policy so the per-sample code carries no tests of frame constants.
+template <typename T, typename Policy>
+PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const FrameSetup& f, const typename Policy::Frame& shading,
+                    const VolumeSampler<T>& volumeSampler, const BrickLookup& bricks, const glm::dvec3& qOrigin, const RaySetup& setup) {
   PixelOutput out;
   const RaySpan& span = setup.span;
   if (span.empty()) return out;
@@ -128,7 +106,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
     const auto index = sampler.cellIndexInside(q);
     if (cellBits && !CellOccupancy::visible(cellBits, index.base)) return false; // air: zero opacity for certain
     const GridCell cell = sampler.cellAt(index, q);
-    const float value = Kind != SampleKind::Other || trilinear ? sampler.trilinearAt(cell) : sampler.nearestAt(cell);
+    const float value = Policy::alwaysTrilinear || trilinear ? sampler.trilinearAt(cell) : sampler.nearestAt(cell);
     ++out.samples;
     // Whole steps read opacity already corrected for the step; only the last, shortened
     // segment pays for the exact correction.
@@ -142,30 +120,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
       alpha = correctedOpacity(classified.a, float(length));
     }
     if (!(alpha > 0.f)) return false;
-    glm::vec3 rgb(classified);
-    if constexpr (Kind == SampleKind::Unshaded) {
-    } else if constexpr (Kind == SampleKind::PhongCachedNormals) {
-      const std::uint16_t* codes = in.normals->codes.data() + cell.base;
-      rgb = in.shading->shade(rgb, cell, [codes](std::size_t offset) { return codes[offset]; }, glm::vec3(1.f));
-    } else if (f.phong) {
-      const glm::vec3 reaching = in.lightVolume ? in.lightVolume->at(q + f.lightLookupOffset) : glm::vec3(1.f);
-      if (in.normals) {
-        const std::uint16_t* codes = in.normals->codes.data() + cell.base;
-        rgb = in.shading->shade(rgb, cell, [codes](std::size_t offset) { return codes[offset]; }, reaching);
-      } else { // no normal volume (memory): the same codes, computed per corner
-        rgb = in.shading->shade(rgb, cell, [&](std::size_t offset) { return voxelNormalCode(sampler, f.space.indexGradientToWorld, cell.base + offset); },
-                                reaching);
-      }
-    } else if (in.shVolume || in.aoHistograms) {
-      // Read the coarse grid one grid spacing outside the surface: a grid point inside the
-      // material sees no light, and would darken the surface between grid points.
-      const glm::vec3 g = in.gradients ? in.gradients->trilinearAt(cell) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
-      const glm::vec3 world = f.space.indexGradientToWorld * g;
-      const float norm = glm::length(world);
-      const glm::vec3 lookup = norm > 1e-6f ? q - f.gridLookupDistance * glm::vec3(f.space.vector(glm::dvec3(world / norm))) : q;
-      if (in.shVolume) rgb *= f.shLightColor * std::max(0.f, in.shVolume->dot(lookup, f.shLight.data()));
-      else rgb *= in.aoHistograms->visibility(lookup, *in.aoTable);
-    }
+    const glm::vec3 rgb = Policy::shade(shading, sampler, cell, q, glm::vec3(classified));
     const float before = out.color.a;
     compositeFrontToBack(out.color, rgb, alpha);
     if (before < f.surface && out.color.a >= f.surface) {
@@ -196,7 +151,7 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   return out;
 }
 
-template <typename T>
+template <typename Policy, typename T>
 void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs& in, RenderResult& result,
              ProgressReporter& progress) {
   result.allocate(r.width, r.height);
@@ -207,11 +162,7 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
   const glm::dvec3 qEye = frame.space.point(rays.eye); // every ray starts at the eye
   // Rays outside the box's projection miss it: they need no setup (their pixels stay empty).
   const Camera::PixelRays::Rect boxPixels = rays.bounds(volume.geometry.cornerCentres());
-  const bool trilinear = r.rayCast.interpolation == Interpolation::Trilinear, plain = !in.lightVolume && !in.shVolume && !in.aoHistograms;
-  const SampleKind kind = !trilinear || !plain ? SampleKind::Other
-                          : !frame.phong       ? SampleKind::Unshaded
-                          : in.normals         ? SampleKind::PhongCachedNormals
-                                               : SampleKind::Other;
+  const typename Policy::Frame shading = Policy::frame(ShadingSetup{r, in, frame.space, frame.lights});
   const int tilesX = (r.width + kTile - 1) / kTile, tilesY = (r.height + kTile - 1) / kTile;
   std::vector<std::uint64_t> tileSamples(std::size_t(tilesX * tilesY), 0);
   tbb::parallel_for(0, tilesX * tilesY, [&](int tile) {
@@ -227,10 +178,7 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
         const RaySetup& setup = setups[std::size_t((y - y0) * kTile + (x - x0))];
-        const PixelOutput p = kind == SampleKind::Unshaded ? castOne<T, SampleKind::Unshaded>(r, in, frame, sampler, bricks, qEye, setup)
-                              : kind == SampleKind::PhongCachedNormals
-                                  ? castOne<T, SampleKind::PhongCachedNormals>(r, in, frame, sampler, bricks, qEye, setup)
-                                  : castOne<T, SampleKind::Other>(r, in, frame, sampler, bricks, qEye, setup);
+        const PixelOutput p = castOne<T, Policy>(r, in, frame, shading, sampler, bricks, qEye, setup);
         const std::size_t n = result.index(x, y);
         result.color[n] = p.color;
         result.depth[n] = p.depth;
@@ -246,8 +194,18 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
 
 } // namespace
 
+template <typename Policy>
+void castRaysWith(const RenderRequest& r, const RayCastInputs& in, RenderResult& result, ProgressReporter& progress) {
+  std::visit([&](auto* image) { castAll<Policy>(*image, r, in, result, progress); }, r.volume);
+}
+
+#define TV_INSTANTIATE_CAST(Policy) \
+  template void castRaysWith<Policy>(const RenderRequest&, const RayCastInputs&, RenderResult&, ProgressReporter&);
+TV_SHADING_POLICIES(TV_INSTANTIATE_CAST)
+#undef TV_INSTANTIATE_CAST
+
 void castRays(const RenderRequest& r, const RayCastInputs& in, RenderResult& result, ProgressReporter& progress) {
-  std::visit([&](auto* image) { castAll(*image, r, in, result, progress); }, r.volume);
+  modelInfo(r.model).castRays(r, in, result, progress);
 }
 
 } // namespace tv

@@ -29,9 +29,18 @@ struct RayCastInputs {
   const ShVolume* shVolume = nullptr;                ///< spherical-harmonics model only
   const LocalHistograms* aoHistograms = nullptr;     ///< ambient-occlusion model only
   const std::vector<float>* aoTable = nullptr;
+  /// A model's own prepared structure (its descriptor's prepare sets it, its shading policy
+  /// reads it), for models that need no field of their own here.
+  const void* prepared = nullptr;
 };
 
-/// Throws Cancelled (leaving `result` incomplete) when `progress` asks to stop.
+/// The ray loop with one shading policy (Shading/ShadingPolicy.h); instantiated for each of
+/// Illumination/ShadingPolicies.h. Throws Cancelled (leaving `result` incomplete) when
+/// `progress` asks to stop.
+template <typename Policy>
+void castRaysWith(const RenderRequest& request, const RayCastInputs& inputs, RenderResult& result, ProgressReporter& progress);
+
+/// castRaysWith the policy the request's model picks for this frame (its descriptor's castRays).
 void castRays(const RenderRequest& request, const RayCastInputs& inputs, RenderResult& result,
               ProgressReporter& progress = silentProgress());
 

@@ -1,12 +1,10 @@
 #include "Rendering/VolumeRenderer.h"
 
 #include "Core/Error.h"
-#include "Rendering/Illumination/Auto/AutoModel.h"
-#include "Rendering/Illumination/DirectionalOcclusion/DirectionalOcclusion.h"
-#include "Rendering/Illumination/HalfAngle/HalfAngle.h"
 #include "Rendering/Illumination/Models.h"
-#include "Rendering/Illumination/MultidirectionalOcclusion/MultidirectionalOcclusion.h"
+#include "Rendering/Illumination/Slicing/SliceRenderer.h"
 #include "Rendering/RayCaster.h"
+#include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/ScreenSpace/ScreenSpacePasses.h"
 
 #include <tbb/task_arena.h>
@@ -31,11 +29,11 @@ private:
 
 namespace {
 
-/// The passes of one frame for a resolved (not Auto) model.
+/// The passes of one frame for a model that renders itself (no resolve).
 RenderResult renderResolved(const RenderRequest& r, EffectGraph& graph, ProgressReporter& progress) {
   RenderResult result;
-  result.model = modelInfo(r.model).name;
-  const ModelInfo& info = modelInfo(r.model);
+  const ModelDescriptor& info = modelInfo(r.model);
+  result.model = info.name;
   const EffectGraph::ProgressScope cancellable(graph, progress);
   RayCastInputs inputs;
   {
@@ -43,12 +41,7 @@ RenderResult renderResolved(const RenderRequest& r, EffectGraph& graph, Progress
     inputs.table = &graph.table(r, result.built);
     if (info.gradients && graph.useCachedGradients(r)) inputs.gradients = &graph.gradients(r, result.built);
     if (info.normals && graph.useCachedNormals(r)) inputs.normals = &graph.normals(r, result.built);
-    if (r.model == IlluminationModel::ShadowVolume) inputs.lightVolume = &graph.lightVolume(r, result.built);
-    if (r.model == IlluminationModel::SphericalHarmonics) inputs.shVolume = &graph.shVolume(r, result.built);
-    if (r.model == IlluminationModel::AmbientOcclusion) {
-      inputs.aoHistograms = &graph.aoHistograms(r, result.built);
-      inputs.aoTable = &graph.aoTable(r, result.built);
-    }
+    if (info.prepare) info.prepare(r, graph, inputs, result.built);
     if (r.rayCast.emptySpaceSkipping) {
       inputs.bricks = &graph.bricks(r, result.built);
       inputs.brickClasses = &graph.brickClasses(r, result.built);
@@ -64,15 +57,12 @@ RenderResult renderResolved(const RenderRequest& r, EffectGraph& graph, Progress
   if (info.slicing) {
     PassTimer timer(result, "slicing");
     std::string note;
-    SlicingPlan plan;
-    if (r.model == IlluminationModel::HalfAngle) plan = halfAnglePlan(r);
-    else if (r.model == IlluminationModel::DirectionalOcclusion) plan = directionalOcclusionPlan(r);
-    else plan = multidirectionalOcclusionPlan(r, &note);
+    const SlicingPlan plan = info.slicePlan(r, &note);
     if (!note.empty()) result.notes.push_back(note);
     renderSlices(r, inputs, plan, result, progress);
   } else {
     PassTimer timer(result, "raycast");
-    castRays(r, inputs, result, progress);
+    info.castRays(r, inputs, result, progress);
   }
   if (r.screenSpace.ssao) {
     PassTimer timer(result, "ssao");
@@ -97,22 +87,20 @@ RenderResult renderVolume(const RenderRequest& r, EffectGraph& graph, ProgressRe
     throw InputError("render", "image size " + std::to_string(r.width) + "x" + std::to_string(r.height) + " outside 1..16384");
   if (!(r.rayCast.stepMm > 1e-6) || !std::isfinite(r.rayCast.stepMm))
     throw InputError("render", "step must be a positive number of mm");
-  const bool directional = r.model == IlluminationModel::ShadowVolume || r.model == IlluminationModel::HalfAngle ||
-                           r.model == IlluminationModel::MultidirectionalOcclusion || r.model == IlluminationModel::SphericalHarmonics ||
-                           r.model == IlluminationModel::Auto;
-  if (r.lights.empty() && directional)
-    throw InputError("render", std::string(modelInfo(r.model).name) + " needs a light");
+  const ModelDescriptor& model = modelInfo(r.model);
+  if (r.lights.empty() && model.needsLight) throw InputError("render", std::string(model.name) + " needs a light");
   RenderResult result;
   auto run = [&] {
-    if (r.model != IlluminationModel::Auto) {
+    if (!model.resolve) {
       result = renderResolved(r, graph, progress);
       return;
     }
     std::vector<std::string> built;
-    const ModelChoice choice = chooseModel(r, graph.traits(r, built));
-    result = renderResolved(choice.request, graph, progress);
+    std::string reason;
+    const RenderRequest chosen = model.resolve(r, graph, built, reason);
+    result = renderResolved(chosen, graph, progress);
     result.built.insert(result.built.begin(), built.begin(), built.end());
-    result.notes.insert(result.notes.begin(), choice.reason);
+    result.notes.insert(result.notes.begin(), reason);
   };
   if (r.threads > 0) tbb::task_arena(r.threads).execute(run);
   else run();

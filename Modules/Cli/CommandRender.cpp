@@ -98,15 +98,9 @@ int runRender(int argc, char** argv) {
   }
   request.volume = &volume;
 
-  if (request.model == IlluminationModel::ShadowVolume || request.model == IlluminationModel::SphericalHarmonics) {
-    // A light volume belongs to the scene: fix the light where the first view puts it, so an
-    // orbit moves the camera, not the light.
-    const Camera first = framingCamera(volume.geometry, azimuth, elevation, zoom);
-    for (RenderLight& l : request.lights) {
-      l.worldToLight = glm::dvec3(worldLights({l}, first).at(0).toLight);
-      l.fixedInWorld = true;
-    }
-  }
+  // The model's light policy: a light of the scene is fixed where the first view puts it, so
+  // an orbit moves the camera, not the light.
+  request.lights = lightsFor(request.model, request.lights, framingCamera(volume.geometry, azimuth, elevation, zoom));
   EffectGraph graph;
   nlohmann::json report = {{"frames", nlohmann::json::array()}};
   std::vector<std::string> written; // finished frames are kept when an orbit is cancelled

@@ -36,8 +36,7 @@ IlluminationLabPanel::IlluminationLabPanel(QWidget* parent) : ModuleWidget(paren
     auto* layout = new QVBoxLayout(box);
     layout->setContentsMargins(2, 2, 2, 2);
     selectors_[std::size_t(s)] = new QComboBox;
-    for (const ModelInfo& m : illuminationModels())
-      if (m.model != IlluminationModel::Auto) selectors_[std::size_t(s)]->addItem(m.name, int(m.model));
+    for (const ModelInfo& m : illuminationModels()) selectors_[std::size_t(s)]->addItem(m.name, int(m.model));
     selectors_[std::size_t(s)]->setCurrentIndex(selectors_[std::size_t(s)]->findData(int(models_[std::size_t(s)])));
     connect(selectors_[std::size_t(s)], qOverload<int>(&QComboBox::currentIndexChanged), this,
             [this, s](int) { setSlotModel(s, IlluminationModel(selectors_[std::size_t(s)]->currentData().toInt())); });

@@ -126,13 +126,9 @@ struct Renderer {
     request.camera = framingCamera(volume->geometry(), azimuth, elevation, zoom);
     if (!lightPlaced) {
       request.lights = {light ? RenderLight{light->first, light->second, glm::dvec3(1.0), 1.0} : RenderLight{}};
-      // As `tumorvis render`: a light volume belongs to the scene, so the light stays where
-      // the first view put it and an orbit moves only the camera.
-      if (request.model == IlluminationModel::ShadowVolume || request.model == IlluminationModel::SphericalHarmonics)
-        for (RenderLight& l : request.lights) {
-          l.worldToLight = glm::dvec3(worldLights({l}, request.camera).at(0).toLight);
-          l.fixedInWorld = true;
-        }
+      // As `tumorvis render`: the model's light policy (a light of the scene stays where the
+      // first view put it and an orbit moves only the camera).
+      request.lights = lightsFor(request.model, request.lights, request.camera);
       lightPlaced = true;
     }
     const auto start = std::chrono::steady_clock::now();

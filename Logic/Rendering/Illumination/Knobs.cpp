@@ -5,62 +5,33 @@
 
 #include <cmath>
 #include <sstream>
-#include <type_traits>
 
 namespace tv {
 
-#define TV_KNOB(MODEL, NAME, MEANING, FIELD, LO, HI)                                              \
-  ModelKnob {                                                                                     \
-    IlluminationModel::MODEL, NAME, MEANING, [](const RenderRequest& r) { return double(r.FIELD); }, \
-        [](RenderRequest& r, double v) { r.FIELD = decltype(r.FIELD)(v); }, LO, HI,                 \
-        std::is_integral<std::decay_t<decltype(RenderRequest{}.FIELD)>>::value                        \
-  }
-
-const std::vector<ModelKnob>& modelKnobs() {
+const std::vector<ModelKnob>& rayCastKnobs() {
   static const std::vector<ModelKnob> all = {
-      TV_KNOB(None, "step_mm", "ray-casting step (mm)", rayCast.stepMm, 1e-3, 100),
-      TV_KNOB(None, "early_termination", "opacity at which a ray stops", rayCast.earlyTerminationOpacity, 0.01, 1),
-      TV_KNOB(ShadowVolume, "light_volume_scale", "light-volume voxels per volume voxel", shadowVolume.resolutionScale, 0.05, 1),
-      TV_KNOB(ShadowVolume, "cone_angle_deg", "half opening of the light cone", shadowVolume.coneAngleDeg, 0, 60),
-      TV_KNOB(ShadowVolume, "cone_samples", "previous-slice samples per voxel", shadowVolume.coneSamples, 1, 64),
-      TV_KNOB(ShadowVolume, "scattering_red", "fraction of red light scattered on", shadowVolume.scatteringColor.r, 0, 1),
-      TV_KNOB(ShadowVolume, "scattering_green", "fraction of green light scattered on", shadowVolume.scatteringColor.g, 0, 1),
-      TV_KNOB(ShadowVolume, "scattering_blue", "fraction of blue light scattered on", shadowVolume.scatteringColor.b, 0, 1),
-      TV_KNOB(HalfAngle, "slices", "slices across the volume", halfAngle.slices, 8, 8192),
-      TV_KNOB(HalfAngle, "light_buffer", "light-buffer texels along its longer side", halfAngle.lightBufferSize, 8, 4096),
-      TV_KNOB(HalfAngle, "scattering_deg", "forward-scattering blur cone (0 = hard shadows)", halfAngle.scatteringConeDeg, 0, 80),
-      TV_KNOB(DirectionalOcclusion, "slices", "slices across the volume", directionalOcclusion.slices, 8, 8192),
-      TV_KNOB(DirectionalOcclusion, "cone_angle_deg", "half opening of the occlusion cone", directionalOcclusion.coneAngleDeg, 0, 80),
-      TV_KNOB(DirectionalOcclusion, "occlusion_samples", "occlusion-buffer samples per texel", directionalOcclusion.samples, 1, 64),
-      TV_KNOB(DirectionalOcclusion, "buffer", "occlusion-buffer texels along its longer side", directionalOcclusion.bufferSize, 8, 4096),
-      TV_KNOB(MultidirectionalOcclusion, "slices", "slices across the volume", multidirectionalOcclusion.slices, 8, 8192),
-      TV_KNOB(MultidirectionalOcclusion, "cone_angle_deg", "half opening of the occlusion cone",
-              multidirectionalOcclusion.coneAngleDeg, 0, 80),
-      TV_KNOB(MultidirectionalOcclusion, "occlusion_samples", "occlusion-buffer samples per texel", multidirectionalOcclusion.samples,
-              1, 64),
-      TV_KNOB(MultidirectionalOcclusion, "buffer", "occlusion-buffer texels along its longer side",
-              multidirectionalOcclusion.bufferSize, 8, 4096),
-      TV_KNOB(SphericalHarmonics, "bands", "SH bands (1..4)", sphericalHarmonics.bands, 1, 4),
-      TV_KNOB(SphericalHarmonics, "samples", "visibility rays per grid point", sphericalHarmonics.samples, 1, 4096),
-      TV_KNOB(SphericalHarmonics, "sh_scale", "SH-grid points per volume voxel", sphericalHarmonics.resolutionScale, 0.05, 1),
-      TV_KNOB(SphericalHarmonics, "ray_length_mm", "how far visibility rays look", sphericalHarmonics.rayLengthMm, 0, 1000),
-      TV_KNOB(SphericalHarmonics, "light_radius_deg", "angular radius of the disk light", sphericalHarmonics.lightRadiusDeg, 0.1, 180),
-      TV_KNOB(AmbientOcclusion, "radius_mm", "neighbourhood radius (0 = no occlusion)", ambientOcclusion.radiusMm, 0, 100),
-      TV_KNOB(AmbientOcclusion, "clusters", "k-means clusters (0 = one per grid point)", ambientOcclusion.clusters, 0, 4096),
-      TV_KNOB(AmbientOcclusion, "bins", "histogram bins", ambientOcclusion.bins, 2, 256),
-      TV_KNOB(AmbientOcclusion, "layers", "concentric layers within the radius", ambientOcclusion.layers, 1, 16),
-      TV_KNOB(AmbientOcclusion, "ao_scale", "histogram-grid points per volume voxel", ambientOcclusion.resolutionScale, 0.05, 1),
+      TV_KNOB("step_mm", "ray-casting step (mm)", rayCast.stepMm, 1e-3, 100),
+      TV_KNOB("early_termination", "opacity at which a ray stops", rayCast.earlyTerminationOpacity, 0.01, 1),
   };
   return all;
 }
 
-#undef TV_KNOB
+const KnobSweep& stepSweep() {
+  static const KnobSweep sweep{"step_mm", {2.0, 1.0, 0.5, 0.25, 0.125}};
+  return sweep;
+}
+
+const KnobSweep& terminationSweep() {
+  static const KnobSweep sweep{"early_termination", {0.8, 0.9, 0.95, 0.99, 0.999}};
+  return sweep;
+}
 
 std::vector<const ModelKnob*> knobsOf(IlluminationModel model) {
   std::vector<const ModelKnob*> out;
-  const bool rayCast = !modelInfo(model).slicing;
-  for (const ModelKnob& k : modelKnobs())
-    if (k.model == model || (k.model == IlluminationModel::None && rayCast)) out.push_back(&k);
+  const ModelDescriptor& m = modelInfo(model);
+  if (!m.slicing)
+    for (const ModelKnob& k : rayCastKnobs()) out.push_back(&k);
+  for (const ModelKnob& k : m.knobs) out.push_back(&k);
   return out;
 }
 

@@ -4,6 +4,7 @@
 #include "Fixtures/CountingCancel.h"
 #include "Fixtures/TestFixtures.h"
 
+#include "Rendering/Illumination/AmbientOcclusion/LocalHistograms.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include "Core/Error.h"

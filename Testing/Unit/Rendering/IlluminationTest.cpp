@@ -5,6 +5,8 @@
 #include "Core/Error.h"
 
 #include "Rendering/Illumination/Models.h"
+#include "Rendering/Illumination/ShadowVolume/LightVolume.h"
+#include "Rendering/Illumination/SphericalHarmonicLighting/Descriptor.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include <gtest/gtest.h>
@@ -183,7 +185,7 @@ TEST(Illumination, An_empty_scene_sees_the_whole_sphere) {
   RenderRequest r = scene(v, IlluminationModel::SphericalHarmonics);
   EffectGraph graph;
   std::vector<std::string> built;
-  const ShVolume& s = graph.shVolume(r, built);
+  const ShVolume& s = shVolumeOf(r, graph, built);
   ASSERT_EQ(s.coefficients, 16);
   for (std::size_t p = 0; p < s.values.size() / 16; ++p) {
     EXPECT_NEAR(s.values[p * 16], 2.0 * std::sqrt(3.14159265358979323846), 1e-5);
