@@ -27,7 +27,9 @@ public:
   const ImageF& volume() const { return *volume_; }
 
   double azimuthDeg = 30, elevationDeg = 15;
-  double lightAzimuthDeg = -40, lightElevationDeg = 30; ///< relative to the first view
+  /// Relative to the default view (30, 15) for a model whose light is fixed in the world,
+  /// else relative to the current camera (lightsFor, Illumination/Models.h).
+  double lightAzimuthDeg = -40, lightElevationDeg = 30;
   std::string transferFunction = "t1-skin";
   /// An edited TF (the panel's editor) instead of the preset `transferFunction` names.
   std::optional<TransferFunction> editedTransferFunction;

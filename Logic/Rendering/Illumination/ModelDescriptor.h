@@ -27,6 +27,7 @@ struct KnobSweep {
 };
 
 struct ModelDescriptor {
+  ModelDescriptor(IlluminationModel id, const char* modelName) : model(id), name(modelName) {}
   IlluminationModel model; ///< the id a RenderRequest carries
   const char* name;        ///< CLI, bench, GUI and saved settings: never changes once released
   bool needsLight = false;        ///< rendering without a light is an input error
