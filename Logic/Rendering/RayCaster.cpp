@@ -4,6 +4,8 @@
 #include "Rendering/Illumination/Models.h"
 #include "Rendering/IndexSpace.h"
 #include "Rendering/RayBox.h"
+#include "Rendering/RayMarch.h"
+#include "Rendering/RayMarchPolicies.h"
 #include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/VolumeSampler.h"
 
@@ -31,7 +33,7 @@ struct FrameSetup {
   glm::vec3 shLightColor{1.f};
   float gridLookupDistance = 0.f; ///< mm, one spacing of the SH or AO grid
   bool phong = false;             ///< Blinn-Phong per sample (else unshaded, or SH / AO grids)
-  double step = 0, inverseStep = 0;
+  double step = 0;
   float surface = 0, termination = 1;
 };
 
@@ -58,7 +60,6 @@ FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table
   for (glm::vec4& e : f.stepTable->entries) e.a = correctedOpacity(e.a, float(r.rayCast.stepMm));
   f.phong = modelInfo(r.model).normals;
   f.step = r.rayCast.stepMm;
-  f.inverseStep = 1.0 / f.step;
   f.surface = float(r.rayCast.surfaceOpacity);
   f.termination = float(r.rayCast.earlyTerminationOpacity);
   return f;
@@ -93,61 +94,34 @@ RaySetup setupRay(const FrameSetup& f, const Ray& ray, const glm::dvec3& qOrigin
 }
 
 /// What a frame's samples do, fixed per frame: the ray loop is instantiated per case so the
-/// per-sample code carries no tests of frame constants.
+/// per-sample code carries no tests of frame constants. Each kind is a shading policy of the
+/// march core (RayMarch.h) through ShadingFor below.
 enum class SampleKind { Unshaded, PhongCachedNormals, Other };
 
-template <typename T, SampleKind Kind>
-PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const FrameSetup& f, const VolumeSampler<T>& volumeSampler,
-                    const BrickLookup& bricks, const glm::dvec3& qOrigin, const RaySetup& setup) {
-  PixelOutput out;
-  const RaySpan& span = setup.span;
-  if (span.empty()) return out;
-  const Ray& ray = setup.ray;
-  const glm::dvec3& qDirection = setup.qDirection;
-  const double step = f.step;
-  const TransferFunctionTable::View stepTable(*f.stepTable), table(*in.table);
-  const std::uint64_t* cellBits = in.cells ? in.cells->bits.data() : nullptr;
-  const VolumeSampler<T> sampler = volumeSampler; // by value: its numbers stay in registers
-  const bool trilinear = r.rayCast.interpolation == Interpolation::Trilinear;
-  SampleLeaper leap(bricks, qOrigin, setup.inverse, span.enter, span.exit, step);
+/// Blinn-Phong from the frame's table of shaded normal codes and the cached normal volume.
+struct PhongCachedNormals {
+  const ShadingTable* shading;
+  const std::uint16_t* codes;
+  template <typename Sample>
+  TV_INLINE glm::vec3 operator()(const Sample& s, const glm::vec3&) const {
+    const std::uint16_t* corner = codes + s.cell.base;
+    return shading->shade(s.rgb, s.cell, [corner](std::size_t offset) { return corner[offset]; }, glm::vec3(1.f));
+  }
+};
 
-  // Sample k stands for the segment [enter + k step, + step) and is taken at its middle.
-  // Samples 0 .. whole-1 are whole steps; sample `whole`, when it starts before the exit, is
-  // shortened to the exit so slabs integrate exactly for any step.
-  auto isWhole = [&](std::int64_t k) { return span.exit - (span.enter + double(k) * step) >= step; };
-  std::int64_t whole = std::int64_t((span.exit - span.enter) * f.inverseStep);
-  while (whole > 0 && !isWhole(whole - 1)) --whole;
-  while (isWhole(whole)) ++whole;
-  const bool shortened = span.enter + double(whole) * step < span.exit;
-  // Whole-step positions as start + k * stride in float (one multiply-add per axis, no
-  // accumulated error); positions come from k, so leaping over empty space leaves the
-  // remaining samples exactly where they would be without it.
-  const glm::vec3 firstSample(qOrigin + qDirection * (span.enter + 0.5 * step)), stride(qDirection * step);
-  // Classifies, shades and composites one sample; true when the ray is done.
-  auto sampleAt = [&](const glm::vec3& q, double t, double length, bool wholeStep) TV_INLINE_LAMBDA {
-    const auto index = sampler.cellIndexInside(q);
-    if (cellBits && !CellOccupancy::visible(cellBits, index.base)) return false; // air: zero opacity for certain
-    const GridCell cell = sampler.cellAt(index, q);
-    const float value = Kind != SampleKind::Other || trilinear ? sampler.trilinearAt(cell) : sampler.nearestAt(cell);
-    ++out.samples;
-    // Whole steps read opacity already corrected for the step; only the last, shortened
-    // segment pays for the exact correction.
-    glm::vec4 classified;
-    float alpha;
-    if (wholeStep) {
-      classified = stepTable.lookup(value);
-      alpha = classified.a;
-    } else {
-      classified = table.lookup(value);
-      alpha = correctedOpacity(classified.a, float(length));
-    }
-    if (!(alpha > 0.f)) return false;
-    glm::vec3 rgb(classified);
-    if constexpr (Kind == SampleKind::Unshaded) {
-    } else if constexpr (Kind == SampleKind::PhongCachedNormals) {
-      const std::uint16_t* codes = in.normals->codes.data() + cell.base;
-      rgb = in.shading->shade(rgb, cell, [codes](std::size_t offset) { return codes[offset]; }, glm::vec3(1.f));
-    } else if (f.phong) {
+/// Every other model, chosen per sample from the frame's inputs: Blinn-Phong with a light
+/// volume or normals computed per corner, the SH volume, the AO histograms, or none.
+template <typename T>
+struct ModelShading {
+  const RenderRequest& r;
+  const RayCastInputs& in;
+  const FrameSetup& f;
+  const VolumeSampler<T>& sampler;
+  template <typename Sample>
+  TV_INLINE glm::vec3 operator()(const Sample& s, const glm::vec3& q) const {
+    const GridCell& cell = s.cell;
+    glm::vec3 rgb = s.rgb;
+    if (f.phong) {
       const glm::vec3 reaching = in.lightVolume ? in.lightVolume->at(q + f.lightLookupOffset) : glm::vec3(1.f);
       if (in.normals) {
         const std::uint16_t* codes = in.normals->codes.data() + cell.base;
@@ -166,33 +140,53 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
       if (in.shVolume) rgb *= f.shLightColor * std::max(0.f, in.shVolume->dot(lookup, f.shLight.data()));
       else rgb *= in.aoHistograms->visibility(lookup, *in.aoTable);
     }
-    const float before = out.color.a;
-    compositeFrontToBack(out.color, rgb, alpha);
-    if (before < f.surface && out.color.a >= f.surface) {
-      out.depth = float(t + 0.5 * length);
-      out.hit = glm::vec3(ray.origin + ray.direction * (t + 0.5 * length));
-    }
-    return out.color.a >= f.termination;
-  };
+    return rgb;
+  }
+};
 
-  // A region at a time: empty ones are leaped over, visible ones sampled in a tight loop.
-  std::int64_t k = 0, visibleUntil = 0;
-  while (k < whole) {
-    const SampleLeaper::Span region = leap.span(k, firstSample + stride * float(k));
-    if (region.empty) {
-      k = region.next;
-      continue;
-    }
-    visibleUntil = region.next;
-    const std::int64_t end = std::min(region.next, whole);
-    for (; k < end; ++k)
-      if (sampleAt(firstSample + stride * float(k), span.enter + double(k) * step, step, true)) return out;
+/// A kind's shading policy and how its classification filters.
+template <typename T, SampleKind Kind>
+struct ShadingFor {
+  using Type = ModelShading<T>;
+  static constexpr Filtering filtering = Filtering::AsRequested;
+  static Type make(const RenderRequest& r, const RayCastInputs& in, const FrameSetup& f, const VolumeSampler<T>& s) { return {r, in, f, s}; }
+};
+template <typename T>
+struct ShadingFor<T, SampleKind::Unshaded> {
+  using Type = Unshaded;
+  static constexpr Filtering filtering = Filtering::Trilinear;
+  static Type make(const RenderRequest&, const RayCastInputs&, const FrameSetup&, const VolumeSampler<T>&) { return {}; }
+};
+template <typename T>
+struct ShadingFor<T, SampleKind::PhongCachedNormals> {
+  using Type = PhongCachedNormals;
+  static constexpr Filtering filtering = Filtering::Trilinear;
+  static Type make(const RenderRequest&, const RayCastInputs& in, const FrameSetup&, const VolumeSampler<T>&) {
+    return {in.shading, in.normals->codes.data()};
   }
-  if (shortened && k == whole) {
-    const double t = span.enter + double(k) * step, length = span.exit - t;
-    const glm::vec3 q(qOrigin + qDirection * (t + 0.5 * length));
-    if (k < visibleUntil || !leap.span(k, q).empty) sampleAt(q, t, length, false);
-  }
+};
+
+template <typename T, SampleKind Kind>
+PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const FrameSetup& f, const VolumeSampler<T>& volumeSampler,
+                    const BrickLookup& bricks, const glm::dvec3& qOrigin, const RaySetup& setup) {
+  PixelOutput out;
+  if (setup.span.empty()) return out;
+  using Shading = ShadingFor<T, Kind>;
+  TfClassification<T, Shading::filtering> classify(volumeSampler, *f.stepTable, *in.table, in.cells, r.rayCast.interpolation);
+  typename Shading::Type shade = Shading::make(r, in, f, volumeSampler);
+  FrontToBack composite(setup.ray, f.surface, f.termination);
+  MarchRay m;
+  m.origin = qOrigin;
+  m.direction = setup.qDirection;
+  m.inverse = setup.inverse;
+  m.enter = setup.span.enter;
+  m.exit = setup.span.exit;
+  m.step = f.step;
+  marchRay(m, bricks, classify, shade, composite);
+  out.color = composite.color;
+  out.depth = composite.depth;
+  out.hit = composite.hit;
+  out.samples = classify.samples;
   return out;
 }
 
