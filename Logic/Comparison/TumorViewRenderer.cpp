@@ -3,7 +3,10 @@
 #include "Core/Error.h"
 #include "Rendering/Compositing.h"
 #include "Rendering/IndexSpace.h"
+#include "Comparison/TumorMarchPolicies.h"
 #include "Rendering/RayBox.h"
+#include "Rendering/RayMarch.h"
+#include "Rendering/RayMarchPolicies.h"
 #include "Rendering/ScreenSpace/ScreenSpacePasses.h"
 #include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/VolumeSampler.h"
@@ -35,30 +38,6 @@ IndexBox boundingBoxOf(const ImageU8& index, std::uint8_t bits) {
 }
 
 namespace {
-
-/// Overlap code of a voxel for one time point (nearest voxel of an index-space point).
-struct CodeSampler {
-  const ImageU8& index;
-  int shift;
-  int code(const glm::vec3& q) const {
-    const auto& n = index.geometry.size;
-    const int i = std::clamp(int(std::floor(q.x + 0.5f)), 0, int(n[0]) - 1), j = std::clamp(int(std::floor(q.y + 0.5f)), 0, int(n[1]) - 1),
-              k = std::clamp(int(std::floor(q.z + 0.5f)), 0, int(n[2]) - 1);
-    return (index.voxels[std::size_t(i) + n[0] * (std::size_t(j) + n[1] * std::size_t(k))] >> shift) & 7;
-  }
-  /// Outward normal (index space, unnormalised) of the tumor at q from its presence around.
-  glm::vec3 normal(const glm::vec3& q) const {
-    auto present = [&](float dx, float dy, float dz) { return code(q + glm::vec3(dx, dy, dz)) ? 1.f : 0.f; };
-    return -glm::vec3(present(1, 0, 0) - present(-1, 0, 0), present(0, 1, 0) - present(0, -1, 0), present(0, 0, 1) - present(0, 0, -1));
-  }
-};
-
-/// Flat overlap colour lit by a headlight: enough to read shape, no gradients needed.
-glm::vec3 shadeTumor(int code, const glm::vec3& worldNormal, const glm::vec3& toEye) {
-  const float length = glm::length(worldNormal);
-  const float diffuse = length > 1e-6f ? std::abs(glm::dot(worldNormal / length, toEye)) : 1.f;
-  return overlapColour(code) * (0.35f + 0.65f * diffuse);
-}
 
 void checkSameGrid(const Geometry& a, const Geometry& b) {
   if (a.size != b.size) throw InputError("tumor views", "the tumor index is not on the context volume's grid");
@@ -117,6 +96,8 @@ RenderResult renderContextView(const ContextViewRequest& r, EffectGraph& graph, 
   const glm::dvec3 boxLo = glm::dvec3(r.box.lo[0], r.box.lo[1], r.box.lo[2]) - 0.5,
                    boxHi = glm::dvec3(r.box.hi[0], r.box.hi[1], r.box.hi[2]) + 0.5;
   const double step = r.stepMm;
+  TransferFunctionTable stepTable = table; // opacity corrected for one whole step
+  for (glm::vec4& e : stepTable.entries) e.a = correctedOpacity(e.a, float(step));
   // Clipping narrows each ray's span through the context: the box in index space, the plane
   // in world space (the ray's t is the same in both).
   const bool clipped = r.clip.active();
@@ -141,54 +122,40 @@ RenderResult renderContextView(const ContextViewRequest& r, EffectGraph& graph, 
   };
   forEachPixelRay(r.camera, r.width, r.height, space, progress, [&](const PixelRay& p) {
     const Ray& ray = p.ray;
-    const glm::dvec3 &qo = p.qo, &qd = p.qd;
-    const RaySpan& volume = p.volume;
     const std::size_t n = p.n;
-    glm::vec4& c = result.color[n];
     const glm::vec3 toEye(-ray.direction);
-    double contextFrom = volume.enter;
-    const RaySpan box = r.box.empty() ? RaySpan{} : intersectBox(qo, qd, boxLo, boxHi);
+    MarchRay m;
+    m.origin = p.qo;
+    m.direction = p.qd;
+    m.inverse = reciprocal(p.qd);
+    m.step = step;
+    m.enter = p.volume.enter;
+    m.exit = p.volume.exit;
+    const RaySpan box = r.box.empty() ? RaySpan{} : intersectBox(p.qo, p.qd, m.inverse, boxLo, boxHi);
     if (!box.empty()) {
       // Inside the box only tumor, opaque: the first voxel with a code ends the ray.
-      bool hit = false;
-      for (double t = box.enter + 0.5 * step; t < box.exit; t += step) {
-        const glm::vec3 q(qo + qd * t);
-        const int code = codes.code(q);
-        if (!code) continue;
-        c = glm::vec4(shadeTumor(code, space.indexGradientToWorld * codes.normal(q), toEye), 1.f);
-        result.depth[n] = float(t);
-        result.firstHit[n] = glm::vec3(ray.origin + ray.direction * t);
-        hit = true;
-        break;
+      MarchRay inBox = m;
+      inBox.enter = box.enter;
+      inBox.exit = box.exit;
+      OpaqueTumor tumor{codes};
+      TumorHeadlight light{codes, space.indexGradientToWorld, toEye};
+      FrontToBack surface(ray, 0.5f, 1.f);
+      if (marchRay(inBox, noBricks(), tumor, light, surface)) {
+        result.color[n] = surface.color;
+        result.depth[n] = surface.depth;
+        result.firstHit[n] = surface.hit;
+        return;
       }
-      if (hit) return;
-      contextFrom = box.exit; // the context in front of the box is skipped
+      m.enter = box.exit; // the context in front of the box is skipped
     }
-    double contextTo = volume.exit;
-    if (clipped && !clipContext(ray, qo, qd, contextFrom, contextTo)) return;
-    // Sample k covers [contextFrom + k step, + step); air is leaped over as in the ray caster.
-    SampleLeaper leap(bricks, qo, reciprocal(qd), contextFrom, contextTo, step);
-    for (std::int64_t k = 0;;) {
-      const double t = contextFrom + double(k) * step;
-      if (!(t < contextTo)) break;
-      const double length = std::min(step, contextTo - t);
-      const glm::vec3 q(qo + qd * (t + 0.5 * length));
-      if (leap.skip(k, q)) continue; // k now past the air
-      ++k;
-      const GridCell cell = sampler.cell(q);
-      if (!cells.visible(cell.base)) continue; // air inside a visible brick
-      const glm::vec4 classified = table.lookup(sampler.trilinearAt(cell));
-      const float alpha = correctedOpacity(classified.a, float(length));
-      if (!(alpha > 0.f)) continue;
-      const glm::vec3 g = gradients ? gradients->trilinearAt(cell) : opacityGradient(sampler, table, q, Interpolation::Trilinear);
-      const float before = c.a;
-      compositeFrontToBack(c, shadeBlinnPhong(glm::vec3(classified), space.indexGradientToWorld * g, toEye, lights, r.phong), alpha);
-      if (before < 0.5f && c.a >= 0.5f) {
-        result.depth[n] = float(t);
-        result.firstHit[n] = glm::vec3(ray.origin + ray.direction * t);
-      }
-      if (c.a >= 0.99f) break;
-    }
+    if (clipped && !clipContext(ray, p.qo, p.qd, m.enter, m.exit)) return;
+    TfClassification<float, Filtering::Trilinear> classify(sampler, stepTable, table, &cells, Interpolation::Trilinear);
+    GradientBlinnPhong<float> shade{sampler, table, gradients, space.indexGradientToWorld, toEye, lights, r.phong};
+    FrontToBack composite(ray, float(r.surfaceOpacity), float(r.earlyTerminationOpacity));
+    marchRay(m, bricks, classify, shade, composite);
+    result.color[n] = composite.color;
+    result.depth[n] = composite.depth;
+    result.firstHit[n] = composite.hit;
   });
   result.model = "tumor-context-view";
   return result;
@@ -226,40 +193,21 @@ CloseupResult renderCloseup(const CloseupRequest& r, ProgressReporter& progress)
       volume.exit = std::min(volume.exit, box.exit);
     }
     const glm::vec3 toEye(-ray.direction);
-    glm::vec4 outer(0.f); // what the ray gathers from transparent tumor
-    int previous = 0;     // what the last lens sample showed: a region code, or mask bits
-    for (double t = volume.enter + 0.5 * r.stepMm; t < volume.exit && outer.a < 0.99f; t += r.stepMm) {
-      const glm::vec3 q(qo + qd * t);
-      const int code = codes.code(q);
-      const glm::dvec3 world = ray.origin + ray.direction * t;
-      const bool inLens = glm::dot(world - r.lensCentre, world - r.lensCentre) <= radius2;
-      // Inside the lens: the selected regions (or shown masks) only; the rest is not drawn.
-      const int shown = !inLens ? 0 : r.overlapMode ? (r.selected[std::size_t(code)] ? code : 0) : (code & shownMasks);
-      if (inLens) {
-        // A region (mask) is a surface where the ray enters it, at its opacity.
-        const int entered = r.overlapMode ? (shown != previous ? shown : 0) : (shown & ~previous);
-        previous = shown;
-        if (entered && !std::isfinite(result.depth[n])) {
-          outer = glm::vec4(0.f); // the first lens hit discards what lay in front of it
-          result.depth[n] = float(t);
-          result.firstHit[n] = glm::vec3(world);
-        }
-        if (!entered) continue;
-        const glm::vec3 normal = space.indexGradientToWorld * codes.normal(q);
-        auto surface = [&](int colour) {
-          compositeFrontToBack(outer, shadeTumor(colour, normal, toEye), float(std::clamp(r.opacity[std::size_t(colour)], 0.0, 1.0)));
-        };
-        if (r.overlapMode) surface(entered); // the region's overlap colour
-        else
-          for (int mask : {1, 2, 4})
-            if (entered & mask) surface(mask); // each mask entered here, in its own colour
-        continue;
-      }
-      previous = 0;
-      if (!code) continue;
-      if (!std::isfinite(out.outerDepth[n])) out.outerDepth[n] = float(t);
-      compositeFrontToBack(outer, overlapColour(code), outside);
-    }
+    MarchRay m;
+    m.origin = qo;
+    m.direction = qd;
+    m.inverse = reciprocal(qd);
+    m.enter = volume.enter;
+    m.exit = volume.exit;
+    m.step = r.stepMm;
+    CloseupRegions regions{codes, ray, r.selected, r.overlapMode, shownMasks, r.lensCentre, radius2};
+    CloseupShading light{codes, space.indexGradientToWorld, toEye};
+    CloseupCompositing composite{r.opacity, r.overlapMode, outside, float(r.earlyTerminationOpacity)};
+    marchRay(m, noBricks(), regions, light, composite);
+    glm::vec4& outer = composite.color; // what the ray gathers from transparent tumor
+    result.depth[n] = composite.depth;
+    result.firstHit[n] = composite.hit;
+    out.outerDepth[n] = composite.outerDepth;
     if (plane && ray.direction.z != 0.0) {
       // The patient axial plane (world S = const), inside the lens, in front of whatever the
       // ray ended on; the ray's t is the same in world and index space.

@@ -42,6 +42,8 @@ struct ContextViewRequest {
   int width = 256, height = 256;
   double stepMm = 0.5;
   BlinnPhongSettings phong;
+  double surfaceOpacity = 0.5;           ///< accumulated opacity at which a ray records its depth and first hit
+  double earlyTerminationOpacity = 0.99; ///< a ray stops once this much is accumulated (1 = never)
 };
 
 struct CloseupRequest {
@@ -68,6 +70,7 @@ struct CloseupRequest {
   Camera camera;
   int width = 256, height = 256;
   double stepMm = 0.5;
+  double earlyTerminationOpacity = 0.99; ///< a ray stops once this much is accumulated (1 = never)
   bool ssao = true;
 };
 
