@@ -9,6 +9,7 @@
 #include "Rendering/RayMarchPolicies.h"
 #include "Rendering/ScreenSpace/ScreenSpacePasses.h"
 #include "Rendering/Shading/BlinnPhong.h"
+#include "Rendering/Shading/NormalShading.h"
 #include "Rendering/VolumeSampler.h"
 
 #include <tbb/parallel_for.h>
@@ -85,7 +86,11 @@ RenderResult renderContextView(const ContextViewRequest& r, EffectGraph& graph, 
   context.phong = r.phong;
   RenderResult result;
   const TransferFunctionTable& table = graph.table(context, result.built);
-  const GradientVolume* gradients = graph.useCachedGradients(context) ? &graph.gradients(context, result.built) : nullptr;
+  // Shaded as the Blinn-Phong model shades: each voxel's normal code from the cached normal
+  // volume, the frame's table of shaded codes, a sample blending its corners' shades. Without
+  // the memory for the normal volume: per-sample Blinn-Phong on the opacity gradient.
+  const NormalVolume* normals = graph.useCachedNormals(context) ? &graph.normals(context, result.built) : nullptr;
+  const GradientVolume* gradients = !normals && graph.useCachedGradients(context) ? &graph.gradients(context, result.built) : nullptr;
   const BrickLookup bricks(&graph.bricks(context, result.built), &graph.brickClasses(context, result.built));
   const CellOccupancy& cells = graph.cellOccupancy(context, result.built);
   result.allocate(r.width, r.height);
@@ -93,6 +98,7 @@ RenderResult renderContextView(const ContextViewRequest& r, EffectGraph& graph, 
   const VolumeSampler<float> sampler(*r.context);
   const CodeSampler codes{*r.index, 3 * r.timePoint};
   const std::vector<ShadingLight> lights = worldLights({RenderLight{}}, r.camera);
+  const ShadingTable shadingTable = normals ? ShadingTable::build(lights, glm::vec3(-r.camera.forward()), r.phong) : ShadingTable{};
   const glm::dvec3 boxLo = glm::dvec3(r.box.lo[0], r.box.lo[1], r.box.lo[2]) - 0.5,
                    boxHi = glm::dvec3(r.box.hi[0], r.box.hi[1], r.box.hi[2]) + 0.5;
   const double step = r.stepMm;
@@ -150,9 +156,14 @@ RenderResult renderContextView(const ContextViewRequest& r, EffectGraph& graph, 
     }
     if (clipped && !clipContext(ray, p.qo, p.qd, m.enter, m.exit)) return;
     TfClassification<float, Filtering::Trilinear> classify(sampler, stepTable, table, &cells, Interpolation::Trilinear);
-    GradientBlinnPhong<float> shade{sampler, table, gradients, space.indexGradientToWorld, toEye, lights, r.phong};
     FrontToBack composite(ray, float(r.surfaceOpacity), float(r.earlyTerminationOpacity));
-    marchRay(m, bricks, classify, shade, composite);
+    if (normals) {
+      NormalTableShading shade{&shadingTable, normals->codes.data()};
+      marchRay(m, bricks, classify, shade, composite);
+    } else {
+      GradientBlinnPhong<float> shade{sampler, table, gradients, space.indexGradientToWorld, toEye, lights, r.phong};
+      marchRay(m, bricks, classify, shade, composite);
+    }
     result.color[n] = composite.color;
     result.depth[n] = composite.depth;
     result.firstHit[n] = composite.hit;

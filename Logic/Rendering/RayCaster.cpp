@@ -98,17 +98,6 @@ RaySetup setupRay(const FrameSetup& f, const Ray& ray, const glm::dvec3& qOrigin
 /// march core (RayMarch.h) through ShadingFor below.
 enum class SampleKind { Unshaded, PhongCachedNormals, Other };
 
-/// Blinn-Phong from the frame's table of shaded normal codes and the cached normal volume.
-struct PhongCachedNormals {
-  const ShadingTable* shading;
-  const std::uint16_t* codes;
-  template <typename Sample>
-  TV_INLINE glm::vec3 operator()(const Sample& s, const glm::vec3&) const {
-    const std::uint16_t* corner = codes + s.cell.base;
-    return shading->shade(s.rgb, s.cell, [corner](std::size_t offset) { return corner[offset]; }, glm::vec3(1.f));
-  }
-};
-
 /// Every other model, chosen per sample from the frame's inputs: Blinn-Phong with a light
 /// volume or normals computed per corner, the SH volume, the AO histograms, or none.
 template <typename T>
@@ -159,7 +148,7 @@ struct ShadingFor<T, SampleKind::Unshaded> {
 };
 template <typename T>
 struct ShadingFor<T, SampleKind::PhongCachedNormals> {
-  using Type = PhongCachedNormals;
+  using Type = NormalTableShading;
   static constexpr Filtering filtering = Filtering::Trilinear;
   static Type make(const RenderRequest&, const RayCastInputs& in, const FrameSetup&, const VolumeSampler<T>&) {
     return {in.shading, in.normals->codes.data()};

@@ -8,6 +8,7 @@
 #include "Rendering/RayBox.h"
 #include "Rendering/RenderResult.h"
 #include "Rendering/Shading/BlinnPhong.h"
+#include "Rendering/Shading/NormalShading.h"
 #include "Rendering/TransferFunction.h"
 #include "Rendering/VolumeSampler.h"
 
@@ -67,6 +68,19 @@ struct Unshaded {
   template <typename Sample>
   TV_INLINE glm::vec3 operator()(const Sample& s, const glm::vec3&) const {
     return s.rgb;
+  }
+};
+
+/// Blinn-Phong from the frame's table of shaded normal codes and the cached normal volume
+/// (Shading/NormalShading.h): a sample blends its 8 corners' shades, one view direction per
+/// frame. `Sample` must carry the cell of its scalar (TfClassification does).
+struct NormalTableShading {
+  const ShadingTable* shading;
+  const std::uint16_t* codes; ///< NormalVolume::codes
+  template <typename Sample>
+  TV_INLINE glm::vec3 operator()(const Sample& s, const glm::vec3&) const {
+    const std::uint16_t* corner = codes + s.cell.base;
+    return shading->shade(s.rgb, s.cell, [corner](std::size_t offset) { return corner[offset]; }, glm::vec3(1.f));
   }
 };
 

@@ -6,6 +6,8 @@
 // ray caster's Blinn-Phong frame of the same volume, TF, camera, size and step, and the ratio
 // of the two measured frame by frame (one context frame, one Blinn-Phong frame, alternating,
 // so a change in the machine's load hits both).
+// The CPU column is the whole process's (both threads): on a loaded machine, half of it is what
+// the real time would be on two idle cores.
 // Run: build/Testing/Benchmarks/tv_context_view_benchmark --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "Comparison/TumorComparison.h"
 #include "Comparison/TumorViewRenderer.h"
@@ -119,7 +121,7 @@ void ContextOverBlinnPhong(benchmark::State& state) {
 
 } // namespace
 
-BENCHMARK(ContextView)->ArgNames({"brain"})->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(8);
-BENCHMARK(BlinnPhongSameFrame)->ArgNames({"brain"})->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(8);
+BENCHMARK(ContextView)->ArgNames({"brain"})->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(8);
+BENCHMARK(BlinnPhongSameFrame)->ArgNames({"brain"})->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(8);
 BENCHMARK(ContextOverBlinnPhong)->ArgNames({"brain"})->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(8);
 BENCHMARK_MAIN();
