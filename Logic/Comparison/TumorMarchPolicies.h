@@ -34,13 +34,6 @@ struct CodeSampler {
   }
 };
 
-/// The headlight's brightness on the tumor surface: enough to read shape, no gradients needed.
-inline float tumorHeadlight(const glm::vec3& worldNormal, const glm::vec3& toEye) {
-  const float length = glm::length(worldNormal);
-  const float diffuse = length > 1e-6f ? std::abs(glm::dot(worldNormal / length, toEye)) : 1.f;
-  return 0.35f + 0.65f * diffuse;
-}
-
 /// Tumor of the time point as an opaque surface: any voxel with a code is hit.
 struct OpaqueTumor {
   struct Sample {
@@ -55,14 +48,21 @@ struct OpaqueTumor {
   }
 };
 
-/// The overlap colour lit by the headlight.
+/// The overlap colour lit by a headlight: enough to read shape, no gradients needed.
 struct TumorHeadlight {
   const CodeSampler& codes;
   glm::mat3 indexGradientToWorld;
   glm::vec3 toEye;
+  /// The headlight's brightness on the tumor surface at q.
+  float brightness(const glm::vec3& q) const {
+    const glm::vec3 worldNormal = indexGradientToWorld * codes.normal(q);
+    const float length = glm::length(worldNormal);
+    const float diffuse = length > 1e-6f ? std::abs(glm::dot(worldNormal / length, toEye)) : 1.f;
+    return 0.35f + 0.65f * diffuse;
+  }
   template <typename Sample>
   glm::vec3 operator()(const Sample& s, const glm::vec3& q) const {
-    return overlapColour(s.code) * tumorHeadlight(indexGradientToWorld * codes.normal(q), toEye);
+    return overlapColour(s.code) * brightness(q);
   }
 };
 
@@ -103,14 +103,12 @@ struct CloseupRegions {
   }
 };
 
-/// The closeup's light: the headlight on lens surfaces, none on the transparent tumor outside.
-struct CloseupShading {
-  const CodeSampler& codes;
-  glm::mat3 indexGradientToWorld;
-  glm::vec3 toEye;
+/// The closeup's light: the headlight on lens surfaces, none on the transparent tumor outside
+/// (white: the compositing gives the colours).
+struct CloseupShading : TumorHeadlight {
   template <typename Sample>
   glm::vec3 operator()(const Sample& s, const glm::vec3& q) const {
-    return glm::vec3(s.inLens ? tumorHeadlight(indexGradientToWorld * codes.normal(q), toEye) : 1.f);
+    return glm::vec3(s.inLens ? brightness(q) : 1.f);
   }
 };
 

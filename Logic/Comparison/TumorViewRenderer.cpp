@@ -212,7 +212,7 @@ CloseupResult renderCloseup(const CloseupRequest& r, ProgressReporter& progress)
     m.exit = volume.exit;
     m.step = r.stepMm;
     CloseupRegions regions{codes, ray, r.selected, r.overlapMode, shownMasks, r.lensCentre, radius2};
-    CloseupShading light{codes, space.indexGradientToWorld, toEye};
+    CloseupShading light{{codes, space.indexGradientToWorld, toEye}};
     CloseupCompositing composite{r.opacity, r.overlapMode, outside, float(r.earlyTerminationOpacity)};
     marchRay(m, noBricks(), regions, light, composite);
     glm::vec4& outer = composite.color; // what the ray gathers from transparent tumor

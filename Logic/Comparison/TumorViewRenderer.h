@@ -1,6 +1,7 @@
 #pragma once
 /// The two 3D views of TumorComparison (thesis 7.2-7.3), CPU ray casting over the context
-/// volume (T1) and the tumor index on the same grid.
+/// volume (T1) and the tumor index on the same grid, on the ray-march core (Rendering/RayMarch.h,
+/// the views' policies in TumorMarchPolicies.h).
 ///  - Tumor context view (TCV): rays that meet the axis-aligned box around the union of the
 ///    masks skip the context in front of it; inside the box only tumor is drawn, opaque, in
 ///    its overlap colour; a ray that meets no tumor in the box goes on through the context
