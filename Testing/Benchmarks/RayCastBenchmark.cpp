@@ -1,6 +1,7 @@
 // The ray-casting pass alone on the sample T1 (Colin27), 512x512, t1-skin, 0.5 mm, the four
 // views of the peer benchmark in turn (one frame per iteration), 2 threads, cached structures
-// warm: frame time unshaded and Blinn-Phong, per brick size (empty-space leaping); and what a TF
+// warm: frame time unshaded and Blinn-Phong, per brick size (empty-space leaping), Blinn-Phong
+// with a semi-transparent TF (the peer benchmark's second TF); and what a TF
 // change costs the empty-space structures; what a new volume and each frame cost Blinn-Phong's
 // normals. Run:
 //   build/Testing/Benchmarks/tv_raycast_benchmark --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -30,13 +31,24 @@ const Image<std::uint16_t>& colin16() {
   return t1;
 }
 
+/// The semi-transparent TF: t1-skin's colours, opacity a ramp from 0 at 30 % of the
+/// volume's range to 0.6 at its top (0..255 on Colin27), where early termination helps less.
+TransferFunction semiTransparent() {
+  TransferFunction tf = TransferFunction::load("t1-skin");
+  tf.opacity = {{0, 0.0}, {0.3 * 255, 0.0}, {255, 0.6}};
+  return tf;
+}
+
+enum class Opacity { Skin, Transparent, SemiTransparent };
+
 template <typename T>
-void frames(benchmark::State& state, const Image<T>& t1, IlluminationModel model, bool transparent = false) {
+void frames(benchmark::State& state, const Image<T>& t1, IlluminationModel model, Opacity opacity = Opacity::Skin) {
   const Geometry& g = t1.geometry;
   RenderRequest r;
   r.volume = &t1;
   r.transferFunction = TransferFunction::load("t1-skin");
-  if (transparent) r.transferFunction.opacity = {{0, 0.0}, {255, 0.0}};
+  if (opacity == Opacity::Transparent) r.transferFunction.opacity = {{0, 0.0}, {255, 0.0}};
+  if (opacity == Opacity::SemiTransparent) r.transferFunction = semiTransparent();
   r.model = model;
   r.width = r.height = 512;
   r.threads = 2;
@@ -60,7 +72,9 @@ void frames(benchmark::State& state, const Image<T>& t1, IlluminationModel model
 void Unshaded(benchmark::State& state) { frames(state, colin(), IlluminationModel::None); }
 void BlinnPhong(benchmark::State& state) { frames(state, colin(), IlluminationModel::Phong); }
 /// Every brick empty: the per-frame cost without samples (rays, leaving the box, the image).
-void Transparent(benchmark::State& state) { frames(state, colin(), IlluminationModel::None, true); }
+void Transparent(benchmark::State& state) { frames(state, colin(), IlluminationModel::None, Opacity::Transparent); }
+/// The semi-transparent TF: rays run deep before they terminate.
+void BlinnPhongSemiTransparent(benchmark::State& state) { frames(state, colin(), IlluminationModel::Phong, Opacity::SemiTransparent); }
 void Unshaded16(benchmark::State& state) { frames(state, colin16(), IlluminationModel::None); }
 void BlinnPhong16(benchmark::State& state) { frames(state, colin16(), IlluminationModel::Phong); }
 
@@ -98,6 +112,7 @@ BENCHMARK(BrickClasses)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(CellBits)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Unshaded)->Arg(2)->Arg(3)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BlinnPhong)->Arg(2)->Arg(3)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BlinnPhongSemiTransparent)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Transparent)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Unshaded16)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BlinnPhong16)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();

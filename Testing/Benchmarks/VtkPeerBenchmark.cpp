@@ -1,10 +1,12 @@
 // Tumorvis against VTK 9.1's vtkFixedPointVolumeRayCastMapper (CPU, 2 threads) on the
 // sample T1 (Colin27): same transfer function, 512x512, sample distance 0.5 mm, same views,
-// shaded and unshaded. Reports the median frame time of each, the median ratio of frames
+// three cases: the opaque t1-skin unshaded and shaded, and shaded with a semi-transparent TF
+// (t1-skin's colours, opacity a ramp from 0 at 30 % of the range to 0.6 at its top, where early
+// termination helps less). Reports the median frame time of each, the median ratio of frames
 // rendered back to back (one of ours, one of VTK's), and each renderer's RMSE against its
 // own converged reference (sample distance 0.05 mm).
-// Run under a display: xvfb-run -a build/Testing/Benchmarks/tv_vtk_peer_benchmark [DUMP_DIR]
-// With DUMP_DIR, each view's images and their error against the reference (|difference|
+// Run under a display: xvfb-run -a build/Testing/Benchmarks/tv_vtk_peer_benchmark [--case=NAME] [DUMP_DIR]
+// (NAME: unshaded, shaded or semi; all three without). With DUMP_DIR, each view's images and their error against the reference (|difference|
 // times 16) are written there as PNG, to see where each renderer's error lies.
 #include "IO/NiftiIO.h"
 #include "IO/PngIO.h"
@@ -175,9 +177,23 @@ void dump(const std::string& path, const std::vector<glm::vec3>& image, const st
 } // namespace
 
 int main(int argc, char** argv) {
-  const std::string dumpDir = argc > 1 ? argv[1] : "";
+  std::string dumpDir, only;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg.rfind("--case=", 0) == 0) only = arg.substr(7);
+    else dumpDir = arg;
+  }
   const ImageF t1 = readNiftiFloat(TUMORVIS_CH2_PATH);
-  const TransferFunction tf = TransferFunction::load("t1-skin");
+  const TransferFunction skin = TransferFunction::load("t1-skin");
+  TransferFunction semi = skin;
+  const auto range = std::minmax_element(t1.voxels.begin(), t1.voxels.end());
+  semi.opacity = {{*range.first, 0.0}, {*range.first + 0.3 * (*range.second - *range.first), 0.0}, {*range.second, 0.6}};
+  struct Case {
+    const char* name;
+    bool shaded;
+    const TransferFunction& tf;
+  };
+  const Case cases[] = {{"unshaded", false, skin}, {"shaded", true, skin}, {"semi", true, semi}};
   const Geometry& g = t1.geometry;
   const glm::dvec3 center = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
   const double distance = 0.5 * glm::length(g.extent()) / std::sin(glm::radians(15.0));
@@ -185,7 +201,10 @@ int main(int argc, char** argv) {
   vtkNew<vtkImageData> data;
   data->DeepCopy(toVtk(t1));
   std::printf("%-9s %6s %12s %12s %8s %12s %12s\n", "shading", "view", "tumorvis ms", "vtk ms", "ratio", "tv rmse", "vtk rmse");
-  for (bool shaded : {false, true}) {
+  for (const Case& c : cases) {
+    if (!only.empty() && only != c.name) continue;
+    const bool shaded = c.shaded;
+    const TransferFunction& tf = c.tf;
     RenderRequest request;
     request.volume = &t1;
     request.transferFunction = tf;
@@ -215,7 +234,7 @@ int main(int argc, char** argv) {
         ratios.push_back(ms / vms);
       }
       if (!dumpDir.empty()) {
-        const std::string stem = dumpDir + "/" + (shaded ? "shaded" : "unshaded") + "-view" + std::to_string(v);
+        const std::string stem = dumpDir + "/" + c.name + "-view" + std::to_string(v);
         dump(stem + "-tumorvis.png", imageOurs);
         dump(stem + "-vtk.png", imageVtk);
         dump(stem + "-tumorvis-error.png", imageOurs, &referenceOurs);
@@ -223,11 +242,11 @@ int main(int argc, char** argv) {
       }
       ourTimes.push_back(median(t));
       vtkTimes.push_back(median(vt));
-      std::printf("%-9s %6zu %12.1f %12.1f %8.3f %12.3e %12.3e\n", shaded ? "shaded" : "unshaded", v, median(t), median(vt),
+      std::printf("%-9s %6zu %12.1f %12.1f %8.3f %12.3e %12.3e\n", c.name, v, median(t), median(vt),
                   median(pairRatios), rmse(imageOurs, referenceOurs), rmse(imageVtk, referenceVtk));
     }
     std::printf("%-9s median frame: tumorvis %.1f ms, vtk %.1f ms; median ratio of the %zu frame pairs %.3f\n",
-                shaded ? "shaded" : "unshaded", median(ourTimes), median(vtkTimes), ratios.size(), median(ratios));
+                c.name, median(ourTimes), median(vtkTimes), ratios.size(), median(ratios));
   }
   return 0;
 }
