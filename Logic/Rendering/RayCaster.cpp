@@ -5,6 +5,8 @@
 #include "Rendering/Illumination/ShadingPolicies.h"
 #include "Rendering/IndexSpace.h"
 #include "Rendering/RayBox.h"
+#include "Rendering/RayMarch.h"
+#include "Rendering/RayMarchPolicies.h"
 #include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/VolumeSampler.h"
 
@@ -27,7 +29,7 @@ struct FrameSetup {
   IndexSpace space;
   std::vector<ShadingLight> lights;
   std::shared_ptr<TransferFunctionTable> stepTable; ///< alpha corrected for one full step
-  double step = 0, inverseStep = 0;
+  double step = 0;
   float surface = 0, termination = 1;
 };
 
@@ -38,7 +40,6 @@ FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table
   f.stepTable = std::make_shared<TransferFunctionTable>(table);
   for (glm::vec4& e : f.stepTable->entries) e.a = correctedOpacity(e.a, float(r.rayCast.stepMm));
   f.step = r.rayCast.stepMm;
-  f.inverseStep = 1.0 / f.step;
   f.surface = float(r.rayCast.surfaceOpacity);
   f.termination = float(r.rayCast.earlyTerminationOpacity);
   return f;
@@ -72,82 +73,41 @@ RaySetup setupRay(const FrameSetup& f, const Ray& ray, const glm::dvec3& qOrigin
   return s;
 }
 
-/// What a frame's samples do is the Policy (Shading/ShadingPolicy.h), fixed per frame: the ray
-/// loop is instantiated per policy so the per-sample code carries no tests of frame constants.
+/// A descriptor's shading policy (Shading/ShadingPolicy.h) as the shading policy of the march
+/// core (RayMarch.h).
+template <typename T, typename Policy>
+struct PolicyShading {
+  const typename Policy::Frame& frame;
+  const VolumeSampler<T>& sampler;
+  template <typename Sample>
+  TV_INLINE glm::vec3 operator()(const Sample& s, const glm::vec3& q) const {
+    return Policy::shade(frame, sampler, s.cell, q, s.rgb);
+  }
+};
+
+/// What a frame's samples do is the Policy, fixed per frame: the march core is instantiated per
+/// policy so the per-sample code carries no tests of frame constants.
 template <typename T, typename Policy>
 PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const FrameSetup& f, const typename Policy::Frame& shading,
                     const VolumeSampler<T>& volumeSampler, const BrickLookup& bricks, const glm::dvec3& qOrigin, const RaySetup& setup) {
   PixelOutput out;
-  const RaySpan& span = setup.span;
-  if (span.empty()) return out;
-  const Ray& ray = setup.ray;
-  const glm::dvec3& qDirection = setup.qDirection;
-  const double step = f.step;
-  const TransferFunctionTable::View stepTable(*f.stepTable), table(*in.table);
-  const std::uint64_t* cellBits = in.cells ? in.cells->bits.data() : nullptr;
-  const VolumeSampler<T> sampler = volumeSampler; // by value: its numbers stay in registers
-  const bool trilinear = r.rayCast.interpolation == Interpolation::Trilinear;
-  SampleLeaper leap(bricks, qOrigin, setup.inverse, span.enter, span.exit, step);
-
-  // Sample k stands for the segment [enter + k step, + step) and is taken at its middle.
-  // Samples 0 .. whole-1 are whole steps; sample `whole`, when it starts before the exit, is
-  // shortened to the exit so slabs integrate exactly for any step.
-  auto isWhole = [&](std::int64_t k) { return span.exit - (span.enter + double(k) * step) >= step; };
-  std::int64_t whole = std::int64_t((span.exit - span.enter) * f.inverseStep);
-  while (whole > 0 && !isWhole(whole - 1)) --whole;
-  while (isWhole(whole)) ++whole;
-  const bool shortened = span.enter + double(whole) * step < span.exit;
-  // Whole-step positions as start + k * stride in float (one multiply-add per axis, no
-  // accumulated error); positions come from k, so leaping over empty space leaves the
-  // remaining samples exactly where they would be without it.
-  const glm::vec3 firstSample(qOrigin + qDirection * (span.enter + 0.5 * step)), stride(qDirection * step);
-  // Classifies, shades and composites one sample; true when the ray is done.
-  auto sampleAt = [&](const glm::vec3& q, double t, double length, bool wholeStep) TV_INLINE_LAMBDA {
-    const auto index = sampler.cellIndexInside(q);
-    if (cellBits && !CellOccupancy::visible(cellBits, index.base)) return false; // air: zero opacity for certain
-    const GridCell cell = sampler.cellAt(index, q);
-    const float value = Policy::alwaysTrilinear || trilinear ? sampler.trilinearAt(cell) : sampler.nearestAt(cell);
-    ++out.samples;
-    // Whole steps read opacity already corrected for the step; only the last, shortened
-    // segment pays for the exact correction.
-    glm::vec4 classified;
-    float alpha;
-    if (wholeStep) {
-      classified = stepTable.lookup(value);
-      alpha = classified.a;
-    } else {
-      classified = table.lookup(value);
-      alpha = correctedOpacity(classified.a, float(length));
-    }
-    if (!(alpha > 0.f)) return false;
-    const glm::vec3 rgb = Policy::shade(shading, sampler, cell, q, glm::vec3(classified));
-    const float before = out.color.a;
-    compositeFrontToBack(out.color, rgb, alpha);
-    if (before < f.surface && out.color.a >= f.surface) {
-      out.depth = float(t + 0.5 * length);
-      out.hit = glm::vec3(ray.origin + ray.direction * (t + 0.5 * length));
-    }
-    return out.color.a >= f.termination;
-  };
-
-  // A region at a time: empty ones are leaped over, visible ones sampled in a tight loop.
-  std::int64_t k = 0, visibleUntil = 0;
-  while (k < whole) {
-    const SampleLeaper::Span region = leap.span(k, firstSample + stride * float(k));
-    if (region.empty) {
-      k = region.next;
-      continue;
-    }
-    visibleUntil = region.next;
-    const std::int64_t end = std::min(region.next, whole);
-    for (; k < end; ++k)
-      if (sampleAt(firstSample + stride * float(k), span.enter + double(k) * step, step, true)) return out;
-  }
-  if (shortened && k == whole) {
-    const double t = span.enter + double(k) * step, length = span.exit - t;
-    const glm::vec3 q(qOrigin + qDirection * (t + 0.5 * length));
-    if (k < visibleUntil || !leap.span(k, q).empty) sampleAt(q, t, length, false);
-  }
+  if (setup.span.empty()) return out;
+  constexpr Filtering filtering = Policy::alwaysTrilinear ? Filtering::Trilinear : Filtering::AsRequested;
+  TfClassification<T, filtering> classify(volumeSampler, *f.stepTable, *in.table, in.cells, r.rayCast.interpolation);
+  PolicyShading<T, Policy> shade{shading, classify.sampler};
+  FrontToBack composite(setup.ray, f.surface, f.termination);
+  MarchRay m;
+  m.origin = qOrigin;
+  m.direction = setup.qDirection;
+  m.inverse = setup.inverse;
+  m.enter = setup.span.enter;
+  m.exit = setup.span.exit;
+  m.step = f.step;
+  marchRay(m, bricks, classify, shade, composite);
+  out.color = composite.color;
+  out.depth = composite.depth;
+  out.hit = composite.hit;
+  out.samples = classify.samples;
   return out;
 }
 
