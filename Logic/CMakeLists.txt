@@ -55,6 +55,8 @@ add_library(tv_logic STATIC
   Slicing/SliceAnnotation.cpp
   Slicing/WindowPresets.cpp
   Bench/AccuracyBench.cpp
+  Bench/AccuracyPlot.cpp
+  Bench/AccuracyTruth.cpp
   Bench/RegistrationBench.cpp
   Tumor/Components.cpp
   Tumor/IndexRegions.cpp
@@ -82,6 +84,9 @@ add_library(tv_logic STATIC
   Rendering/Illumination/ShadowVolume/LightVolume.cpp
   Rendering/Illumination/Slicing/SliceRenderer.cpp
   Rendering/Illumination/SphericalHarmonicLighting/ShVolume.cpp
+  Rendering/Reference/ReferenceLighting.cpp
+  Rendering/Reference/ReferenceRenderer.cpp
+  Rendering/Reference/AnalyticScenes.cpp
   Rendering/Shading/BlinnPhong.cpp
   Rendering/Shading/NormalShading.cpp
   Rendering/SphericalHarmonics/SphericalHarmonics.cpp

@@ -152,6 +152,7 @@ std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySe
         const double rmse = rmseOf(image, target);
         rows.push_back({name, knob.name, value, times[times.size() / 2], buildMs, megabytes, rmse,
                         rmse > 0 ? 20.0 * std::log10(1.0 / rmse) : INFINITY});
+        if (s.againstTruth) rows.back().truthRmse = s.againstTruth(r, image); // AccuracyTruth.h
       }
     }
   }
@@ -160,69 +161,11 @@ std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySe
 
 std::string accuracyCsv(const std::vector<AccuracyRow>& rows) {
   std::ostringstream out;
-  out << "model,knob,value,time_ms,build_ms,memory_mb,rmse,psnr\n";
+  out << "model,knob,value,time_ms,build_ms,memory_mb,rmse,psnr,truth_rmse\n";
   for (const auto& r : rows)
     out << r.model << "," << r.knob << "," << r.value << "," << r.timeMs << "," << r.buildMs << "," << r.memoryMb << "," << r.rmse << ","
-        << r.psnr << "\n";
+        << r.psnr << "," << r.truthRmse << "\n";
   return out.str();
-}
-
-RgbImage accuracyPlot(const std::vector<AccuracyRow>& rows, int width, int height) {
-  // Written by hand: VTK's charts need an OpenGL context, and a headless bench has none.
-  RgbImage plot{width, height, std::vector<std::uint8_t>(std::size_t(width * height * 3), 255)};
-  auto put = [&](int x, int y, glm::ivec3 c) {
-    if (x < 0 || y < 0 || x >= width || y >= height) return;
-    const std::size_t n = (std::size_t(y) * std::size_t(width) + std::size_t(x)) * 3;
-    plot.rgb[n] = std::uint8_t(c.r);
-    plot.rgb[n + 1] = std::uint8_t(c.g);
-    plot.rgb[n + 2] = std::uint8_t(c.b);
-  };
-  double tLo = 1e300, tHi = -1e300, eLo = 1e300, eHi = -1e300;
-  for (const auto& r : rows) {
-    if (!(r.rmse > 0) || !(r.timeMs > 0)) continue;
-    tLo = std::min(tLo, std::log10(r.timeMs)), tHi = std::max(tHi, std::log10(r.timeMs));
-    eLo = std::min(eLo, std::log10(r.rmse)), eHi = std::max(eHi, std::log10(r.rmse));
-  }
-  if (tLo > tHi) return plot;
-  tLo = std::floor(tLo), tHi = std::ceil(tHi + 1e-9), eLo = std::floor(eLo), eHi = std::ceil(eHi + 1e-9);
-  const int left = 50, right = width - 20, top = 20, bottom = height - 40;
-  auto px = [&](double logT) { return int(left + (logT - tLo) / (tHi - tLo) * (right - left)); };
-  auto py = [&](double logE) { return int(bottom - (logE - eLo) / (eHi - eLo) * (bottom - top)); };
-  for (double d = tLo; d <= tHi + 1e-9; d += 1)
-    for (int y = top; y <= bottom; ++y) put(px(d), y, {210, 210, 210}); // decades of time
-  for (double d = eLo; d <= eHi + 1e-9; d += 1)
-    for (int x = left; x <= right; ++x) put(x, py(d), {210, 210, 210}); // decades of error
-  for (int x = left; x <= right; ++x) put(x, bottom, {0, 0, 0});
-  for (int y = top; y <= bottom; ++y) put(left, y, {0, 0, 0});
-  const glm::ivec3 palette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},
-                                {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {127, 127, 127}};
-  // Colour by model, marker by knob (filled square, hollow square, cross, plus).
-  std::map<std::string, int> models;
-  std::map<std::string, std::map<std::string, int>> knobs;
-  std::map<std::string, glm::ivec2> previous;
-  auto marker = [&](glm::ivec2 p, int shape, glm::ivec3 c) {
-    for (int dy = -3; dy <= 3; ++dy)
-      for (int dx = -3; dx <= 3; ++dx) {
-        const bool edge = std::abs(dx) == 3 || std::abs(dy) == 3;
-        const bool on = shape == 0 ? true : shape == 1 ? edge : shape == 2 ? std::abs(dx) == std::abs(dy) : (dx == 0 || dy == 0);
-        if (on) put(p.x + dx, p.y + dy, c);
-      }
-  };
-  for (const auto& r : rows) {
-    if (!(r.rmse > 0)) continue;
-    const std::string key = r.model + "/" + r.knob;
-    const int colour = models.emplace(r.model, int(models.size())).first->second % 8;
-    const int shape = knobs[r.model].emplace(r.knob, int(knobs[r.model].size())).first->second % 4;
-    const glm::ivec2 p(px(std::log10(r.timeMs)), py(std::log10(r.rmse)));
-    marker(p, shape, palette[colour]);
-    if (auto it = previous.find(key); it != previous.end()) {
-      const glm::ivec2 a = it->second;
-      const int steps = std::max(std::abs(p.x - a.x), std::abs(p.y - a.y));
-      for (int i = 0; i <= steps; ++i) put(a.x + (p.x - a.x) * i / std::max(steps, 1), a.y + (p.y - a.y) * i / std::max(steps, 1), palette[colour]);
-    }
-    previous[key] = p;
-  }
-  return plot;
 }
 
 } // namespace tv::bench

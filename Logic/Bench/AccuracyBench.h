@@ -7,8 +7,15 @@
 #include "Core/Progress.h"
 #include "IO/PngIO.h"
 
+#include <functional>
+#include <limits>
 #include <string>
 #include <vector>
+
+namespace tv {
+struct RenderRequest;
+struct RenderResult;
+} // namespace tv
 
 namespace tv::bench {
 
@@ -19,6 +26,7 @@ struct AccuracyRow {
   double buildMs = 0; ///< auxiliary structures of the first frame
   double memoryMb = 0; ///< cached auxiliary structures plus the model's per-frame buffers
   double rmse = 0, psnr = 0; ///< over linear premultiplied RGB in [0, 1]
+  double truthRmse = std::numeric_limits<double>::quiet_NaN(); ///< against the reference renderer (AccuracyTruth.h), when asked
 };
 
 struct AccuracySettings {
@@ -26,6 +34,8 @@ struct AccuracySettings {
   int repeats = 3;
   double referenceStepMm = 0.05;
   std::vector<std::string> models; ///< empty: every model
+  /// When set, each row's image is also measured against the truth (AccuracyTruth.h).
+  std::function<double(const RenderRequest&, const RenderResult&)> againstTruth;
 };
 
 /// Every render polls `progress`: Ctrl-C or SIGTERM stops the bench (tv::Cancelled).
@@ -33,7 +43,5 @@ std::vector<AccuracyRow> runAccuracyBench(const ImageF& volume, const AccuracySe
                                           ProgressReporter& progress = silentProgress());
 
 std::string accuracyCsv(const std::vector<AccuracyRow>& rows);
-/// Error (log) against time (log), one colour per model and knob, joined in sweep order.
-RgbImage accuracyPlot(const std::vector<AccuracyRow>& rows, int width = 640, int height = 420);
 
 } // namespace tv::bench

@@ -89,7 +89,7 @@ struct AmbientOcclusionSettings {
   double radiusMm = 8;           ///< 0: no occlusion
   int layers = 3;                ///< concentric shells within the radius
   int bins = 16;                 ///< histogram bins over the volume's value range
-  int clusters = 128;            ///< k-means clusters (0: one table row per grid point)
+  int clusters = 0;              ///< k-means clusters (0: one table row per grid point; clusters band, issue 21)
   double resolutionScale = 0.5;  ///< histogram voxels per volume voxel along each axis
 };
 

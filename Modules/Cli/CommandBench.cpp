@@ -7,6 +7,8 @@
 #include "TerminalProgress.h"
 
 #include "Bench/AccuracyBench.h"
+#include "Bench/AccuracyPlot.h"
+#include "Bench/AccuracyTruth.h"
 #include "Bench/RegistrationBench.h"
 #include "Core/PendingFile.h"
 #include "IO/PngIO.h"
@@ -85,11 +87,12 @@ bench::RegistrationRow runElastix(const bench::RegistrationCase& c, const std::s
 namespace {
 
 int runAccuracy(int argc, char** argv) {
-  Arguments args(argc, argv, 3, {"--csv", "--plot", "--volume", "--size", "--models"}, {"--json"});
+  Arguments args(argc, argv, 3, {"--csv", "--plot", "--volume", "--size", "--models"}, {"--json", "--truth"});
   if (auto csv = args.value("--csv")) checkOutputFile(*csv);
   if (auto plot = args.value("--plot")) checkOutputFile(*plot);
   bench::AccuracySettings settings;
-  settings.width = settings.height = int(args.integer("--size", settings.width, 16, 4096));
+  const bool truth = args.flag("--truth"); // against the brute-force reference (a small view: 96 by default)
+  settings.width = settings.height = int(args.integer("--size", truth ? 96 : settings.width, 16, 4096));
   if (auto models = args.value("--models")) {
     std::istringstream list(*models);
     for (std::string name; std::getline(list, name, ',');) {
@@ -100,7 +103,10 @@ int runAccuracy(int argc, char** argv) {
   TerminalProgress progress;
   const ImageF volume = args.value("--volume") ? loadVolume(describeVolumes(*args.value("--volume"), progress), "", progress)
                                                : readNiftiFloat(TUMORVIS_CH2_PATH);
+  bench::TruthReferences references(bench::TruthSettings{}, progress);
+  if (truth) settings.againstTruth = references.hook();
   const auto rows = bench::runAccuracyBench(volume, settings, progress);
+  const auto sceneRows = truth ? bench::runTruthScenes(settings, references, progress) : std::vector<bench::TruthSceneRow>{};
   if (auto csv = args.value("--csv")) {
     PendingFile pending(*csv);
     {
@@ -111,24 +117,32 @@ int runAccuracy(int argc, char** argv) {
     pending.commit();
   }
   if (auto plot = args.value("--plot")) {
-    writePng(bench::accuracyPlot(rows), *plot);
-    std::fprintf(stderr, "plot %s: log10 RMSE (up) against log10 frame time in ms (right), grid lines at decades;\n"
-                 "  colour = model in table order (blue, orange, green, red, purple, brown, pink, grey),\n"
-                 "  marker = its knobs in table order (filled square, hollow square, cross, plus)\n",
-                 plot->c_str());
+    const std::string name = args.value("--volume") ? fs::path(*args.value("--volume")).filename().string() : "Colin27 (ch2)";
+    writePng(bench::accuracyPlot(rows, {name, settings.width, settings.height, RayCastSettings{}.stepMm}), *plot);
   }
   if (args.flag("--json")) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& r : rows)
       j.push_back({{"model", r.model}, {"knob", r.knob}, {"value", r.value}, {"time_ms", r.timeMs}, {"build_ms", r.buildMs},
-                   {"memory_mb", r.memoryMb}, {"rmse", r.rmse}, {"psnr", r.psnr}});
-    std::cout << nlohmann::json{{"rows", j}}.dump(2) << std::endl;
+                   {"memory_mb", r.memoryMb}, {"rmse", r.rmse}, {"psnr", r.psnr},
+                   {"truth_rmse", std::isfinite(r.truthRmse) ? nlohmann::json(r.truthRmse) : nlohmann::json()}});
+    nlohmann::json out{{"rows", j}};
+    if (truth) {
+      out["scenes"] = nlohmann::json::array();
+      for (const auto& r : sceneRows) out["scenes"].push_back({{"scene", r.scene}, {"model", r.model}, {"truth_rmse", r.rmse}, {"reference_noise_rmse", r.noiseRmse}});
+      out["references"] = nlohmann::json::array();
+      for (const auto& r : references.references())
+        out["references"].push_back({{"model", r.model}, {"noise_rmse", r.noiseRmse}, {"seconds", r.seconds}});
+    }
+    std::cout << out.dump(2) << std::endl;
   } else {
-    std::printf("%-26s %-19s %8s %10s %10s %9s %10s %8s\n", "model", "knob", "value", "time ms", "build ms", "memory MB", "rmse",
-                "psnr");
+    std::printf("%-26s %-19s %8s %10s %10s %9s %10s %8s %10s\n", "model", "knob", "value", "time ms", "build ms", "memory MB", "rmse",
+                "psnr", "truth rmse");
     for (const auto& r : rows)
-      std::printf("%-26s %-19s %8g %10.1f %10.1f %9.1f %10.2e %8.2f\n", r.model.c_str(), r.knob.c_str(), r.value, r.timeMs,
-                  r.buildMs, r.memoryMb, r.rmse, r.psnr);
+      std::printf("%-26s %-19s %8g %10.1f %10.1f %9.1f %10.2e %8.2f %10.2e\n", r.model.c_str(), r.knob.c_str(), r.value, r.timeMs,
+                  r.buildMs, r.memoryMb, r.rmse, r.psnr, r.truthRmse);
+    for (const auto& r : sceneRows)
+      std::printf("scene %-14s %-26s truth rmse %10.2e (reference noise %8.1e)\n", r.scene.c_str(), r.model.c_str(), r.rmse, r.noiseRmse);
   }
   return 0;
 }

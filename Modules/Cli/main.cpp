@@ -67,7 +67,7 @@ const char* kUsage =
     "       find [--patient ID] [--name PATTERN] [--date FROM-TO] [--modality MR|PT] [--study UID] [--json]\n"
     "       get --study UID [--series UID] -o DIR [--move-to AET --listen PORT] [--json]\n"
     "       store FILE_OR_DIR... [--json]         C-ECHO, C-FIND, C-GET (or C-MOVE), C-STORE (DCMTK DcmSCU)\n"
-    "  bench accuracy [--volume V] [--size N] [--models M,...] [--csv F] [--plot F.png] [--json]\n"
+    "  bench accuracy [--volume V] [--size N] [--models M,...] [--truth] [--csv F] [--plot F.png] [--json]\n"
     "                                             error against a converged reference and time, per model and knob\n"
     "  bench registration --study DIR [--elastix] [--json]\n"
     "                                             TRE and time of every series against truth.json\n"

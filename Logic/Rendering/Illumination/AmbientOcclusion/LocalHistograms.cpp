@@ -5,11 +5,13 @@
 #include "Rendering/GridInterpolation.h"
 #include "Rendering/VolumeSampler.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <random>
 
@@ -18,23 +20,27 @@ namespace tv {
 namespace {
 
 struct Offset {
+  std::ptrdiff_t linear; ///< grid-index offset (valid for points whose whole box is inside)
   int di, dj, dk, layer;
 };
 
-/// Voxel offsets within the radius (the centre excluded), each with its layer; at most
-/// `limit` of them, a fixed pseudo-random subset when the sphere holds more. Why by hand:
-/// ITK's neighbourhood iterators visit a box, not shells, and would visit every voxel.
-std::vector<Offset> neighbourhood(const Geometry& g, double radiusMm, int layers, std::size_t limit) {
+/// Every grid offset within the radius (the centre excluded), each with its layer; a fixed
+/// pseudo-random subset of `limit` when there are more (radii of many grid spacings: the
+/// same subset at every point, so neighbouring histograms stay consistent). Why by hand:
+/// ITK's neighbourhood iterators visit a box, not shells.
+std::vector<Offset> neighbourhood(const std::array<int, 3>& size, const glm::dvec3& spacingMm, double radiusMm, int layers,
+                                  std::size_t limit, glm::ivec3& reach) {
   std::vector<Offset> all;
+  reach = glm::ivec3(0);
   if (!(radiusMm > 0) || layers < 1) return all;
-  const int ri = int(std::floor(radiusMm / g.spacing[0])), rj = int(std::floor(radiusMm / g.spacing[1])),
-            rk = int(std::floor(radiusMm / g.spacing[2]));
-  for (int k = -rk; k <= rk; ++k)
-    for (int j = -rj; j <= rj; ++j)
-      for (int i = -ri; i <= ri; ++i) {
-        const double d = glm::length(glm::dvec3(i * g.spacing[0], j * g.spacing[1], k * g.spacing[2]));
+  for (int a = 0; a < 3; ++a) reach[a] = std::min(size[std::size_t(a)] - 1, int(std::floor(radiusMm / spacingMm[a])));
+  for (int k = -reach.z; k <= reach.z; ++k)
+    for (int j = -reach.y; j <= reach.y; ++j)
+      for (int i = -reach.x; i <= reach.x; ++i) {
+        const double d = glm::length(glm::dvec3(i, j, k) * spacingMm);
         if (d == 0.0 || d > radiusMm) continue;
-        all.push_back({i, j, k, std::min(layers - 1, int(d / (radiusMm / layers)))});
+        const std::ptrdiff_t linear = std::ptrdiff_t(i) + std::ptrdiff_t(size[0]) * (std::ptrdiff_t(j) + std::ptrdiff_t(size[1]) * k);
+        all.push_back({linear, i, j, k, std::min(layers - 1, int(d / (radiusMm / layers)))});
       }
   if (all.size() > limit) {
     std::mt19937_64 engine(7);
@@ -125,63 +131,135 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   h.layers = std::clamp(s.layers, 1, 16);
   h.bins = std::clamp(s.bins, 2, 256);
   h.layerThicknessMm = std::max(0.0, s.radiusMm) / h.layers;
+  glm::dvec3 gridSpacing(1.0);
   for (int a = 0; a < 3; ++a) {
     const int n = int(g.size[std::size_t(a)]);
     h.size[std::size_t(a)] = std::max(2, int(std::lround((n - 1) * std::clamp(s.resolutionScale, 0.01, 1.0))) + 1);
     h.volumeToGrid[a] = n > 1 ? float(h.size[std::size_t(a)] - 1) / float(n - 1) : 1.f;
+    gridSpacing[a] = g.spacing[a] / double(h.volumeToGrid[a]);
   }
-  // Bins over the volume's range, each represented by the mean of its voxels (exact for
-  // volumes of a few distinct values, such as masks).
+  const std::array<int, 3> gs = h.size;
+  const std::size_t points = std::size_t(gs[0]) * std::size_t(gs[1]) * std::size_t(gs[2]);
   const auto [lowest, highest] = std::minmax_element(volume.voxels.begin(), volume.voxels.end());
   const double lo = double(*lowest), range = std::max(1e-12, double(*highest) - lo);
-  auto binOf = [&](double v) { return std::min(h.bins - 1, int((v - lo) / range * h.bins)); };
-  std::vector<double> sum(std::size_t(h.bins), 0.0);
-  std::vector<std::size_t> count(std::size_t(h.bins), 0);
-  for (const T& v : volume.voxels) {
-    const int b = binOf(double(v));
-    sum[std::size_t(b)] += double(v);
-    ++count[std::size_t(b)];
-  }
-  for (int b = 0; b < h.bins; ++b)
-    h.binValue.push_back(float(count[std::size_t(b)] ? sum[std::size_t(b)] / double(count[std::size_t(b)]) : lo + (b + 0.5) * range / h.bins));
+  for (int b = 0; b < h.bins; ++b) h.binValue.push_back(float(lo + range * b / (h.bins - 1)));
 
-  const std::vector<Offset> offsets = neighbourhood(g, s.radiusMm, h.layers, 400);
-  std::vector<float> perLayer(std::size_t(h.layers), 0.f);
-  for (const Offset& o : offsets) perLayer[std::size_t(o.layer)] += 1.f;
-  const std::size_t dimension = std::size_t(h.layers * h.bins);
-  const int nx = int(g.size[0]), ny = int(g.size[1]), nz = int(g.size[2]);
+  // 1. The volume box-filtered onto the grid (each point averages the voxels within half a
+  //    grid spacing), as a node and the fraction toward the next node.
+  std::vector<float> value(points);
+  std::vector<std::uint8_t> node(points);
+  std::vector<float> toNext(points);
   const VolumeSampler<T> sampler(volume);
-  // Histogram of grid point n, as fractions of each layer's offsets (outside the volume
-  // counts as empty space).
+  const int nx = int(g.size[0]), ny = int(g.size[1]), nz = int(g.size[2]);
+  tbb::parallel_for(0, gs[2], [&](int gk) {
+    if (cancel.stop()) return;
+    for (int gj = 0; gj < gs[1]; ++gj)
+      for (int gi = 0; gi < gs[0]; ++gi) {
+        const glm::dvec3 c = glm::dvec3(gi, gj, gk) / glm::dvec3(h.volumeToGrid), half = 0.5 / glm::dvec3(h.volumeToGrid);
+        const int i0 = std::max(0, int(std::ceil(c.x - half.x))), i1 = std::min(nx - 1, int(std::floor(c.x + half.x)));
+        const int j0 = std::max(0, int(std::ceil(c.y - half.y))), j1 = std::min(ny - 1, int(std::floor(c.y + half.y)));
+        const int k0 = std::max(0, int(std::ceil(c.z - half.z))), k1 = std::min(nz - 1, int(std::floor(c.z + half.z)));
+        double sum = 0;
+        int count = 0;
+        for (int k = k0; k <= k1; ++k)
+          for (int j = j0; j <= j1; ++j)
+            for (int i = i0; i <= i1; ++i) sum += double(sampler.at(i, j, k)), ++count;
+        const std::size_t n = gridIndex(gs, gi, gj, gk);
+        value[n] = float(count ? sum / count : lo);
+        const double x = std::clamp((double(value[n]) - lo) / range * (h.bins - 1), 0.0, double(h.bins - 1));
+        const int b = std::min(int(x), h.bins - 2);
+        node[n] = std::uint8_t(b);
+        toNext[n] = float(x - b);
+      }
+  });
+  cancel.throwIfStopped();
+
+  // 2. Points whose whole neighbourhood box holds one value (air, uniform tissue) need no
+  //    loop over it: a separable running min and max over the box.
+  glm::ivec3 reach;
+  const std::vector<Offset> offsets = neighbourhood(gs, gridSpacing, s.radiusMm, h.layers, 1024, reach);
+  std::vector<float> weight(std::size_t(h.layers), 0.f);
+  for (const Offset& o : offsets) weight[std::size_t(o.layer)] += 1.f;
+  for (float& w : weight) w = w > 0 ? 1.f / w : 0.f;
+  std::vector<float> lowBox = value, highBox = value;
+  for (int a = 0; a < 3; ++a) {
+    if (reach[a] == 0) continue;
+    const std::ptrdiff_t stride = a == 0 ? 1 : a == 1 ? gs[0] : std::ptrdiff_t(gs[0]) * gs[1];
+    const std::vector<float> lowIn = lowBox, highIn = highBox;
+    tbb::parallel_for(std::size_t(0), points, [&](std::size_t n) {
+      const int at = a == 0 ? int(n % std::size_t(gs[0])) : a == 1 ? int((n / std::size_t(gs[0])) % std::size_t(gs[1]))
+                                                                    : int(n / (std::size_t(gs[0]) * std::size_t(gs[1])));
+      float l = lowIn[n], u = highIn[n];
+      for (int d = std::max(-reach[a], -at); d <= std::min(reach[a], gs[std::size_t(a)] - 1 - at); ++d) {
+        l = std::min(l, lowIn[std::size_t(std::ptrdiff_t(n) + d * stride)]);
+        u = std::max(u, highIn[std::size_t(std::ptrdiff_t(n) + d * stride)]);
+      }
+      lowBox[n] = l, highBox[n] = u;
+    });
+  }
+
+  // 3. The histogram of grid point n, as fractions of each layer (outside the grid counts
+  //    as empty space).
+  const std::size_t dimension = std::size_t(h.layers * h.bins);
+  const int bins = h.bins;
   auto histogram = [&](std::size_t n, float* out) {
     std::fill(out, out + dimension, 0.f);
-    const int gi = int(n % std::size_t(h.size[0])), gj = int((n / std::size_t(h.size[0])) % std::size_t(h.size[1])),
-              gk = int(n / (std::size_t(h.size[0]) * std::size_t(h.size[1])));
-    const int ci = int(std::lround(gi / h.volumeToGrid.x)), cj = int(std::lround(gj / h.volumeToGrid.y)),
-              ck = int(std::lround(gk / h.volumeToGrid.z));
+    const int gi = int(n % std::size_t(gs[0])), gj = int((n / std::size_t(gs[0])) % std::size_t(gs[1])),
+              gk = int(n / (std::size_t(gs[0]) * std::size_t(gs[1])));
+    const bool interior = gi >= reach.x && gj >= reach.y && gk >= reach.z && gi < gs[0] - reach.x && gj < gs[1] - reach.y &&
+                          gk < gs[2] - reach.z;
+    if (interior && lowBox[n] == highBox[n]) {
+      for (int l = 0; l < h.layers; ++l)
+        if (weight[std::size_t(l)] > 0) {
+          out[std::size_t(l * bins + node[n])] += 1.f - toNext[n];
+          out[std::size_t(l * bins + node[n] + 1)] += toNext[n];
+        }
+      return;
+    }
     for (const Offset& o : offsets) {
-      const int i = ci + o.di, j = cj + o.dj, k = ck + o.dk;
-      if (i < 0 || j < 0 || k < 0 || i >= nx || j >= ny || k >= nz) continue;
-      out[std::size_t(o.layer * h.bins + binOf(double(sampler.at(i, j, k))))] += 1.f / perLayer[std::size_t(o.layer)];
+      std::size_t m;
+      if (interior) {
+        m = std::size_t(std::ptrdiff_t(n) + o.linear);
+      } else {
+        const int i = gi + o.di, j = gj + o.dj, k = gk + o.dk;
+        if (i < 0 || j < 0 || k < 0 || i >= gs[0] || j >= gs[1] || k >= gs[2]) continue;
+        m = gridIndex(gs, i, j, k);
+      }
+      const float w = weight[std::size_t(o.layer)], f = toNext[m];
+      float* layer = out + std::size_t(o.layer * bins + node[m]);
+      layer[0] += (1.f - f) * w;
+      layer[1] += f * w;
     }
   };
-  const std::size_t points = std::size_t(h.size[0]) * std::size_t(h.size[1]) * std::size_t(h.size[2]);
-  h.cluster.resize(points);
+
   if (s.clusters <= 0) { // one table row per point
-    h.centroids.resize(points * dimension);
-    tbb::parallel_for(std::size_t(0), points, [&](std::size_t n) {
-      if (cancel.stop()) return;
-      histogram(n, &h.centroids[n * dimension]);
-      h.cluster[n] = std::uint32_t(n);
+    h.histograms.resize(points * dimension);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points, 256), [&](const tbb::blocked_range<std::size_t>& block) {
+      std::vector<float> own(dimension);
+      for (std::size_t n = block.begin(); n != block.end(); ++n) {
+        if (cancel.stop()) return;
+        histogram(n, own.data());
+        std::uint8_t* stored = &h.histograms[n * dimension];
+        for (int l = 0; l < h.layers; ++l) {
+          float carry = 0.f; // rounding carried along the bins: cumulative sums stay exact
+          for (int b = 0; b < bins; ++b) {
+            const float x = own[std::size_t(l * bins + b)] * 255.f + carry;
+            const float q = std::clamp(std::round(x), 0.f, 255.f);
+            carry = x - q;
+            stored[l * bins + b] = std::uint8_t(q);
+          }
+        }
+      }
     });
     cancel.throwIfStopped();
     return h;
   }
-  // Train on a fixed pseudo-random subset (a regular stride would alias with the grid's
-  // rows) of at most 20,000 points, then assign every point. Most points of a scan lie in
-  // air or inside tissue, where every layer holds one bin; those would take most clusters,
-  // so the subset keeps at most 5 % of them and fills the rest with mixed neighbourhoods -
-  // the surfaces that are actually seen.
+  // Clustered: train on a fixed pseudo-random subset (a regular stride would alias with the
+  // grid's rows) of at most 20,000 points, then assign every point. Most points of a scan
+  // lie in air or inside tissue, where every layer holds one value; those would take most
+  // clusters, so the subset keeps at most 5 % of them and fills the rest with mixed
+  // neighbourhoods - the surfaces that are actually seen.
+  h.cluster.resize(points);
   std::vector<std::size_t> order(points);
   for (std::size_t n = 0; n < points; ++n) order[n] = n;
   std::mt19937_64 engine(5);
@@ -191,52 +269,71 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   std::size_t uniformKept = 0;
   for (std::size_t t = 0; t < order.size() && training.size() < wanted * dimension; ++t) {
     if (t % 256 == 0) cancel.throwIfStopped();
-    histogram(order[t], candidate.data());
-    bool uniform = true;
-    for (int l = 0; l < h.layers && uniform; ++l)
-      uniform = *std::max_element(candidate.begin() + l * h.bins, candidate.begin() + (l + 1) * h.bins) > 0.98f;
+    const bool uniform = lowBox[order[t]] == highBox[order[t]];
     if (uniform && uniformKept >= uniformLimit) continue;
+    histogram(order[t], candidate.data());
     uniformKept += uniform;
     training.insert(training.end(), candidate.begin(), candidate.end());
   }
   h.centroids = kMeans(training, dimension, s.clusters, 12, [&] { cancel.throwIfStopped(); });
   const std::size_t clusters = h.centroids.size() / dimension;
-  tbb::parallel_for(std::size_t(0), points, [&](std::size_t n) {
-    if (cancel.stop()) return;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points, 256), [&](const tbb::blocked_range<std::size_t>& block) {
     std::vector<float> own(dimension);
-    histogram(n, own.data());
-    float best = std::numeric_limits<float>::infinity();
-    for (std::size_t c = 0; c < clusters; ++c) {
-      // Partial distance: stop summing once this centroid cannot win.
-      const float* centre = &h.centroids[c * dimension];
-      float d = 0.f;
-      for (std::size_t e = 0; e < dimension && d < best; ++e) d += (own[e] - centre[e]) * (own[e] - centre[e]);
-      if (d < best) best = d, h.cluster[n] = std::uint32_t(c);
+    for (std::size_t n = block.begin(); n != block.end(); ++n) {
+      if (cancel.stop()) return;
+      histogram(n, own.data());
+      float best = std::numeric_limits<float>::infinity();
+      for (std::size_t c = 0; c < clusters; ++c) {
+        // Partial distance: stop summing once this centroid cannot win.
+        const float* centre = &h.centroids[c * dimension];
+        float d = 0.f;
+        for (std::size_t e = 0; e < dimension && d < best; ++e) d += (own[e] - centre[e]) * (own[e] - centre[e]);
+        if (d < best) best = d, h.cluster[n] = std::uint32_t(c);
+      }
     }
   });
   cancel.throwIfStopped();
   return h;
 }
 
+int LocalHistograms::clusterCount() const {
+  const int dimension = layers * bins;
+  if (dimension <= 0) return 0;
+  return clustered() ? int(centroids.size()) / dimension : int(histograms.size() / std::size_t(dimension));
+}
+
 std::vector<float> LocalHistograms::visibilityTable(const TransferFunctionTable& table) const {
   std::vector<float> binOpacity;
   for (float v : binValue) binOpacity.push_back(correctedOpacity(table.lookup(v).a, float(layerThicknessMm)));
-  const int clusters = clusterCount();
-  std::vector<float> visibility(std::size_t(clusters), 1.f);
-  for (int c = 0; c < clusters; ++c) {
-    float worst = 0.f;
-    for (int l = 0; l < layers; ++l) {
-      float opacity = 0.f;
-      for (int b = 0; b < bins; ++b) opacity += centroids[std::size_t((c * layers + l) * bins + b)] * binOpacity[std::size_t(b)];
-      worst = std::max(worst, opacity);
+  const int rows = clusterCount();
+  std::vector<float> visibility(std::size_t(rows), 1.f);
+  const std::size_t dimension = std::size_t(layers * bins);
+  tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4096), [&](const tbb::blocked_range<int>& block) {
+    for (int c = block.begin(); c != block.end(); ++c) {
+      float worst = 0.f;
+      for (int l = 0; l < layers; ++l) {
+        float opacity = 0.f;
+        if (clustered()) {
+          const float* f = &centroids[std::size_t(c) * dimension + std::size_t(l * bins)];
+          for (int b = 0; b < bins; ++b) opacity += f[b] * binOpacity[std::size_t(b)];
+        } else {
+          const std::uint8_t* f = &histograms[std::size_t(c) * dimension + std::size_t(l * bins)];
+          for (int b = 0; b < bins; ++b) opacity += float(f[b]) * binOpacity[std::size_t(b)];
+          opacity *= 1.f / 255.f;
+        }
+        worst = std::max(worst, opacity);
+      }
+      visibility[std::size_t(c)] = std::clamp(1.f - worst, 0.f, 1.f);
     }
-    visibility[std::size_t(c)] = std::clamp(1.f - worst, 0.f, 1.f);
-  }
+  });
   return visibility;
 }
 
 float LocalHistograms::visibility(const glm::vec3& volumeIndex, const std::vector<float>& table) const {
-  return trilinearGrid(size, volumeIndex * volumeToGrid, [&](int i, int j, int k) { return table[cluster[gridIndex(size, i, j, k)]]; });
+  return trilinearGrid(size, volumeIndex * volumeToGrid, [&](int i, int j, int k) {
+    const std::size_t n = gridIndex(size, i, j, k);
+    return table[clustered() ? cluster[n] : n];
+  });
 }
 
 #define TV_INSTANTIATE(T) template LocalHistograms LocalHistograms::build<T>(const Image<T>&, const AmbientOcclusionSettings&, ProgressReporter&);

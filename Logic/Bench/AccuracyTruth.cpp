@@ -1,0 +1,100 @@
+#include "Bench/AccuracyTruth.h"
+
+#include "Rendering/Illumination/Models.h"
+#include "Rendering/Reference/AnalyticScenes.h"
+#include "Rendering/Reference/ReferenceRenderer.h"
+#include "Rendering/VolumeRenderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace tv::bench {
+
+struct TruthReferences::Cached {
+  RenderResult image;
+  TruthReferenceInfo info;
+};
+
+namespace {
+
+/// What the reference of a request depends on besides the scene (volume, TF, camera, size,
+/// which a bench run keeps per scene): the model and the settings that define its light.
+std::string referenceKey(const RenderRequest& r) {
+  std::ostringstream key;
+  key.precision(10);
+  key << modelInfo(r.model).name << " vol " << volumeVoxels(r.volume) << " v" << r.volumeVersion << " tf " << r.transferFunction.fingerprint()
+      << " " << r.width << "x" << r.height << " eye " << r.camera.eye.x << "," << r.camera.eye.y << "," << r.camera.eye.z;
+  for (const RenderLight& l : r.lights) key << " light " << l.azimuthDeg << "," << l.elevationDeg << "," << l.fixedInWorld << "," << l.worldToLight.x << "," << l.worldToLight.y << "," << l.worldToLight.z;
+  switch (r.model) {
+  case IlluminationModel::AmbientOcclusion: key << " radius " << r.ambientOcclusion.radiusMm; break;
+  case IlluminationModel::DirectionalOcclusion:
+    key << " cone " << r.directionalOcclusion.coneAngleDeg << "," << r.directionalOcclusion.coneLengthMm;
+    break;
+  case IlluminationModel::MultidirectionalOcclusion:
+    key << " cone " << r.multidirectionalOcclusion.coneAngleDeg << "," << r.multidirectionalOcclusion.coneLengthMm;
+    break;
+  case IlluminationModel::SphericalHarmonics:
+    key << " disk " << r.sphericalHarmonics.lightRadiusDeg << " length " << r.sphericalHarmonics.rayLengthMm << " ambient " << r.phong.ambient;
+    break;
+  default: break;
+  }
+  if (r.model == IlluminationModel::Phong || r.model == IlluminationModel::ShadowVolume || r.model == IlluminationModel::HalfAngle)
+    key << " phong " << r.phong.ambient << "," << r.phong.diffuse << "," << r.phong.specular << "," << r.phong.shininess;
+  return key.str();
+}
+
+} // namespace
+
+TruthReferences::TruthReferences(const TruthSettings& settings, ProgressReporter& progress) : settings_(settings), progress_(progress) {}
+TruthReferences::~TruthReferences() = default;
+
+double TruthReferences::rmseAgainstTruth(const RenderRequest& request, const RenderResult& image) {
+  const std::string key = referenceKey(request);
+  auto it = cache_.find(key);
+  if (it == cache_.end()) {
+    const auto start = std::chrono::steady_clock::now();
+    reference::ConvergenceEstimate estimate = reference::convergedReference(request, settings_.reference, progress_);
+    auto cached = std::make_unique<Cached>();
+    cached->image = std::move(estimate.image);
+    cached->info = {modelInfo(request.model).name, key, estimate.differenceRmse / std::sqrt(5.0),
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+    it = cache_.emplace(key, std::move(cached)).first;
+  }
+  return reference::rmse(image, it->second->image);
+}
+
+std::vector<TruthReferenceInfo> TruthReferences::references() const {
+  std::vector<TruthReferenceInfo> out;
+  for (const auto& [key, cached] : cache_) out.push_back(cached->info);
+  return out;
+}
+
+std::function<double(const RenderRequest&, const RenderResult&)> TruthReferences::hook() {
+  return [this](const RenderRequest& r, const RenderResult& image) { return rmseAgainstTruth(r, image); };
+}
+
+std::vector<TruthSceneRow> runTruthScenes(const AccuracySettings& settings, TruthReferences& references, ProgressReporter& progress) {
+  std::vector<TruthSceneRow> rows;
+  for (const reference::AnalyticScene& scene : reference::analyticScenes()) {
+    for (const ModelInfo& info : illuminationModels()) {
+      const IlluminationModel model = info.model;
+      const std::string name = modelInfo(model).name;
+      if (model == IlluminationModel::Auto) continue;
+      if (!settings.models.empty() && std::find(settings.models.begin(), settings.models.end(), name) == settings.models.end()) continue;
+      RenderRequest r = scene.request();
+      r.model = model;
+      EffectGraph graph;
+      const RenderResult image = renderVolume(r, graph, progress);
+      const double error = references.rmseAgainstTruth(r, image);
+      double noise = 0;
+      for (const TruthReferenceInfo& info : references.references())
+        if (info.key == referenceKey(r)) noise = info.noiseRmse;
+      rows.push_back({scene.name, name, error, noise});
+    }
+  }
+  return rows;
+}
+
+} // namespace tv::bench

@@ -1,0 +1,115 @@
+#include "Rendering/Reference/ReferenceRenderer.h"
+
+#include "Core/Error.h"
+#include "Rendering/RayBox.h"
+#include "Rendering/Reference/ReferenceKernel.h"
+#include "Rendering/Shading/BlinnPhong.h"
+#include "Rendering/AuxiliaryVolumes.h"
+
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <cmath>
+
+namespace tv::reference {
+
+namespace {
+
+template <typename T>
+void renderWith(const Image<T>& volume, const RenderRequest& r, const ReferenceSettings& s, RenderResult& out,
+                ProgressReporter& progress) {
+  const TransferFunctionTable table = referenceTable(r);
+  const LightDefinition light = lightDefinition(r);
+  const ReferenceKernel<T> kernel(volume, table, light, s);
+  const IndexSpace& space = kernel.space();
+  const VolumeSampler<T>& sampler = kernel.sampler();
+  const std::vector<ShadingLight> lights = worldLights(r.lights, r.camera);
+  const glm::vec3 toEye(-r.camera.forward());
+  const Camera::PixelRays rays = r.camera.pixelRays(r.width, r.height);
+  const glm::dvec3 qEye = space.point(rays.eye);
+  const double step = s.viewStepMm;
+  const float surface = float(r.rayCast.surfaceOpacity);
+  std::atomic<std::uint64_t> samples{0};
+  tbb::parallel_for(0, r.height, [&](int y) {
+    if (progress.cancelRequested()) return;
+    std::uint64_t count = 0;
+    for (int x = 0; x < r.width; ++x) {
+      const std::size_t pixel = out.index(x, y);
+      const Ray ray = rays(x, y);
+      const glm::dvec3 qDirection = space.vector(ray.direction);
+      const RaySpan span = intersectBox(qEye, qDirection, glm::dvec3(0.0), space.boxHi);
+      if (span.empty() || !std::isfinite(span.exit)) continue;
+      glm::vec4 c(0.f);
+      std::uint64_t k = 0;
+      for (double t = span.enter; t < span.exit && c.a < 0.999f; t += step, ++k) {
+        const double length = std::min(step, span.exit - t);
+        const glm::dvec3 q = qEye + qDirection * (t + 0.5 * length);
+        const float value = sampler.trilinear(glm::vec3(q));
+        const glm::vec4 classified = table.lookup(value);
+        const float alpha = correctedOpacity(classified.a, float(length));
+        if (!(alpha > 0.f)) continue;
+        ++count;
+        const float factor = float(kernel.light(q, pixel * 1000003ull + k));
+        glm::vec3 rgb(classified);
+        if (light.blinnPhong) {
+          const glm::vec3 p(q);
+          glm::vec3 g;
+          if (light.opacityGradient) {
+            g = opacityGradient(sampler, table, p, Interpolation::Trilinear);
+          } else {
+            auto at = [&](float dx, float dy, float dz) { return sampler.trilinear(p + glm::vec3(dx, dy, dz)); };
+            g = 0.5f * glm::vec3(at(1, 0, 0) - at(-1, 0, 0), at(0, 1, 0) - at(0, -1, 0), at(0, 0, 1) - at(0, 0, -1));
+          }
+          rgb = shadeBlinnPhong(rgb, space.indexGradientToWorld * g, toEye, lights, r.phong, glm::vec3(factor));
+        } else {
+          rgb *= factor;
+          if (light.integral == LightIntegral::DiskAndSphere && !lights.empty()) rgb *= lights.front().color;
+        }
+        const float before = c.a;
+        compositeFrontToBack(c, rgb, alpha);
+        if (before < surface && c.a >= surface) {
+          out.depth[pixel] = float(t + 0.5 * length);
+          out.firstHit[pixel] = glm::vec3(ray.origin + ray.direction * (t + 0.5 * length));
+        }
+      }
+      out.color[pixel] = c;
+    }
+    samples += count;
+  });
+  if (progress.cancelRequested()) throw Cancelled();
+  out.samples = samples;
+}
+
+} // namespace
+
+RenderResult renderReference(const RenderRequest& r, const ReferenceSettings& s, ProgressReporter& progress) {
+  if (volumeEmpty(r.volume)) throw std::logic_error("reference: no volume");
+  RenderResult out;
+  out.allocate(r.width, r.height);
+  out.model = "reference";
+  std::visit([&](auto* image) { renderWith(*image, r, s, out, progress); }, r.volume);
+  return out;
+}
+
+double rmse(const RenderResult& a, const RenderResult& b) {
+  if (a.color.size() != b.color.size()) throw std::logic_error("rmse: images of different sizes");
+  double sum = 0;
+  for (std::size_t n = 0; n < a.color.size(); ++n) {
+    const glm::vec3 d = glm::vec3(a.color[n]) - glm::vec3(b.color[n]);
+    sum += double(glm::dot(d, d));
+  }
+  return a.color.empty() ? 0.0 : std::sqrt(sum / (3.0 * double(a.color.size())));
+}
+
+ConvergenceEstimate convergedReference(const RenderRequest& r, const ReferenceSettings& s, ProgressReporter& progress) {
+  const RenderResult coarse = renderReference(r, s, progress);
+  ReferenceSettings fine = s;
+  fine.directions = 4 * s.directions;
+  fine.seed = mix(s.seed + 1);
+  ConvergenceEstimate e;
+  e.image = renderReference(r, fine, progress);
+  e.differenceRmse = rmse(coarse, e.image);
+  return e;
+}
+
+} // namespace tv::reference
