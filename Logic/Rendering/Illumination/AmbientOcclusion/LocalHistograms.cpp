@@ -145,10 +145,9 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   for (int b = 0; b < h.bins; ++b) h.binValue.push_back(float(lo + range * b / (h.bins - 1)));
 
   // 1. The volume box-filtered onto the grid (each point averages the voxels within half a
-  //    grid spacing), as a node and the fraction toward the next node.
-  std::vector<float> value(points);
-  std::vector<std::uint8_t> node(points);
-  std::vector<float> toNext(points);
+  //    grid spacing), and its position among the nodes (integer part: the node below,
+  //    fraction: the weight of the next node).
+  std::vector<float> value(points), position(points);
   const VolumeSampler<T> sampler(volume);
   const int nx = int(g.size[0]), ny = int(g.size[1]), nz = int(g.size[2]);
   tbb::parallel_for(0, gs[2], [&](int gk) {
@@ -166,16 +165,15 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
             for (int i = i0; i <= i1; ++i) sum += double(sampler.at(i, j, k)), ++count;
         const std::size_t n = gridIndex(gs, gi, gj, gk);
         value[n] = float(count ? sum / count : lo);
-        const double x = std::clamp((double(value[n]) - lo) / range * (h.bins - 1), 0.0, double(h.bins - 1));
-        const int b = std::min(int(x), h.bins - 2);
-        node[n] = std::uint8_t(b);
-        toNext[n] = float(x - b);
+        position[n] = float(std::clamp((double(value[n]) - lo) / range * (h.bins - 1), 0.0, double(h.bins - 1)));
       }
   });
   cancel.throwIfStopped();
 
   // 2. Points whose whole neighbourhood box holds one value (air, uniform tissue) need no
-  //    loop over it: a separable running min and max over the box.
+  //    loop over it: a separable running min and max over the box. "One value" within 1 % of
+  //    a node spacing (scanner noise in the air): the layers' opacities then err by at most
+  //    1 % of the TF's opacity change between two nodes.
   glm::ivec3 reach;
   const std::vector<Offset> offsets = neighbourhood(gs, gridSpacing, s.radiusMm, h.layers, 1024, reach);
   std::vector<float> weight(std::size_t(h.layers), 0.f);
@@ -202,40 +200,78 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   //    as empty space).
   const std::size_t dimension = std::size_t(h.layers * h.bins);
   const int bins = h.bins;
+  const float uniformTolerance = float(0.01 * range / (h.bins - 1));
+  // Offsets by layer (each layer's weight applied once at the end) and by address.
+  std::vector<Offset> sorted = offsets;
+  std::sort(sorted.begin(), sorted.end(), [](const Offset& a, const Offset& b) { return a.layer != b.layer ? a.layer < b.layer : a.linear < b.linear; });
+  // `out` holds dimension + 1 floats: a value at the last node adds its zero weight to the
+  // next one, which may be the pad.
   auto histogram = [&](std::size_t n, float* out) {
-    std::fill(out, out + dimension, 0.f);
+    thread_local std::vector<float> scratch;
+    scratch.resize(std::size_t(4 * (bins + 1)));
+    std::fill(out, out + dimension + 1, 0.f);
     const int gi = int(n % std::size_t(gs[0])), gj = int((n / std::size_t(gs[0])) % std::size_t(gs[1])),
               gk = int(n / (std::size_t(gs[0]) * std::size_t(gs[1])));
     const bool interior = gi >= reach.x && gj >= reach.y && gk >= reach.z && gi < gs[0] - reach.x && gj < gs[1] - reach.y &&
                           gk < gs[2] - reach.z;
-    if (interior && lowBox[n] == highBox[n]) {
+    if (interior && highBox[n] - lowBox[n] <= uniformTolerance) {
+      const int b = int(position[n]);
+      const float f = position[n] - float(b);
       for (int l = 0; l < h.layers; ++l)
         if (weight[std::size_t(l)] > 0) {
-          out[std::size_t(l * bins + node[n])] += 1.f - toNext[n];
-          out[std::size_t(l * bins + node[n] + 1)] += toNext[n];
+          out[std::size_t(l * bins + b)] += 1.f - f;
+          out[std::size_t(l * bins + b + 1)] += f;
         }
       return;
     }
-    for (const Offset& o : offsets) {
-      std::size_t m;
+    const float* at = position.data() + n;
+    for (std::size_t o = 0; o < sorted.size();) {
+      const int layer = sorted[o].layer;
+      float* histogramOfLayer = out + std::size_t(layer * bins);
+      std::size_t end = o;
+      while (end < sorted.size() && sorted[end].layer == layer) ++end;
       if (interior) {
-        m = std::size_t(std::ptrdiff_t(n) + o.linear);
+        // The hot loop: no bounds to check, and four partial histograms in turn - neighbours
+        // mostly fall in the same bin, and one histogram would chain every add on the last.
+        float* partial = scratch.data();
+        std::fill(partial, partial + 4 * (bins + 1), 0.f);
+        for (; o + 4 <= end; o += 4)
+          for (int lane = 0; lane < 4; ++lane) {
+            const float x = at[sorted[o + std::size_t(lane)].linear];
+            const int b = int(x);
+            const float f = x - float(b);
+            float* copy = partial + lane * (bins + 1);
+            copy[b] += 1.f - f;
+            copy[b + 1] += f;
+          }
+        for (; o < end; ++o) {
+          const float x = at[sorted[o].linear];
+          const int b = int(x);
+          const float f = x - float(b);
+          partial[b] += 1.f - f;
+          partial[b + 1] += f;
+        }
+        for (int b = 0; b <= bins; ++b)
+          histogramOfLayer[b] += partial[b] + partial[bins + 1 + b] + partial[2 * (bins + 1) + b] + partial[3 * (bins + 1) + b];
       } else {
-        const int i = gi + o.di, j = gj + o.dj, k = gk + o.dk;
-        if (i < 0 || j < 0 || k < 0 || i >= gs[0] || j >= gs[1] || k >= gs[2]) continue;
-        m = gridIndex(gs, i, j, k);
+        for (; o < end; ++o) {
+          const int i = gi + sorted[o].di, j = gj + sorted[o].dj, k = gk + sorted[o].dk;
+          if (i < 0 || j < 0 || k < 0 || i >= gs[0] || j >= gs[1] || k >= gs[2]) continue;
+          const float x = position[gridIndex(gs, i, j, k)];
+          const int b = int(x);
+          const float f = x - float(b);
+          histogramOfLayer[b] += 1.f - f;
+          histogramOfLayer[b + 1] += f;
+        }
       }
-      const float w = weight[std::size_t(o.layer)], f = toNext[m];
-      float* layer = out + std::size_t(o.layer * bins + node[m]);
-      layer[0] += (1.f - f) * w;
-      layer[1] += f * w;
+      for (int b = 0; b < bins; ++b) histogramOfLayer[b] *= weight[std::size_t(layer)];
     }
   };
 
   if (s.clusters <= 0) { // one table row per point
     h.histograms.resize(points * dimension);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points, 256), [&](const tbb::blocked_range<std::size_t>& block) {
-      std::vector<float> own(dimension);
+      std::vector<float> own(dimension + 1);
       for (std::size_t n = block.begin(); n != block.end(); ++n) {
         if (cancel.stop()) return;
         histogram(n, own.data());
@@ -244,7 +280,7 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
           float carry = 0.f; // rounding carried along the bins: cumulative sums stay exact
           for (int b = 0; b < bins; ++b) {
             const float x = own[std::size_t(l * bins + b)] * 255.f + carry;
-            const float q = std::clamp(std::round(x), 0.f, 255.f);
+            const float q = float(int(std::clamp(x, 0.f, 255.f) + 0.5f)); // round half up (std::round is a libm call)
             carry = x - q;
             stored[l * bins + b] = std::uint8_t(q);
           }
@@ -265,20 +301,20 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   std::mt19937_64 engine(5);
   std::shuffle(order.begin(), order.end(), engine);
   const std::size_t wanted = std::min<std::size_t>(points, 20000), uniformLimit = std::max<std::size_t>(1, wanted / 20);
-  std::vector<float> training, candidate(dimension);
+  std::vector<float> training, candidate(dimension + 1);
   std::size_t uniformKept = 0;
   for (std::size_t t = 0; t < order.size() && training.size() < wanted * dimension; ++t) {
     if (t % 256 == 0) cancel.throwIfStopped();
-    const bool uniform = lowBox[order[t]] == highBox[order[t]];
+    const bool uniform = highBox[order[t]] - lowBox[order[t]] <= uniformTolerance;
     if (uniform && uniformKept >= uniformLimit) continue;
     histogram(order[t], candidate.data());
     uniformKept += uniform;
-    training.insert(training.end(), candidate.begin(), candidate.end());
+    training.insert(training.end(), candidate.begin(), candidate.begin() + std::ptrdiff_t(dimension));
   }
   h.centroids = kMeans(training, dimension, s.clusters, 12, [&] { cancel.throwIfStopped(); });
   const std::size_t clusters = h.centroids.size() / dimension;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points, 256), [&](const tbb::blocked_range<std::size_t>& block) {
-    std::vector<float> own(dimension);
+    std::vector<float> own(dimension + 1);
     for (std::size_t n = block.begin(); n != block.end(); ++n) {
       if (cancel.stop()) return;
       histogram(n, own.data());
