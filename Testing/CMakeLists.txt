@@ -29,13 +29,13 @@ tv_add_test(tv_rendering_tests SOURCES Unit/Rendering/RenderingTest.cpp Unit/Ren
   Unit/Rendering/EffectGraphTest.cpp Unit/Rendering/RegressionTest.cpp Unit/Rendering/SphericalHarmonicsTest.cpp
   Unit/Rendering/IlluminationTest.cpp Unit/Rendering/SlicingTest.cpp Unit/Rendering/NormalShadingTest.cpp
   Unit/Rendering/AmbientOcclusionTest.cpp Unit/Rendering/AutoModelTest.cpp
-  Unit/Rendering/ReferenceTest.cpp Unit/Rendering/AmbientOcclusionTruthTest.cpp)
+  Unit/Rendering/ReferenceTest.cpp Unit/Rendering/AmbientOcclusionTruthTest.cpp Unit/Rendering/AccuracyPlotTest.cpp)
 target_compile_definitions(tv_rendering_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
 tv_add_test(tv_comparison_tests SOURCES Unit/Comparison/ComparisonTest.cpp Unit/Comparison/OverlapTableTest.cpp
   Unit/Comparison/EllipsoidDiagramTest.cpp Unit/Comparison/ChangeCloseupTest.cpp Unit/Slicing/PatientSlicerTest.cpp Unit/Slicing/SliceDisplayTest.cpp
   Unit/Comparison/ContextViewTest.cpp LIBS tv_sampledata)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
-tv_add_test(tv_widget_tests SOURCES Widgets/OffscreenQtMain.cpp Widgets/WidgetTest.cpp Widgets/StudyBrowserTest.cpp Widgets/OverlapTableTest.cpp Widgets/ChangeViewTest.cpp LIBS tv_TumorComparison_panel tv_IlluminationLab_panel tv_sampledata
+tv_add_test(tv_widget_tests SOURCES Widgets/OffscreenQtMain.cpp Widgets/WidgetTest.cpp Widgets/BenchTableTest.cpp Widgets/StudyBrowserTest.cpp Widgets/OverlapTableTest.cpp Widgets/ChangeViewTest.cpp LIBS tv_TumorComparison_panel tv_IlluminationLab_panel tv_sampledata
   Qt5::Test)
 target_compile_definitions(tv_widget_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines"
   TUMORVIS_WORKSTATION="$<TARGET_FILE:tumorvis-workstation>")

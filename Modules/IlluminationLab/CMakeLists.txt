@@ -1,1 +1,1 @@
-tv_add_module(IlluminationLab PANEL IlluminationLabPanel.cpp PLUGIN IlluminationLabPlugin.cpp)
+tv_add_module(IlluminationLab PANEL IlluminationLabPanel.cpp BenchTable.cpp PLUGIN IlluminationLabPlugin.cpp)

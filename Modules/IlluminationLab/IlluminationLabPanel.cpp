@@ -1,5 +1,7 @@
 #include "IlluminationLabPanel.h"
 
+#include "BenchTable.h"
+
 #include "ImageConversion.h"
 #include "Rendering/Illumination/Knobs.h"
 #include "Rendering/Illumination/Models.h"
@@ -70,10 +72,7 @@ IlluminationLabPanel::IlluminationLabPanel(QWidget* parent) : ModuleWidget(paren
   measureButton_ = new QPushButton("Measure its knobs (accuracy bench)");
   connect(measureButton_, &QPushButton::clicked, this, &IlluminationLabPanel::measure);
   sideLayout->addWidget(measureButton_);
-  table_ = new QTableWidget(0, 7);
-  table_->setHorizontalHeaderLabels({"knob", "value", "frame ms", "build ms", "MB", "RMSE", "PSNR"});
-  table_->verticalHeader()->hide();
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_ = makeBenchTable();
   sideLayout->addWidget(table_, 1);
   grid->addWidget(side, 0, 2, 2, 1);
   grid->setColumnStretch(0, 2);
@@ -111,14 +110,7 @@ IlluminationLabPanel::IlluminationLabPanel(QWidget* parent) : ModuleWidget(paren
       emit failed(measuring_.result());
       return;
     }
-    table_->setRowCount(int(measured_.size()));
-    for (int row = 0; row < int(measured_.size()); ++row) {
-      const bench::AccuracyRow& r = measured_[std::size_t(row)];
-      const QStringList cells = {QString::fromStdString(r.knob), QString::number(r.value), QString::number(r.timeMs, 'f', 1),
-                                 QString::number(r.buildMs, 'f', 0), QString::number(r.memoryMb, 'f', 1), QString::number(r.rmse, 'e', 2),
-                                 QString::number(r.psnr, 'f', 1)};
-      for (int c = 0; c < cells.size(); ++c) table_->setItem(row, c, new QTableWidgetItem(cells[c]));
-    }
+    showBenchRows(table_, measured_);
     emit progress(1.0, "measured");
   });
   rebuildKnobs();
