@@ -4,6 +4,7 @@
 #include "Fixtures/TestFixtures.h"
 
 #include "IO/NiftiIO.h"
+#include "Rendering/Illumination/AmbientOcclusion/LocalHistograms.h"
 #include "Rendering/Reference/AnalyticScenes.h"
 #include "Rendering/Reference/ReferenceLighting.h"
 #include "Rendering/Reference/ReferenceRenderer.h"
