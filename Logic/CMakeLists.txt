@@ -47,6 +47,7 @@ add_library(tv_logic STATIC
   Comparison/ChangeSurfaceCache.cpp
   Comparison/RingDiagram.cpp
   Comparison/SliceImage.cpp
+  Comparison/LinkedState.cpp
   Comparison/TumorComparison.cpp
   Comparison/TumorViewRenderer.cpp
   Slicing/BitmapFont.cpp

@@ -32,7 +32,7 @@ tv_add_test(tv_rendering_tests SOURCES Unit/Rendering/RenderingTest.cpp Unit/Ren
 target_compile_definitions(tv_rendering_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
 tv_add_test(tv_comparison_tests SOURCES Unit/Comparison/ComparisonTest.cpp Unit/Comparison/OverlapTableTest.cpp
   Unit/Comparison/EllipsoidDiagramTest.cpp Unit/Comparison/ChangeCloseupTest.cpp Unit/Slicing/PatientSlicerTest.cpp Unit/Slicing/SliceDisplayTest.cpp
-  Unit/Comparison/ContextViewTest.cpp LIBS tv_sampledata)
+  Unit/Comparison/ContextViewTest.cpp Unit/Comparison/LinkedStateTest.cpp LIBS tv_sampledata)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
 tv_add_test(tv_widget_tests SOURCES Widgets/OffscreenQtMain.cpp Widgets/WidgetTest.cpp Widgets/StudyBrowserTest.cpp Widgets/OverlapTableTest.cpp Widgets/ChangeViewTest.cpp LIBS tv_TumorComparison_panel tv_IlluminationLab_panel tv_sampledata
   Qt5::Test)
@@ -40,7 +40,7 @@ target_compile_definitions(tv_widget_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAK
   TUMORVIS_WORKSTATION="$<TARGET_FILE:tumorvis-workstation>")
 add_dependencies(tv_widget_tests tumorvis-workstation TumorComparison IlluminationLab)
 # The 2D views' and the transfer-function editor's interaction (offscreen Qt).
-tv_add_test(tv_view_tests SOURCES Widgets/OffscreenQtMain.cpp Widgets/SliceViewTest.cpp Widgets/TransferFunctionEditorTest.cpp
+tv_add_test(tv_view_tests SOURCES Widgets/OffscreenQtMain.cpp Widgets/SliceViewTest.cpp Widgets/TransferFunctionEditorTest.cpp Widgets/RenderSchedulerTest.cpp
   LIBS tv_TumorComparison_panel Qt5::Test)
 tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp Cli/CliOutputSafetyTest.cpp Cli/CliStudyImportTest.cpp Cli/CliSegTest.cpp
   Cli/CliSliceTest.cpp Cli/CliBadInputTest.cpp Cli/CliCompareTest.cpp Cli/CliCompareChangeTest.cpp)

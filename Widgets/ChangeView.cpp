@@ -5,42 +5,31 @@
 
 #include <QMouseEvent>
 #include <QPainter>
-#include <QtConcurrent>
 
-#include <chrono>
 #include <cmath>
 
 namespace tv {
 
 namespace {
-class CancelToken final : public ProgressReporter {
-public:
-  void report(double, const std::string&) override {}
-};
-
 QString triple(const glm::dvec3& v, int decimals) {
   return QString("(%1, %2, %3)").arg(v.x, 0, 'f', decimals).arg(v.y, 0, 'f', decimals).arg(v.z, 0, 'f', decimals);
 }
 } // namespace
 
-ChangeView::ChangeView(ComparisonStateModel& model, QWidget* parent) : QWidget(parent), model_(model) {
+ChangeView::ChangeView(ComparisonStateModel& model, QWidget* parent)
+    : QWidget(parent), model_(model),
+      scheduler_([this](bool coarse) { return job(coarse); }, [this](Scheduler::Scheduled&& f) { show(std::move(f)); }) {
   setMinimumSize(160, 160);
   setMouseTracking(true);
-  connect(&watcher_, &QFutureWatcher<Frame>::finished, this, &ChangeView::finished);
-  auto redraw = [this] { schedule(dragging_); };
-  connect(&model_, &ComparisonStateModel::studyChanged, this, redraw);
-  connect(&model_, &ComparisonStateModel::lensChanged, this, redraw);
-  connect(&model_, &ComparisonStateModel::cameraChanged, this, redraw);
-  connect(&model_, &ComparisonStateModel::changeChanged, this, [this] {
-    schedule(false);
-    update(); // the caption
+  connect(&model_, &ComparisonStateModel::changed, this, [this](unsigned parts) {
+    if (!model_.affects(parts, ComparisonView::Change)) return;
+    // A new selection or option is not a drag: its full frame at once.
+    schedule(dragging_ && !(parts & StatePart::ChangeSelection));
+    if (parts & StatePart::ChangeSelection) update(); // the caption
   });
 }
 
-ChangeView::~ChangeView() {
-  if (inFlight_) inFlight_->requestCancel();
-  watcher_.waitForFinished();
-}
+ChangeView::~ChangeView() = default;
 
 QString ChangeView::caption() const {
   const ComparisonState& s = model_.state();
@@ -50,76 +39,38 @@ QString ChangeView::caption() const {
       .arg(s.changeTo + 1);
 }
 
-void ChangeView::show(Frame f) {
+ChangeView::Scheduler::Job ChangeView::job(bool coarse) const {
+  if (!model_.module().loaded()) return {};
+  // Everything the worker reads is copied here; the first render of a selection also builds
+  // its surface there, off the UI thread.
+  const int w = std::max(1, coarse ? width() / 2 : width()), h = std::max(1, coarse ? height() / 2 : height());
+  const TumorComparison::ChangeJob change = model_.module().changeJob(w, h);
+  return [change](ProgressReporter& progress) {
+    // A selection that cannot be measured throws: nothing is drawn, the caption still says which.
+    Frame f;
+    f.result = change.render(progress);
+    f.shown = toQImage(changeCloseupImage(f.result));
+    return f;
+  };
+}
+
+void ChangeView::show(Scheduler::Scheduled&& f) {
   (f.coarse ? coarseMs_ : fullMs_) = f.ms;
-  last_ = std::move(f.result);
-  shown_ = std::move(f.shown);
+  last_ = std::move(f.frame.result);
+  shown_ = std::move(f.frame.shown);
   emit frameRendered(f.ms, f.coarse);
   update();
 }
 
-void ChangeView::renderNow(bool coarse) {
-  if (!model_.module().loaded()) return;
-  waitForRender();
-  const auto start = std::chrono::steady_clock::now();
-  const int w = std::max(1, coarse ? width() / 2 : width()), h = std::max(1, coarse ? height() / 2 : height());
-  Frame f;
-  f.coarse = coarse;
-  f.result = model_.module().changeJob(w, h).render();
-  f.shown = toQImage(changeCloseupImage(f.result));
-  f.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  show(std::move(f));
-}
+void ChangeView::renderNow(bool coarse) { scheduler_.renderNow(coarse); }
 
-void ChangeView::cancelRender() {
-  pending_ = false;
-  if (inFlight_) inFlight_->requestCancel();
-  watcher_.waitForFinished();
-}
+void ChangeView::cancelRender() { scheduler_.cancel(); }
 
-void ChangeView::waitForRender() { watcher_.waitForFinished(); }
+void ChangeView::waitForRender() { scheduler_.wait(); }
 
 void ChangeView::schedule(bool coarse) {
   if (!model_.module().loaded() || !isVisible()) return;
-  if (watcher_.isRunning()) {
-    pending_ = true;
-    pendingCoarse_ = coarse;
-    if (inFlight_) inFlight_->requestCancel();
-    return;
-  }
-  inFlight_ = std::make_unique<CancelToken>();
-  ProgressReporter* token = inFlight_.get();
-  // Everything the worker reads is copied here; the first render of a selection also builds
-  // its surface there, off the UI thread.
-  const int w = std::max(1, coarse ? width() / 2 : width()), h = std::max(1, coarse ? height() / 2 : height());
-  const TumorComparison::ChangeJob job = model_.module().changeJob(w, h);
-  watcher_.setFuture(QtConcurrent::run([job, token, coarse] {
-    Frame f;
-    f.coarse = coarse;
-    try {
-      const auto start = std::chrono::steady_clock::now();
-      f.result = job.render(*token);
-      f.shown = toQImage(changeCloseupImage(f.result));
-      f.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      f.valid = true;
-    } catch (const Cancelled&) {
-    } catch (const std::exception&) {
-      // A selection that cannot be measured draws nothing; the caption still says which.
-    }
-    return f;
-  }));
-}
-
-void ChangeView::finished() {
-  Frame f = watcher_.result();
-  const bool coarse = f.coarse;
-  if (f.valid) show(std::move(f));
-  if (pending_) {
-    pending_ = false;
-    schedule(pendingCoarse_);
-  } else if (coarse && !dragging_) {
-    schedule(false);
-  }
+  scheduler_.request(coarse);
 }
 
 void ChangeView::paintEvent(QPaintEvent*) {
@@ -134,6 +85,7 @@ void ChangeView::paintEvent(QPaintEvent*) {
 void ChangeView::mousePressEvent(QMouseEvent* e) {
   if (!model_.module().loaded() || e->button() != Qt::LeftButton) return;
   dragging_ = true;
+  scheduler_.setDragging(true);
   pressed_ = e->pos();
   pressAzimuth_ = model_.state().azimuthDeg;
   pressElevation_ = model_.state().elevationDeg;
@@ -171,6 +123,7 @@ void ChangeView::mouseReleaseEvent(QMouseEvent* e) {
   if (!dragging_) return;
   mouseMoveEvent(e);
   dragging_ = false;
+  scheduler_.setDragging(false);
   schedule(false);
 }
 

@@ -1,18 +1,17 @@
 #pragma once
 /// The change closeup of TumorComparison (Logic/Comparison/ChangeCloseup): one mask between
 /// two time points, coloured by the signed change, with the closeup's camera and lens. It
-/// renders off the UI thread - half size while the user drags, full when idle - says which
+/// renders off the UI thread through the RenderScheduler - half size while the user drags,
+/// full when idle - says which
 /// time point is which, and edits the linked state:
 ///  - left drag: orbit (shared with the other 3D views);
 ///  - hover: the change under the cursor (signed mm, direction, voxel and LPS position) in
 ///    the view's readout, and the cursor moves there (the 2D views follow).
 #include "ComparisonStateModel.h"
+#include "RenderScheduler.h"
 
-#include <QFutureWatcher>
 #include <QImage>
 #include <QWidget>
-
-#include <memory>
 
 namespace tv {
 
@@ -29,6 +28,8 @@ public:
   void waitForRender();
   const ChangeCloseupResult& lastResult() const { return last_; }
   double lastFrameMs(bool coarse) const { return coarse ? coarseMs_ : fullMs_; }
+  /// Frames started so far (also those cancelled).
+  int renderCount() const { return scheduler_.started(); }
   /// The readout of the last hover: empty when the cursor is on no surface.
   QString hoverText() const { return hover_; }
   /// "T2: time point 1 (before) -> time point 2 (after)" for the state's selection.
@@ -48,24 +49,21 @@ private:
   struct Frame {
     ChangeCloseupResult result;
     QImage shown;
-    double ms = 0;
-    bool coarse = false;
-    bool valid = false;
   };
+  using Scheduler = RenderScheduler<Frame>;
+  Scheduler::Job job(bool coarse) const;
   void schedule(bool coarse);
-  void finished();
-  void show(Frame frame);
+  void show(Scheduler::Scheduled&& frame);
 
   ComparisonStateModel& model_;
   ChangeCloseupResult last_;
   QImage shown_;
   QString hover_;
   double coarseMs_ = 0, fullMs_ = 0;
-  QFutureWatcher<Frame> watcher_;
-  std::unique_ptr<ProgressReporter> inFlight_;
-  bool pending_ = false, pendingCoarse_ = false, dragging_ = false;
+  bool dragging_ = false;
   QPoint pressed_;
   double pressAzimuth_ = 0, pressElevation_ = 0;
+  Scheduler scheduler_; ///< last: destroyed (and its frame in flight stopped) first
 };
 
 } // namespace tv

@@ -2,144 +2,66 @@
 
 #include "Core/Error.h"
 
-#include <algorithm>
-
 namespace tv {
 
-void ComparisonStateModel::toggleRegion(int code) {
-  module_.toggleRegion(code);
-  emit selectionChanged();
-}
+namespace {
+constexpr OutOfRange kClamp = OutOfRange::Clamp;
+} // namespace
 
-void ComparisonStateModel::setRowVisible(int code, bool visible) {
-  module_.setRowVisible(code, visible);
-  emit selectionChanged();
-}
+void ComparisonStateModel::toggleSegment(int code) { publish(module_.toggleSegment(code)); }
 
-void ComparisonStateModel::setOpacity(int code, double opacity) {
-  module_.setOpacity(code, std::clamp(opacity, 0.0, 1.0));
-  emit selectionChanged();
-}
+void ComparisonStateModel::setRowVisible(int code, bool visible) { publish(module_.setRowVisible(code, visible)); }
 
-void ComparisonStateModel::setLens(const glm::dvec3& centre, double radiusMm) {
-  module_.setLens(centre, std::max(radiusMm, 1.0));
-  emit lensChanged();
-}
+void ComparisonStateModel::setOpacity(int code, double opacity) { publish(module_.setOpacity(code, opacity, kClamp)); }
 
-void ComparisonStateModel::setCursor(const glm::dvec3& world) {
-  module_.state().cursor = world;
-  module_.state().cursorValid = true;
-  emit cursorChanged();
-}
+void ComparisonStateModel::setLens(const glm::dvec3& centre, double radiusMm) { publish(module_.setLens(centre, radiusMm, kClamp)); }
 
-void ComparisonStateModel::setOrbit(double azimuthDeg, double elevationDeg) {
-  module_.state().azimuthDeg = azimuthDeg;
-  module_.state().elevationDeg = std::clamp(elevationDeg, -89.0, 89.0);
-  emit cameraChanged();
-}
+void ComparisonStateModel::setCursor(const glm::dvec3& world) { publish(module_.setCursor(world)); }
 
-void ComparisonStateModel::setOverlapMode(bool overlaps) {
-  module_.state().overlapMode = overlaps;
-  emit modeChanged();
-  emit selectionChanged(); // the closeup draws regions or masks: what it shows changed too
-}
+void ComparisonStateModel::setOrbit(double azimuthDeg, double elevationDeg) { publish(module_.setOrbit(azimuthDeg, elevationDeg, kClamp)); }
 
-void ComparisonStateModel::setShowAxialPlane(bool show) {
-  module_.state().showAxialPlane = show;
-  emit planeChanged();
-}
+void ComparisonStateModel::setOverlapMode(bool overlaps) { publish(module_.setOverlapMode(overlaps)); }
 
-void ComparisonStateModel::setWindow(double lo, double hi) {
-  module_.setWindow(lo, std::max(hi, lo + 1e-6));
-  emit windowChanged();
-}
+void ComparisonStateModel::setTimePoint(int timePoint) { publish(module_.setTimePoint(timePoint)); }
+
+void ComparisonStateModel::setShowAxialPlane(bool show) { publish(module_.setShowAxialPlane(show)); }
+
+void ComparisonStateModel::setWindow(double lo, double hi) { publish(module_.setWindow(lo, hi, kClamp)); }
+
+void ComparisonStateModel::setFusionWindow(double lo, double hi) { publish(module_.setWindow(SeriesPet, ValueWindow{lo, hi}, kClamp)); }
 
 bool ComparisonStateModel::applyWindowPreset(const std::string& name, std::string* why) {
   try {
-    module_.applyWindowPreset(name);
+    publish(module_.applyWindowPreset(name));
   } catch (const InputError& e) {
     if (why) *why = e.what();
     return false;
   }
-  emit windowChanged();
   return true;
 }
 
-void ComparisonStateModel::setFusionWindow(double lo, double hi) {
-  module_.setWindow(SeriesPet, ValueWindow{lo, std::max(hi, lo + 1e-6)});
-  emit windowChanged();
-}
-
-void ComparisonStateModel::setBackground(SliceBackground background) {
-  module_.state().background = background;
-  emit windowChanged();
-}
-
-void ComparisonStateModel::setMaskOpacity(double opacity) {
-  module_.state().maskOpacity = std::clamp(opacity, 0.0, 1.0);
-  emit windowChanged();
-}
-
-void ComparisonStateModel::setMaskContours(bool contours) {
-  module_.state().maskContours = contours;
-  emit windowChanged();
-}
-
-void ComparisonStateModel::setFusionOpacity(double opacity) {
-  module_.state().fusionOpacity = std::clamp(opacity, 0.0, 1.0);
-  emit windowChanged();
-}
-
-void ComparisonStateModel::setNearestBackground(bool nearest) {
-  module_.state().nearestBackground = nearest;
-  emit windowChanged();
-}
-
-void ComparisonStateModel::setChangeOutlines(bool on) {
-  module_.state().changeOutlines = on;
-  emit windowChanged();
-}
-
-void ComparisonStateModel::setContextTf(const TransferFunction& tf) {
-  module_.state().contextTf = tf;
-  emit contextChanged();
-}
-
-void ComparisonStateModel::setContextInBrain(bool inBrain) {
-  module_.state().contextInBrain = inBrain && module_.hasBrainMask();
-  emit contextChanged();
-}
-
-void ComparisonStateModel::setContextClip(int mode) {
-  if (!module_.loaded()) return;
-  clipMode_ = std::clamp(mode, 0, 5);
-  module_.state().clipInFrontOfLens = clipMode_ == 1;
-  static const int axis[6] = {-1, -1, 2, 0, 1, 0}, sign[6] = {0, 0, 1, 1, -1, -1};
-  module_.clipHalf(axis[clipMode_], sign[clipMode_]);
-  emit contextChanged();
-}
-
-void ComparisonStateModel::setTimePoint(int timePoint) {
-  module_.state().timePoint = std::clamp(timePoint, 0, 1);
-  emit studyChanged();
-}
-
-void ComparisonStateModel::setChange(int mask, int from, int to) {
-  ComparisonState& s = module_.state();
-  s.changeMask = mask == 2 || mask == 4 ? mask : 1;
-  s.changeFrom = std::clamp(from, 0, 1);
-  s.changeTo = to == s.changeFrom ? 1 - s.changeFrom : std::clamp(to, 0, 1);
-  emit changeChanged();
-  if (s.changeOutlines) emit windowChanged(); // the 2D views draw the chosen mask's outlines
-}
+void ComparisonStateModel::setChange(int mask, int from, int to) { publish(module_.setChange(mask, from, to)); }
 
 void ComparisonStateModel::setChangeOptions(bool arrows, bool heightMap, double exaggeration, bool skeleton) {
-  ComparisonState& s = module_.state();
-  s.changeArrows = arrows;
-  s.changeHeightMap = heightMap;
-  s.changeExaggeration = std::clamp(exaggeration, 0.0, 20.0);
-  s.changeSkeleton = skeleton;
-  emit changeChanged();
+  publish(module_.setChangeOptions(arrows, heightMap, exaggeration, skeleton, kClamp));
 }
+
+void ComparisonStateModel::setBackground(SliceBackground background) { publish(module_.setBackground(background)); }
+
+void ComparisonStateModel::setMaskOpacity(double opacity) { publish(module_.setMaskOpacity(opacity, kClamp)); }
+
+void ComparisonStateModel::setMaskContours(bool contours) { publish(module_.setMaskContours(contours)); }
+
+void ComparisonStateModel::setFusionOpacity(double opacity) { publish(module_.setFusionOpacity(opacity, kClamp)); }
+
+void ComparisonStateModel::setNearestBackground(bool nearest) { publish(module_.setNearestBackground(nearest)); }
+
+void ComparisonStateModel::setChangeOutlines(bool on) { publish(module_.setChangeOutlines(on)); }
+
+void ComparisonStateModel::setContextTf(const TransferFunction& tf) { publish(module_.setContextTf(tf)); }
+
+void ComparisonStateModel::setContextInBrain(bool inBrain) { publish(module_.setContextInBrain(inBrain)); }
+
+void ComparisonStateModel::setContextClip(int mode) { publish(module_.setContextClip(ContextClipMode(mode))); }
 
 } // namespace tv

@@ -1,7 +1,9 @@
 #pragma once
 /// The linked state of the TumorComparison views as a QObject: every view edits the state
-/// through these setters and redraws on the signals; the state itself (and every rule
-/// about it) is Logic's TumorComparison.
+/// through these setters and hears of every edit through changed(); the state itself and
+/// every rule about it (ranges, clamps, which parts an edit changes, which views depend on
+/// them) is Logic's TumorComparison (LinkedState.h). The GUI's edits clamp into the ranges
+/// (OutOfRange::Clamp): a drag stops at the end of its range.
 #include "Comparison/TumorComparison.h"
 
 #include <QObject>
@@ -12,12 +14,16 @@ class ComparisonStateModel : public QObject {
   Q_OBJECT
 public:
   explicit ComparisonStateModel(TumorComparison& module, QObject* parent = nullptr) : QObject(parent), module_(module) {}
-  TumorComparison& module() { return module_; }
+  /// The module, read-only: edits go through the setters below, so every view hears of them.
+  const TumorComparison& module() const { return module_; }
   const ComparisonState& state() const { return module_.state(); }
+  /// The context view's caches (one context-view render at a time uses them).
+  EffectGraph& contextGraph() { return module_.graph(); }
+  /// Whether an edit of `parts` changed what `view` shows (TumorComparison::dependencies).
+  bool affects(unsigned parts, ComparisonView view) const { return (parts & module_.dependencies(view)) != 0; }
 
-  void toggleRegion(int code);
-  /// The overlap table's edits (TumorComparison::setRowVisible / setOpacity); both emit
-  /// selectionChanged, so the closeup, the ring and the ellipsoid diagram follow.
+  /// The ring's segment click (TumorComparison::toggleSegment) and the overlap table's edits.
+  void toggleSegment(int code);
   void setRowVisible(int code, bool visible);
   void setOpacity(int code, double opacity);
   void setLens(const glm::dvec3& centre, double radiusMm);
@@ -26,47 +32,40 @@ public:
   void setOverlapMode(bool overlaps);
   void setTimePoint(int timePoint);
   void setShowAxialPlane(bool show);
-  /// The grey window of the 2D views (value lo..hi -> black..white); hi > lo.
+  /// The grey window of the 2D views (value lo..hi -> black..white).
   void setWindow(double lo, double hi);
-  /// The change closeup's mask (1 T1, 2 T2, 4 PET) and time points (0/1, different), and its options.
-  void setChange(int mask, int from, int to);
-  void setChangeOptions(bool arrows, bool heightMap, double exaggeration, bool skeleton);
+  void setFusionWindow(double lo, double hi);
   /// A window preset (brain, t2, pet-suv) for the shown background; false (and the reason in
   /// `why`) when it does not apply.
   bool applyWindowPreset(const std::string& name, std::string* why = nullptr);
-  void setFusionWindow(double lo, double hi);
+  /// The change closeup's mask (1 T1, 2 T2, 4 PET) and time points (0/1, different), and its options.
+  void setChange(int mask, int from, int to);
+  void setChangeOptions(bool arrows, bool heightMap, double exaggeration, bool skeleton);
   void setBackground(SliceBackground background);
   void setMaskOpacity(double opacity);
   void setMaskContours(bool contours);
   void setFusionOpacity(double opacity);
   void setNearestBackground(bool nearest);
-  /// Whether the 2D views draw the change closeup's mask at both time points (1 solid, 2 dashed).
   void setChangeOutlines(bool on);
-  /// The tumor context view's TF, its restriction to the brain mask, and its clipping.
+  /// The tumor context view's TF, its restriction to the brain mask, and its clipping
+  /// (ContextClipMode by number, as the panel's list and the settings hold it; InputError
+  /// for a number that is none).
   void setContextTf(const TransferFunction& tf);
   void setContextInBrain(bool inBrain);
-  /// Clip mode: 0 none, 1 in front of the lens, 2 superior half, 3 patient-left half,
-  /// 4 anterior half, 5 patient-right half (cut away).
   void setContextClip(int mode);
-  int contextClip() const { return clipMode_; }
-  /// After TumorComparison::load / loadStudy.
-  void studyLoaded() { emit studyChanged(); }
+  int contextClip() const { return int(module_.state().clipMode); }
+  /// After TumorComparison::load / loadStudy: every part changed.
+  void studyLoaded() { emit changed(StatePart::All); }
 
 signals:
-  void studyChanged();
-  void selectionChanged();
-  void lensChanged();
-  void cursorChanged();
-  void cameraChanged();
-  void modeChanged();
-  void planeChanged();
-  void windowChanged();
-  void changeChanged(); ///< the change closeup's selection or options (the 2D views follow the selection)
-  void contextChanged();
+  /// After every edit that changed something: the parts it changed (StatePart bits).
+  void changed(unsigned parts);
 
 private:
+  void publish(StateParts parts) {
+    if (parts) emit changed(parts);
+  }
   TumorComparison& module_;
-  int clipMode_ = 0;
 };
 
 } // namespace tv

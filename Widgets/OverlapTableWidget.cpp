@@ -27,9 +27,12 @@ OverlapTableWidget::OverlapTableWidget(ComparisonStateModel& model, QWidget* par
   grid_->setContentsMargins(0, 0, 0, 0);
   grid_->setHorizontalSpacing(4);
   grid_->setVerticalSpacing(1);
-  connect(&model_, &ComparisonStateModel::studyChanged, this, &OverlapTableWidget::rebuild);
-  connect(&model_, &ComparisonStateModel::modeChanged, this, &OverlapTableWidget::rebuild);
-  connect(&model_, &ComparisonStateModel::selectionChanged, this, &OverlapTableWidget::sync);
+  connect(&model_, &ComparisonStateModel::changed, this, [this](unsigned parts) {
+    if (!model_.affects(parts, ComparisonView::Table)) return;
+    // New rows (a study, a time point's sizes, masks or regions), or the same rows' values.
+    if (parts & (StatePart::Study | StatePart::TimePoint | StatePart::Mode)) rebuild();
+    else sync();
+  });
   rebuild();
 }
 

@@ -4,144 +4,70 @@
 
 #include <QMouseEvent>
 #include <QPainter>
-#include <QtConcurrent>
 
-#include <chrono>
 #include <cmath>
 
 namespace tv {
 
 namespace {
-/// Cancels a render whose result nobody wants any more.
-class CancelToken final : public ProgressReporter {
-public:
-  void report(double, const std::string&) override {}
-};
 constexpr double kCoarseStepMm = 2.0;
 } // namespace
 
-RenderView::RenderView(ComparisonStateModel& model, Kind kind, QWidget* parent) : QWidget(parent), model_(model), kind_(kind) {
+RenderView::RenderView(ComparisonStateModel& model, Kind kind, QWidget* parent)
+    : QWidget(parent), model_(model), kind_(kind),
+      scheduler_([this](bool coarse) { return job(coarse); }, [this](Scheduler::Scheduled&& f) { show(std::move(f)); }) {
   setMinimumSize(160, 160);
   setMouseTracking(true);
-  connect(&watcher_, &QFutureWatcher<Frame>::finished, this, &RenderView::finished);
-  auto full = [this] { schedule(drag_ != Drag::None); };
-  connect(&model_, &ComparisonStateModel::studyChanged, this, full);
-  connect(&model_, &ComparisonStateModel::lensChanged, this, full);
-  connect(&model_, &ComparisonStateModel::cameraChanged, this, full);
-  if (kind_ == Kind::Context) connect(&model_, &ComparisonStateModel::contextChanged, this, full);
-  if (kind_ == Kind::Closeup) {
-    connect(&model_, &ComparisonStateModel::selectionChanged, this, full);
-    connect(&model_, &ComparisonStateModel::planeChanged, this, full);
-    // The axial plane follows the cursor: only then does the cursor change the closeup.
-    connect(&model_, &ComparisonStateModel::cursorChanged, this, [this] {
-      if (model_.state().showAxialPlane) schedule(true);
-    });
-    // The plane is drawn in the 2D views' window.
-    connect(&model_, &ComparisonStateModel::windowChanged, this, [this] {
-      if (model_.state().showAxialPlane) schedule(true);
-    });
-  }
+  const ComparisonView view = kind_ == Kind::Context ? ComparisonView::Context : ComparisonView::Closeup;
+  connect(&model_, &ComparisonStateModel::changed, this, [this, view](unsigned parts) {
+    if (parts & StatePart::Lens) {
+      ringStale_ = true; // drawn over the last frame: no render for the ring
+      update();
+    }
+    // A state change while dragging is part of the drag: coarse. The closeup's plane follows
+    // the cursor, also on hover: coarse too.
+    if (model_.affects(parts, view)) schedule(drag_ != Drag::None || !(parts & ~(StatePart::Cursor | StatePart::SliceDisplay)));
+  });
 }
 
-RenderView::~RenderView() {
-  if (inFlight_) inFlight_->requestCancel();
-  watcher_.waitForFinished();
-}
+RenderView::~RenderView() = default;
 
-std::function<RenderView::Frame(ProgressReporter&)> RenderView::job(bool coarse) const {
-  // Everything the render reads is copied here, on the UI thread; the worker sees no state.
+RenderView::Scheduler::Job RenderView::job(bool coarse) {
+  if (!model_.module().loaded()) return {};
+  // The request is a copy made here, on the UI thread; the worker reads only it and the
+  // volumes (and, for the context view, its caches) it points to, which stay until the
+  // panel cancels the render before loading another study.
   const int w = std::max(1, coarse ? width() / 2 : width()), h = std::max(1, coarse ? height() / 2 : height());
-  TumorComparison& module = model_.module();
+  const TumorComparison& module = model_.module();
   const double step = coarse ? kCoarseStepMm : 0;
-  auto timed = [coarse](auto&& draw) {
-    const auto start = std::chrono::steady_clock::now();
-    Frame f;
-    f.coarse = coarse;
-    f.image = draw();
-    f.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    return f;
-  };
   if (kind_ == Kind::Context) {
     const ContextViewRequest r = module.contextViewRequest(w, h, step);
-    EffectGraph* graph = &module.graph();
-    const glm::dvec3 centre = module.state().lensCentre;
-    const double radius = module.state().lensRadiusMm;
-    return [=](ProgressReporter& progress) {
-      return timed([&] {
-        RenderResult image = renderContextView(r, *graph, progress);
-        drawLensRing(image, r.camera, centre, radius);
-        return image;
-      });
-    };
+    EffectGraph* graph = &model_.contextGraph();
+    return [r, graph](ProgressReporter& progress) { return Frame{renderContextView(r, *graph, progress), r.camera}; };
   }
   const CloseupRequest r = module.closeupRequest(w, h, step);
-  return [=](ProgressReporter& progress) {
-    return timed([&] {
-      RenderResult image = renderCloseup(r, progress).image;
-      drawLensRing(image, r.camera, r.lensCentre, r.lensRadiusMm);
-      return image;
-    });
-  };
+  return [r](ProgressReporter& progress) { return Frame{renderCloseup(r, progress).image, r.camera}; };
 }
 
-void RenderView::renderNow(bool coarse) {
-  if (!model_.module().loaded()) return;
-  waitForRender();
-  CancelToken token;
-  Frame f = job(coarse)(token);
-  (coarse ? coarseMs_ : fullMs_) = f.ms;
-  last_ = std::move(f.image);
-  shown_ = toQImage(last_);
+void RenderView::show(Scheduler::Scheduled&& f) {
+  (f.coarse ? coarseMs_ : fullMs_) = f.ms;
+  last_ = std::move(f.frame.image);
+  lastCamera_ = f.frame.camera;
+  frame_ = toQImage(last_);
+  ringStale_ = true;
+  emit frameRendered(f.ms, f.coarse);
   update();
 }
 
-void RenderView::cancelRender() {
-  pending_ = false;
-  if (inFlight_) inFlight_->requestCancel();
-  watcher_.waitForFinished();
-}
+void RenderView::renderNow(bool coarse) { scheduler_.renderNow(coarse); }
 
-void RenderView::waitForRender() {
-  watcher_.waitForFinished();
-}
+void RenderView::cancelRender() { scheduler_.cancel(); }
+
+void RenderView::waitForRender() { scheduler_.wait(); }
 
 void RenderView::schedule(bool coarse) {
   if (!model_.module().loaded() || !isVisible()) return;
-  if (watcher_.isRunning()) {
-    // One render at a time (the context view's caches are not shared between threads):
-    // the one in flight is cancelled and this one starts when it ends.
-    pending_ = true;
-    pendingCoarse_ = coarse;
-    if (inFlight_) inFlight_->requestCancel();
-    return;
-  }
-  inFlight_ = std::make_unique<CancelToken>();
-  ProgressReporter* token = inFlight_.get();
-  auto work = job(coarse);
-  watcher_.setFuture(QtConcurrent::run([work, token] {
-    try {
-      return work(*token);
-    } catch (const Cancelled&) {
-      return Frame{};
-    }
-  }));
-}
-
-void RenderView::finished() {
-  Frame f = watcher_.result();
-  if (f.image.width > 0) {
-    (f.coarse ? coarseMs_ : fullMs_) = f.ms;
-    last_ = std::move(f.image);
-    shown_ = toQImage(last_);
-    emit frameRendered(f.ms, f.coarse);
-    update();
-  }
-  if (pending_) {
-    pending_ = false;
-    schedule(pendingCoarse_);
-  } else if (f.coarse && drag_ == Drag::None) {
-    schedule(false); // idle again: the full frame
-  }
+  scheduler_.request(coarse);
 }
 
 QPoint RenderView::toImage(const QPoint& p) const {
@@ -158,12 +84,26 @@ std::optional<glm::dvec3> RenderView::hitAt(const QPoint& position) const {
 }
 
 glm::dvec3 RenderView::lensRing() const {
-  TumorComparison& module = model_.module();
+  const TumorComparison& module = model_.module();
   const Camera camera = kind_ == Kind::Context ? module.contextCamera() : module.closeupCamera();
   return projectedSphere(camera, width(), height(), module.state().lensCentre, module.state().lensRadiusMm);
 }
 
 void RenderView::paintEvent(QPaintEvent*) {
+  if (ringStale_ && !frame_.isNull()) {
+    // The ring of the current lens over the last frame, with that frame's camera, drawn as
+    // the renders burn it in (drawLensRing) at the frame's resolution.
+    RenderResult ring;
+    ring.width = frame_.width();
+    ring.height = frame_.height();
+    ring.color.assign(std::size_t(ring.width) * std::size_t(ring.height), glm::vec4(0.f));
+    drawLensRing(ring, lastCamera_, model_.state().lensCentre, model_.state().lensRadiusMm);
+    shown_ = frame_.copy();
+    for (int y = 0; y < ring.height; ++y)
+      for (int x = 0; x < ring.width; ++x)
+        if (ring.color[ring.index(x, y)].a > 0.f) shown_.setPixel(x, y, qRgb(255, 0, 0));
+    ringStale_ = false;
+  }
   QPainter painter(this);
   painter.fillRect(rect(), Qt::black);
   if (!shown_.isNull()) painter.drawImage(rect(), shown_);
@@ -192,6 +132,7 @@ void RenderView::mousePressEvent(QMouseEvent* e) {
   if (e->modifiers() & Qt::ShiftModifier) drag_ = Drag::Centre;
   else if (ring.z > 0 && std::abs(std::hypot(e->x() - ring.x, e->y() - ring.y) - ring.z) <= 6.0) drag_ = Drag::Radius;
   else drag_ = Drag::Orbit;
+  scheduler_.setDragging(true);
 }
 
 void RenderView::mouseMoveEvent(QMouseEvent* e) {
@@ -226,6 +167,7 @@ void RenderView::mouseReleaseEvent(QMouseEvent* e) {
   const bool wasDragging = drag_ == Drag::Orbit || drag_ == Drag::Radius || drag_ == Drag::Centre;
   if (drag_ != Drag::None) mouseMoveEvent(e);
   drag_ = Drag::None;
+  scheduler_.setDragging(false);
   if (wasDragging) schedule(false); // idle: the full frame
 }
 

@@ -1,6 +1,9 @@
 #pragma once
-/// A 3D view of TumorComparison (TCV or TIC). It renders off the UI thread - coarse (2 mm
-/// steps, half size) while the user drags, full when idle - and edits the linked state:
+/// A 3D view of TumorComparison (TCV or TIC). It renders off the UI thread through the
+/// RenderScheduler - coarse (2 mm steps, half size) while the user drags, full when idle -
+/// only when an edit changed what its request holds (TumorComparison::dependencies); the
+/// lens ring is drawn over the last frame in the paint step, so moving the lens re-renders
+/// no context view. It edits the linked state:
 ///  - left drag: orbit (shared by both views);
 ///  - left drag on the red lens ring: lens radius;
 ///  - Shift + left drag: the lens centre follows the first hit under the cursor;
@@ -8,14 +11,11 @@
 ///    cursor;
 ///  - hover: the cursor moves to the first hit (the 2D views follow).
 #include "ComparisonStateModel.h"
+#include "RenderScheduler.h"
 
-#include <QFutureWatcher>
 #include <QImage>
 #include <QWidget>
 
-#include <atomic>
-#include <functional>
-#include <memory>
 #include <optional>
 
 namespace tv {
@@ -33,8 +33,11 @@ public:
   void cancelRender();
   /// Waits for a render in flight, if any.
   void waitForRender();
+  /// The last frame as rendered (without the lens ring).
   const RenderResult& lastResult() const { return last_; }
   double lastFrameMs(bool coarse) const { return coarse ? coarseMs_ : fullMs_; }
+  /// Frames started so far, now or scheduled (also those cancelled): tests count renders.
+  int renderCount() const { return scheduler_.started(); }
   /// First hit of the last render under a widget position, if the ray hit a surface.
   std::optional<glm::dvec3> hitAt(const QPoint& position) const;
   std::optional<double> rulerMm() const { return rulerMm_; }
@@ -55,29 +58,30 @@ private:
   enum class Drag { None, Orbit, Radius, Centre, Ruler };
   struct Frame {
     RenderResult image;
-    double ms = 0;
-    bool coarse = false;
+    Camera camera; ///< the request's: the lens ring is drawn with it
   };
+  using Scheduler = RenderScheduler<Frame>;
   /// The render of the current state as a self-contained job for any thread.
-  std::function<Frame(ProgressReporter&)> job(bool coarse) const;
+  Scheduler::Job job(bool coarse);
+  void show(Scheduler::Scheduled&& frame);
   void schedule(bool coarse);
-  void finished();
   QPoint toImage(const QPoint& widget) const;
 
   ComparisonStateModel& model_;
   Kind kind_;
   RenderResult last_;
-  QImage shown_;
+  Camera lastCamera_;
+  QImage frame_;  ///< the last frame as shown, without the ring
+  QImage shown_;  ///< with the lens ring of the current state
+  bool ringStale_ = true;
   double coarseMs_ = 0, fullMs_ = 0;
-  QFutureWatcher<Frame> watcher_;
-  std::unique_ptr<ProgressReporter> inFlight_;
-  bool pending_ = false, pendingCoarse_ = false;
   Drag drag_ = Drag::None;
   QPoint pressed_;
   double pressAzimuth_ = 0, pressElevation_ = 0, pressRadius_ = 0;
   std::optional<glm::dvec3> rulerStart_, rulerEnd_;
   std::optional<double> rulerMm_;
   QPoint rulerAt_;
+  Scheduler scheduler_; ///< last: destroyed (and its frame in flight stopped) first
 };
 
 } // namespace tv

@@ -22,13 +22,11 @@ QColor colourOf(int mask, bool selected) {
 RingDiagramWidget::RingDiagramWidget(ComparisonStateModel& model, QWidget* parent) : QWidget(parent), model_(model) {
   setMouseTracking(true);
   setMinimumSize(180, 220);
-  auto refresh = [this] {
+  connect(&model_, &ComparisonStateModel::changed, this, [this](unsigned parts) {
+    if (!model_.affects(parts, ComparisonView::Ring)) return;
     if (model_.module().loaded()) inLens_ = model_.module().regionsInLens();
     update();
-  };
-  for (auto signal : {&ComparisonStateModel::studyChanged, &ComparisonStateModel::selectionChanged, &ComparisonStateModel::lensChanged,
-                      &ComparisonStateModel::modeChanged})
-    connect(&model_, signal, this, refresh);
+  });
 }
 
 // Room around the ring for the labels (text at 1.14 ring radii, up to ~80 px wide).
@@ -151,15 +149,7 @@ void RingDiagramWidget::paintEvent(QPaintEvent*) {
 void RingDiagramWidget::mousePressEvent(QMouseEvent* e) {
   const int code = codeAt(e->pos());
   if (!code) return;
-  if (model_.state().overlapMode) {
-    model_.toggleRegion(code);
-    return;
-  }
-  // Mask mode: a mask's segment switches every region of that mask to the opposite of its
-  // single region's state.
-  const bool select = !model_.state().selected[std::size_t(code)];
-  for (int c = 1; c < 8; ++c)
-    if ((c & code) && model_.state().selected[std::size_t(c)] != select) model_.toggleRegion(c);
+  model_.toggleSegment(code); // a region, or in mask mode every region of the mask
 }
 
 void RingDiagramWidget::mouseMoveEvent(QMouseEvent* e) {

@@ -26,9 +26,9 @@ SliceView::SliceView(ComparisonStateModel& model, SliceAxis axis, QWidget* paren
   setMinimumSize(120, 120);
   setMouseTracking(true);
   setFocusPolicy(Qt::WheelFocus);
-  for (auto signal : {&ComparisonStateModel::studyChanged, &ComparisonStateModel::cursorChanged, &ComparisonStateModel::lensChanged,
-                      &ComparisonStateModel::windowChanged})
-    connect(&model_, signal, this, &SliceView::refresh);
+  connect(&model_, &ComparisonStateModel::changed, this, [this](unsigned parts) {
+    if (model_.affects(parts, ComparisonView::Slices)) refresh();
+  });
 }
 
 void SliceView::refresh() {

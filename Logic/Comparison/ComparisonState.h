@@ -1,6 +1,7 @@
 #pragma once
-/// The linked state of the TumorComparison views (thesis ch. 7): every view reads it and
-/// edits it; nothing else links them. Plain data, so scripted tests and the GUI share it.
+/// The linked state of the TumorComparison views (thesis ch. 7): every view reads it;
+/// nothing else links them. Plain data, so scripted tests and the GUI share it. It changes
+/// only through TumorComparison's setters (LinkedState.h), which hold every rule about it.
 #include "Rendering/TransferFunction.h"
 
 #include <glm/glm.hpp>
@@ -22,6 +23,35 @@ struct ContextClip {
   glm::dvec3 planeNormal{0, -1, 0};  ///< LPS; the context on this side of the plane is removed
   bool active() const { return plane || boxLo != glm::dvec3(0.0) || boxHi != glm::dvec3(1.0); }
 };
+
+/// The context view's clip choices (the panel's list; saved in the settings by number, so
+/// the numbers never change): nothing, the context in front of the lens (follows the camera),
+/// or the half toward one patient side.
+enum class ContextClipMode { None = 0, InFrontOfLens = 1, SuperiorHalf = 2, LeftHalf = 3, AnteriorHalf = 4, RightHalf = 5 };
+
+/// The parts of the state, as bits: a setter returns the parts it changed, and a view
+/// renders again only when a part its picture depends on changed
+/// (LinkedState::dependencies).
+using StateParts = unsigned;
+namespace StatePart {
+enum : StateParts {
+  Study = 1u << 0,           ///< a new study: everything below changed too
+  TimePoint = 1u << 1,       ///< whose masks are shown
+  Selection = 1u << 2,       ///< the selected regions and their opacities
+  Mode = 1u << 3,            ///< overlap regions or whole masks
+  Lens = 1u << 4,            ///< centre and radius
+  Cursor = 1u << 5,
+  Camera = 1u << 6,          ///< the shared orbit
+  AxialPlane = 1u << 7,      ///< the closeup's axial plane on or off
+  SliceDisplay = 1u << 8,    ///< the 2D views' background, windows, masks, fusion, change outlines
+  ChangeSelection = 1u << 9, ///< the change closeup's mask, time points and options
+  ContextDisplay = 1u << 10, ///< the context view's TF, brain restriction and clipping
+  All = (1u << 11) - 1,
+};
+}
+
+/// The module's pictures, each with its own dependencies on the state.
+enum class ComparisonView { Context, Closeup, Ellipsoids, Change, Slices, Ring, Table };
 
 struct ComparisonState {
   int timePoint = 0;                 ///< 0 or 1: which time point's masks are shown
@@ -62,7 +92,7 @@ struct ComparisonState {
   TransferFunction contextTf;        ///< set from the t1-brain preset at load; edited in the TF editor
   bool contextInBrain = false;       ///< context restricted to the study's brain mask (when it has one)
   ContextClip clip;
-  bool clipInFrontOfLens = false;    ///< cut away the context between the camera and the lens centre (follows the camera)
+  ContextClipMode clipMode = ContextClipMode::None; ///< what `clip` holds, or the plane in front of the lens
 
   static ComparisonState allSelected() {
     ComparisonState s;

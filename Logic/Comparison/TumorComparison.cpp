@@ -56,18 +56,40 @@ void TumorComparison::load(StudyData data) {
   }
 }
 
-void TumorComparison::clipHalf(int lpsAxis, int sign) {
-  state_.clip.boxLo = glm::dvec3(0.0);
-  state_.clip.boxHi = glm::dvec3(1.0);
-  if (lpsAxis < 0 || lpsAxis > 2) return;
-  const Geometry& g = context_->geometry;
-  int closest = 0;
-  for (int a = 1; a < 3; ++a)
-    if (std::abs(g.direction[a][lpsAxis]) > std::abs(g.direction[closest][lpsAxis])) closest = a;
-  // Along that voxel axis, +index runs toward +LPS when the direction's component is positive.
-  const bool removeHighIndices = (g.direction[closest][lpsAxis] > 0) == (sign > 0);
-  if (removeHighIndices) state_.clip.boxHi[closest] = 0.5;
-  else state_.clip.boxLo[closest] = 0.5;
+StateParts TumorComparison::clipHalf(int lpsAxis, int sign) {
+  glm::dvec3 lo(0.0), hi(1.0);
+  if (lpsAxis >= 0 && lpsAxis <= 2 && context_) {
+    const Geometry& g = context_->geometry;
+    int closest = 0;
+    for (int a = 1; a < 3; ++a)
+      if (std::abs(g.direction[a][lpsAxis]) > std::abs(g.direction[closest][lpsAxis])) closest = a;
+    // Along that voxel axis, +index runs toward +LPS when the direction's component is positive.
+    const bool removeHighIndices = (g.direction[closest][lpsAxis] > 0) == (sign > 0);
+    if (removeHighIndices) hi[closest] = 0.5;
+    else lo[closest] = 0.5;
+  }
+  if (lo == state_.clip.boxLo && hi == state_.clip.boxHi) return 0;
+  state_.clip.boxLo = lo;
+  state_.clip.boxHi = hi;
+  return StatePart::ContextDisplay;
+}
+
+StateParts TumorComparison::setContextClip(ContextClipMode mode) {
+  if (int(mode) < 0 || int(mode) > 5) throw InputError("context clip", "unknown clip mode " + std::to_string(int(mode)));
+  if (!context_) mode = ContextClipMode::None;
+  // The half toward each patient side: an LPS axis and its sign, by mode.
+  static const int axis[6] = {-1, -1, 2, 0, 1, 0}, sign[6] = {0, 0, 1, 1, -1, -1};
+  StateParts changed = clipHalf(axis[int(mode)], sign[int(mode)]);
+  if (state_.clipMode != mode) changed |= StatePart::ContextDisplay;
+  state_.clipMode = mode;
+  return changed;
+}
+
+StateParts TumorComparison::setContextInBrain(bool inBrain) {
+  const bool on = inBrain && hasBrainMask();
+  if (state_.contextInBrain == on) return 0;
+  state_.contextInBrain = on;
+  return StatePart::ContextDisplay;
 }
 
 void TumorComparison::setBrainMask(const ImageU8& mask) {
@@ -111,19 +133,26 @@ int TumorComparison::backgroundKind() const {
   }
 }
 
-void TumorComparison::setWindow(int kind, ValueWindow w) {
+StateParts TumorComparison::setWindow(int kind, ValueWindow w, OutOfRange outside) {
   if (kind < 0 || kind > 2) throw InputError("window", "unknown series kind");
-  if (!std::isfinite(w.lo) || !std::isfinite(w.hi) || !(w.hi > w.lo)) throw InputError("window", "needs finite values with hi > lo");
-  windows_[std::size_t(kind)] = w;
+  if (!std::isfinite(w.lo) || !std::isfinite(w.hi)) throw InputError("window", "needs finite values with hi > lo");
+  if (!(w.hi > w.lo)) {
+    if (outside == OutOfRange::Refuse) throw InputError("window", "needs finite values with hi > lo");
+    w.hi = w.lo + 1e-6;
+  }
+  ValueWindow& current = windows_[std::size_t(kind)];
+  if (current.lo == w.lo && current.hi == w.hi) return 0;
+  current = w;
+  return StatePart::SliceDisplay;
 }
 
-void TumorComparison::applyWindowPreset(const std::string& name) {
+StateParts TumorComparison::applyWindowPreset(const std::string& name) {
   const int kind = name == "pet-suv" ? SeriesPet : backgroundKind();
   RigidTransform unused;
   const ImageF* volume = volumeOf(kind, unused);
   if (!volume) throw InputError("window preset " + name, "no PET loaded");
   const SeriesVolume* s = kind == SeriesT1 && state_.timePoint == 0 ? nullptr : series(state_.timePoint, kind);
-  setWindow(kind, windowPreset(name, *volume, s && s->volume.suv));
+  return setWindow(kind, windowPreset(name, *volume, s && s->volume.suv));
 }
 
 void TumorComparison::load(ImageF context, ImageU8 index) {
@@ -162,25 +191,6 @@ RingDiagram TumorComparison::ring(double radius) const {
   return state_.overlapMode ? RingDiagram::overlaps(s, radius) : RingDiagram::masks(s, radius);
 }
 
-void TumorComparison::toggleRegion(int code) {
-  if (code < 1 || code > 7) throw InputError("tumor comparison", "overlap region code " + std::to_string(code) + " outside 1..7");
-  state_.selected[std::size_t(code)] = !state_.selected[std::size_t(code)];
-}
-
-void TumorComparison::setOpacity(int code, double opacity) {
-  if (code < 1 || code > 7) throw InputError("tumor comparison", "overlap region code " + std::to_string(code) + " outside 1..7");
-  if (!(opacity >= 0 && opacity <= 1)) throw InputError("tumor comparison", "opacity must be in 0..1");
-  state_.opacity[std::size_t(code)] = opacity;
-}
-
-void TumorComparison::setLens(const glm::dvec3& centre, double radiusMm) {
-  if (!(radiusMm > 0) || !std::isfinite(radiusMm)) throw InputError("tumor comparison", "lens radius must be a positive number of mm");
-  if (!std::isfinite(centre.x) || !std::isfinite(centre.y) || !std::isfinite(centre.z))
-    throw InputError("tumor comparison", "lens centre must be a finite point (mm)");
-  state_.lensCentre = centre;
-  state_.lensRadiusMm = radiusMm;
-}
-
 glm::dvec3 TumorComparison::unionCentre() const {
   const Geometry& g = index_->geometry;
   glm::dvec3 sum(0.0);
@@ -197,7 +207,7 @@ glm::dvec3 TumorComparison::unionCentre() const {
   return g.indexToWorld(centre);
 }
 
-std::vector<TumorComparison::ComponentEllipsoid> TumorComparison::activeEllipsoids() {
+std::vector<TumorComparison::ComponentEllipsoid> TumorComparison::activeEllipsoids() const {
   auto& cached = ellipsoids_[std::size_t(state_.timePoint)];
   if (!cached) {
     cached.emplace();
@@ -256,7 +266,7 @@ ContextViewRequest TumorComparison::contextViewRequest(int width, int height, do
   r.context = state_.contextInBrain && brainContext_ ? brainContext_.get() : context_.get();
   r.contextTf = state_.contextTf;
   r.clip = state_.clip;
-  if (state_.clipInFrontOfLens) {
+  if (state_.clipMode == ContextClipMode::InFrontOfLens) {
     r.clip.plane = true;
     r.clip.planePoint = state_.lensCentre;
     r.clip.planeNormal = glm::normalize(contextCamera().eye - state_.lensCentre);
@@ -296,7 +306,7 @@ CloseupRequest TumorComparison::closeupRequest(int width, int height, double ste
   return r;
 }
 
-EllipsoidDiagramRequest TumorComparison::ellipsoidDiagramRequest(int width, int height) {
+EllipsoidDiagramRequest TumorComparison::ellipsoidDiagramRequest(int width, int height) const {
   EllipsoidDiagramRequest r;
   for (const ComponentEllipsoid& e : activeEllipsoids())
     r.ellipsoids.push_back({e.ellipsoid, e.mask, defaultEllipsoidOpacity(e.mask) * state_.opacity[std::size_t(e.mask)]});
@@ -308,7 +318,7 @@ EllipsoidDiagramRequest TumorComparison::ellipsoidDiagramRequest(int width, int 
   return r;
 }
 
-RenderResult TumorComparison::renderEllipsoidDiagram(int width, int height, ProgressReporter& progress) {
+RenderResult TumorComparison::renderEllipsoidDiagram(int width, int height, ProgressReporter& progress) const {
   return tv::renderEllipsoidDiagram(ellipsoidDiagramRequest(width, height), progress);
 }
 
@@ -359,7 +369,9 @@ ChangeCloseupResult TumorComparison::ChangeJob::render(ProgressReporter& progres
 
 glm::ivec3 TumorComparison::slices() const { return slicesThrough(context_->geometry, slicePoint()); }
 
-void TumorComparison::setWindow(double lo, double hi) { setWindow(backgroundKind(), ValueWindow{lo, hi}); }
+StateParts TumorComparison::setWindow(double lo, double hi, OutOfRange outside) {
+  return setWindow(backgroundKind(), ValueWindow{lo, hi}, outside);
+}
 
 TumorComparison::PointValue TumorComparison::valueAt(const glm::dvec3& world) const {
   PointValue p{sampleAt(*context_, world, SliceInterpolation::Nearest), (labelAt(*index_, world) >> (3 * state_.timePoint)) & 7, {}};

@@ -1,11 +1,14 @@
 #pragma once
 /// The TumorComparison module's logic and its scripted API (no Qt): load a study, select
 /// overlap regions, move the lens, render each view to an image, read the ring sizes. The
-/// widgets call exactly these; the module tests call them without a mouse.
+/// widgets call exactly these; the module tests call them without a mouse. The linked state
+/// is read-only outside: the setters (LinkedState's and the study-dependent ones here) are
+/// the only way in and hold every rule about it.
 #include "Comparison/ChangeCloseup.h"
 #include "Comparison/ChangeSurfaceCache.h"
 #include "Comparison/ComparisonState.h"
 #include "Comparison/EllipsoidDiagramRenderer.h"
+#include "Comparison/LinkedState.h"
 #include "Comparison/OverlapTable.h"
 #include "Comparison/RingDiagram.h"
 #include "Comparison/SliceImage.h"
@@ -26,7 +29,7 @@
 
 namespace tv {
 
-class TumorComparison {
+class TumorComparison : public LinkedState {
 public:
   /// A series of the study besides the context (T2 and PET of both time points, the T1 of
   /// the second): the 2D views' other backgrounds and the hover readout.
@@ -61,32 +64,32 @@ public:
   /// Adds (or replaces) a series of a time point (tests, synthetic scenes); after load().
   void addSeries(SeriesVolume series);
   /// The brain mask of the context (its grid); the TCV can restrict the context to it
-  /// (state().contextInBrain). Throws InputError when it is not on the context's grid.
+  /// (setContextInBrain). Throws InputError when it is not on the context's grid.
   void setBrainMask(const ImageU8& mask);
   bool hasBrainMask() const { return brainContext_ != nullptr; }
+  /// The TCV's context restricted to the brain mask: on only while the study has one
+  /// (asking without one leaves it off).
+  StateParts setContextInBrain(bool inBrain);
+  /// The TCV's clipping (ContextClipMode): a half box along the patient axis (clipHalf) or
+  /// the plane through the lens centre facing the camera. Before a study is loaded: none.
+  StateParts setContextClip(ContextClipMode mode);
   /// Clips the context to one half of the volume: the half toward the patient's `side` (an
   /// LPS axis 0..2 and its sign, e.g. (2, +1) keeps the superior half removed) is cut away,
   /// on the voxel axis closest to that patient axis. `lpsAxis` < 0: no box clip.
-  void clipHalf(int lpsAxis, int sign);
+  StateParts clipHalf(int lpsAxis, int sign);
   /// The loaded series of a time point and kind; the first time point's T1 is the context
   /// (returned as a SeriesVolume-less null: use context()). Null when not loaded.
   const SeriesVolume* series(int timePoint, int kind) const;
   bool loaded() const { return context_ != nullptr; }
 
-  ComparisonState& state() { return state_; }
-  const ComparisonState& state() const { return state_; }
   const ImageF& context() const { return *context_; }
   const ImageU8& index() const { return *index_; }
   const OverlapStatistics& statistics() const { return statistics_; }
   /// The ring of the shown time point, in the state's mode.
   RingDiagram ring(double radius = 1.0) const;
-  void toggleRegion(int code);
-  /// The overlap table (OverlapTable.h) of the shown time point and mode, and its edits:
-  /// a row's visibility (setRowVisible) and its opacity slider (0..1).
+  /// The overlap table (OverlapTable.h) of the shown time point and mode; its edits are
+  /// setRowVisible and setOpacity.
   std::vector<OverlapTableRow> overlapTable() const { return overlapTableRows(statistics_, state_); }
-  void setRowVisible(int code, bool visible) { tv::setRowVisible(state_, code, visible); }
-  void setOpacity(int code, double opacity);
-  void setLens(const glm::dvec3& centre, double radiusMm);
   /// Which overlap regions (by code) have voxels inside the lens, for the shown time point.
   std::array<bool, 8> regionsInLens() const;
   struct ComponentEllipsoid {
@@ -95,8 +98,8 @@ public:
   };
   /// Minimum-volume ellipsoids of the 26-connected components of each mask of the shown
   /// time point whose regions are (partly) selected: the ellipsoid diagram's content.
-  /// Computed once per time point.
-  std::vector<ComponentEllipsoid> activeEllipsoids();
+  /// Computed once per time point (on the calling thread: call from one thread).
+  std::vector<ComponentEllipsoid> activeEllipsoids() const;
   /// Centre of mass of the union of the shown time point's masks (the initial lens centre).
   glm::dvec3 unionCentre() const;
 
@@ -110,11 +113,14 @@ public:
   CloseupRequest closeupRequest(int width, int height, double stepMm = 0) const;
   /// The ellipsoid diagram of the current state (activeEllipsoids, each at its mask's default
   /// opacity times the table's slider of that mask's code 1, 2 or 4), with the closeup's camera.
-  EllipsoidDiagramRequest ellipsoidDiagramRequest(int width, int height);
-  RenderResult renderEllipsoidDiagram(int width, int height, ProgressReporter& progress = silentProgress());
+  EllipsoidDiagramRequest ellipsoidDiagramRequest(int width, int height) const;
+  RenderResult renderEllipsoidDiagram(int width, int height, ProgressReporter& progress = silentProgress()) const;
   /// The caches of the context view (one context-view render at a time may use it).
   EffectGraph& graph() { return graph_; }
-  /// Renders of the current state, with the lens ring drawn; larger steps while dragging.
+  /// Renders of the current state for callers that keep the image (CLI, Python, tests), the
+  /// lens ring burnt in; `stepMm` as in the requests. The GUI's views render the requests
+  /// and draw the ring over the last frame themselves, so a lens drag re-renders no context
+  /// view (dependencies()).
   RenderResult renderContextView(int width, int height, double stepMm = 0, ProgressReporter& progress = silentProgress());
   CloseupResult renderCloseup(int width, int height, double stepMm = 0, ProgressReporter& progress = silentProgress());
   /// The change closeup of the state's change mask and pair, with the closeup's camera and
@@ -159,17 +165,18 @@ public:
   PointValue valueAt(const glm::dvec3& world) const;
   /// Window of the shown background's series kind in the 2D views (value lo..hi ->
   /// black..white; the T1's for PET over T1, whose PET has fusionWindow()); the T1's window
-  /// also greys the TIC's plane. Each kind keeps its own window.
-  void setWindow(double lo, double hi);
+  /// also greys the TIC's plane. Each kind keeps its own window. Finite, hi > lo: a
+  /// narrower one is refused, or clamped to the narrowest (hi = lo + 1e-6).
+  StateParts setWindow(double lo, double hi, OutOfRange outside = OutOfRange::Refuse);
   double windowLo() const { return windows_[std::size_t(backgroundKind())].lo; }
   double windowHi() const { return windows_[std::size_t(backgroundKind())].hi; }
   ValueWindow window(int kind) const { return windows_[std::size_t(kind)]; }
-  void setWindow(int kind, ValueWindow window);
+  StateParts setWindow(int kind, ValueWindow window, OutOfRange outside = OutOfRange::Refuse);
   /// The PET's window when fused over the T1.
   ValueWindow fusionWindow() const { return windows_[SeriesPet]; }
   /// A preset (WindowPresets: brain, t2, pet-suv) for the shown background (pet-suv: the PET,
   /// also when fused). Throws InputError when it does not apply.
-  void applyWindowPreset(const std::string& name);
+  StateParts applyWindowPreset(const std::string& name);
   /// The series kind whose window the background uses (T1 for PET over T1; T1 when the
   /// chosen series is not loaded).
   int backgroundKind() const;
@@ -180,8 +187,8 @@ private:
   OverlapStatistics statistics_;
   std::array<IndexBox, 2> boxes_;
   std::shared_ptr<ChangeSurfaceCache> changeCache_;
-  std::array<std::optional<std::vector<ComponentEllipsoid>>, 2> ellipsoids_; ///< around the union of each time point's masks
-  ComparisonState state_ = ComparisonState::allSelected();
+  /// Around the union of each time point's masks; filled on first use.
+  mutable std::array<std::optional<std::vector<ComponentEllipsoid>>, 2> ellipsoids_;
   EffectGraph graph_;
   std::unique_ptr<ImageF> brainContext_; ///< the context masked by the brain mask
   std::array<ValueWindow, 3> windows_{}; ///< by SeriesKind

@@ -25,14 +25,17 @@ private:
   std::atomic<bool> cancel_{false};
 };
 
-/// Reports nowhere; used where the caller passes no reporter.
-class SilentProgress final : public ProgressReporter {
+/// The one cancellation token: reports nowhere and stops the work once requestCancel() is
+/// called (from any thread). Whoever starts work on another thread keeps one to cancel it
+/// (the GUI's render scheduler, the panels' loaders).
+class CancelToken final : public ProgressReporter {
 public:
   void report(double, const std::string&) override {}
 };
 
+/// Reports nowhere and is never cancelled; used where the caller passes no reporter.
 inline ProgressReporter& silentProgress() {
-  static thread_local SilentProgress silent;
+  static thread_local CancelToken silent;
   return silent;
 }
 

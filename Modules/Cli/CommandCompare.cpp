@@ -36,7 +36,7 @@ int runCompare(int argc, char** argv) {
   std::optional<std::vector<double>> lens;
   if (auto text = args.value("--lens")) {
     lens = parseNumbers(*text, 4, "--lens", -1e5, 1e5);
-    if (!((*lens)[3] >= 0.1 && (*lens)[3] <= 1e4)) throw UsageError{"--lens takes a radius R in 0.1..10000 mm, not '" + *text + "'"};
+    LinkedState::checkLensRadius((*lens)[3], "--lens radius"); // the one lens rule (GUI, CLI, Python)
   }
   int changeMask = 0; // 0: the mask that changed most
   if (auto region = args.value("--change-region")) {
@@ -49,7 +49,7 @@ int runCompare(int argc, char** argv) {
   TumorComparison module;
   module.loadStudy(*study, args.value("--transforms").value_or(""), progress);
   if (timePoint != 0) {
-    module.state().timePoint = timePoint - 1;
+    module.setTimePoint(timePoint - 1);
     module.setLens(module.unionCentre(), module.state().lensRadiusMm);
   }
   if (lens) module.setLens(glm::dvec3((*lens)[0], (*lens)[1], (*lens)[2]), (*lens)[3]);
@@ -73,11 +73,9 @@ int runCompare(int argc, char** argv) {
   report["frame_ms"]["tic"]["idle"] = median([&] { tic = module.renderCloseup(width, height, 0, progress); });
   report["frame_ms"]["tic"]["dragging"] = median([&] { module.renderCloseup(width / 2, height / 2, 2.0, progress); });
   // The change closeup of one mask from time point 1 to 2, with the closeup's camera and lens.
-  if (changeMask) module.state().changeMask = changeMask;
-  module.state().changeArrows = args.flag("--change-arrows");
-  module.state().changeSkeleton = args.flag("--change-skeleton");
-  module.state().changeHeightMap = heightMap > 0;
-  if (heightMap > 0) module.state().changeExaggeration = heightMap;
+  if (changeMask) module.setChange(changeMask, module.state().changeFrom, module.state().changeTo);
+  module.setChangeOptions(args.flag("--change-arrows"), heightMap > 0, heightMap > 0 ? heightMap : module.state().changeExaggeration,
+                          args.flag("--change-skeleton"));
   const auto buildStart = std::chrono::steady_clock::now();
   const std::shared_ptr<const ChangeSurface> surface = module.changeSurface();
   const double buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - buildStart).count();

@@ -22,14 +22,9 @@
 
 namespace tv {
 
-namespace {
-class Token final : public ProgressReporter {
-public:
-  void report(double, const std::string&) override {}
-};
-} // namespace
-
-IlluminationLabPanel::IlluminationLabPanel(QWidget* parent) : ModuleWidget(parent) {
+IlluminationLabPanel::IlluminationLabPanel(QWidget* parent)
+    : ModuleWidget(parent),
+      scheduler_([this](bool coarse) { return job(coarse); }, [this](Scheduler::Scheduled&& f) { display(f.frame, f.coarse); }) {
   auto* grid = new QGridLayout(this);
   for (int s = 0; s < kSlots; ++s) {
     auto* box = new QWidget;
@@ -80,23 +75,13 @@ IlluminationLabPanel::IlluminationLabPanel(QWidget* parent) : ModuleWidget(paren
   grid->setColumnStretch(1, 2);
   grid->setColumnStretch(2, 1);
 
-  connect(&rendering_, &QFutureWatcher<std::shared_ptr<Frames>>::finished, this, [this] {
-    if (auto frames = rendering_.result()) display(*frames);
-    if (pending_) {
-      pending_ = false;
-      schedule(dragging_);
-    } else if (!dragging_ && rendering_.result() && rendering_.result()->images[0].width() < views_[0]->width() / 2 + 2) {
-      schedule(false); // the coarse frame of a drag: now the full one
-    }
-  });
   connect(&loading_, &QFutureWatcher<QString>::finished, this, [this] {
     const QString error = loading_.result();
     if (!error.isEmpty()) {
       emit failed(error);
       return;
     }
-    if (token_) token_->requestCancel();
-    rendering_.waitForFinished();
+    scheduler_.cancel();
     measuring_.waitForFinished(); // a measurement reads the volume being replaced
     lab_.load(std::move(*loaded_));
     loaded_.reset();
@@ -125,8 +110,7 @@ IlluminationLabPanel::IlluminationLabPanel(QWidget* parent) : ModuleWidget(paren
 }
 
 IlluminationLabPanel::~IlluminationLabPanel() {
-  if (token_) token_->requestCancel();
-  rendering_.waitForFinished();
+  scheduler_.cancel();
   loading_.waitForFinished();
   measuring_.waitForFinished();
 }
@@ -145,11 +129,13 @@ void IlluminationLabPanel::openStudy(const QString& folder, const QString&) {
   }));
 }
 
-void IlluminationLabPanel::cancel() {
-  if (token_) token_->requestCancel();
-}
+void IlluminationLabPanel::cancel() { scheduler_.cancel(); }
 
-std::function<IlluminationLabPanel::Frames(ProgressReporter&)> IlluminationLabPanel::job(int width, int height) {
+IlluminationLabPanel::Scheduler::Job IlluminationLabPanel::job(bool coarse) {
+  if (!lab_.loaded()) return {};
+  // Settings are copied for the worker; the lab's graphs are used by one render at a time.
+  const int size = std::max(64, std::min(views_[0]->width(), views_[0]->height()));
+  const int width = coarse ? size / 4 : size, height = width;
   std::array<RenderRequest, kSlots> requests;
   std::array<EffectGraph*, kSlots> graphs{};
   for (int s = 0; s < kSlots; ++s) {
@@ -173,29 +159,10 @@ IlluminationLabPanel::Frames IlluminationLabPanel::renderFrames(const std::array
 }
 
 void IlluminationLabPanel::schedule(bool coarse) {
-  if (!lab_.loaded()) return;
-  if (rendering_.isRunning()) {
-    pending_ = true;
-    return;
-  }
-  // Settings are copied for the worker; the lab's graphs are used by one render at a time.
-  const int size = std::max(64, std::min(views_[0]->width(), views_[0]->height()));
-  const int w = coarse ? size / 4 : size;
-  token_ = std::make_unique<Token>();
-  ProgressReporter* token = token_.get();
-  auto work = job(w, w);
-  rendering_.setFuture(QtConcurrent::run([work, token]() -> std::shared_ptr<Frames> {
-    try {
-      return std::make_shared<Frames>(work(*token));
-    } catch (const Cancelled&) {
-      return nullptr;
-    } catch (const std::exception&) {
-      return nullptr;
-    }
-  }));
+  if (lab_.loaded()) scheduler_.request(coarse);
 }
 
-void IlluminationLabPanel::display(const Frames& f) {
+void IlluminationLabPanel::display(const Frames& f, bool coarse) {
   for (int s = 0; s < kSlots; ++s) {
     QLabel* view = views_[std::size_t(s)];
     view->setPixmap(QPixmap::fromImage(f.images[std::size_t(s)]).scaled(view->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation));
@@ -204,17 +171,11 @@ void IlluminationLabPanel::display(const Frames& f) {
                                            .arg(s == active_ ? "▶ " : "")
                                            .arg(modelInfo(models_[std::size_t(s)]).name)
                                            .arg(f.ms[std::size_t(s)], 0, 'f', 0)
-                                           .arg(f.built[std::size_t(s)]));
+                                           .arg(f.built[std::size_t(s)] + (coarse ? " (coarse)" : "")));
   }
 }
 
-void IlluminationLabPanel::renderNow() {
-  if (!lab_.loaded()) return;
-  rendering_.waitForFinished();
-  Token token;
-  const int size = std::max(64, std::min(views_[0]->width(), views_[0]->height()));
-  display(job(size, size)(token));
-}
+void IlluminationLabPanel::renderNow() { scheduler_.renderNow(false); }
 
 void IlluminationLabPanel::finishRendering() {
   loading_.waitForFinished();
@@ -285,12 +246,14 @@ bool IlluminationLabPanel::eventFilter(QObject* watched, QEvent* event) {
       pressAzimuth_ = lab_.azimuthDeg;
       pressElevation_ = lab_.elevationDeg;
       dragging_ = true;
+      scheduler_.setDragging(true);
     } else if (event->type() == QEvent::MouseMove && dragging_) {
       lab_.azimuthDeg = pressAzimuth_ - 0.5 * (mouse->x() - pressed_.x());
       lab_.elevationDeg = std::clamp(pressElevation_ + 0.5 * (mouse->y() - pressed_.y()), -89.0, 89.0);
       schedule(true);
     } else if (event->type() == QEvent::MouseButtonRelease) {
       dragging_ = false;
+      scheduler_.setDragging(false);
       schedule(false);
     }
     return false;

@@ -4,6 +4,7 @@
 /// accuracy bench's time and error for each of those knobs. Glue only: Logic's
 /// IlluminationLab renders and measures.
 #include "ModuleInterface.h"
+#include "RenderScheduler.h"
 
 #include "Lab/IlluminationLab.h"
 
@@ -40,6 +41,8 @@ public:
   void setActiveSlot(int slot);
   /// Renders every view now, on this thread.
   void renderNow();
+  /// Frames of the four views started so far (also those cancelled).
+  int renderCount() const { return scheduler_.started(); }
 
 protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -51,13 +54,14 @@ private:
     std::array<double, kSlots> ms{};
     std::array<QString, kSlots> built;
   };
+  using Scheduler = RenderScheduler<Frames>;
   /// The renders of every view as a self-contained job: requests and graphs are taken here,
-  /// on the UI thread.
-  std::function<Frames(ProgressReporter&)> job(int width, int height);
+  /// on the UI thread (a coarse frame: a quarter of the side).
+  Scheduler::Job job(bool coarse);
   static Frames renderFrames(const std::array<RenderRequest, kSlots>& requests, const std::array<EffectGraph*, kSlots>& graphs,
                              ProgressReporter& progress);
   void schedule(bool coarse = false);
-  void display(const Frames& frames);
+  void display(const Frames& frames, bool coarse);
   void rebuildKnobs();
   void measure();
 
@@ -73,17 +77,15 @@ private:
   QWidget* knobBox_ = nullptr;
   QPushButton* measureButton_ = nullptr;
   QTableWidget* table_ = nullptr;
-  QFutureWatcher<std::shared_ptr<Frames>> rendering_;
   QFutureWatcher<QString> loading_;
   QFutureWatcher<QString> measuring_;
-  std::unique_ptr<ProgressReporter> token_;
-  bool pending_ = false;
   QPoint pressed_;
   double pressAzimuth_ = 0, pressElevation_ = 0;
   bool dragging_ = false;
   std::vector<bench::AccuracyRow> measured_;
   std::unique_ptr<ImageF> loaded_;
   QString loadingFolder_;
+  Scheduler scheduler_; ///< last: destroyed (and its frame in flight stopped) first
 };
 
 } // namespace tv

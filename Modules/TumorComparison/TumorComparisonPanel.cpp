@@ -192,7 +192,8 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
     for (QCheckBox* box : {arrows, heightMap, skeleton}) connect(box, &QCheckBox::toggled, this, options);
     connect(exaggeration, qOverload<double>(&QDoubleSpinBox::valueChanged), this, options);
     // A new study preselects the mask that changed most.
-    connect(&model_, &ComparisonStateModel::studyChanged, mask, [this, mask] {
+    connect(&model_, &ComparisonStateModel::changed, mask, [this, mask](unsigned parts) {
+      if (!(parts & StatePart::Study)) return;
       const QSignalBlocker block(mask);
       mask->setCurrentIndex(model_.state().changeMask == 4 ? 2 : model_.state().changeMask - 1);
     });
@@ -213,7 +214,9 @@ TumorComparisonPanel::TumorComparisonPanel(QWidget* parent) : ModuleWidget(paren
     grid->setColumnStretch(7, 3);
   }
 
-  connect(&model_, &ComparisonStateModel::studyChanged, this, &TumorComparisonPanel::showLoadedStudy);
+  connect(&model_, &ComparisonStateModel::changed, this, [this](unsigned parts) {
+    if (parts & StatePart::Study) showLoadedStudy();
+  });
   connect(&loading_, &QFutureWatcher<std::shared_ptr<Loaded>>::finished, this, [this] {
     const std::shared_ptr<Loaded> result = loading_.result();
     if (!result || result->cancelled) {
@@ -318,7 +321,11 @@ void TumorComparisonPanel::restoreContextSettings() {
     }
   }
   if (settings.contains("contextInBrain")) model_.setContextInBrain(settings.value("contextInBrain").toBool());
-  model_.setContextClip(settings.value("contextClip", 0).toInt());
+  try {
+    model_.setContextClip(settings.value("contextClip", 0).toInt());
+  } catch (const InputError&) {
+    // A damaged setting: no clipping.
+  }
 }
 
 void TumorComparisonPanel::saveContextSettings() {

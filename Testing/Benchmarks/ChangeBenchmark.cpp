@@ -57,7 +57,7 @@ TumorComparison& module() {
 void BM_ChangeCloseupFrame(benchmark::State& state) {
   const int size = int(state.range(0));
   TumorComparison& m = module();
-  m.state().changeArrows = state.range(1) != 0;
+  m.setChangeOptions(state.range(1) != 0, m.state().changeHeightMap, m.state().changeExaggeration, m.state().changeSkeleton);
   std::size_t arrows = 0;
   for (auto _ : state) arrows = m.renderChange(size, size).arrowsDrawn;
   state.counters["triangles"] = double(m.changeSurface()->triangles.size());

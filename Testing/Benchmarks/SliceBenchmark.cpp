@@ -128,14 +128,13 @@ void BM_ContextViewBrain(benchmark::State& state) {
     ImageU8 brain(s.t1.geometry, 0);
     for (std::size_t n = 0; n < brain.voxels.size(); ++n) brain.voxels[n] = bet.voxels[n] > 0 ? 1 : 0;
     module.setBrainMask(brain);
-    module.state().contextInBrain = state.range(0) != 0;
     loaded = true;
   }
-  module.state().contextInBrain = state.range(0) != 0;
+  module.setContextInBrain(state.range(0) != 0);
   module.renderContextView(512, 512); // caches
   double azimuth = 30;
   for (auto _ : state) {
-    module.state().azimuthDeg = azimuth;
+    module.setOrbit(azimuth, module.state().elevationDeg);
     azimuth += 5;
     const RenderResult result = module.renderContextView(512, 512);
     benchmark::DoNotOptimize(result.color.data());

@@ -86,6 +86,56 @@ TEST(Widgets, Dragging_the_lens_ring_in_the_closeup_changes_the_lens_radius) {
   EXPECT_NEAR(p.panel.model().state().lensRadiusMm, 1.5 * before, 0.05 * before);
 }
 
+TEST(Widgets, A_lens_drag_re_renders_the_closeup_but_not_the_context_view_whose_ring_follows_in_its_paint) {
+  Panel p;
+  RenderView& tcv = p.panel.contextView();
+  RenderView& tic = p.panel.closeupView();
+  tcv.renderNow();
+  tic.renderNow();
+  const int contextRenders = tcv.renderCount(), closeupRenders = tic.renderCount();
+  const glm::dvec3 before = tcv.lensRing();
+  // Drag the closeup's ring outward in steps, as a mouse does.
+  const glm::dvec3 ring = tic.lensRing();
+  ASSERT_GT(ring.z, 10);
+  QTest::mousePress(&tic, Qt::LeftButton, Qt::NoModifier, QPoint(int(std::lround(ring.x + ring.z)), int(std::lround(ring.y))));
+  for (int step = 1; step <= 5; ++step)
+    QTest::mouseMove(&tic, QPoint(int(std::lround(ring.x + ring.z * (1 + 0.06 * step))), int(std::lround(ring.y))));
+  QTest::mouseRelease(&tic, Qt::LeftButton, Qt::NoModifier, QPoint(int(std::lround(ring.x + 1.3 * ring.z)), int(std::lround(ring.y))));
+  tic.waitForRender();
+  QTest::qWait(20);
+  tic.cancelRender();
+  EXPECT_GT(tic.renderCount(), closeupRenders); // the closeup frames the lens: it renders
+  EXPECT_EQ(tcv.renderCount(), contextRenders); // the context view's request holds no lens
+  // Its ring is the new lens's, drawn over the old frame: red on the new circle, not on the old.
+  const glm::dvec3 after = tcv.lensRing();
+  ASSERT_GT(after.z, before.z + 2);
+  const QImage shown = tcv.grab().toImage();
+  // The fraction of a circle's points inside the view that are drawn ring-red.
+  auto redOn = [&](const glm::dvec3& circle) {
+    int inside = 0, red = 0;
+    for (int degree = 0; degree < 360; ++degree) {
+      const int x = int(std::lround(circle.x + circle.z * std::cos(degree * M_PI / 180)));
+      const int y = int(std::lround(circle.y + circle.z * std::sin(degree * M_PI / 180)));
+      if (x < 0 || y < 0 || x >= shown.width() || y >= shown.height()) continue;
+      ++inside;
+      const QRgb c = shown.pixel(x, y);
+      red += qRed(c) > 200 && qGreen(c) < 60 && qBlue(c) < 60;
+    }
+    return inside > 30 ? double(red) / inside : -1.0;
+  };
+  EXPECT_GT(redOn(after), 0.9);
+  EXPECT_GE(redOn(before), 0.0); // the old circle is in the view...
+  EXPECT_LT(redOn(before), 0.1); // ...and no longer drawn
+  // Clipped in front of the lens, the context view's request holds the lens: now it renders.
+  p.panel.model().setContextClip(int(ContextClipMode::InFrontOfLens));
+  tcv.cancelRender();
+  const int clippedRenders = tcv.renderCount();
+  p.panel.model().setLens(p.panel.model().state().lensCentre + glm::dvec3(2, 0, 0), 10);
+  tcv.cancelRender();
+  tic.cancelRender();
+  EXPECT_EQ(tcv.renderCount(), clippedRenders + 1);
+}
+
 TEST(Widgets, Hovering_the_closeup_moves_the_slice_views_to_the_hit_point) {
   Panel p;
   RenderView& tic = p.panel.closeupView();

@@ -90,8 +90,11 @@ py::dict stateDict(const ComparisonState& s) {
 } // namespace
 
 void bindComparison(py::module_& m) {
-  py::class_<TumorComparison, std::shared_ptr<TumorComparison>>(m, "Comparison",
-      "The scripted TumorComparison module: lens, selection, time point, camera, and the views' renders.")
+  py::class_<TumorComparison, std::shared_ptr<TumorComparison>> comparison(m, "Comparison",
+      "The scripted TumorComparison module: lens, selection, time point, camera, and the views' renders.");
+  // The one lens rule (Logic's LinkedState): what the GUI clamps to and the CLI refuses beyond.
+  comparison.attr("LENS_RADIUS_RANGE_MM") = py::make_tuple(LinkedState::kLensRadiusMinMm, LinkedState::kLensRadiusMaxMm);
+  comparison
       .def(py::init([](const py::object& study, const py::object& transforms, const py::object& progress) {
         // A tumorvis.Study (its folder and transforms) or a study folder.
         std::string folder, transformsFolder;
@@ -119,29 +122,24 @@ void bindComparison(py::module_& m) {
       .def("set_lens", [](TumorComparison& c, const py::object& center, const py::object& radius) {
         c.setLens(center.is_none() ? c.state().lensCentre : toVec3(center, "lens center"),
                   radius.is_none() ? c.state().lensRadiusMm : radius.cast<double>());
-      }, py::arg("center") = py::none(), py::arg("radius_mm") = py::none(), "None keeps the current value")
+      }, py::arg("center") = py::none(), py::arg("radius_mm") = py::none(),
+         "None keeps the current value; the radius within LENS_RADIUS_RANGE_MM (else InputError)")
       .def("select", [](TumorComparison& c, const py::iterable& regions) {
         std::array<bool, 8> selected{};
         for (auto r : regions) selected[std::size_t(regionCode(r))] = true;
-        c.state().selected = selected;
+        c.setSelected(selected);
       }, py::arg("regions"), "exactly these overlap regions (names 'T1+T2' ... or codes 1..7) opaque in the closeup")
-      .def("set_timepoint", [](TumorComparison& c, int timePoint) {
-        if (timePoint < 0 || timePoint > 1) throw InputError(std::to_string(timePoint), "time point must be 0 or 1");
-        c.state().timePoint = timePoint;
-      }, py::arg("n"), "0 or 1: whose masks the views show")
+      .def("set_timepoint", [](TumorComparison& c, int timePoint) { c.setTimePoint(timePoint); }, py::arg("n"), "0 or 1: whose masks the views show")
       .def("set_mode", [](TumorComparison& c, const std::string& mode) {
         if (mode != "overlaps" && mode != "masks") throw InputError(mode, "ring mode must be 'overlaps' or 'masks'");
-        c.state().overlapMode = mode == "overlaps";
+        c.setOverlapMode(mode == "overlaps");
       }, py::arg("mode"))
-      .def("orbit", [](TumorComparison& c, double azimuth, double elevation) {
-        if (!std::isfinite(azimuth) || !std::isfinite(elevation)) throw InputError("orbit", "angles must be finite");
-        c.state().azimuthDeg = azimuth;
-        c.state().elevationDeg = elevation;
-      }, py::arg("az"), py::arg("el"))
+      .def("orbit", [](TumorComparison& c, double azimuth, double elevation) { c.setOrbit(azimuth, elevation); }, py::arg("az"),
+           py::arg("el"), "degrees: any finite azimuth, elevation within -89..89")
       .def("set_cursor", [](TumorComparison& c, const py::object& point) {
-        c.state().cursorValid = !point.is_none();
-        if (!point.is_none()) c.state().cursor = toVec3(point, "cursor");
-      }, py::arg("point"))
+        if (point.is_none()) c.clearCursor();
+        else c.setCursor(toVec3(point, "cursor"));
+      }, py::arg("point"), "None: no cursor (the 2D views pass through the lens centre)")
       .def("regions_in_lens", [](const TumorComparison& c) {
         const std::array<bool, 8> in = c.regionsInLens();
         py::list l;

@@ -243,8 +243,8 @@ TEST(ChangeCloseup, The_module_selects_the_mask_that_changed_most_and_renders_it
   EXPECT_EQ(largestChangeMask(module.index()), 1);
   // Linked like the closeup: its camera, its lens, the state's options.
   module.setLens(ball.centre() + glm::dvec3(1, 2, 3), 17);
-  module.state().azimuthDeg = 70;
-  module.state().changeArrows = true;
+  module.setOrbit(70, module.state().elevationDeg);
+  module.setChangeOptions(true, false, module.state().changeExaggeration, false);
   const TumorComparison::ChangeJob job = module.changeJob(64, 48);
   EXPECT_EQ(job.request.camera.eye, module.closeupCamera().eye);
   EXPECT_EQ(job.request.camera.target, module.closeupCamera().target);

@@ -214,14 +214,14 @@ TEST(TumorComparisonModule, Scripted_session_on_the_sample_study) {
   EXPECT_EQ(axial.width, int(module.context().geometry.size[0]));
   EXPECT_EQ(axial.height, int(module.context().geometry.size[1]));
   // Time point 2: the ring follows its statistics.
-  module.state().timePoint = 1;
+  module.setTimePoint(1);
   const TimePointOverlap& second = module.statistics().timePoints[1];
   double around = 0;
   for (int code : {1, 2, 3, 4, 5, 6}) around += double(second.regions[std::size_t(code)].voxels);
   const RingBand first = module.ring().bands.at(second.regions[7].voxels > 0 ? 1 : 0);
   EXPECT_NEAR(first.endRad - first.startRad, 2 * M_PI * double(second.regions[std::size_t(first.code)].voxels) / around, 1e-9);
   EXPECT_NE(second.regions[2].voxels, module.statistics().timePoints[0].regions[2].voxels); // the T2 region changed
-  module.state().timePoint = 0;
+  module.setTimePoint(0);
   // A cache folder with a complete set of transforms is used instead of registering.
   const std::string cache = folder / "cache";
   EXPECT_FALSE(hasStudyTransforms(readStudyManifest(study), cache));

@@ -39,11 +39,11 @@ struct Scene {
     TransferFunction tf;
     tf.color = {{0, {1, 1, 1}}};
     tf.opacity = {{0, 0}, {100, 0}, {150, 1}};
-    module.state().contextTf = tf;
-    module.state().azimuthDeg = 20;
-    module.state().elevationDeg = 10;
+    module.setContextTf(tf);
+    module.setOrbit(20, 10);
   }
-  RenderResult render() { return module.renderContextView(64, 64, 0.5); }
+  /// The view's request as the GUI renders it: no lens ring over the image.
+  RenderResult render() { return renderContextView(module.contextViewRequest(64, 64, 0.5), module.graph()); }
 };
 
 /// Pixels that received context or tumor.
@@ -57,10 +57,9 @@ int drawnPixels(const RenderResult& r) {
 
 TEST(ContextView, Restricted_to_the_brain_mask_no_context_pixel_lies_outside_the_masks_projection) {
   Scene scene;
-  scene.module.state().lensRadiusMm = 0.01; // no lens ring drawn over the image
   const RenderResult whole = scene.render();
   scene.module.setBrainMask(scene.brain);
-  scene.module.state().contextInBrain = true;
+  scene.module.setContextInBrain(true);
   const RenderResult brain = scene.render();
   const Camera camera = scene.module.contextCamera();
   const Camera::PixelRays rays = camera.pixelRays(64, 64);
@@ -85,8 +84,7 @@ TEST(ContextView, Restricted_to_the_brain_mask_no_context_pixel_lies_outside_the
 
 TEST(ContextView, A_half_clip_removes_the_context_on_that_side_and_the_tumor_stays) {
   Scene scene;
-  scene.module.state().azimuthDeg = 0; // from the front, superior up
-  scene.module.state().elevationDeg = 0;
+  scene.module.setOrbit(0, 0); // from the front, superior up
   scene.module.clipHalf(2, +1); // cut away the superior half (z > 20 mm)
   EXPECT_DOUBLE_EQ(scene.module.state().clip.boxHi.z, 0.5);
   const RenderResult clipped = scene.render();

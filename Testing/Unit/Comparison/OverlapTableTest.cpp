@@ -56,7 +56,7 @@ TEST(OverlapTable, Has_seven_region_rows_with_the_scene_sizes_and_three_mask_row
   }
   EXPECT_EQ(rows[1].name, "T1+T2");
   EXPECT_EQ(rows[1].colourName, "yellow");
-  module.state().overlapMode = false;
+  module.setOverlapMode(false);
   const auto masks = module.overlapTable();
   ASSERT_EQ(masks.size(), 3u);
   EXPECT_EQ(masks[0].size.voxels, 512);  // T1
@@ -98,7 +98,7 @@ TEST(OverlapTable, With_one_region_visible_the_closeup_has_pixels_only_of_its_co
 
 TEST(OverlapTable, In_mask_mode_the_closeup_draws_the_shown_masks_in_their_own_colours) {
   TumorComparison module = blockScene();
-  module.state().overlapMode = false;
+  module.setOverlapMode(false);
   module.setRowVisible(2, false); // T2 hidden: the core is T1, drawn red, not yellow
   const RenderResult image = module.renderCloseup(160, 160).image;
   int red = 0;
@@ -111,8 +111,7 @@ TEST(OverlapTable, In_mask_mode_the_closeup_draws_the_shown_masks_in_their_own_c
 
 TEST(OverlapTable, A_regions_opacity_lets_the_region_behind_it_show_through_by_that_amount) {
   TumorComparison module = blockScene();
-  module.state().azimuthDeg = 0;
-  module.state().elevationDeg = 0; // looking along +y at the block's face
+  module.setOrbit(0, 0); // looking along +y at the block's face
   module.setOpacity(2, 0.3);
   CloseupRequest r = module.closeupRequest(1, 1); // one pixel: the centre ray, no contours
   r.ssao = false;

@@ -180,12 +180,11 @@ TEST(SliceDisplay, The_module_shows_the_T2_through_its_transform_and_the_readout
   EXPECT_EQ(v.series[2].unit, "SUV");
   EXPECT_FLOAT_EQ(v.series[2].value, 2.5f);
   // The T2 as background, in its own window: the grey at reference x is 2 (x + 3) / 100.
-  module.state().background = SliceBackground::T2;
+  module.setBackground(SliceBackground::T2);
   module.setWindow(0, 100);
-  module.state().cursor = glm::dvec3(0, 0, 4);
-  module.state().cursorValid = true;
-  module.state().lensRadiusMm = 0.001;
-  module.state().maskOpacity = 0;
+  module.setCursor(glm::dvec3(0, 0, 4));
+  module.setLens(glm::dvec3(0, 0, 500), 1); // far from the slice: no lens circle on it
+  module.setMaskOpacity(0);
   const SliceResult slice = module.renderSlice(SliceAxis::Axial);
   EXPECT_EQ(slice.grid.width, 40); // the plane still covers the reference
   for (int u : {0, 10, 30}) EXPECT_NEAR(pixel(slice.image, u, 5).x, std::min(1.0, 2.0 * (u + 3) / 100.0) * 255, 1.0) << u;
