@@ -112,3 +112,11 @@ def test_bad_scripted_calls_raise_input_errors(comparison):
         comparison.set_lens(radius_mm=-1)
     with pytest.raises(tumorvis.InputError):
         comparison.set_timepoint(2)
+    # The one lens rule of the GUI and the CLI: 1..1000 mm; a refused call changes nothing.
+    assert tumorvis.Comparison.LENS_RADIUS_RANGE_MM == (1.0, 1000.0)
+    radius = comparison.state["lens_radius_mm"]
+    with pytest.raises(tumorvis.InputError, match=r"lens radius: must be within 1\.\.1000 mm, not 0\.5"):
+        comparison.set_lens(radius_mm=0.5)
+    assert comparison.state["lens_radius_mm"] == radius
+    with pytest.raises(tumorvis.InputError, match="elevation"):
+        comparison.orbit(0, 95)
