@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 using namespace tv;
 
@@ -228,12 +230,20 @@ TEST(Illumination, Every_model_builds_nothing_while_the_camera_orbits) {
     RenderRequest r = scene(v, info.model);
     r.width = r.height = 24;
     EffectGraph graph;
+    std::vector<std::string> first;
     for (int frame = 0; frame < 4; ++frame) {
       r.camera = Camera::orbit(glm::dvec3(32, 32, 10), 160, frame * 90.0, 30);
       const RenderResult result = renderVolume(r, graph);
-      if (frame > 0) {
+      if (frame == 0) {
+        first = result.built;
+      } else {
         EXPECT_TRUE(result.built.empty()) << info.name << " frame " << frame;
       }
+    }
+    // Nothing built later means something only if the first frame built it: every shaded
+    // model needs at least its normals or gradients (only the unshaded one needs nothing).
+    if (info.model != IlluminationModel::None) {
+      EXPECT_FALSE(first.empty()) << info.name;
     }
   }
 }
