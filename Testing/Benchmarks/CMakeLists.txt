@@ -23,3 +23,7 @@ target_compile_definitions(tv_raycast_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUM
 add_executable(tv_slice_benchmark SliceBenchmark.cpp)
 target_link_libraries(tv_slice_benchmark PRIVATE tv_logic benchmark::benchmark)
 target_compile_definitions(tv_slice_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}" TUMORVIS_CH2BET_PATH="${TUMORVIS_CH2BET_PATH}")
+
+add_executable(tv_slice_model_benchmark SliceModelBenchmark.cpp)
+target_link_libraries(tv_slice_model_benchmark PRIVATE tv_logic benchmark::benchmark)
+target_compile_definitions(tv_slice_model_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")

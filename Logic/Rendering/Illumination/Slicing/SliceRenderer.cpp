@@ -1,5 +1,7 @@
 #include "Rendering/Illumination/Slicing/SliceRenderer.h"
 
+#include "Rendering/Illumination/Slicing/LightBuffer.h"
+
 #include "Rendering/Compositing.h"
 #include "Rendering/IndexSpace.h"
 #include "Rendering/RayBox.h"
@@ -34,73 +36,20 @@ std::vector<glm::dvec2> diskPattern(int count) {
 
 namespace {
 
-/// A 2D buffer of light (or of visibility) that reads 1 outside its grid.
-struct LightBuffer {
-  int nu = 0, nv = 0;
-  std::vector<float> values;
-  float at(float a, float b) const {
-    if (!(a >= 0.f) || !(b >= 0.f) || a > float(nu - 1) || b > float(nv - 1)) return 1.f;
-    const int a0 = std::min(int(a), nu - 2), b0 = std::min(int(b), nv - 2);
-    const float fa = a - float(a0), fb = b - float(b0);
-    const float* row0 = &values[std::size_t(b0) * std::size_t(nu) + std::size_t(a0)];
-    const float* row1 = row0 + nu;
-    return (row0[0] * (1 - fa) + row0[1] * fa) * (1 - fb) + (row1[0] * (1 - fa) + row1[1] * fa) * fb;
-  }
-};
-
-/// The cone gather of one slice: the mean of bilinear reads at disk offsets, folded into
-/// one small kernel of texel weights (the same sum, with a quarter of the reads or fewer).
-struct BlurKernel {
-  struct Tap {
-    int da, db;
-    float weight;
-  };
-  std::vector<Tap> taps;
-  int reach = 0; ///< largest |da|, |db|
-  bool empty() const { return taps.empty(); }
-
-  static BlurKernel of(const std::vector<glm::dvec2>& disk, double radius) {
-    std::map<std::pair<int, int>, double> weights;
-    for (const glm::dvec2& d : disk) {
-      const glm::dvec2 o = d * radius;
-      const int a0 = int(std::floor(o.x)), b0 = int(std::floor(o.y));
-      const double fa = o.x - a0, fb = o.y - b0, w = 1.0 / double(disk.size());
-      weights[{a0, b0}] += w * (1 - fa) * (1 - fb);
-      weights[{a0 + 1, b0}] += w * fa * (1 - fb);
-      weights[{a0, b0 + 1}] += w * (1 - fa) * fb;
-      weights[{a0 + 1, b0 + 1}] += w * fa * fb;
-    }
-    BlurKernel k;
-    for (const auto& [offset, weight] : weights) {
-      if (weight <= 0) continue;
-      k.taps.push_back({offset.first, offset.second, float(weight)});
-      k.reach = std::max({k.reach, std::abs(offset.first), std::abs(offset.second)});
-    }
-    return k;
-  }
-  /// One row of `to` from `from`; texels outside the buffer read 1 (unattenuated light).
-  void applyRow(const LightBuffer& from, LightBuffer& to, int b) const {
-    const int nu = from.nu, nv = from.nv;
-    float* out = &to.values[std::size_t(b) * std::size_t(nu)];
-    const bool rowsInside = b - reach >= 0 && b + reach < nv;
-    for (int a = 0; a < nu; ++a) {
-      float sum = 0.f;
-      if (rowsInside && a - reach >= 0 && a + reach < nu) {
-        const float* centre = &from.values[std::size_t(b) * std::size_t(nu) + std::size_t(a)];
-        for (const Tap& t : taps) sum += t.weight * centre[std::ptrdiff_t(t.db) * nu + t.da];
-      } else {
-        for (const Tap& t : taps) {
-          const int x = a + t.da, y = b + t.db;
-          sum += t.weight * (x < 0 || y < 0 || x >= nu || y >= nv ? 1.f : from.values[std::size_t(y) * std::size_t(nu) + std::size_t(x)]);
-        }
-      }
-      out[a] = sum;
-    }
-  }
-};
+using slicing::BlurKernel;
+using slicing::LightBuffer;
+using slicing::TexelRect;
 
 /// One pixel's ray, in the slice parameterisation: the sample on slice s is at index-space
 /// q = start + s * perSlice; `first..last` are the slices inside the box (last < first: none).
+/// The first whole number at or after a leap's `leave` parameter, in current + 1 .. limit
+/// (any leave, NaN included, moves at least one on and never past the limit).
+int leapTo(double leave, int current, int limit) {
+  if (!(leave > double(current) + 1.0)) return std::min(current + 1, limit);
+  if (!(leave < double(limit))) return limit;
+  return int(std::ceil(leave));
+}
+
 struct PixelSlices {
   glm::vec3 start, perSlice, toEye;
   float tStart, tPerSlice; ///< mm along the ray of slice 0 and per slice
@@ -133,11 +82,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
   const int size = std::clamp(plan.bufferSize, 2, 8192);
   const double tau = std::max({uHi - uLo, vHi - vLo, 1e-6}) / double(size - 1);
   uLo -= tau, vLo -= tau; // one texel of margin: light enters the box unattenuated
-  LightBuffer arriving, transmitted;
-  arriving.nu = transmitted.nu = int(std::ceil((uHi - uLo) / tau)) + 2;
-  arriving.nv = transmitted.nv = int(std::ceil((vHi - vLo) / tau)) + 2;
-  arriving.values.assign(std::size_t(arriving.nu) * std::size_t(arriving.nv), 1.f);
-  transmitted.values = arriving.values;
+  const int bufferU = int(std::ceil((uHi - uLo) / tau)) + 2, bufferV = int(std::ceil((vHi - vLo) / tau)) + 2;
   const double lightPathMm = spacing / lightDotNormal; // light travel between two slices
   const glm::dvec3 qLight = space.vector(l);
   TransferFunctionTable lightTable = *in.table; // opacity of one light step between slices
@@ -155,6 +100,9 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
       std::tan(glm::radians(std::clamp(plan.coneAngleDeg, 0.0, 80.0))) * std::sqrt(lightPathMm * std::max(0.0, plan.coneLengthMm)) / tau;
   const BlurKernel blur = plan.coneSamples > 1 && blurRadius > 1e-3 ? BlurKernel::of(diskPattern(plan.coneSamples), blurRadius)
                                                                     : BlurKernel{};
+  LightBuffer arriving, transmitted; // padded by the blur's reach: the blur reads 1 there
+  arriving.allocate(bufferU, bufferV, blur.reach);
+  if (!blur.empty()) transmitted.allocate(bufferU, bufferV, blur.reach);
 
   // Pixels.
   result.allocate(r.width, r.height);
@@ -186,7 +134,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
       p.segmentMm = float(std::abs(tPerSlice));
     }
   });
-  result.workingBytes = pixels.size() * sizeof(PixelSlices) + 2 * arriving.values.size() * sizeof(float);
+  result.workingBytes = pixels.size() * sizeof(PixelSlices) + (arriving.data.size() + transmitted.data.size()) * sizeof(float);
 
   const VolumeSampler<T> sampler(volume);
   const BrickLookup bricks(in.bricks, in.brickClasses);
@@ -198,69 +146,164 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
   const float surface = float(r.rayCast.surfaceOpacity), termination = float(r.rayCast.earlyTerminationOpacity);
   std::vector<std::uint64_t> rowSamples(std::size_t(r.height), 0);
 
-  for (int s = 0; s < slices; ++s) {
+  // Slices only over the visible brick range: before it the light is unattenuated and no
+  // pixel samples anything, after it nothing more is drawn.
+  int sFirst = 0, sLast = slices - 1;
+  if (bricks.classData) {
+    const glm::dvec3 dPerIndex = glm::transpose(indexToWorld) * n;
+    const double dOrigin = glm::dot(g.origin, n);
+    double visLo = INFINITY, visHi = -INFINITY;
+    for (int bk = 0; bk <= bricks.lastZ; ++bk)
+      for (int bj = 0; bj <= bricks.lastY; ++bj)
+        for (int bi = 0; bi <= bricks.lastX; ++bi) {
+          if (bricks.emptyBrick({bi, bj, bk})) continue;
+          const glm::dvec3 lo = glm::dvec3(bi, bj, bk) * double(bricks.size);
+          const glm::dvec3 hi = glm::min(lo + double(bricks.size), space.boxHi);
+          double dMin = dOrigin, dMax = dOrigin;
+          for (int c = 0; c < 3; ++c) {
+            dMin += std::min(dPerIndex[c] * lo[c], dPerIndex[c] * hi[c]);
+            dMax += std::max(dPerIndex[c] * lo[c], dPerIndex[c] * hi[c]);
+          }
+          visLo = std::min(visLo, dMin), visHi = std::max(visHi, dMax);
+        }
+    if (visLo > visHi) sLast = -1; // nothing visible
+    else {
+      // sliceD(s) = dHi - (s + 0.5) spacing, decreasing in s; one slice of margin each side.
+      sFirst = std::max(0, int(std::floor((dHi - visHi) / spacing - 0.5)) - 1);
+      sLast = std::min(slices - 1, int(std::ceil((dHi - visLo) / spacing - 0.5)) + 1);
+    }
+  }
+
+  // Per image row, its pixels ordered by their first slice, and those being composited: each
+  // slice visits only the pixels it crosses that still take light.
+  struct RowState {
+    std::vector<int> order, active;
+    std::size_t next = 0;
+    int remaining = 0;
+  };
+  std::vector<RowState> rowStates(std::size_t(r.height));
+  tbb::parallel_for(0, r.height, [&](int y) {
+    RowState& row = rowStates[std::size_t(y)];
+    for (int x = 0; x < r.width; ++x) {
+      PixelSlices& p = pixels[result.index(x, y)];
+      if (bricks.classData && p.first <= p.last) {
+        // The pixel's slices from its first to its last sample in a brick that may be visible
+        // (leaping over empty bricks from both ends): the samples outside draw nothing.
+        const glm::dvec3 perSlice(p.perSlice);
+        const BrickRay forward(bricks, glm::dvec3(p.start), reciprocal(perSlice));
+        while (p.first <= p.last) {
+          const glm::vec3 q = p.start + p.perSlice * float(p.first);
+          if (!bricks.empty(q)) break;
+          p.first = leapTo(forward.region(q).leave, p.first, p.last + 1);
+        }
+        const int last = p.last; // backward, the ray parameter is last - s
+        const BrickRay backward(bricks, glm::dvec3(p.start) + perSlice * double(last), reciprocal(-perSlice));
+        while (p.first <= p.last) {
+          const glm::vec3 q = p.start + p.perSlice * float(p.last);
+          if (!bricks.empty(q)) break;
+          p.last = last - leapTo(backward.region(q).leave, last - p.last, last - p.first + 1);
+        }
+      }
+      if (p.first <= p.last && p.first <= sLast) row.order.push_back(x);
+    }
+    std::stable_sort(row.order.begin(), row.order.end(),
+                     [&](int a, int b) { return pixels[result.index(a, y)].first < pixels[result.index(b, y)].first; });
+    row.remaining = int(row.order.size());
+  });
+  int remaining = 0;
+  for (const RowState& row : rowStates) remaining += row.remaining;
+
+  TexelRect dirty; // outside it every texel of `arriving` (and of `transmitted`) is exactly 1
+  std::vector<TexelRect> attenuatedRows(std::size_t(arriving.nv));
+  for (int s = sFirst; s <= sLast && remaining > 0; ++s) {
     if (progress.cancelRequested()) throw Cancelled();
     // 1. View: each pixel's sample on this slice, lit by the light arriving at the slice.
     tbb::parallel_for(0, r.height, [&](int y) {
+      RowState& row = rowStates[std::size_t(y)];
+      while (row.next < row.order.size() && pixels[result.index(row.order[row.next], y)].first <= s)
+        row.active.push_back(row.order[row.next++]);
+      if (row.active.empty()) return;
       std::uint64_t count = 0;
-      for (int x = 0; x < r.width; ++x) {
+      std::size_t kept = 0;
+      for (const int x : row.active) {
         const std::size_t i = result.index(x, y);
         PixelSlices& p = pixels[i];
-        if (s < p.first || s > p.last) continue;
+        bool done = s >= p.last;
         const glm::vec3 q = p.start + p.perSlice * float(s);
-        if (bricks.empty(q)) continue;
-        const float value = sampler.sample(q, r.rayCast.interpolation);
-        ++count;
-        const glm::vec4 classified = in.table->lookup(value);
-        const float alpha = correctedOpacity(classified.a, p.segmentMm);
-        if (!(alpha > 0.f)) continue;
-        const float light = arriving.at(glm::dot(aFromIndex, q) + aOffset, glm::dot(bFromIndex, q) + bOffset);
-        glm::vec3 rgb(classified);
-        if (plan.phong) {
-          const glm::vec3 gradient = in.gradients ? in.gradients->trilinear(q) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
-          rgb = shadeBlinnPhong(rgb, space.indexGradientToWorld * gradient, p.toEye, lights, r.phong, glm::vec3(light));
-        } else {
-          rgb *= light;
-        }
-        glm::vec4& c = result.color[i];
-        if (frontToBack) {
-          const float before = c.a;
-          compositeFrontToBack(c, rgb, alpha);
-          if (before < surface && c.a >= surface) {
-            const float t = p.tStart + p.tPerSlice * float(s);
-            result.depth[i] = t;
-            result.firstHit[i] = glm::vec3(rays.eye + glm::dvec3(-p.toEye) * double(t));
+        if (!bricks.empty(q)) {
+          const float value = sampler.sample(q, r.rayCast.interpolation);
+          ++count;
+          const glm::vec4 classified = in.table->lookup(value);
+          const float alpha = correctedOpacity(classified.a, p.segmentMm);
+          if (alpha > 0.f) {
+            const float light = arriving.at(glm::dot(aFromIndex, q) + aOffset, glm::dot(bFromIndex, q) + bOffset);
+            glm::vec3 rgb(classified);
+            if (plan.phong) {
+              const glm::vec3 gradient =
+                  in.gradients ? in.gradients->trilinear(q) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
+              rgb = shadeBlinnPhong(rgb, space.indexGradientToWorld * gradient, p.toEye, lights, r.phong, glm::vec3(light));
+            } else {
+              rgb *= light;
+            }
+            glm::vec4& c = result.color[i];
+            if (frontToBack) {
+              const float before = c.a;
+              compositeFrontToBack(c, rgb, alpha);
+              if (before < surface && c.a >= surface) {
+                const float t = p.tStart + p.tPerSlice * float(s);
+                result.depth[i] = t;
+                result.firstHit[i] = glm::vec3(rays.eye + glm::dvec3(-p.toEye) * double(t));
+              }
+              if (c.a >= termination) done = true; // early ray termination
+            } else {
+              c = glm::vec4(rgb * alpha, alpha) + (1.f - alpha) * c; // "over", back to front
+            }
           }
-          if (c.a >= termination) p.last = -1; // early ray termination
-        } else {
-          c = glm::vec4(rgb * alpha, alpha) + (1.f - alpha) * c; // "over", back to front
         }
+        if (done) --row.remaining;
+        else row.active[kept++] = x;
       }
+      row.active.resize(kept);
       rowSamples[std::size_t(y)] += count;
     });
-    // 2. Light: attenuate each texel's light by this slice, then gather the cone for the next.
+    remaining = 0;
+    for (const RowState& row : rowStates) remaining += row.remaining;
+    if (remaining == 0 || s == sLast) break; // the light of later slices lights nothing
+
+    // 2. Light: attenuate each texel's light by this slice (in place), then gather the cone
+    // for the next.
     const double lambda0 = sliceD(s) / lightDotNormal - normalBase;
     tbb::parallel_for(0, arriving.nv, [&](int b) {
       // Along a row the texel's point moves on a line: only the part inside the box attenuates.
       const glm::dvec3 rowStart = texelBase + texelB * double(b) + qLight * (lambda0 - normalB * b);
       const glm::dvec3 rowStep = texelA - qLight * normalA;
       const RaySpan inBox = intersectBox(rowStart, rowStep, glm::dvec3(0.0), space.boxHi);
-      const int aLo = inBox.empty() ? 1 : std::max(0, int(std::ceil(inBox.enter)));
-      const int aHi = inBox.empty() ? 0 : std::min(arriving.nu - 1, int(std::floor(inBox.exit)));
-      const std::size_t row = std::size_t(b) * std::size_t(arriving.nu);
-      std::copy(arriving.values.begin() + std::ptrdiff_t(row), arriving.values.begin() + std::ptrdiff_t(row + std::size_t(arriving.nu)),
-                transmitted.values.begin() + std::ptrdiff_t(row));
+      TexelRect& attenuated = attenuatedRows[std::size_t(b)];
+      attenuated = TexelRect{};
+      if (inBox.empty()) return;
+      const int aLo = std::max(0, int(std::ceil(inBox.enter))), aHi = std::min(arriving.nu - 1, int(std::floor(inBox.exit)));
+      float* light = arriving.row(b);
+      const BrickRay leaper(bricks, rowStart, reciprocal(rowStep));
       for (int a = aLo; a <= aHi; ++a) {
+        // Light already below 1e-6 stays dark to within 1e-6: the sample is not worth taking.
+        if (light[a] <= 1e-6f) continue;
         const glm::vec3 q(rowStart + rowStep * double(a));
-        if (!inside(q) || bricks.empty(q)) continue;
+        if (!inside(q)) continue;
+        if (bricks.empty(q)) { // leap to the texel after the empty bricks around q
+          a = leapTo(leaper.region(q).leave, a, aHi + 1) - 1;
+          continue;
+        }
         const float alpha = lightTable.lookup(sampler.trilinear(q)).a;
-        transmitted.values[row + std::size_t(a)] *= 1.f - alpha;
+        if (!(alpha > 0.f)) continue;
+        light[a] *= 1.f - alpha;
+        attenuated.add(a, a, b);
       }
     });
-    if (blur.empty()) {
-      std::swap(arriving.values, transmitted.values);
-    } else {
-      tbb::parallel_for(0, arriving.nv, [&](int b) { blur.applyRow(transmitted, arriving, b); });
+    for (const TexelRect& rect : attenuatedRows) dirty.add(rect);
+    if (!blur.empty() && !dirty.empty()) {
+      dirty = dirty.grown(blur.reach, arriving.nu, arriving.nv);
+      tbb::parallel_for(dirty.bLo, dirty.bHi + 1, [&](int b) { blur.applyRow(arriving, transmitted, b, dirty.aLo, dirty.aHi); });
+      std::swap(arriving, transmitted);
     }
   }
 
