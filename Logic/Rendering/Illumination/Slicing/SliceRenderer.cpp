@@ -1,6 +1,7 @@
 #include "Rendering/Illumination/Slicing/SliceRenderer.h"
 
 #include "Rendering/Illumination/Slicing/LightBuffer.h"
+#include "Rendering/Illumination/Slicing/OpticalDepthTable.h"
 
 #include "Rendering/Compositing.h"
 #include "Rendering/IndexSpace.h"
@@ -42,6 +43,8 @@ using slicing::TexelRect;
 
 /// One pixel's ray, in the slice parameterisation: the sample on slice s is at index-space
 /// q = start + s * perSlice; `first..last` are the slices inside the box (last < first: none).
+constexpr float kDark = 1e-3f;
+
 /// The first whole number at or after a leap's `leave` parameter, in current + 1 .. limit
 /// (any leave, NaN included, moves at least one on and never past the limit).
 int leapTo(double leave, int current, int limit) {
@@ -145,6 +148,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
   };
   const float surface = float(r.rayCast.surfaceOpacity), termination = float(r.rayCast.earlyTerminationOpacity);
   std::vector<std::uint64_t> rowSamples(std::size_t(r.height), 0);
+  const OpticalDepthTable opticalDepth(*in.table); // the view's segments differ per pixel
 
   // Slices only over the visible brick range: before it the light is unattenuated and no
   // pixel samples anything, after it nothing more is drawn.
@@ -233,8 +237,8 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
         if (!bricks.empty(q)) {
           const float value = sampler.sample(q, r.rayCast.interpolation);
           ++count;
-          const glm::vec4 classified = in.table->lookup(value);
-          const float alpha = correctedOpacity(classified.a, p.segmentMm);
+          const glm::vec4 classified = opticalDepth.segment(value, p.segmentMm);
+          const float alpha = classified.a;
           if (alpha > 0.f) {
             const float light = arriving.at(glm::dot(aFromIndex, q) + aOffset, glm::dot(bFromIndex, q) + bOffset);
             glm::vec3 rgb(classified);
@@ -285,8 +289,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
       float* light = arriving.row(b);
       const BrickRay leaper(bricks, rowStart, reciprocal(rowStep));
       for (int a = aLo; a <= aHi; ++a) {
-        // Light already below 1e-6 stays dark to within 1e-6: the sample is not worth taking.
-        if (light[a] <= 1e-6f) continue;
+        if (light[a] == 0.f) continue; // dark: nothing to attenuate
         const glm::vec3 q(rowStart + rowStep * double(a));
         if (!inside(q)) continue;
         if (bricks.empty(q)) { // leap to the texel after the empty bricks around q
@@ -296,6 +299,9 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
         const float alpha = lightTable.lookup(sampler.trilinear(q)).a;
         if (!(alpha > 0.f)) continue;
         light[a] *= 1.f - alpha;
+        // Light below kDark is taken as none (an error below kDark in the light; the samples
+        // behind the lit surface are not worth taking).
+        if (light[a] < kDark) light[a] = 0.f;
         attenuated.add(a, a, b);
       }
     });
@@ -318,7 +324,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
         for (int s = p.last; s >= p.first; --s) {
           const glm::vec3 q = p.start + p.perSlice * float(s);
           if (bricks.empty(q)) continue;
-          const float alpha = correctedOpacity(in.table->lookup(sampler.sample(q, r.rayCast.interpolation)).a, p.segmentMm);
+          const float alpha = opticalDepth.segment(sampler.sample(q, r.rayCast.interpolation), p.segmentMm).a;
           accumulated += (1.f - accumulated) * alpha;
           if (accumulated >= surface) {
             const float t = p.tStart + p.tPerSlice * float(s);

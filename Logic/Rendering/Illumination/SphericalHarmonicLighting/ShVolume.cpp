@@ -4,6 +4,7 @@
 #include "Rendering/Compositing.h"
 #include "Rendering/GridInterpolation.h"
 #include "Rendering/IndexSpace.h"
+#include "Rendering/Illumination/Slicing/OpticalDepthTable.h"
 #include "Rendering/Illumination/Slicing/SliceRenderer.h"
 #include "Rendering/VolumeSampler.h"
 
@@ -52,6 +53,42 @@ ShVolume ShVolume::build(const Image<T>& volume, const TransferFunctionTable& ta
   }
   const VolumeSampler<T> sampler(volume);
   const glm::vec3 boxHi(space.boxHi);
+
+  // Profile (perf, tv_slice_model_benchmark Build/spherical_harmonics): 33 % of the build was
+  // libm's expm1 + log1p of the per-step opacity correction. Transmittance is a product of
+  // (1 - alpha)^length = exp(-sigma length) with sigma = -log1p(-alpha) per mm: the optical
+  // depth per mm is tabulated once and summed
+  // along the ray, one exp per ray (OpticalDepthTable); a ray stops where the transmittance
+  // would fall below 1e-3.
+  const OpticalDepthTable opticalDepth(table);
+  const float stopDepth = float(-std::log(1e-3));
+  std::vector<float> stepMiddles, stepLengthsF;
+  for (std::size_t n = 0; n < stepStarts.size(); ++n) {
+    stepMiddles.push_back(float(stepStarts[n] + 0.5 * stepLengths[n]));
+    stepLengthsF.push_back(float(stepLengths[n]));
+  }
+  // A grid point whose value no frame can read - the renderer reads the grid trilinearly, one
+  // grid spacing outside a surface, only at samples of non-zero opacity, which lie in bricks
+  // that may be visible - holds the open sky (what it would hold with nothing near it), so
+  // the projection runs only near the material (the thesis discards zero-opacity voxels).
+  std::vector<float> openSky(std::size_t(out.coefficients), 0.f);
+  for (std::size_t d = 0; d < directions.size(); ++d)
+    for (int b = 0; b < out.coefficients; ++b) openSky[std::size_t(b)] += weight * basis[d * std::size_t(out.coefficients) + std::size_t(b)];
+  auto mayBeRead = [&](const glm::vec3& p) {
+    if (!bricks.classData) return true;
+    glm::ivec3 lo, hi;
+    for (int a = 0; a < 3; ++a) {
+      const float reach = 2.f / out.volumeToSh[a] + 2.f; // two grid spacings and a voxel of gradient
+      lo[a] = std::max(0, int(std::floor((p[a] - reach) / float(bricks.size))));
+      hi[a] = int(std::floor((p[a] + reach) / float(bricks.size)));
+    }
+    hi = glm::min(hi, glm::ivec3(bricks.lastX, bricks.lastY, bricks.lastZ));
+    for (int bk = lo.z; bk <= hi.z; ++bk)
+      for (int bj = lo.y; bj <= hi.y; ++bj)
+        for (int bi = lo.x; bi <= hi.x; ++bi)
+          if (!bricks.emptyBrick({bi, bj, bk})) return true;
+    return false;
+  };
   tbb::parallel_for(0, out.size[2], [&](int k) {
     if (progress.cancelRequested()) return;
     for (int j = 0; j < out.size[1]; ++j) {
@@ -59,15 +96,19 @@ ShVolume ShVolume::build(const Image<T>& volume, const TransferFunctionTable& ta
       for (int i = 0; i < out.size[0]; ++i) {
         const glm::vec3 p = glm::vec3(float(i), float(j), float(k)) / out.volumeToSh;
         float* c = &out.values[gridIndex(out.size, i, j, k) * std::size_t(out.coefficients)];
+        if (!mayBeRead(p)) {
+          std::copy(openSky.begin(), openSky.end(), c);
+          continue;
+        }
         for (std::size_t d = 0; d < directions.size(); ++d) {
-          float transmittance = 1.f;
-          for (std::size_t n = 0; n < stepStarts.size() && transmittance > 1e-3f; ++n) {
-            const glm::vec3 q = p + indexDirections[d] * float(stepStarts[n] + 0.5 * stepLengths[n]);
+          float depth = 0.f;
+          for (std::size_t n = 0; n < stepMiddles.size() && depth < stopDepth; ++n) {
+            const glm::vec3 q = p + indexDirections[d] * stepMiddles[n];
             if (q.x < 0.f || q.y < 0.f || q.z < 0.f || q.x > boxHi.x || q.y > boxHi.y || q.z > boxHi.z) break; // left the volume
             if (bricks.empty(q)) continue;
-            transmittance *= 1.f - correctedOpacity(table.lookup(sampler.trilinear(q)).a, float(stepLengths[n]));
+            depth += opticalDepth.perMm(sampler.trilinear(q)) * stepLengthsF[n];
           }
-          const float v = transmittance * weight;
+          const float v = std::exp(-depth) * weight;
           for (int b = 0; b < out.coefficients; ++b) c[b] += v * basis[d * std::size_t(out.coefficients) + std::size_t(b)];
         }
       }
