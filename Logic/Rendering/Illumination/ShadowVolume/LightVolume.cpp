@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace tv {
 
@@ -44,6 +45,11 @@ LightVolume LightVolume::build(const Image<T>& volume, const TransferFunctionTab
     cone.push_back(radius * glm::dvec2(std::cos(angle), std::sin(angle)));
   }
   const VolumeSampler<T> sampler(volume);
+  // The opacity of one slice-to-slice path, tabulated once: correctedOpacity's double log1p
+  // and expm1 per voxel were the largest item of the build's profile.
+  TransferFunctionTable pathTable = table;
+  for (glm::vec4& e : pathTable.entries) e.a = correctedOpacity(e.a, pathMm);
+  const TransferFunctionTable::View pathView(pathTable);
   auto index = [&](int i, int j, int k) {
     return std::size_t(i) + std::size_t(lv.size[0]) * (std::size_t(j) + std::size_t(lv.size[1]) * std::size_t(k));
   };
@@ -65,6 +71,34 @@ LightVolume LightVolume::build(const Image<T>& volume, const TransferFunctionTab
   };
   const int slices = lv.size[std::size_t(axis)];
   const int first = travel[axis] > 0 ? 0 : slices - 1, stepDirection = travel[axis] > 0 ? 1 : -1;
+  // The cone's bilinear reads sit at the same fractional offsets from every voxel: folded
+  // into one kernel of texel weights (at most 4 per cone sample, shared ones merged), read
+  // through fixed memory offsets wherever every tap lies inside the slice; voxels at the
+  // slice's edge take the reads one by one (light outside the box is full).
+  struct Tap {
+    std::ptrdiff_t offset;
+    float weight;
+  };
+  std::vector<Tap> taps;
+  int daLo = 0, daHi = 0, dbLo = 0, dbHi = 0;
+  {
+    std::map<std::pair<int, int>, double> weights;
+    for (const glm::dvec2& o : cone) {
+      const double x = -perSlice[u] + o.x, y = -perSlice[v] + o.y;
+      const int a0 = int(std::floor(x)), b0 = int(std::floor(y));
+      const double fa = x - a0, fb = y - b0, w = 1.0 / double(cone.size());
+      weights[{a0, b0}] += w * (1 - fa) * (1 - fb);
+      weights[{a0 + 1, b0}] += w * fa * (1 - fb);
+      weights[{a0, b0 + 1}] += w * (1 - fa) * fb;
+      weights[{a0 + 1, b0 + 1}] += w * fa * fb;
+    }
+    const std::ptrdiff_t strides[3] = {1, std::ptrdiff_t(lv.size[0]), std::ptrdiff_t(lv.size[0]) * std::ptrdiff_t(lv.size[1])};
+    for (const auto& [ab, weight] : weights) {
+      daLo = std::min(daLo, ab.first), daHi = std::max(daHi, ab.first), dbLo = std::min(dbLo, ab.second), dbHi = std::max(dbHi, ab.second);
+      if (weight > 0) taps.push_back({ab.first * strides[u] + ab.second * strides[v] - stepDirection * strides[axis], float(weight)});
+    }
+  }
+  const int sizeU = lv.size[std::size_t(u)], sizeV = lv.size[std::size_t(v)];
   for (int n = 0; n < slices; ++n) {
     if (progress.cancelRequested()) throw Cancelled();
     const int slice = first + n * stepDirection;
@@ -72,16 +106,22 @@ LightVolume LightVolume::build(const Image<T>& volume, const TransferFunctionTab
       for (int a = 0; a < lv.size[std::size_t(u)]; ++a) {
         glm::vec3 arriving(1.f);
         if (n > 0) {
-          glm::vec3 sum(0.f);
-          for (const glm::dvec2& o : cone) sum += previous(slice - stepDirection, a - perSlice[u] + o.x, b - perSlice[v] + o.y);
-          arriving = sum / float(cone.size());
+          if (a + daLo >= 0 && a + daHi < sizeU && b + dbLo >= 0 && b + dbHi < sizeV) {
+            const glm::vec3* here = &transmitted[at3(a, b, slice)];
+            arriving = glm::vec3(0.f);
+            for (const Tap& t : taps) arriving += t.weight * here[t.offset];
+          } else {
+            glm::vec3 sum(0.f);
+            for (const glm::dvec2& o : cone) sum += previous(slice - stepDirection, a - perSlice[u] + o.x, b - perSlice[v] + o.y);
+            arriving = sum / float(cone.size());
+          }
         }
         int p[3];
         p[axis] = slice;
         p[u] = a;
         p[v] = b;
         const glm::vec3 volumeIndex = glm::vec3(float(p[0]), float(p[1]), float(p[2])) / lv.volumeToLight;
-        const float alpha = correctedOpacity(table.lookup(sampler.trilinear(volumeIndex)).a, pathMm);
+        const float alpha = pathView.lookup(sampler.trilinear(volumeIndex)).a;
         const std::size_t i = index(p[0], p[1], p[2]);
         lv.light[i] = arriving;
         transmitted[i] = arriving * (1.f - alpha * absorbed);
