@@ -28,6 +28,7 @@ tv_add_test(tv_registration_tests SOURCES Unit/Registration/RigidRegistrationTes
 tv_add_test(tv_rendering_tests SOURCES Unit/Rendering/RenderingTest.cpp Unit/Rendering/EmptySpaceTest.cpp Unit/Rendering/ScreenSpaceTest.cpp
   Unit/Rendering/EffectGraphTest.cpp Unit/Rendering/RegressionTest.cpp Unit/Rendering/SphericalHarmonicsTest.cpp
   Unit/Rendering/IlluminationTest.cpp Unit/Rendering/SlicingTest.cpp Unit/Rendering/NormalShadingTest.cpp
+  Unit/Rendering/SkippingEquivalenceTest.cpp
   Unit/Rendering/AmbientOcclusionTest.cpp Unit/Rendering/AutoModelTest.cpp)
 target_compile_definitions(tv_rendering_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
 tv_add_test(tv_comparison_tests SOURCES Unit/Comparison/ComparisonTest.cpp Unit/Comparison/OverlapTableTest.cpp

@@ -1,0 +1,104 @@
+// The speed-ups of the slice-based models and of the SH build skip work only where it cannot
+// change the image: each image is compared with the same render without empty-space
+// skipping (every slice, every pixel and texel, every SH grid point computed), and the
+// optical-depth table with the closed form of the opacity correction.
+#include "Fixtures/TestFixtures.h"
+
+#include "Rendering/Compositing.h"
+#include "Rendering/Illumination/Slicing/OpticalDepthTable.h"
+#include "Rendering/VolumeRenderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace tv;
+
+namespace {
+
+/// A ball of material and a slab below it in a box mostly of empty space: slices before and
+/// after the material, pixels and light texels that cross only air, bricks to leap over.
+ImageF ballAndSlabInAir() {
+  return test::makeVolume(test::makeGeometry(72, 64, 56, {1, 1, 1.25}), [](std::size_t i, std::size_t j, std::size_t k) {
+    if (k >= 8 && k < 12 && i > 10 && i < 60) return 80.f;                                          // slab
+    if (std::hypot(double(i) - 40, double(j) - 30, double(k) - 30) < 10) return 60.f + float(i % 5); // ball
+    return 0.f;
+  });
+}
+
+RenderRequest request(const ImageF& v, IlluminationModel model, double lightAzimuth) {
+  RenderRequest r;
+  r.volume = &v;
+  r.model = model;
+  r.transferFunction.color = {{0, glm::dvec3(0.9, 0.7, 0.6)}, {100, glm::dvec3(0.9, 0.8, 0.7)}};
+  r.transferFunction.opacity = {{0, 0.0}, {40, 0.0}, {60, 0.5}, {100, 0.9}};
+  r.camera = Camera::orbit(glm::dvec3(36, 32, 35), 170, 25, 20);
+  r.lights = {RenderLight{lightAzimuth, 25, glm::dvec3(1.0), 1.0}};
+  r.width = r.height = 64;
+  r.sphericalHarmonics.samples = 32;
+  r.halfAngle.slices = r.directionalOcclusion.slices = r.multidirectionalOcclusion.slices = 160;
+  return r;
+}
+
+/// Largest difference of any channel between two images of the same size.
+double largestDifference(const RenderResult& a, const RenderResult& b) {
+  double d = 0;
+  for (std::size_t n = 0; n < a.color.size(); ++n)
+    for (int c = 0; c < 4; ++c) d = std::max(d, double(std::abs(a.color[n][c] - b.color[n][c])));
+  return d;
+}
+
+} // namespace
+
+TEST(SkippingEquivalence, Slice_models_draw_the_same_image_with_and_without_empty_space_skipping) {
+  const ImageF v = ballAndSlabInAir();
+  // Light 40 degrees off the view (front to back) and behind the volume (half angle composites
+  // back to front there).
+  for (double lightAzimuth : {40.0, 170.0})
+    for (IlluminationModel model : {IlluminationModel::HalfAngle, IlluminationModel::DirectionalOcclusion,
+                                    IlluminationModel::MultidirectionalOcclusion}) {
+      RenderRequest r = request(v, model, lightAzimuth);
+      EffectGraph skipping, plain;
+      const RenderResult fast = renderVolume(r, skipping);
+      r.rayCast.emptySpaceSkipping = false;
+      const RenderResult reference = renderVolume(r, plain);
+      ASSERT_EQ(fast.color.size(), reference.color.size());
+      double alpha = 0;
+      for (const glm::vec4& c : reference.color) alpha = std::max(alpha, double(c.a));
+      EXPECT_GT(alpha, 0.5) << fast.model; // the scene is in view
+      // Rounding only (the blur of full light sums to 1 within float rounding).
+      EXPECT_LT(largestDifference(fast, reference), 1e-4) << fast.model << " light azimuth " << lightAzimuth;
+      EXPECT_LT(fast.samples, reference.samples) << fast.model; // and it skipped something
+    }
+}
+
+TEST(SkippingEquivalence, SH_lighting_projected_only_near_material_draws_the_same_image) {
+  const ImageF v = ballAndSlabInAir();
+  RenderRequest r = request(v, IlluminationModel::SphericalHarmonics, 40);
+  r.rayCast.stepMm = 0.5;
+  EffectGraph skipping, plain;
+  const RenderResult fast = renderVolume(r, skipping);
+  r.rayCast.emptySpaceSkipping = false;
+  const RenderResult reference = renderVolume(r, plain);
+  double lit = 0;
+  for (const glm::vec4& c : reference.color) lit = std::max(lit, double(c.r));
+  EXPECT_GT(lit, 0.1);
+  EXPECT_LT(largestDifference(fast, reference), 1e-4);
+}
+
+TEST(SkippingEquivalence, Optical_depth_table_gives_the_corrected_opacity_of_a_segment) {
+  TransferFunction tf;
+  tf.color = {{0, glm::dvec3(1.0)}, {1, glm::dvec3(1.0)}};
+  tf.opacity = {{0, 0.0}, {0.5, 0.3}, {1, 0.999}};
+  const TransferFunctionTable table = TransferFunctionTable::build(tf, 0, 1);
+  const OpticalDepthTable depth(table);
+  for (std::size_t e = 0; e < table.entries.size(); e += 97) {
+    const float x = table.lo + float(e) / table.scale; // exactly on an entry
+    const double a = double(table.entries[e].a);
+    for (double length : {0.05, 0.7, 1.0, 3.5}) {
+      const double expected = 1.0 - std::pow(1.0 - a, length); // (1 - alpha)^(L / 1 mm)
+      EXPECT_NEAR(depth.segment(x, float(length)).a, expected, 2e-6 + 1e-5 * expected) << "alpha " << a << " length " << length;
+    }
+    EXPECT_NEAR(depth.perMm(x), -std::log1p(-std::min(a, 1.0 - 1e-12)), 1e-4 * (1 + a * 10)) << a;
+  }
+}
