@@ -57,9 +57,8 @@ ShVolume ShVolume::build(const Image<T>& volume, const TransferFunctionTable& ta
   // Profile (perf, tv_slice_model_benchmark Build/spherical_harmonics): 33 % of the build was
   // libm's expm1 + log1p of the per-step opacity correction. Transmittance is a product of
   // (1 - alpha)^length = exp(-sigma length) with sigma = -log1p(-alpha) per mm: the optical
-  // depth per mm is tabulated once and summed
-  // along the ray, one exp per ray (OpticalDepthTable); a ray stops where the transmittance
-  // would fall below 1e-3.
+  // depth per mm is tabulated once and summed along the ray, one exp per ray
+  // (OpticalDepthTable); a ray stops where the transmittance would fall below 1e-3.
   const OpticalDepthTable opticalDepth(table);
   const float stopDepth = float(-std::log(1e-3));
   std::vector<float> stepMiddles, stepLengthsF;

@@ -4,7 +4,9 @@
 /// coarser than the volume. Visibility rays march with a step that grows along the ray (near
 /// occluders matter most). Depends on the volume and the TF only: a light of any direction,
 /// size or colour is a coefficient vector dotted with it, and rotating the light rotates
-/// that vector (sh::Rotation), never the volume.
+/// that vector (sh::Rotation), never the volume. Grid points that no frame can read (no
+/// brick that may be visible within two grid spacings) are not projected: they hold the
+/// visibility of the open sky.
 #include "Core/Progress.h"
 #include "Rendering/AuxiliaryVolumes.h"
 #include "Rendering/RenderRequest.h"
