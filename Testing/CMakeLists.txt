@@ -43,8 +43,8 @@ add_dependencies(tv_widget_tests tumorvis-workstation TumorComparison Illuminati
 tv_add_test(tv_view_tests SOURCES Widgets/OffscreenQtMain.cpp Widgets/SliceViewTest.cpp Widgets/TransferFunctionEditorTest.cpp
   LIBS tv_TumorComparison_panel Qt5::Test)
 tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp Cli/CliOutputSafetyTest.cpp Cli/CliStudyImportTest.cpp Cli/CliSegTest.cpp
-  Cli/CliSliceTest.cpp Cli/CliBadInputTest.cpp Cli/CliCompareTest.cpp Cli/CliCompareChangeTest.cpp)
-target_compile_definitions(tv_cli_tests PRIVATE TUMORVIS_EXECUTABLE="$<TARGET_FILE:tumorvis>")
+  Cli/CliSliceTest.cpp Cli/CliBadInputTest.cpp Cli/CliCompareTest.cpp Cli/CliCompareChangeTest.cpp Cli/CliHelpTest.cpp Cli/CliUsageTest.cpp)
+target_compile_definitions(tv_cli_tests PRIVATE TUMORVIS_EXECUTABLE="$<TARGET_FILE:tumorvis>" TUMORVIS_README="${CMAKE_SOURCE_DIR}/README.md")
 add_dependencies(tv_cli_tests tumorvis)
 
 add_test(NAME Installed_tree_finds_its_presets_without_the_checkout

@@ -14,6 +14,7 @@ packages=(
   xvfb xauth                               # GUI and GL tests under Xvfb + Mesa
   mricron-data                             # the Colin27 T1 the sample study is built from
   libqhull-dev                             # convex hulls for minimum-volume ellipsoids
+  libcli11-dev                             # the tumorvis command line (CLI11, header-only)
   dcm2niix elastix time bc                 # benchmark peers (loader, registration), timing
   dicom3tools                              # dciodvfy: conformance test of the DICOM Tumorvis writes
   python3-pydicom                          # real SEG and RTSTRUCT test files (pydicom/data/test_files)

@@ -8,49 +8,9 @@
 #include <cstdio>
 #include <cctype>
 #include <cstdlib>
+#include <optional>
 
 namespace tv::cli {
-
-Arguments::Arguments(int argc, char** argv, int first, const std::set<std::string>& valued,
-                     const std::set<std::string>& flags) {
-  for (int i = first; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a.size() > 1 && a[0] == '-') {
-      if (valued.count(a)) {
-        if (i + 1 >= argc) throw UsageError{"option " + a + " needs a value"};
-        values_[a] = argv[++i];
-        repeated_[a].push_back(values_[a]);
-      } else if (flags.count(a)) {
-        flags_.insert(a);
-      } else {
-        throw UsageError{"unknown option " + a};
-      }
-    } else {
-      positional_.push_back(a);
-    }
-  }
-}
-
-std::optional<std::string> Arguments::value(const std::string& name) const {
-  auto it = values_.find(name);
-  if (it == values_.end()) return std::nullopt;
-  return it->second;
-}
-
-std::vector<std::string> Arguments::values(const std::string& name) const {
-  auto it = repeated_.find(name);
-  return it == repeated_.end() ? std::vector<std::string>{} : it->second;
-}
-
-double Arguments::number(const std::string& name, double fallback, double lo, double hi) const {
-  const auto text = value(name);
-  return text ? parseNumber(*text, name, lo, hi) : fallback;
-}
-
-long Arguments::integer(const std::string& name, long fallback, long lo, long hi) const {
-  const auto text = value(name);
-  return text ? parseInteger(*text, name, lo, hi) : fallback;
-}
 
 namespace {
 
@@ -64,9 +24,9 @@ std::optional<double> finiteNumber(const std::string& text) {
   return v;
 }
 
-std::string rangeText(double lo, double hi) { return shortNumber(lo) + ".." + shortNumber(hi); }
-
 } // namespace
+
+std::string rangeText(double lo, double hi) { return shortNumber(lo) + ".." + shortNumber(hi); }
 
 double parseNumber(const std::string& text, const std::string& option, double lo, double hi) {
   const auto v = finiteNumber(text);

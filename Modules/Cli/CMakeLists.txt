@@ -1,6 +1,11 @@
+# The command line is declared with CLI11 (Debian's libcli11-dev, header-only).
+find_package(CLI11 2.1 REQUIRED CONFIG)
+
 add_executable(tumorvis
   main.cpp
   Arguments.cpp
+  CommandTable.cpp
+  OptionDeclarations.cpp
   TerminalProgress.cpp
   CommandInfo.cpp
   CommandConvert.cpp
@@ -19,6 +24,6 @@ add_executable(tumorvis
   CommandPacs.cpp
   PacsOptions.cpp
 )
-target_link_libraries(tumorvis PRIVATE tv_logic tv_sampledata)
+target_link_libraries(tumorvis PRIVATE tv_logic tv_sampledata CLI11::CLI11)
 target_compile_definitions(tumorvis PRIVATE TUMORVIS_VERSION="${PROJECT_VERSION}")
 install(TARGETS tumorvis RUNTIME DESTINATION bin)

@@ -1,8 +1,8 @@
-// tumorvis bench registration --study DIR [--elastix] [--json]
-//   every series of a sample study registered to the baseline T1; TRE against truth.json
-//   over brain voxels (brain-extracted Colin27), time; with --elastix the same pairs with
-//   elastix (standard rigid Mattes-MI parameter file), side by side.
-#include "Arguments.h"
+// tumorvis bench accuracy | registration: `tumorvis bench accuracy --help` and `tumorvis bench
+// registration --help` list the options (declared below).
+//   registration: every series of a sample study registered to the baseline T1; TRE against
+//   truth.json over brain voxels (brain-extracted Colin27), time; with --elastix the same pairs
+//   with elastix (standard rigid Mattes-MI parameter file), side by side.
 #include "Commands.h"
 #include "TerminalProgress.h"
 
@@ -80,28 +80,34 @@ bench::RegistrationRow runElastix(const bench::RegistrationCase& c, const std::s
   return {"elastix", c.timePoint, c.series, tre.mean, tre.max, seconds, 0};
 }
 
-} // namespace
+struct AccuracyOptions {
+  bench::AccuracySettings settings; ///< --size sets width, and height to the same
+  std::optional<std::string> volume, csv, plot;
+  bool json = false;
+};
 
-namespace {
+void declareAccuracy(CLI::App& command, AccuracyOptions& o) {
+  std::vector<std::string> models; // every model but auto, which is not one model
+  for (const ModelInfo& m : illuminationModels())
+    if (m.model != IlluminationModel::Auto) models.push_back(m.name);
+  addText(command, "--volume", "V", o.volume, "a NIfTI file or DICOM series (default: Debian's Colin27 T1)");
+  addInteger(command, "--size", "N", o.settings.width, 16, 4096, "image side in pixels");
+  addChoiceList(command, "--models", "M1,M2...", o.settings.models, models, "only these models (default: every one)");
+  addText(command, "--csv", "F", o.csv, "the rows as CSV");
+  addText(command, "--plot", "F.png", o.plot, "a log-log plot of error against time (colour = model, marker = knob)");
+  addFlag(command, "--json", o.json, "the rows as JSON on stdout");
+}
 
-int runAccuracy(int argc, char** argv) {
-  Arguments args(argc, argv, 3, {"--csv", "--plot", "--volume", "--size", "--models"}, {"--json"});
-  if (auto csv = args.value("--csv")) checkOutputFile(*csv);
-  if (auto plot = args.value("--plot")) checkOutputFile(*plot);
-  bench::AccuracySettings settings;
-  settings.width = settings.height = int(args.integer("--size", settings.width, 16, 4096));
-  if (auto models = args.value("--models")) {
-    std::istringstream list(*models);
-    for (std::string name; std::getline(list, name, ',');) {
-      if (!modelByName(name) || name == "auto") throw InputError(name, "unknown model for the bench (" + modelNames() + ")");
-      settings.models.push_back(name);
-    }
-  }
+int runAccuracy(const AccuracyOptions& o) {
+  if (auto csv = o.csv) checkOutputFile(*csv);
+  if (auto plot = o.plot) checkOutputFile(*plot);
+  bench::AccuracySettings settings = o.settings;
+  settings.height = settings.width;
   TerminalProgress progress;
-  const ImageF volume = args.value("--volume") ? loadVolume(describeVolumes(*args.value("--volume"), progress), "", progress)
-                                               : readNiftiFloat(TUMORVIS_CH2_PATH);
+  const ImageF volume = o.volume ? loadVolume(describeVolumes(*o.volume, progress), "", progress)
+                                 : readNiftiFloat(TUMORVIS_CH2_PATH);
   const auto rows = bench::runAccuracyBench(volume, settings, progress);
-  if (auto csv = args.value("--csv")) {
+  if (auto csv = o.csv) {
     PendingFile pending(*csv);
     {
       std::ofstream out(pending.temporaryPath());
@@ -110,14 +116,14 @@ int runAccuracy(int argc, char** argv) {
     }
     pending.commit();
   }
-  if (auto plot = args.value("--plot")) {
+  if (auto plot = o.plot) {
     writePng(bench::accuracyPlot(rows), *plot);
     std::fprintf(stderr, "plot %s: log10 RMSE (up) against log10 frame time in ms (right), grid lines at decades;\n"
                  "  colour = model in table order (blue, orange, green, red, purple, brown, pink, grey),\n"
                  "  marker = its knobs in table order (filled square, hollow square, cross, plus)\n",
                  plot->c_str());
   }
-  if (args.flag("--json")) {
+  if (o.json) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& r : rows)
       j.push_back({{"model", r.model}, {"knob", r.knob}, {"value", r.value}, {"time_ms", r.timeMs}, {"build_ms", r.buildMs},
@@ -133,47 +139,76 @@ int runAccuracy(int argc, char** argv) {
   return 0;
 }
 
-} // namespace
-
-int runBench(int argc, char** argv) {
-  if (argc >= 3 && std::string(argv[2]) == "accuracy") return runAccuracy(argc, argv);
-  if (argc < 3 || std::string(argv[2]) != "registration") throw UsageError{"bench takes: accuracy, registration"};
-  // registration
-  Arguments args(argc, argv, 3, {"--study", "--brain", "--samples", "--bins", "--sigmas", "--shrink", "--only", "--match"}, {"--json", "--elastix", "--bspline", "--via-own-t1"});
-  const auto study = args.value("--study");
-  if (!study) throw UsageError{"bench registration needs --study DIR (a sample study)"};
+struct RegistrationOptions {
+  std::string study;
+  std::string brain = TUMORVIS_CH2BET_PATH;
   RigidRegistrationSettings settings;
-  settings.samplesPerLevel = unsigned(args.integer("--samples", long(settings.samplesPerLevel), 100, 100000000));
-  settings.fixedResolutionMatchingMm = args.number("--match", settings.fixedResolutionMatchingMm, 0, 100);
-  settings.bsplineMovingInterpolation = args.flag("--bspline");
-  settings.histogramBins = unsigned(args.integer("--bins", long(settings.histogramBins), 4, 1024));
-  if (auto sigmas = args.value("--sigmas")) settings.smoothingSigmasMm = parseNumberList(*sigmas, "--sigmas", 0, 100);
-  if (auto shrink = args.value("--shrink")) {
-    settings.shrinkFactors.clear();
-    for (double f : parseNumberList(*shrink, "--shrink", 1, 64)) {
-      if (f != std::floor(f)) throw UsageError{"--shrink takes whole factors in 1..64, not '" + *shrink + "'"};
-      settings.shrinkFactors.push_back(unsigned(f));
-    }
-  }
+  std::optional<double> match; ///< given: also for PET, instead of the study index's matching
+  std::string only;
+  bool json = false, elastix = false, viaOwnT1 = false;
+};
+
+std::string joinedNumbers(const std::vector<double>& values) {
+  std::string text;
+  for (double v : values) text += (text.empty() ? "" : ",") + shortDefault(v);
+  return text;
+}
+
+void declareRegistration(CLI::App& command, RegistrationOptions& o) {
+  RigidRegistrationSettings& s = o.settings;
+  addText(command, "--study", "DIR", o.study, "a sample study (its truth.json)")->required();
+  addText(command, "--brain", "MASK", o.brain, "the brain voxels the TRE is measured over");
+  addFlag(command, "--elastix", o.elastix, "also elastix (standard rigid Mattes-MI parameter file) on the same pairs");
+  addInteger(command, "--samples", "N", s.samplesPerLevel, 100, 100000000, "metric samples per pyramid level");
+  addInteger(command, "--bins", "N", s.histogramBins, 4, 1024, "Mattes histogram bins");
+  addParsed(
+      command, "--sigmas", "MM,MM...", s.smoothingSigmasMm,
+      [](const std::string& text) { return parseNumberList(text, "--sigmas", 0, 100); },
+      "smoothing sigma per pyramid level in mm (each in 0..100)")
+      ->default_str(joinedNumbers(s.smoothingSigmasMm));
+  addParsed(
+      command, "--shrink", "F,F...", s.shrinkFactors,
+      [](const std::string& text) {
+        std::vector<unsigned> factors;
+        for (double f : parseNumberList(text, "--shrink", 1, 64)) {
+          if (f != std::floor(f)) throw UsageError{"--shrink takes whole factors in 1..64, not '" + text + "'"};
+          factors.push_back(unsigned(f));
+        }
+        return factors;
+      },
+      "shrink factor per pyramid level (whole numbers in 1..64)")
+      ->default_str(joinedNumbers(std::vector<double>(s.shrinkFactors.begin(), s.shrinkFactors.end())));
+  addNumber(command, "--match", "MM", o.match, 0, 100,
+            "blur the fixed image by this sigma for every series (default: 0, and the study index's for PET)");
+  addFlag(command, "--bspline", s.bsplineMovingInterpolation, "cubic B-spline interpolation of the moving image");
+  addText(command, "--only", "TP/SERIES", o.only, "only this case, e.g. tp2/PET");
+  addFlag(command, "--via-own-t1", o.viaOwnT1, "also follow-up T2 and PET through the follow-up T1");
+  addFlag(command, "--json", o.json, "JSON on stdout");
+}
+
+int runRegistration(const RegistrationOptions& o) {
+  const std::string& study = o.study;
+  RigidRegistrationSettings settings = o.settings;
+  if (o.match) settings.fixedResolutionMatchingMm = *o.match;
   TerminalProgress progress;
-  const auto cases = bench::registrationCases(*study);
-  const StudyManifest manifest = readStudyManifest(*study);
+  const auto cases = bench::registrationCases(study);
+  const StudyManifest manifest = readStudyManifest(study);
   const ImageF reference = loadVolume(describeVolumes(manifest.timePoints[0].series[SeriesT1].folder), "");
-  const auto brain = bench::brainPoints(args.value("--brain").value_or(TUMORVIS_CH2BET_PATH));
-  const std::string only = args.value("--only").value_or("");
+  const auto brain = bench::brainPoints(o.brain);
+  const std::string& only = o.only;
   std::vector<bench::RegistrationCase> selected;
   for (const auto& c : cases)
     if (only.empty() || only == c.timePoint + "/" + c.series) selected.push_back(c);
 
   std::vector<bench::RegistrationRow> rows;
-  const auto match = args.value("--match");
+  const auto& match = o.match;
   for (const auto& c : selected) {
     RigidRegistrationSettings caseSettings = settings;
     // PET as the study index registers it, unless --match says otherwise.
     if (c.series == "PET" && !match) caseSettings.fixedResolutionMatchingMm = StudyTumorIndexOptions{}.petResolutionMatchingMm;
     rows.push_back(bench::runTumorvisCase(c, reference, brain, caseSettings, progress));
   }
-  if (args.flag("--via-own-t1")) {
+  if (o.viaOwnT1) {
     // Follow-up T2 and PET through the follow-up T1, whose registration is measured above.
     const ImageF ownT1 = loadVolume(describeVolumes(manifest.timePoints[1].series[SeriesT1].folder), "");
     const RigidTransform referenceToOwnT1 = registerRigid(reference, ownT1, settings, progress).fixedToMoving;
@@ -184,7 +219,7 @@ int runBench(int argc, char** argv) {
       rows.push_back(bench::runTumorvisCaseViaOwnT1(c, ownT1, referenceToOwnT1, brain, caseSettings, progress));
     }
   }
-  if (args.flag("--elastix")) {
+  if (o.elastix) {
     char pattern[] = "/tmp/tumorvis-elastix-XXXXXX";
     const fs::path work = mkdtemp(pattern);
     std::ofstream(work / "rigid.txt") << kElastixRigidParameters;
@@ -193,7 +228,7 @@ int runBench(int argc, char** argv) {
     for (const auto& c : selected) rows.push_back(runElastix(c, referenceNifti, brain, work));
     fs::remove_all(work);
   }
-  if (args.flag("--json")) {
+  if (o.json) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& r : rows)
       j.push_back({{"method", r.method}, {"timepoint", r.timePoint}, {"series", r.series}, {"tre_mean_mm", r.treMeanMm},
@@ -206,6 +241,17 @@ int runBench(int argc, char** argv) {
                   r.treMeanMm, r.treMaxMm, r.seconds);
   }
   return 0;
+}
+
+} // namespace
+
+void addBenchCommands(CommandTable& table) {
+  CLI::App& bench = table.group(table.top(), "bench", "accuracy-vs-time and registration benchmarks");
+  table.add(bench, "accuracy",
+            "every model's quality knobs swept one at a time from a converged reference: time, build time, memory, RMSE, PSNR",
+            declareAccuracy, runAccuracy);
+  table.add(bench, "registration", "every series of a sample study registered to the baseline T1: TRE against truth.json, time",
+            declareRegistration, runRegistration);
 }
 
 } // namespace tv::cli

@@ -1,7 +1,5 @@
-// tumorvis skeleton MASK -o SKELETON.nii.gz [--json]
-// tumorvis change --before MASK1 --after MASK2 [-o VECTORS.json] [--json]
-// tumorvis change --study DIR --region T1|T2|PET [--transforms DIR] [-o VECTORS.json] [--json]
-#include "Arguments.h"
+// tumorvis skeleton, tumorvis change (--before/--after masks, or --study DIR --region MASK):
+// `tumorvis skeleton --help` and `tumorvis change --help` list the options (declared below).
 #include "Commands.h"
 #include "TerminalProgress.h"
 
@@ -37,39 +35,61 @@ std::size_t countSet(const ImageU8& m) {
 
 nlohmann::json vec3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
-} // namespace
+struct SkeletonOptions {
+  std::string mask, output;
+  bool json = false;
+};
 
-int runSkeleton(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {"-o"}, {"--json"});
-  if (args.positional().size() != 1 || !args.value("-o")) throw UsageError{"skeleton takes MASK -o SKELETON.nii.gz"};
-  checkOutputFile(*args.value("-o"));
-  const ImageU8 mask = readNiftiMask(args.positional()[0]);
+void declareSkeleton(CLI::App& command, SkeletonOptions& o) {
+  addPositional(command, "MASK", o.mask, "a 0/1 mask (NIfTI)");
+  addText(command, "-o", "SKELETON.nii.gz", o.output, "the skeleton as a 0/1 mask")->required();
+  addFlag(command, "--json", o.json, "JSON on stdout");
+}
+
+int runSkeleton(const SkeletonOptions& o) {
+  checkOutputFile(o.output);
+  const ImageU8 mask = readNiftiMask(o.mask);
   const auto start = std::chrono::steady_clock::now();
   const ImageU8 skeleton = curveSkeleton(mask);
   const double seconds = secondsSince(start);
   const std::size_t components = connectedComponents(skeleton).size();
   // The file is the last step: nothing that can fail comes after it.
-  writeNifti(skeleton, *args.value("-o"));
+  writeNifti(skeleton, o.output);
   const nlohmann::json j = {{"mask_voxels", countSet(mask)}, {"skeleton_voxels", countSet(skeleton)},
                             {"components", components}, {"seconds", seconds}};
-  if (args.flag("--json")) std::cout << j.dump(2) << std::endl;
+  if (o.json) std::cout << j.dump(2) << std::endl;
   else std::printf("skeleton: %zu of %zu voxels, %zu components, %.3f s\n", countSet(skeleton), countSet(mask), components, seconds);
   return 0;
 }
 
-int runChange(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {"--before", "--after", "--study", "--region", "--transforms", "-o"}, {"--json"});
-  if (auto out = args.value("-o")) checkOutputFile(*out);
+struct ChangeOptions {
+  std::optional<std::string> before, after, study, output;
+  std::optional<int> kind; ///< --region: SeriesT1, SeriesT2 or SeriesPet
+  std::string transforms;
+  bool json = false;
+};
+
+void declareChange(CLI::App& command, ChangeOptions& o) {
+  std::vector<std::pair<std::string, int>> kinds;
+  for (int k = 0; k < 3; ++k) kinds.emplace_back(seriesKindName(k), k);
+  addText(command, "--before", "M1", o.before, "the mask at time point 1");
+  addText(command, "--after", "M2", o.after, "the mask at time point 2, on the grid of M1");
+  addText(command, "--study", "DIR", o.study, "instead: the masks from the study's tumor index (needs --region)");
+  addChoice(command, "--region", "MASK", o.kind, kinds, "the study's mask");
+  addText(command, "--transforms", "DIR", o.transforms, "the study's *_from_reference.tfm files instead of registering");
+  addText(command, "-o", "VECTORS.json", o.output, "the change vectors");
+  addFlag(command, "--json", o.json, "JSON on stdout");
+}
+
+int runChange(const ChangeOptions& o) {
+  if (auto out = o.output) checkOutputFile(*out);
   TerminalProgress progress;
   ImageU8 before, after;
-  if (auto study = args.value("--study")) {
-    const std::string region = args.value("--region").value_or("");
-    int kind = -1;
-    for (int k = 0; k < 3; ++k)
-      if (region == seriesKindName(k)) kind = k;
-    if (kind < 0) throw UsageError{"change --study needs --region T1, T2 or PET"};
+  if (auto study = o.study) {
+    if (!o.kind) throw UsageError{"change --study needs --region T1, T2 or PET"};
+    const int kind = *o.kind;
     StudyTumorIndexOptions options;
-    options.transformsFolder = args.value("--transforms").value_or("");
+    options.transformsFolder = o.transforms;
     const StudyTumorIndex index = buildStudyTumorIndex(readStudyManifest(*study), options, progress);
     before = after = ImageU8(index.index.geometry, 0);
     for (std::size_t n = 0; n < index.index.voxels.size(); ++n) {
@@ -77,7 +97,7 @@ int runChange(int argc, char** argv) {
       after.voxels[n] = (index.index.voxels[n] >> tumorIndexBit(kind, 1)) & 1;
     }
   } else {
-    const auto b = args.value("--before"), a = args.value("--after");
+    const auto b = o.before, a = o.after;
     if (!b || !a) throw UsageError{"change needs --before M1 --after M2, or --study DIR --region NAME"};
     before = readNiftiMask(*b);
     after = readNiftiMask(*a);
@@ -86,7 +106,7 @@ int runChange(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   const SurfaceChange change = computeSurfaceChange(before, after);
   const double seconds = secondsSince(start);
-  if (auto out = args.value("-o")) {
+  if (auto out = o.output) {
     nlohmann::json vectors = nlohmann::json::array();
     for (const auto& v : change.vectors)
       vectors.push_back({{"position", vec3(v.position)}, {"direction", vec3(v.direction)}, {"length_mm", v.lengthMm},
@@ -103,7 +123,7 @@ int runChange(int argc, char** argv) {
                                   {"median_mm", change.medianMm},        {"max_mm", change.maxMm},
                                   {"vectors", change.vectors.size()},     {"skeleton_points", change.skeletonPoints},
                                   {"seconds", seconds},                   {"message", change.message}};
-  if (args.flag("--json")) {
+  if (o.json) {
     std::cout << summary.dump(2) << std::endl;
   } else {
     std::printf("growth %zu voxels, shrinkage %zu voxels, change median %.2f mm, max %.2f mm (%zu skeleton points, %.3f s)\n",
@@ -111,6 +131,21 @@ int runChange(int argc, char** argv) {
     if (!change.message.empty()) std::printf("note: %s\n", change.message.c_str());
   }
   return 0;
+}
+
+} // namespace
+
+void addSkeletonCommand(CommandTable& table) {
+  table.add(table.top(), "skeleton",
+            "curve skeleton by topology-preserving thinning (one component per component, loops kept, short branches pruned)",
+            declareSkeleton, runSkeleton);
+}
+
+void addChangeCommand(CommandTable& table) {
+  table.add(table.top(), "change",
+            "surface change of one mask between time points (--before M1 --after M2, or --study DIR --region MASK): growth, "
+            "shrinkage, change vectors",
+            declareChange, runChange);
 }
 
 } // namespace tv::cli

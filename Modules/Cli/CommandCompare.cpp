@@ -1,8 +1,5 @@
-// tumorvis compare --study DIR [--transforms DIR] [--size N] [--timepoint 1|2] [--lens X,Y,Z,R]
-//                  [--change-region T1|T2|PET] [--change-arrows] [--change-skeleton] [--change-height-map FACTOR]
-//                  -o PREFIX [--json]
-// The TumorComparison views without a display: what the workstation shows, as files.
-#include "Arguments.h"
+// tumorvis compare: the TumorComparison views without a display, what the workstation shows,
+// as files. `tumorvis compare --help` lists the options (declared below).
 #include "Commands.h"
 #include "TerminalProgress.h"
 
@@ -20,34 +17,57 @@
 
 namespace tv::cli {
 
-int runCompare(int argc, char** argv) {
-  Arguments args(argc, argv, 2,
-                 {"--study", "--transforms", "--size", "--timepoint", "--lens", "--repeat", "--change-region", "--change-height-map", "-o"},
-                 {"--json", "--change-arrows", "--change-skeleton"});
-  const auto study = args.value("--study");
-  const auto prefix = args.value("-o");
-  if (!study || !prefix) throw UsageError{"compare needs --study DIR and -o PREFIX"};
-  for (const char* name : {"tcv", "tic", "axial", "coronal", "sagittal", "ellipsoids", "change"}) checkOutputFile(*prefix + name + ".png");
-  // Every option is checked before the study is loaded.
-  const ImageSize size = args.value("--size") ? parseSize(*args.value("--size"), "--size", 16, 4096, true) : ImageSize{384, 384};
-  const int width = size.width, height = size.height;
-  const int repeat = int(args.integer("--repeat", 1, 1, 100));
-  const int timePoint = int(args.integer("--timepoint", 0, 1, 2));
+namespace {
+
+struct CompareOptions {
+  std::string study, prefix, transforms;
+  ImageSize size{384, 384};
+  int repeat = 1;
+  std::optional<int> timePoint;
   std::optional<std::vector<double>> lens;
-  if (auto text = args.value("--lens")) {
-    lens = parseNumbers(*text, 4, "--lens", -1e5, 1e5);
-    if (!((*lens)[3] >= 0.1 && (*lens)[3] <= 1e4)) throw UsageError{"--lens takes a radius R in 0.1..10000 mm, not '" + *text + "'"};
-  }
-  int changeMask = 0; // 0: the mask that changed most
-  if (auto region = args.value("--change-region")) {
-    for (int mask : {1, 2, 4})
-      if (*region == changeMaskName(mask)) changeMask = mask;
-    if (!changeMask) throw UsageError{"--change-region takes T1, T2 or PET, not '" + *region + "'"};
-  }
-  const double heightMap = args.number("--change-height-map", 0, 0.1, 20); // 0: off
+  int changeMask = 0; ///< --change-region: 1, 2 or 4; 0: the mask that changed most
+  std::optional<double> heightMap;
+  bool changeArrows = false, changeSkeleton = false, json = false;
+};
+
+void declare(CLI::App& command, CompareOptions& o) {
+  std::vector<std::pair<std::string, int>> masks;
+  for (int mask : {1, 2, 4}) masks.emplace_back(changeMaskName(mask), mask);
+  addText(command, "--study", "DIR", o.study, "the study folder")->required();
+  addText(command, "--transforms", "DIR", o.transforms, "the study's *_from_reference.tfm files instead of registering");
+  addSize(command, "--size", o.size, 16, 4096, true, "the 3D views' size in pixels");
+  addInteger(command, "--timepoint", "1|2", o.timePoint, 1, 2, "the time point shown (default 1)");
+  addParsed(
+      command, "--lens", "X,Y,Z,R", o.lens,
+      [](const std::string& text) {
+        std::vector<double> lens = parseNumbers(text, 4, "--lens", -1e5, 1e5);
+        if (!(lens[3] >= 0.1 && lens[3] <= 1e4)) throw UsageError{"--lens takes a radius R in 0.1..10000 mm, not '" + text + "'"};
+        return lens;
+      },
+      "the lens centre (LPS mm, each in -100000..100000) and radius R in 0.1..10000 mm (default: the union's centre of mass, "
+      "radius 20 mm)");
+  addChoice(command, "--change-region", "MASK", o.changeMask, masks, "the change closeup's mask (default: the one that changed most)");
+  addFlag(command, "--change-arrows", o.changeArrows, "the change closeup's arrows");
+  addFlag(command, "--change-skeleton", o.changeSkeleton, "the change closeup's skeleton");
+  addNumber(command, "--change-height-map", "F", o.heightMap, 0.1, 20, "the change closeup's height map with exaggeration F");
+  addInteger(command, "--repeat", "N", o.repeat, 1, 100, "render each view N times and report the median frame time");
+  addText(command, "-o", "PREFIX", o.prefix, "writes PREFIX{tcv,tic,axial,coronal,sagittal,ellipsoids,change}.png")->required();
+  addFlag(command, "--json", o.json, "JSON on stdout: region sizes, the lens, frame times, the change");
+}
+
+int run(const CompareOptions& o) {
+  const std::string& prefix = o.prefix;
+  for (const char* name : {"tcv", "tic", "axial", "coronal", "sagittal", "ellipsoids", "change"}) checkOutputFile(prefix + name + ".png");
+  // Every option is checked before the study is loaded.
+  const int width = o.size.width, height = o.size.height;
+  const int repeat = o.repeat;
+  const int timePoint = o.timePoint.value_or(0);
+  const auto& lens = o.lens;
+  const int changeMask = o.changeMask;
+  const double heightMap = o.heightMap.value_or(0); // 0: off
   TerminalProgress progress;
   TumorComparison module;
-  module.loadStudy(*study, args.value("--transforms").value_or(""), progress);
+  module.loadStudy(o.study, o.transforms, progress);
   if (timePoint != 0) {
     module.state().timePoint = timePoint - 1;
     module.setLens(module.unionCentre(), module.state().lensRadiusMm);
@@ -74,8 +94,8 @@ int runCompare(int argc, char** argv) {
   report["frame_ms"]["tic"]["dragging"] = median([&] { module.renderCloseup(width / 2, height / 2, 2.0, progress); });
   // The change closeup of one mask from time point 1 to 2, with the closeup's camera and lens.
   if (changeMask) module.state().changeMask = changeMask;
-  module.state().changeArrows = args.flag("--change-arrows");
-  module.state().changeSkeleton = args.flag("--change-skeleton");
+  module.state().changeArrows = o.changeArrows;
+  module.state().changeSkeleton = o.changeSkeleton;
   module.state().changeHeightMap = heightMap > 0;
   if (heightMap > 0) module.state().changeExaggeration = heightMap;
   const auto buildStart = std::chrono::steady_clock::now();
@@ -94,24 +114,24 @@ int runCompare(int argc, char** argv) {
                       {"colour_range_mm", change.rangeMm},
                       {"surface_ms", buildMs},
                       {"message", surface->message}};
-  writePng(changeCloseupImage(change), *prefix + "change.png");
-  writePng({width, height, toSrgb8(tcv)}, *prefix + "tcv.png");
-  writePng({width, height, toSrgb8(tic.image)}, *prefix + "tic.png");
+  writePng(changeCloseupImage(change), prefix + "change.png");
+  writePng({width, height, toSrgb8(tcv)}, prefix + "tcv.png");
+  writePng({width, height, toSrgb8(tic.image)}, prefix + "tic.png");
   // The ellipsoid diagram is CPU-rendered: no X server or DISPLAY needed.
   RenderResult ellipsoids;
   report["frame_ms"]["ellipsoids"]["idle"] = median([&] { ellipsoids = module.renderEllipsoidDiagram(width, height, progress); });
-  writePng({width, height, toSrgb8(ellipsoids)}, *prefix + "ellipsoids.png");
+  writePng({width, height, toSrgb8(ellipsoids)}, prefix + "ellipsoids.png");
   const char* names[3] = {"sagittal", "coronal", "axial"};
   // Along the patient axes, radiological, annotated (letters, position, scale bar).
-  for (int a = 0; a < 3; ++a) writePng(module.renderSlice(SliceAxis(a), true).image, *prefix + names[a] + ".png");
+  for (int a = 0; a < 3; ++a) writePng(module.renderSlice(SliceAxis(a), true).image, prefix + names[a] + ".png");
   const TimePointOverlap& s = module.statistics().timePoints[std::size_t(module.state().timePoint)];
   for (int code = 1; code < 8; ++code)
     report["regions"][overlapRegionName(code)] = {{"voxels", s.regions[std::size_t(code)].voxels}, {"ml", s.regions[std::size_t(code)].ml}};
   const glm::dvec3 c = module.state().lensCentre;
   report["lens"] = {{"centre", {c.x, c.y, c.z}}, {"radius_mm", module.state().lensRadiusMm}};
-  if (args.flag("--json")) std::cout << report.dump(2) << std::endl;
+  if (o.json) std::cout << report.dump(2) << std::endl;
   else
-    std::cout << "compare: " << *prefix << "{tcv,tic,axial,coronal,sagittal,ellipsoids,change}.png; TCV " << report["frame_ms"]["tcv"]["idle"].get<double>()
+    std::cout << "compare: " << prefix << "{tcv,tic,axial,coronal,sagittal,ellipsoids,change}.png; TCV " << report["frame_ms"]["tcv"]["idle"].get<double>()
               << " ms (dragging " << report["frame_ms"]["tcv"]["dragging"].get<double>() << " ms), TIC "
               << report["frame_ms"]["tic"]["idle"].get<double>() << " ms (dragging " << report["frame_ms"]["tic"]["dragging"].get<double>()
               << " ms), change closeup " << report["frame_ms"]["change"]["idle"].get<double>() << " ms (dragging "
@@ -120,6 +140,15 @@ int runCompare(int argc, char** argv) {
               << " voxels, shrinkage " << surface->change.shrinkVoxels << " voxels, median " << surface->change.medianMm << " mm, max "
               << surface->change.maxMm << " mm\n";
   return 0;
+}
+
+} // namespace
+
+void addCompareCommand(CommandTable& table) {
+  table.add(table.top(), "compare",
+            "the TumorComparison views without a display: TCV, TIC, axial, coronal, sagittal, ellipsoid diagram and change "
+            "closeup PNGs, the regions and the surface change",
+            declare, run);
 }
 
 } // namespace tv::cli

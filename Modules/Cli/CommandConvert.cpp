@@ -1,5 +1,4 @@
-// tumorvis convert PATH [--series UID] [--suv] -o OUT.nii.gz
-#include "Arguments.h"
+// tumorvis convert: one series to NIfTI. `tumorvis convert --help` lists the options (declared below).
 #include "Commands.h"
 #include "TerminalProgress.h"
 
@@ -12,18 +11,28 @@
 
 namespace tv::cli {
 
-int runConvert(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {"-o", "--series"}, {"--suv"});
-  if (args.positional().size() != 1) throw UsageError{"convert takes one PATH (a DICOM file or folder, or NIfTI)"};
-  const auto output = args.value("-o");
-  if (!output) throw UsageError{"convert needs -o OUT.nii.gz"};
-  if (!isNiftiPath(*output)) throw InputError(*output, "output must end in .nii or .nii.gz");
-  checkOutputFile(*output);
+namespace {
+
+struct ConvertOptions {
+  std::string path, output, series;
+  bool suv = false;
+};
+
+void declare(CLI::App& command, ConvertOptions& o) {
+  addPositional(command, "PATH", o.path, "a DICOM file or folder, or a NIfTI file");
+  addText(command, "--series", "UID", o.series, "the series to convert (default: the only or first one)");
+  addFlag(command, "--suv", o.suv, "PET as body-weight SUV (float); refused with the reason when the tags do not allow it");
+  addText(command, "-o", "OUT.nii[.gz]", o.output, "the NIfTI file (written atomically)")->required();
+}
+
+int run(const ConvertOptions& o) {
+  if (!isNiftiPath(o.output)) throw InputError(o.output, "output must end in .nii or .nii.gz");
+  checkOutputFile(o.output);
   TerminalProgress progress;
-  const VolumeListing listing = describeVolumes(args.positional()[0], progress);
-  const std::string uid = args.value("--series").value_or("");
+  const VolumeListing listing = describeVolumes(o.path, progress);
+  const std::string uid = o.series;
   ImageF image = loadVolume(listing, uid, progress);
-  if (args.flag("--suv")) {
+  if (o.suv) {
     const VolumeDescription* chosen = &listing.volumes.front();
     for (const auto& v : listing.volumes)
       if (v.uid == uid) chosen = &v;
@@ -32,11 +41,17 @@ int runConvert(int argc, char** argv) {
     for (float& v : image.voxels) v = float(double(v) * chosen->suv->factor);
   }
   NiftiWriteOptions options;
-  options.compactIntegers = !args.flag("--suv"); // SUV values are fractional: keep float
-  writeNifti(image, *output, options, progress);
+  options.compactIntegers = !o.suv; // SUV values are fractional: keep float
+  writeNifti(image, o.output, options, progress);
   for (const auto& v : listing.volumes)
     for (const auto& w : v.warnings) std::fprintf(stderr, "warning: %s: %s\n", v.source.c_str(), w.c_str());
   return 0;
+}
+
+} // namespace
+
+void addConvertCommand(CommandTable& table) {
+  table.add(table.top(), "convert", "one series to NIfTI; integer data stays int16", declare, run);
 }
 
 } // namespace tv::cli

@@ -1,9 +1,8 @@
-// tumorvis ellipsoids MASK_OR_INDEX [--region NAME] [--tolerance T] [--json]
+// tumorvis ellipsoids: `tumorvis ellipsoids --help` lists the options (declared below).
 //   A file whose voxels are all 0 or 1 is a mask; otherwise a tumor index, whose regions
 //   are the masks ("T1", "T2", "PET", "T1-2", "T2-2", "PET-2") and the exclusive overlap
 //   regions with more than one mask ("T1+T2", "T1+PET", "T2+PET", "T1+T2+PET", and the
 //   same with "-2" for time point 2). Without --region: every non-empty one.
-#include "Arguments.h"
 #include "Commands.h"
 
 #include "Core/Error.h"
@@ -22,17 +21,38 @@
 
 namespace tv::cli {
 
-int runEllipsoids(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {"--region", "--tolerance"}, {"--json", "--no-away-steps"});
-  if (args.positional().size() != 1) throw UsageError{"ellipsoids takes one MASK_OR_INDEX"};
+namespace {
+
+struct EllipsoidsOptions {
+  std::string path;
+  std::optional<std::string> region;
+  double tolerance = MveeSettings{}.tolerance;
+  bool noAwaySteps = false, json = false;
+};
+
+std::vector<std::string> regionNames() {
+  std::vector<std::string> names;
+  for (const IndexRegion& region : indexRegions()) names.push_back(region.name);
+  return names;
+}
+
+void declare(CLI::App& command, EllipsoidsOptions& o) {
+  addPositional(command, "MASK_OR_INDEX", o.path, "a 0/1 mask or a tumor index (NIfTI)");
+  addChoice(command, "--region", "NAME", o.region, regionNames(), "one region of an index (default: every non-empty one)");
+  addNumber(command, "--tolerance", "T", o.tolerance, 1e-12, 1, "Khachiyan's convergence tolerance");
+  addFlag(command, "--no-away-steps", o.noAwaySteps, "plain Khachiyan iterations, without Todd-Yildirim away steps");
+  addFlag(command, "--json", o.json, "JSON on stdout");
+}
+
+int run(const EllipsoidsOptions& o) {
   MveeSettings settings;
-  settings.tolerance = args.number("--tolerance", settings.tolerance, 1e-12, 1);
-  const ImageU8 image = readNiftiMask(args.positional()[0]);
-  settings.awaySteps = !args.flag("--no-away-steps");
+  settings.tolerance = o.tolerance;
+  const ImageU8 image = readNiftiMask(o.path);
+  settings.awaySteps = !o.noAwaySteps;
   const bool isMask = std::all_of(image.voxels.begin(), image.voxels.end(), [](std::uint8_t v) { return v <= 1; });
   std::vector<IndexRegion> regions =
       isMask ? std::vector<IndexRegion>{{"mask", [](std::uint8_t v) { return v != 0; }}} : indexRegions();
-  if (auto wanted = args.value("--region"); wanted && !isMask) {
+  if (const auto& wanted = o.region; wanted && !isMask) {
     regions = {indexRegion(*wanted)};
   }
   // Every region and component is found inside the bounding box of the set voxels (a few
@@ -61,7 +81,7 @@ int runEllipsoids(int argc, char** argv) {
   nlohmann::json components = nlohmann::json::array();
   for (const Job& job : jobs) {
     if (!job.error.empty()) // e.g. qhull's: say which file, region and component
-      throw InputError(args.positional()[0], "region " + job.region->name + ", component of " +
+      throw InputError(o.path, "region " + job.region->name + ", component of " +
                                                  std::to_string(job.component.voxels.size()) + " voxels: " + job.error);
     const Ellipsoid& e = job.ellipsoid;
     nlohmann::json axes = nlohmann::json::array();
@@ -76,7 +96,7 @@ int runEllipsoids(int argc, char** argv) {
                           {"iterations", e.iterations},
                           {"converged", e.converged}});
   }
-  if (args.flag("--json")) {
+  if (o.json) {
     std::cout << nlohmann::json{{"components", components}}.dump(2) << std::endl;
   } else {
     std::printf("%-12s %8s %28s %26s %12s %6s\n", "region", "voxels", "center (LPS mm)", "radii (mm)", "volume mm3", "iter");
@@ -87,6 +107,13 @@ int runEllipsoids(int argc, char** argv) {
                   c["radii"][2].get<double>(), c["volume_mm3"].get<double>(), c["iterations"].get<int>());
   }
   return 0;
+}
+
+} // namespace
+
+void addEllipsoidsCommand(CommandTable& table) {
+  table.add(table.top(), "ellipsoids",
+            "26-connected components and the minimum-volume ellipsoid enclosing each component's voxels", declare, run);
 }
 
 } // namespace tv::cli

@@ -1,7 +1,5 @@
-// tumorvis index --reference REF --t1 M --t2 M --pet M [--t1-2 M --t2-2 M --pet-2 M]
-//                [--transform-t1 T.tfm ...] -o INDEX.nii.gz
-// tumorvis index --study DIR [--transforms DIR] [--transforms-out DIR] -o INDEX.nii.gz
-#include "Arguments.h"
+// tumorvis index: the tumor index of a study folder (--study) or of explicit masks on a reference
+// grid (--reference). `tumorvis index --help` lists the options (declared below).
 #include "Commands.h"
 #include "TerminalProgress.h"
 
@@ -22,27 +20,40 @@ namespace tv::cli {
 
 namespace {
 const char* kMaskOptions[kTumorIndexBits] = {"--t1", "--t2", "--pet", "--t1-2", "--t2-2", "--pet-2"};
+const char* kMaskMeanings[kTumorIndexBits] = {"T1 mask", "T2 mask", "PET mask", "T1 mask at time point 2",
+                                              "T2 mask at time point 2", "PET mask at time point 2"};
+
+struct IndexOptions {
+  std::string output, transforms;
+  std::optional<std::string> study, transformsOut, reference;
+  std::array<std::optional<std::string>, kTumorIndexBits> masks, maskTransforms; ///< in bit order
+};
+
+void declare(CLI::App& command, IndexOptions& o) {
+  addText(command, "--study", "DIR", o.study, "a study folder: every series registered to the baseline T1");
+  addText(command, "--transforms", "DIR", o.transforms, "with --study: its *_from_reference.tfm files instead of registering");
+  addText(command, "--transforms-out", "DIR", o.transformsOut, "with --study: write the transforms used");
+  addText(command, "--reference", "REF", o.reference, "instead of --study: the reference grid (NIfTI or DICOM series)");
+  for (int bit = 0; bit < kTumorIndexBits; ++bit)
+    addText(command, kMaskOptions[bit], "M", o.masks[std::size_t(bit)], std::string("with --reference: the ") + kMaskMeanings[bit]);
+  for (int bit = 0; bit < kTumorIndexBits; ++bit)
+    addText(command, std::string("--transform-") + (kMaskOptions[bit] + 2), "T.tfm", o.maskTransforms[std::size_t(bit)],
+            std::string("maps reference points into the ") + kMaskMeanings[bit] + " (without it the mask lies on the reference grid)");
+  addText(command, "-o", "INDEX.nii.gz", o.output, "the tumor index")->required();
 }
 
-int runIndex(int argc, char** argv) {
-  std::set<std::string> valued = {"-o", "--reference", "--study", "--transforms", "--transforms-out"};
-  for (const char* m : kMaskOptions) {
-    valued.insert(m);
-    valued.insert(std::string("--transform-") + (m + 2));
-  }
-  Arguments args(argc, argv, 2, valued, {});
-  const auto output = args.value("-o");
-  if (!output) throw UsageError{"index needs -o INDEX.nii.gz"};
-  if (!isNiftiPath(*output)) throw InputError(*output, "output must end in .nii or .nii.gz");
-  checkOutputFile(*output);
+int run(const IndexOptions& o) {
+  const std::string& output = o.output;
+  if (!isNiftiPath(output)) throw InputError(output, "output must end in .nii or .nii.gz");
+  checkOutputFile(output);
   TerminalProgress progress;
 
-  if (auto study = args.value("--study")) {
+  if (auto study = o.study) {
     StudyTumorIndexOptions options;
-    options.transformsFolder = args.value("--transforms").value_or("");
+    options.transformsFolder = o.transforms;
     const StudyManifest manifest = readStudyManifest(*study);
     const StudyTumorIndex result = buildStudyTumorIndex(manifest, options, progress);
-    if (auto out = args.value("--transforms-out")) writeStudyTransforms(manifest, result, *out);
+    if (auto out = o.transformsOut) writeStudyTransforms(manifest, result, *out);
     for (int bit = 1; bit < kTumorIndexBits; ++bit)
       if (!result.registrations[std::size_t(bit)].log.empty())
         std::fprintf(stderr, "registered %s: metric %.4f, %u iterations, %.1f s\n", kMaskOptions[bit] + 2,
@@ -51,21 +62,21 @@ int runIndex(int argc, char** argv) {
     for (int bit = 0; bit < kTumorIndexBits; ++bit)
       if (!result.present[std::size_t(bit)])
         std::fprintf(stderr, "no %s series in the study: bit %d of the index stays empty\n", kMaskOptions[bit] + 2, bit);
-    writeNifti(result.index, *output);
+    writeNifti(result.index, output);
     return 0;
   }
 
-  const auto referencePath = args.value("--reference");
+  const auto referencePath = o.reference;
   if (!referencePath) throw UsageError{"index needs --study DIR or --reference REF with masks"};
   const Geometry reference = describeVolumes(*referencePath, progress).volumes.at(0).geometry;
   std::array<std::optional<TumorIndexMask>, kTumorIndexBits> masks;
   bool any = false;
   for (int bit = 0; bit < kTumorIndexBits; ++bit) {
-    const auto path = args.value(kMaskOptions[bit]);
+    const auto path = o.masks[std::size_t(bit)];
     if (!path) continue;
     any = true;
     TumorIndexMask m{readNiftiMask(*path), RigidTransform{}};
-    if (auto t = args.value(std::string("--transform-") + (kMaskOptions[bit] + 2))) {
+    if (auto t = o.maskTransforms[std::size_t(bit)]) {
       m.referenceToMask = readItkTransform(*t);
     } else {
       // Without a transform the mask must already lie on the reference grid.
@@ -74,8 +85,17 @@ int runIndex(int argc, char** argv) {
     masks[std::size_t(bit)] = std::move(m);
   }
   if (!any) throw UsageError{"index needs at least one mask (--t1, --t2, --pet, --t1-2, --t2-2, --pet-2)"};
-  writeNifti(buildTumorIndex(reference, masks), *output);
+  writeNifti(buildTumorIndex(reference, masks), output);
   return 0;
+}
+
+} // namespace
+
+void addIndexCommand(CommandTable& table) {
+  table.add(table.top(), "index",
+            "the tumor index (bits: T1, T2, PET at time point 1, the same at 2) of a study folder (--study), or of explicit "
+            "masks on a reference grid (--reference)",
+            declare, run);
 }
 
 } // namespace tv::cli

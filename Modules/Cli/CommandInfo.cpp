@@ -1,6 +1,5 @@
-// tumorvis info PATH [--json]: every series found, with geometry, pixel type, value range
+// tumorvis info PATH: every series found, with geometry, pixel type, value range
 // and warnings, and every SEG / RTSTRUCT object with its segments and referenced series.
-#include "Arguments.h"
 #include "Commands.h"
 #include "TerminalProgress.h"
 
@@ -76,27 +75,33 @@ void printSegmentation(const SegmentationObject& o) {
                 o.kind == "SEG" ? "frames" : "closed contours");
 }
 
-} // namespace
+struct InfoOptions {
+  std::string path;
+  bool json = false;
+};
 
-int runInfo(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {}, {"--json"});
-  if (args.positional().size() != 1) throw UsageError{"info takes one PATH (a file or a folder)"};
+void declare(CLI::App& command, InfoOptions& o) {
+  addPositional(command, "PATH", o.path, "a DICOM file or folder (scanned recursively) or a NIfTI file");
+  addFlag(command, "--json", o.json, "JSON on stdout");
+}
+
+int run(const InfoOptions& o) {
   TerminalProgress progress;
-  const VolumeListing listing = describeVolumes(args.positional()[0], progress);
+  const VolumeListing listing = describeVolumes(o.path, progress);
   nlohmann::json out;
   out["series"] = nlohmann::json::array();
   for (const VolumeDescription& v : listing.volumes) {
     const ImageF image = loadVolume(listing, v.uid, progress);
     const ValueRange range = valueRange(image);
-    if (args.flag("--json")) out["series"].push_back(describeJson(v, range));
+    if (o.json) out["series"].push_back(describeJson(v, range));
     else printText(v, range);
   }
   out["segmentations"] = nlohmann::json::array();
-  for (const SegmentationObject& o : listing.segmentations) {
-    if (args.flag("--json")) out["segmentations"].push_back(segmentationJson(o));
-    else printSegmentation(o);
+  for (const SegmentationObject& object : listing.segmentations) {
+    if (o.json) out["segmentations"].push_back(segmentationJson(object));
+    else printSegmentation(object);
   }
-  if (args.flag("--json")) {
+  if (o.json) {
     out["skipped"] = listing.skipped;
     // DICOM strings arrive as UTF-8 (IO converts them); file names are the file system's
     // bytes, which may be Latin-1: those are written as U+FFFD, not an internal error.
@@ -105,6 +110,15 @@ int runInfo(int argc, char** argv) {
     for (const auto& s : listing.skipped) std::printf("skipped %s\n", s.c_str());
   }
   return 0;
+}
+
+} // namespace
+
+void addInfoCommand(CommandTable& table) {
+  table.add(table.top(), "info",
+            "every series in a DICOM file or folder, or a NIfTI file: modality, geometry (LPS), pixel type, value range, "
+            "warnings; SEG and RTSTRUCT objects with their segments",
+            declare, run);
 }
 
 } // namespace tv::cli

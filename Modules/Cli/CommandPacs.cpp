@@ -1,6 +1,5 @@
-// tumorvis pacs echo|find|get|store --host H --port P --called-aet AET [--calling-aet TUMORVIS] [--timeout S] ...
-// Query, retrieve and store against a PACS with DCMTK's DcmSCU (Logic/Pacs).
-#include "Arguments.h"
+// tumorvis pacs echo|find|get|store: query, retrieve and store against a PACS with DCMTK's
+// DcmSCU (Logic/Pacs). `tumorvis pacs COMMAND --help` lists the options (declared below).
 #include "Commands.h"
 #include "PacsOptions.h"
 #include "TerminalProgress.h"
@@ -14,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <tuple>
 #include <cstdio>
 #include <iostream>
 
@@ -21,27 +21,22 @@ namespace tv::cli {
 
 namespace {
 
-Arguments parse(int argc, char** argv, std::set<std::string> valued, const std::set<std::string>& flags) {
-  const std::set<std::string> common = pacsConnectionOptions();
-  valued.insert(common.begin(), common.end());
-  return Arguments(argc, argv, 3, valued, flags);
-}
-
 bool isDate(const std::string& text) {
   return text.size() == 8 && text.find_first_not_of("0123456789") == std::string::npos;
 }
 
-/// "--date FROM-TO" (either end may be empty) or one day "YYYYMMDD".
-void parseDateRange(const std::string& text, PacsStudyQuery& query) {
+/// "--date FROM-TO" (either end may be empty) or one day "YYYYMMDD": {from, to}.
+std::pair<std::string, std::string> parseDateRange(const std::string& text) {
   const std::size_t dash = text.find('-');
-  query.dateFrom = dash == std::string::npos ? text : text.substr(0, dash);
-  query.dateTo = dash == std::string::npos ? text : text.substr(dash + 1);
-  for (const std::string* date : {&query.dateFrom, &query.dateTo})
+  std::pair<std::string, std::string> range{dash == std::string::npos ? text : text.substr(0, dash),
+                                            dash == std::string::npos ? text : text.substr(dash + 1)};
+  for (const std::string* date : {&range.first, &range.second})
     if (!date->empty() && !isDate(*date))
       throw UsageError{"--date takes YYYYMMDD, FROM-TO, FROM- or -TO (dates YYYYMMDD), not '" + text + "'"};
-  if (query.dateFrom.empty() && query.dateTo.empty()) throw UsageError{"--date needs at least one date"};
-  if (!query.dateFrom.empty() && !query.dateTo.empty() && query.dateFrom > query.dateTo)
+  if (range.first.empty() && range.second.empty()) throw UsageError{"--date needs at least one date"};
+  if (!range.first.empty() && !range.second.empty() && range.first > range.second)
     throw UsageError{"--date " + text + " ends before it starts"};
+  return range;
 }
 
 std::string joined(const std::vector<std::string>& items, const char* separator) {
@@ -50,10 +45,10 @@ std::string joined(const std::vector<std::string>& items, const char* separator)
   return text;
 }
 
-int runEcho(int argc, char** argv) {
-  const Arguments args = parse(argc, argv, {}, {});
-  if (!args.positional().empty()) throw UsageError{"pacs echo takes no file"};
-  const PacsConnection connection = pacsConnection(args);
+void declareEcho(CLI::App& command, PacsConnectionOptions& o) { declarePacsConnection(command, o, true); }
+
+int runEcho(const PacsConnectionOptions& o) {
+  const PacsConnection connection = pacsConnection(o);
   const auto start = std::chrono::steady_clock::now();
   echoPacs(connection);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -61,12 +56,28 @@ int runEcho(int argc, char** argv) {
   return 0;
 }
 
-int runFind(int argc, char** argv) {
-  const Arguments args = parse(argc, argv, {"--patient", "--name", "--date", "--modality", "--study"}, {"--json"});
-  if (!args.positional().empty()) throw UsageError{"pacs find takes no file"};
-  const PacsConnection connection = pacsConnection(args);
-  const bool json = args.flag("--json");
-  if (const auto study = args.value("--study")) {
+struct FindOptions {
+  PacsConnectionOptions pacs;
+  PacsStudyQuery query;
+  std::pair<std::string, std::string> dates; ///< --date: from, to (either may be empty)
+  std::optional<std::string> study;
+  bool json = false;
+};
+
+void declareFind(CLI::App& command, FindOptions& o) {
+  declarePacsConnection(command, o.pacs, true);
+  addText(command, "--patient", "ID", o.query.patientId, "studies of this PatientID");
+  addText(command, "--name", "PATTERN", o.query.patientName, "studies whose PatientName matches (DICOM wildcards: DOE^J*)");
+  addParsed(command, "--date", "FROM-TO", o.dates, parseDateRange, "study dates: YYYYMMDD, FROM-TO, FROM- or -TO");
+  addChoice(command, "--modality", "MODALITY", o.query.modality, {"MR", "PT", "CT", "SEG"}, "studies with a series of this modality");
+  addText(command, "--study", "UID", o.study, "instead: the series of this study");
+  addFlag(command, "--json", o.json, "JSON on stdout");
+}
+
+int runFind(const FindOptions& o) {
+  const PacsConnection connection = pacsConnection(o.pacs);
+  const bool json = o.json;
+  if (const auto study = o.study) {
     try {
       checkUid(*study, "--study");
     } catch (const InputError& e) {
@@ -89,14 +100,8 @@ int runFind(int argc, char** argv) {
     }
     return 0;
   }
-  PacsStudyQuery query;
-  query.patientId = args.value("--patient").value_or("");
-  query.patientName = args.value("--name").value_or("");
-  query.modality = args.value("--modality").value_or("");
-  if (!query.modality.empty() && query.modality != "MR" && query.modality != "PT" && query.modality != "CT" &&
-      query.modality != "SEG")
-    throw UsageError{"--modality takes MR, PT, CT or SEG, not '" + query.modality + "'"};
-  if (const auto date = args.value("--date")) parseDateRange(*date, query);
+  PacsStudyQuery query = o.query;
+  std::tie(query.dateFrom, query.dateTo) = o.dates;
   const std::vector<PacsStudy> studies = findStudies(connection, query);
   if (json) {
     nlohmann::json out = {{"studies", nlohmann::json::array()}};
@@ -117,17 +122,27 @@ int runFind(int argc, char** argv) {
   return 0;
 }
 
-int runGet(int argc, char** argv) {
-  const Arguments args = parse(argc, argv, {"--study", "--series", "-o", "--move-to", "--listen"}, {"--json"});
-  if (!args.positional().empty() || !args.value("--study") || !args.value("-o"))
-    throw UsageError{"pacs get takes --study UID [--series UID] -o DIR"};
-  const PacsConnection connection = pacsConnection(args);
+struct GetOptions {
+  PacsConnectionOptions pacs;
   PacsRetrieveRequest request;
-  request.studyUid = *args.value("--study");
-  request.seriesUid = args.value("--series").value_or("");
-  request.outputFolder = *args.value("-o");
-  request.moveDestination = args.value("--move-to").value_or("");
-  request.listenPort = int(args.integer("--listen", 0, 1, 65535));
+  bool json = false;
+};
+
+void declareGet(CLI::App& command, GetOptions& o) {
+  declarePacsConnection(command, o.pacs, true);
+  addText(command, "--study", "UID", o.request.studyUid, "the study to retrieve")->required();
+  addText(command, "--series", "UID", o.request.seriesUid, "only this series of it");
+  addText(command, "-o", "DIR", o.request.outputFolder, "files go to DIR/SERIES_UID/SOP_INSTANCE_UID.dcm; a second get fetches only what is missing")
+      ->required();
+  addText(command, "--move-to", "AET", o.request.moveDestination, "C-MOVE to this AE title (this host, --listen PORT) instead of C-GET");
+  addInteger(command, "--listen", "PORT", o.request.listenPort, 1, 65535, "with --move-to: the port the storage SCP listens on during the move")
+      ->default_str("");
+  addFlag(command, "--json", o.json, "JSON on stdout");
+}
+
+int runGet(const GetOptions& o) {
+  const PacsConnection connection = pacsConnection(o.pacs);
+  PacsRetrieveRequest request = o.request;
   if (request.moveDestination.empty() != (request.listenPort == 0))
     throw UsageError{"--move-to AET and --listen PORT go together (C-MOVE); without both, pacs get uses C-GET"};
   try {
@@ -149,7 +164,7 @@ int runGet(int argc, char** argv) {
                            " (the same get fetches the rest)"};
   }
   const PacsRetrieveResult& r = retrieve.result();
-  if (args.flag("--json")) {
+  if (o.json) {
     std::cout << nlohmann::json{{"study_uid", request.studyUid}, {"expected", r.expected},
                                 {"already_present", r.alreadyPresent}, {"received", r.received},
                                 {"missing", r.missing}, {"seconds", r.seconds}, {"series_folders", r.seriesFolders}}
@@ -163,18 +178,28 @@ int runGet(int argc, char** argv) {
   return 0;
 }
 
-int runStore(int argc, char** argv) {
-  const Arguments args = parse(argc, argv, {}, {"--json"});
-  if (args.positional().empty()) throw UsageError{"pacs store takes FILE_OR_DIR..."};
-  const PacsConnection connection = pacsConnection(args);
+struct StoreOptions {
+  PacsConnectionOptions pacs;
+  std::vector<std::string> files;
+  bool json = false;
+};
+
+void declareStore(CLI::App& command, StoreOptions& o) {
+  declarePacsConnection(command, o.pacs, true);
+  addPositionals(command, "FILE_OR_DIR", o.files, "DICOM Part 10 files, or folders searched recursively");
+  addFlag(command, "--json", o.json, "JSON on stdout");
+}
+
+int runStore(const StoreOptions& options) {
+  const PacsConnection connection = pacsConnection(options.pacs);
   TerminalProgress progress;
-  const std::vector<PacsStoreOutcome> outcomes = storeToPacs(connection, args.positional(), progress);
+  const std::vector<PacsStoreOutcome> outcomes = storeToPacs(connection, options.files, progress);
   std::size_t sent = 0, dicom = 0;
   for (const auto& o : outcomes) {
     sent += o.sent();
     dicom += !o.sopInstanceUid.empty();
   }
-  if (args.flag("--json")) {
+  if (options.json) {
     nlohmann::json out = {{"instances", nlohmann::json::array()}, {"stored", sent}};
     for (const auto& o : outcomes)
       out["instances"].push_back({{"file", o.file}, {"sop_instance_uid", o.sopInstanceUid},
@@ -185,7 +210,7 @@ int runStore(int argc, char** argv) {
     for (const auto& o : outcomes)
       std::printf("%s %s: %s\n", o.sent() ? "stored" : "NOT stored", o.file.c_str(), o.message.c_str());
   }
-  if (dicom == 0) throw InputError(args.positional().front(), "no DICOM file to store");
+  if (dicom == 0) throw InputError(options.files.front(), "no DICOM file to store");
   if (sent < dicom)
     throw InputError(connection.label(), std::to_string(dicom - sent) + " of " + std::to_string(dicom) +
                                              " instances not stored (listed above)");
@@ -194,14 +219,12 @@ int runStore(int argc, char** argv) {
 
 } // namespace
 
-int runPacs(int argc, char** argv) {
-  if (argc < 3) throw UsageError{"pacs needs a subcommand: echo, find, get or store"};
-  const std::string sub = argv[2];
-  if (sub == "echo") return runEcho(argc, argv);
-  if (sub == "find") return runFind(argc, argv);
-  if (sub == "get") return runGet(argc, argv);
-  if (sub == "store") return runStore(argc, argv);
-  throw UsageError{"unknown pacs subcommand '" + sub + "' (echo, find, get, store)"};
+void addPacsCommands(CommandTable& table) {
+  CLI::App& pacs = table.group(table.top(), "pacs", "query, retrieve and store against a PACS (DCMTK DcmSCU)");
+  table.add(pacs, "echo", "C-ECHO; exit 0 when the PACS answers", declareEcho, runEcho);
+  table.add(pacs, "find", "C-FIND (Study Root) at study level, or the series of one study (--study)", declareFind, runFind);
+  table.add(pacs, "get", "C-GET (or C-MOVE) of a study or one series into DIR", declareGet, runGet);
+  table.add(pacs, "store", "C-STORE of DICOM files; each instance's status reported", declareStore, runStore);
 }
 
 } // namespace tv::cli

@@ -1,5 +1,4 @@
-// tumorvis register --fixed F --moving M -o T.tfm [--resampled OUT.nii.gz] [--json]
-#include "Arguments.h"
+// tumorvis register: rigid registration. `tumorvis register --help` lists the options (declared below).
 #include "Commands.h"
 #include "TerminalProgress.h"
 
@@ -31,29 +30,41 @@ bool isTransformPath(const std::string& path) {
   return false;
 }
 
-} // namespace
+struct RegisterOptions {
+  std::string fixed, moving, output;
+  std::optional<std::string> resampled;
+  unsigned samples = RigidRegistrationSettings{}.samplesPerLevel;
+  bool json = false;
+};
 
-int runRegister(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {"--fixed", "--moving", "-o", "--resampled", "--samples"}, {"--json"});
-  const auto fixedPath = args.value("--fixed"), movingPath = args.value("--moving"), output = args.value("-o");
-  if (!fixedPath || !movingPath || !output) throw UsageError{"register needs --fixed F --moving M -o T.tfm"};
-  const auto resampledPath = args.value("--resampled");
+void declare(CLI::App& command, RegisterOptions& o) {
+  addText(command, "--fixed", "F", o.fixed, "the fixed image: a NIfTI file or a DICOM series folder")->required();
+  addText(command, "--moving", "M", o.moving, "the moving image: a NIfTI file or a DICOM series folder")->required();
+  addText(command, "-o", "T.tfm", o.output, "the transform (.tfm, .txt, .h5, .hdf5); it maps fixed points to moving points")
+      ->required();
+  addText(command, "--resampled", "OUT.nii.gz", o.resampled, "also the moving image resampled on the fixed grid");
+  addInteger(command, "--samples", "N", o.samples, 100, 100000000, "metric samples per pyramid level");
+  addFlag(command, "--json", o.json, "JSON on stdout");
+}
+
+int run(const RegisterOptions& o) {
+  const auto& resampledPath = o.resampled;
   // Every output is checked before the 15 s of registration, not after.
-  if (!isTransformPath(*output)) throw InputError(*output, "transform file must end in .tfm, .txt, .h5 or .hdf5");
-  checkOutputFile(*output);
+  if (!isTransformPath(o.output)) throw InputError(o.output, "transform file must end in .tfm, .txt, .h5 or .hdf5");
+  checkOutputFile(o.output);
   if (resampledPath) {
     if (!isNiftiPath(*resampledPath)) throw InputError(*resampledPath, "output must end in .nii or .nii.gz");
     checkOutputFile(*resampledPath);
   }
   RigidRegistrationSettings settings;
-  settings.samplesPerLevel = unsigned(args.integer("--samples", long(settings.samplesPerLevel), 100, 100000000));
+  settings.samplesPerLevel = o.samples;
   TerminalProgress progress;
-  const ImageF fixed = loadOneVolume(*fixedPath, progress);
-  const ImageF moving = loadOneVolume(*movingPath, progress);
+  const ImageF fixed = loadOneVolume(o.fixed, progress);
+  const ImageF moving = loadOneVolume(o.moving, progress);
   const RigidRegistrationResult r = registerRigid(fixed, moving, settings, progress);
   // Both outputs are written to temporaries and renamed together at the end: a failed
   // --resampled leaves the old transform in place.
-  PendingFile transform(*output);
+  PendingFile transform(o.output);
   writeItkTransform(r.fixedToMoving, transform.temporaryPath());
   std::optional<PendingFile> resampled;
   if (resampledPath) {
@@ -63,8 +74,8 @@ int runRegister(int argc, char** argv) {
   progress.step(1.0, "writing");
   transform.commit();
   if (resampled) resampled->commit();
-  if (args.flag("--json")) {
-    nlohmann::json j = {{"transform_file", *output}, {"metric", r.metricValue}, {"iterations", r.iterations},
+  if (o.json) {
+    nlohmann::json j = {{"transform_file", o.output}, {"metric", r.metricValue}, {"iterations", r.iterations},
                         {"seconds", r.seconds}, {"levels", r.log}};
     nlohmann::json m = nlohmann::json::array();
     for (int row = 0; row < 3; ++row)
@@ -75,9 +86,17 @@ int runRegister(int argc, char** argv) {
   } else {
     for (const auto& line : r.log) std::printf("%s\n", line.c_str());
     std::printf("metric %.6f, %u iterations, %.2f s; transform written to %s\n", r.metricValue, r.iterations, r.seconds,
-                output->c_str());
+                o.output.c_str());
   }
   return 0;
+}
+
+} // namespace
+
+void addRegisterCommand(CommandTable& table) {
+  table.add(table.top(), "register",
+            "rigid (6 DOF) Mattes mutual-information registration (ITK v4, 3-level pyramid, centred initialisation)", declare,
+            run);
 }
 
 } // namespace tv::cli

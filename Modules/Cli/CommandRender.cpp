@@ -1,7 +1,4 @@
-// tumorvis render --volume V [--tf FILE|PRESET] [--model phong|none] [--step S] [--size WxH]
-//   [--view AZ,EL] [--zoom Z] [--light AZ,EL] [--ssao] [--depth-darkening] [--contours]
-//   [--orbit N [--last]] [--threads N] [--early-termination A] [--no-skipping] -o OUT.png [--json]
-#include "Arguments.h"
+// tumorvis render: CPU volume rendering. `tumorvis render --help` lists the options (declared below).
 #include "Commands.h"
 #include "TerminalProgress.h"
 
@@ -43,56 +40,101 @@ std::string framePath(const std::string& output, int frame) {
   return dot == std::string::npos ? output + suffix : output.substr(0, dot) + suffix + output.substr(dot);
 }
 
-} // namespace
+struct RenderOptions {
+  std::string volume, output, tf = "t1-brain", model = "phong";
+  std::optional<std::string> knobs, brainMask;
+  std::optional<ViewingTask> task;
+  double stepMm = RenderRequest{}.rayCast.stepMm;
+  double earlyTermination = RenderRequest{}.rayCast.earlyTerminationOpacity;
+  ImageSize size{512, 512};
+  std::pair<double, double> view{0.0, 0.0};
+  std::optional<std::pair<double, double>> light;
+  double zoom = 1.0;
+  int orbit = 1;
+  std::optional<int> threads;
+  bool ssao = false, depthDarkening = false, contours = false, last = false, noSkipping = false, json = false;
+};
 
-int runRender(int argc, char** argv) {
-  Arguments args(argc, argv, 2,
-                 {"--volume", "--tf", "--model", "--step", "--size", "--view", "--zoom", "--light", "--orbit", "--threads",
-                  "--early-termination", "--set", "--task", "--brain-mask", "-o"},
-                 {"--ssao", "--depth-darkening", "--contours", "--json", "--last", "--no-skipping"});
-  const auto volumePath = args.value("--volume");
-  const auto output = args.value("-o");
-  if (!volumePath || !output) throw UsageError{"render needs --volume V and -o OUT.png"};
-  checkOutputFile(*output);
+std::vector<std::string> modelNameList() {
+  std::vector<std::string> names;
+  for (const ModelInfo& m : illuminationModels()) names.push_back(m.name);
+  return names;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
+void declare(CLI::App& command, RenderOptions& o) {
+  addText(command, "--volume", "V", o.volume, "a NIfTI file or a DICOM series folder")->required();
+  addText(command, "-o", "OUT.png", o.output, "the image (with --orbit: OUT-000.png ...)")->required();
+  addText(command, "--tf", "FILE|PRESET", o.tf,
+          "a transfer function JSON file {\"color\": [[x, r, g, b], ...], \"opacity\": [[x, a], ...]} or a preset (" +
+              joined(TransferFunction::presetNames()) + ")");
+  addChoice(command, "--model", "MODEL", o.model, modelNameList(), "the illumination model");
+  addText(command, "--set", "KNOB=V[,KNOB=V...]", o.knobs,
+          "the model's quality knobs by name (an unknown knob exits 2 listing the model's knobs)");
+  addChoice(command, "--task", "TASK", o.task,
+            std::vector<std::pair<std::string, ViewingTask>>{{"relative-depth", ViewingTask::RelativeDepth},
+                                                             {"absolute-depth", ViewingTask::AbsoluteDepth},
+                                                             {"relative-size", ViewingTask::RelativeSize}},
+            "the viewing task --model auto decides on");
+  // The same ranges as the step_mm and early_termination knobs of --set.
+  addNumber(command, "--step", "MM", o.stepMm, 1e-3, 100, "ray step in mm (opacity is per mm, corrected for the step)");
+  addSize(command, "--size", o.size, 1, kMaxRenderSide, false, "image size in pixels (and within the memory available now)");
+  addPair(command, "--view", "AZ,EL", o.view, -360, 360, "camera azimuth and elevation in degrees about the volume centre (0,0 looks at the face)");
+  addNumber(command, "--zoom", "Z", o.zoom, 1e-3, 1e3, "zoom factor");
+  addPair(command, "--light", "AZ,EL", o.light, -360, 360, "light direction relative to the camera in degrees (default 0,0: a headlight)");
+  addFlag(command, "--ssao", o.ssao, "screen-space ambient occlusion");
+  addFlag(command, "--depth-darkening", o.depthDarkening, "depth darkening");
+  addFlag(command, "--contours", o.contours, "contours");
+  addInteger(command, "--orbit", "N", o.orbit, 1, 3600, "N frames, azimuth stepping 360/N");
+  addFlag(command, "--last", o.last, "with --orbit: write only the last frame, as OUT.png");
+  addInteger(command, "--threads", "N", o.threads, 1, 1024, "worker threads (default: all cores)");
+  addNumber(command, "--early-termination", "A", o.earlyTermination, 0.01, 1, "stop a ray at this opacity");
+  addFlag(command, "--no-skipping", o.noSkipping, "no empty-space skipping");
+  addText(command, "--brain-mask", "MASK.nii.gz", o.brainMask, "draw only the brain: voxels outside the mask take the volume's minimum");
+  addFlag(command, "--json", o.json, "JSON on stdout: every frame's times, passes, samples, built structures, model, notes");
+}
+
+int run(const RenderOptions& o) {
+  const std::string& output = o.output;
+  checkOutputFile(output);
   // Every option is checked before the volume is loaded: a typo costs no loading time.
   RenderRequest request;
-  request.transferFunction = TransferFunction::load(args.value("--tf").value_or("t1-brain"));
-  const std::string model = args.value("--model").value_or("phong");
+  request.transferFunction = TransferFunction::load(o.tf);
+  const std::string& model = o.model;
   const auto chosen = modelByName(model);
   if (!chosen) throw InputError(model, "unknown model (" + modelNames() + ")");
   request.model = *chosen;
-  // The same ranges as the step_mm and early_termination knobs of --set.
-  request.rayCast.stepMm = args.number("--step", request.rayCast.stepMm, 1e-3, 100);
-  request.rayCast.earlyTerminationOpacity = args.number("--early-termination", request.rayCast.earlyTerminationOpacity, 0.01, 1);
-  request.rayCast.emptySpaceSkipping = !args.flag("--no-skipping");
-  if (auto knobs = args.value("--set")) applyKnobs(request, *knobs);
-  if (auto task = args.value("--task")) {
-    if (*task == "relative-depth") request.task = ViewingTask::RelativeDepth;
-    else if (*task == "absolute-depth") request.task = ViewingTask::AbsoluteDepth;
-    else if (*task == "relative-size") request.task = ViewingTask::RelativeSize;
-    else throw InputError(*task, "unknown task (relative-depth, absolute-depth, relative-size)");
-  }
-  const ImageSize size = args.value("--size") ? parseSize(*args.value("--size"), "--size", 1, kMaxRenderSide, false) : ImageSize{512, 512};
+  request.rayCast.stepMm = o.stepMm;
+  request.rayCast.earlyTerminationOpacity = o.earlyTermination;
+  request.rayCast.emptySpaceSkipping = !o.noSkipping;
+  if (auto knobs = o.knobs) applyKnobs(request, *knobs);
+  if (o.task) request.task = *o.task;
+  const ImageSize size = o.size;
   request.width = size.width;
   request.height = size.height;
-  auto [azimuth, elevation] = args.value("--view") ? parsePair(*args.value("--view"), "--view", -360, 360) : std::pair{0.0, 0.0};
-  if (auto light = args.value("--light")) {
-    const auto [la, le] = parsePair(*light, "--light", -360, 360);
+  auto [azimuth, elevation] = o.view;
+  if (auto light = o.light) {
+    const auto [la, le] = *light;
     request.lights = {RenderLight{la, le, glm::dvec3(1.0), 1.0}};
   }
-  request.threads = int(args.integer("--threads", request.threads, 1, 1024));
-  request.screenSpace.ssao = args.flag("--ssao");
-  request.screenSpace.depthDarkening = args.flag("--depth-darkening");
-  request.screenSpace.contours = args.flag("--contours");
-  const double zoom = args.number("--zoom", 1.0, 1e-3, 1e3);
-  const int frames = int(args.integer("--orbit", 1, 1, 3600));
+  if (o.threads) request.threads = *o.threads;
+  request.screenSpace.ssao = o.ssao;
+  request.screenSpace.depthDarkening = o.depthDarkening;
+  request.screenSpace.contours = o.contours;
+  const double zoom = o.zoom;
+  const int frames = o.orbit;
   checkAllocation("--size " + std::to_string(size.width) + "x" + std::to_string(size.height),
                   {std::size_t(size.width), std::size_t(size.height), 1}, kRenderBytesPerPixel);
   TerminalProgress progress;
-  ImageF volume = loadVolume(describeVolumes(*volumePath, progress), "", progress);
+  ImageF volume = loadVolume(describeVolumes(o.volume, progress), "", progress);
   // --brain-mask: only the brain is drawn (the context outside the mask takes the minimum),
   // so a T1 preset shows the brain surface instead of the scalp.
-  if (auto mask = args.value("--brain-mask")) {
+  if (auto mask = o.brainMask) {
     if (!isNiftiPath(*mask)) throw InputError(*mask, "the brain mask must be a NIfTI mask (.nii, .nii.gz)");
     volume = maskedVolume(volume, readNiftiMask(*mask), *mask);
   }
@@ -120,8 +162,8 @@ int runRender(int argc, char** argv) {
       report["frames"].push_back(frameReport(result, ms));
       if (f == 0)
         for (const std::string& note : result.notes) std::cerr << "tumorvis: " << note << "\n";
-      if (frames == 1 || !args.flag("--last") || f == frames - 1) {
-        const std::string path = frames == 1 || args.flag("--last") ? *output : framePath(*output, f);
+      if (frames == 1 || !o.last || f == frames - 1) {
+        const std::string path = frames == 1 || o.last ? output : framePath(output, f);
         // A Ctrl-C while the file is written discards it (it is not counted as kept).
         writePng({result.width, result.height, toSrgb8(result)}, path, &progress);
         written.push_back(path);
@@ -135,8 +177,15 @@ int runRender(int argc, char** argv) {
   }
   // report, not step: a Ctrl-C after the last file is committed cancels nothing any more.
   progress.report(1.0, "rendering");
-  if (args.flag("--json")) std::cout << report.dump(2) << std::endl;
+  if (o.json) std::cout << report.dump(2) << std::endl;
   return 0;
+}
+
+} // namespace
+
+void addRenderCommand(CommandTable& table) {
+  table.add(table.top(), "render", "CPU volume rendering of a NIfTI file or DICOM series with an illumination model", declare,
+            run);
 }
 
 } // namespace tv::cli

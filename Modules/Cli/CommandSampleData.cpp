@@ -1,5 +1,4 @@
-// tumorvis sample-data OUTDIR [--t1 CH2.nii.gz [--brain CH2BET.nii.gz]] [--seed N]
-#include "Arguments.h"
+// tumorvis sample-data: `tumorvis sample-data --help` lists the options (declared below).
 #include "Commands.h"
 #include "TerminalProgress.h"
 
@@ -9,18 +8,38 @@
 
 namespace tv::cli {
 
-int runSampleData(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {"--t1", "--brain", "--seed"}, {});
-  if (args.positional().size() != 1) throw UsageError{"sample-data takes one OUTDIR"};
+namespace {
+
+struct SampleDataOptions {
+  std::string folder;
+  std::optional<std::string> t1, brain;
+  std::uint64_t seed = 0;
+};
+
+void declare(CLI::App& command, SampleDataOptions& o) {
+  addPositional(command, "OUTDIR", o.folder, "the study folder (regenerated only when it holds nothing but its study.json's files)");
+  addInteger(command, "--seed", "N", o.seed, 0, 1000000, "another synthetic patient (0: the sample study, byte for byte)");
+  addText(command, "--t1", "CH2.nii.gz", o.t1, "the reference T1 (default: Debian's Colin27)");
+  addText(command, "--brain", "CH2BET.nii.gz", o.brain, "its brain mask (default: Colin27's, only with the default T1)");
+}
+
+int run(const SampleDataOptions& o) {
   sample::SampleStudyOptions options;
-  options.t1Path = args.value("--t1").value_or(TUMORVIS_CH2_PATH);
-  options.seed = std::uint64_t(args.integer("--seed", 0, 0, 1000000));
+  options.t1Path = o.t1.value_or(TUMORVIS_CH2_PATH);
+  options.seed = o.seed;
   // Another T1 has no brain of its own unless one is given.
-  options.brainPath = args.value("--brain").value_or(args.value("--t1") ? "" : TUMORVIS_CH2BET_PATH);
+  options.brainPath = o.brain.value_or(o.t1 ? "" : TUMORVIS_CH2BET_PATH);
   TerminalProgress progress;
-  sample::generateSampleStudy(args.positional()[0], options, progress);
-  std::printf("sample study written to %s\n", args.positional()[0].c_str());
+  sample::generateSampleStudy(o.folder, options, progress);
+  std::printf("sample study written to %s\n", o.folder.c_str());
   return 0;
+}
+
+} // namespace
+
+void addSampleDataCommand(CommandTable& table) {
+  table.add(table.top(), "sample-data", "write the two-time-point sample study (seed 0) or another synthetic patient", declare,
+            run);
 }
 
 } // namespace tv::cli

@@ -1,5 +1,4 @@
-// tumorvis stats INDEX [--json]
-#include "Arguments.h"
+// tumorvis stats: `tumorvis stats --help` lists the options (declared below).
 #include "Commands.h"
 
 #include "IO/NiftiIO.h"
@@ -13,14 +12,21 @@ namespace tv::cli {
 
 namespace {
 const char* kMasks[3] = {"T1", "T2", "PET"};
-} // namespace
 
-int runStats(int argc, char** argv) {
-  Arguments args(argc, argv, 2, {}, {"--json"});
-  if (args.positional().size() != 1) throw UsageError{"stats takes one INDEX.nii.gz"};
+struct StatsOptions {
+  std::string index;
+  bool json = false;
+};
+
+void declare(CLI::App& command, StatsOptions& o) {
+  addPositional(command, "INDEX", o.index, "a tumor index (NIfTI)");
+  addFlag(command, "--json", o.json, "JSON on stdout");
+}
+
+int run(const StatsOptions& o) {
   const OverlapStatistics stats = computeOverlapStatistics(
-      readNiftiLabels(args.positional()[0], 63, "not a tumor index: its six bits are T1, T2, PET at two time points"));
-  if (args.flag("--json")) {
+      readNiftiLabels(o.index, 63, "not a tumor index: its six bits are T1, T2, PET at two time points"));
+  if (o.json) {
     std::cout << overlapStatisticsJson(stats).dump(2) << std::endl;
     return 0;
   }
@@ -39,6 +45,15 @@ int runStats(int argc, char** argv) {
   std::printf("Dice between time points: T1 %.4f  T2 %.4f  PET %.4f\n", stats.diceBetweenTimePoints[0],
               stats.diceBetweenTimePoints[1], stats.diceBetweenTimePoints[2]);
   return 0;
+}
+
+} // namespace
+
+void addStatsCommand(CommandTable& table) {
+  table.add(table.top(), "stats",
+            "per time point the seven exclusive overlap regions (voxels, mL), mask totals, union, Dice; Dice between time "
+            "points",
+            declare, run);
 }
 
 } // namespace tv::cli

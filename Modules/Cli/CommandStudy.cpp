@@ -1,9 +1,6 @@
-// tumorvis study import DIR|--from-pacs STUDY_UID [PACS options] [--cache DIR] -o STUDY [--role UID=T1|T2|PET|none ...] [--mask UID=FILE ...] [--segment UID=N|LABEL ...]
-//   [--brain-mask FILE]
-//   [--patient ID] [--reference-date YYYYMMDD] [--followup-date YYYYMMDD] [--visit-days N] [--json]
-// An archive export (any layout of DICOM files) to a study folder that index, stats,
-// change, compare and the workstation open unchanged.
-#include "Arguments.h"
+// tumorvis study import: an archive export (any layout of DICOM files), or studies retrieved
+// from a PACS, to a study folder that index, stats, change, compare and the workstation open
+// unchanged. `tumorvis study import --help` lists the options (declared below).
 #include "Commands.h"
 #include "PacsOptions.h"
 #include "TerminalProgress.h"
@@ -26,10 +23,21 @@ namespace tv::cli {
 
 namespace {
 
+struct ImportOptions {
+  std::optional<std::string> folder;
+  std::string output;
+  std::vector<std::string> roles, masks, segments, fromPacs;
+  std::string patientId, brainMask, referenceDate, followUpDate;
+  std::optional<std::string> cache;
+  std::optional<int> visitDays;
+  PacsConnectionOptions pacs;
+  bool json = false;
+};
+
 /// "UID=VALUE" pairs from repeated options, each also allowed as a comma-separated list.
-std::map<std::string, std::string> uidPairs(const Arguments& args, const std::string& option) {
+std::map<std::string, std::string> uidPairs(const std::vector<std::string>& values, const std::string& option) {
   std::map<std::string, std::string> pairs;
-  for (const std::string& value : args.values(option)) {
+  for (const std::string& value : values) {
     std::istringstream list(value);
     for (std::string item; std::getline(list, item, ',');) {
       const std::size_t eq = item.find('=');
@@ -45,13 +53,13 @@ std::map<std::string, std::string> uidPairs(const Arguments& args, const std::st
 /// (C-GET) into one cache folder, by default $XDG_CACHE_HOME/tumorvis/pacs/UID[+UID...]
 /// (~/.cache/...), which a later import of the same studies reuses: only missing instances
 /// are fetched again. Returns the folder to import from.
-std::string retrieveFromPacs(const Arguments& args, ProgressReporter& progress) {
+std::string retrieveFromPacs(const ImportOptions& o, ProgressReporter& progress) {
   std::vector<std::string> studies;
-  for (const std::string& value : args.values("--from-pacs")) {
+  for (const std::string& value : o.fromPacs) {
     std::istringstream list(value);
     for (std::string uid; std::getline(list, uid, ',');) studies.push_back(uid);
   }
-  std::string cache = args.value("--cache").value_or("");
+  std::string cache = o.cache.value_or("");
   if (cache.empty()) {
     const char* xdg = std::getenv("XDG_CACHE_HOME");
     const char* home = std::getenv("HOME");
@@ -61,7 +69,7 @@ std::string retrieveFromPacs(const Arguments& args, ProgressReporter& progress) 
   std::string folder;
   for (const std::string& uid : studies) folder += (folder.empty() ? "" : "+") + uid;
   folder = cache + "/" + folder;
-  const PacsConnection connection = pacsConnection(args);
+  const PacsConnection connection = pacsConnection(o.pacs);
   for (const std::string& uid : studies) {
     PacsRetrieveRequest request;
     request.studyUid = uid;
@@ -75,37 +83,53 @@ bool isDate(const std::string& text) {
   return text.size() == 8 && text.find_first_not_of("0123456789") == std::string::npos;
 }
 
-int runImport(int argc, char** argv) {
-  std::set<std::string> valued = {"-o", "--role", "--mask", "--segment", "--patient", "--reference-date",
-                                  "--followup-date", "--from-pacs", "--cache", "--visit-days", "--brain-mask"};
-  for (const auto& option : pacsConnectionOptions()) valued.insert(option);
-  Arguments args(argc, argv, 3, valued, {"--json"});
-  const bool fromPacs = args.value("--from-pacs").has_value();
-  if (args.positional().size() != (fromPacs ? 0u : 1u) || !args.value("-o"))
+void declareImport(CLI::App& command, ImportOptions& o) {
+  CLI::Option* folder = addText(command, "DIR", "", o.folder, "the archive folder (any layout; a DICOMDIR is not needed)");
+  CLI::Option* pacs = addRepeated(command, "--from-pacs", "STUDY_UID[,UID...]", o.fromPacs,
+                                  "instead of DIR: the visits (one PACS study each) retrieved by C-GET, then imported");
+  folder->excludes(pacs);
+  declarePacsConnection(command, o.pacs, false);
+  addText(command, "--cache", "DIR", o.cache, "with --from-pacs: the retrieval's folder (default $XDG_CACHE_HOME/tumorvis/pacs/UID+UID)");
+  addText(command, "-o", "STUDY", o.output, "the study folder (replaced only when it holds nothing but its study.json's files)")
+      ->required();
+  addRepeated(command, "--role", "UID=T1|T2|PET|none", o.roles, "a series' role, settling what the headers leave open");
+  addRepeated(command, "--segment", "UID=N|LABEL", o.segments, "the segment of a SEG or RTSTRUCT of several to use as that series' mask");
+  addRepeated(command, "--mask", "UID=FILE.nii.gz", o.masks, "a series' mask from a NIfTI file");
+  addText(command, "--patient", "ID", o.patientId, "the patient, when the folder holds several");
+  addText(command, "--reference-date", "YYYYMMDD", o.referenceDate, "the baseline visit's date");
+  addText(command, "--followup-date", "YYYYMMDD", o.followUpDate, "the follow-up visit's date");
+  addInteger(command, "--visit-days", "N", o.visitDays, 0, 365, "days of acquisition dates that make one visit");
+  addText(command, "--brain-mask", "FILE", o.brainMask, "the baseline T1's brain mask (NIfTI), listed in study.json");
+  addFlag(command, "--json", o.json, "the manifest as JSON on stdout");
+}
+
+int runImport(const ImportOptions& o) {
+  const bool fromPacs = !o.fromPacs.empty();
+  if (fromPacs == bool(o.folder))
     throw UsageError{"study import takes DIR -o STUDY, or --from-pacs STUDY_UID with the PACS options -o STUDY"};
-  if (fromPacs) pacsConnection(args); // a bad PACS option is refused before any work
+  if (fromPacs) pacsConnection(o.pacs); // a bad PACS option is refused before any work
   StudyImportOptions options;
-  options.roles = uidPairs(args, "--role");
-  options.masks = uidPairs(args, "--mask");
-  options.segments = uidPairs(args, "--segment");
-  options.patientId = args.value("--patient").value_or("");
-  options.brainMask = args.value("--brain-mask").value_or("");
-  options.referenceDate = args.value("--reference-date").value_or("");
-  options.followUpDate = args.value("--followup-date").value_or("");
-  if (auto days = args.value("--visit-days")) options.visitWindowDays = parseInteger(*days, "--visit-days", 0, 365);
+  options.roles = uidPairs(o.roles, "--role");
+  options.masks = uidPairs(o.masks, "--mask");
+  options.segments = uidPairs(o.segments, "--segment");
+  options.patientId = o.patientId;
+  options.brainMask = o.brainMask;
+  options.referenceDate = o.referenceDate;
+  options.followUpDate = o.followUpDate;
+  if (o.visitDays) options.visitWindowDays = *o.visitDays;
   for (const std::string* date : {&options.referenceDate, &options.followUpDate})
     if (!date->empty() && !isDate(*date)) throw UsageError{"dates are YYYYMMDD, not '" + *date + "'"};
-  const std::string output = *args.value("-o");
+  const std::string& output = o.output;
   checkOutputFolder(output);                       // before any work: a missing or read-only parent,
   replaceableStudyFiles(output, "tumorvis-study"); // or a folder with a user's files, costs nothing
 
   const auto start = std::chrono::steady_clock::now();
   TerminalProgress progress;
-  const std::string source = fromPacs ? retrieveFromPacs(args, progress) : args.positional()[0];
+  const std::string source = fromPacs ? retrieveFromPacs(o, progress) : *o.folder;
   const StudyImportPlan plan = planStudyImport(source, options, progress);
   const nlohmann::json manifest = writeImportedStudy(plan, output, progress);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (args.flag("--json")) {
+  if (o.json) {
     std::cout << manifest.dump(2) << std::endl;
   } else {
     std::printf("study of %s (%s) written to %s in %.1f s\n", plan.patientId.c_str(), plan.patientName.c_str(),
@@ -120,11 +144,10 @@ int runImport(int argc, char** argv) {
 
 } // namespace
 
-int runStudy(int argc, char** argv) {
-  if (argc < 3) throw UsageError{"study needs a subcommand: import"};
-  const std::string sub = argv[2];
-  if (sub == "import") return runImport(argc, argv);
-  throw UsageError{"unknown study subcommand '" + sub + "' (import)"};
+void addStudyCommands(CommandTable& table) {
+  CLI::App& study = table.group(table.top(), "study", "bring a patient in: an archive export or PACS studies to a study folder");
+  table.add(study, "import", "an archive folder of DICOM files (or PACS studies) to a study folder with the sample's manifest",
+            declareImport, runImport);
 }
 
 } // namespace tv::cli

@@ -1,21 +1,28 @@
 #pragma once
-/// One function per subcommand; each returns the process exit code and throws
-/// tv::InputError / UsageError for bad input (exit 2).
+/// One file per command (Command*.cpp): each declares its command(s) on the table — its
+/// options struct, the options bound to it, and its run, which returns the exit code and
+/// throws tv::InputError / UsageError for bad input (exit 2).
+#include "CommandTable.h"
+#include "OptionDeclarations.h"
+
 namespace tv::cli {
-int runInfo(int argc, char** argv);
-int runConvert(int argc, char** argv);
-int runSampleData(int argc, char** argv);
-int runRegister(int argc, char** argv);
-int runBench(int argc, char** argv);
-int runIndex(int argc, char** argv);
-int runStats(int argc, char** argv);
-int runEllipsoids(int argc, char** argv);
-int runRender(int argc, char** argv);
-int runSkeleton(int argc, char** argv);
-int runChange(int argc, char** argv);
-int runCompare(int argc, char** argv);
-int runSlice(int argc, char** argv);
-int runStudy(int argc, char** argv);
-int runSeg(int argc, char** argv);
-int runPacs(int argc, char** argv);
+
+/// In the order the help lists them.
+void addInfoCommand(CommandTable& table);
+void addConvertCommand(CommandTable& table);
+void addSampleDataCommand(CommandTable& table);
+void addRegisterCommand(CommandTable& table);
+void addIndexCommand(CommandTable& table);
+void addStatsCommand(CommandTable& table);
+void addEllipsoidsCommand(CommandTable& table);
+void addSkeletonCommand(CommandTable& table);
+void addChangeCommand(CommandTable& table);
+void addRenderCommand(CommandTable& table);
+void addCompareCommand(CommandTable& table);
+void addSliceCommand(CommandTable& table);
+void addStudyCommands(CommandTable& table);
+void addSegCommands(CommandTable& table);
+void addPacsCommands(CommandTable& table);
+void addBenchCommands(CommandTable& table);
+
 } // namespace tv::cli

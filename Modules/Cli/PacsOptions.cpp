@@ -4,19 +4,26 @@
 
 namespace tv::cli {
 
-std::set<std::string> pacsConnectionOptions() {
-  return {"--host", "--port", "--called-aet", "--calling-aet", "--timeout"};
+void declarePacsConnection(CLI::App& command, PacsConnectionOptions& o, bool required) {
+  CLI::Option* host = addText(command, "--host", "H", o.host, "the PACS's host name or address");
+  CLI::Option* port = addInteger(command, "--port", "P", o.port, 1, 65535, "the PACS's port");
+  CLI::Option* called = addText(command, "--called-aet", "AET", o.calledAet, "the PACS's AE title");
+  addText(command, "--calling-aet", "AET", o.callingAet, "our AE title");
+  addInteger(command, "--timeout", "S", o.timeoutSeconds, 1, 3600, "seconds to wait for the PACS");
+  if (required)
+    for (CLI::Option* option : {host, port, called}) option->required();
 }
 
-PacsConnection pacsConnection(const Arguments& args) {
-  for (const char* required : {"--host", "--port", "--called-aet"})
-    if (!args.value(required)) throw UsageError{std::string("the PACS needs ") + required};
+PacsConnection pacsConnection(const PacsConnectionOptions& o) {
+  if (!o.host) throw UsageError{"the PACS needs --host"};
+  if (!o.port) throw UsageError{"the PACS needs --port"};
+  if (!o.calledAet) throw UsageError{"the PACS needs --called-aet"};
   PacsConnection connection;
-  connection.host = *args.value("--host");
-  connection.port = int(args.integer("--port", 104, 1, 65535));
-  connection.calledAet = *args.value("--called-aet");
-  connection.callingAet = args.value("--calling-aet").value_or("TUMORVIS");
-  connection.timeoutSeconds = int(args.integer("--timeout", 30, 1, 3600));
+  connection.host = *o.host;
+  connection.port = *o.port;
+  connection.calledAet = *o.calledAet;
+  connection.callingAet = o.callingAet;
+  connection.timeoutSeconds = o.timeoutSeconds;
   try {
     validatePacsConnection(connection);
   } catch (const InputError& e) {
