@@ -16,8 +16,6 @@
 #include "IO/VolumeSource.h"
 #include "Tumor/StudyTumorIndex.h"
 
-#include "Rendering/Illumination/Models.h"
-
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -87,12 +85,10 @@ struct AccuracyOptions {
 };
 
 void declareAccuracy(CLI::App& command, AccuracyOptions& o) {
-  std::vector<std::string> models; // every model but auto, which is not one model
-  for (const ModelInfo& m : illuminationModels())
-    if (m.model != IlluminationModel::Auto) models.push_back(m.name);
   addText(command, "--volume", "V", o.volume, "a NIfTI file or DICOM series (default: Debian's Colin27 T1)");
   addInteger(command, "--size", "N", o.settings.width, 16, 4096, "image side in pixels");
-  addChoiceList(command, "--models", "M1,M2...", o.settings.models, models, "only these models (default: every one)");
+  addChoiceList(command, "--models", "M1,M2...", o.settings.models, illuminationModelNames(false), // auto is not one model
+                "only these models (default: every one)");
   addText(command, "--csv", "F", o.csv, "the rows as CSV");
   addText(command, "--plot", "F.png", o.plot, "a log-log plot of error against time (colour = model, marker = knob)");
   addFlag(command, "--json", o.json, "the rows as JSON on stdout");

@@ -55,12 +55,6 @@ struct RenderOptions {
   bool ssao = false, depthDarkening = false, contours = false, last = false, noSkipping = false, json = false;
 };
 
-std::vector<std::string> modelNameList() {
-  std::vector<std::string> names;
-  for (const ModelInfo& m : illuminationModels()) names.push_back(m.name);
-  return names;
-}
-
 std::string joined(const std::vector<std::string>& names) {
   std::string text;
   for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
@@ -73,7 +67,7 @@ void declare(CLI::App& command, RenderOptions& o) {
   addText(command, "--tf", "FILE|PRESET", o.tf,
           "a transfer function JSON file {\"color\": [[x, r, g, b], ...], \"opacity\": [[x, a], ...]} or a preset (" +
               joined(TransferFunction::presetNames()) + ")");
-  addChoice(command, "--model", "MODEL", o.model, modelNameList(), "the illumination model");
+  addChoice(command, "--model", "MODEL", o.model, illuminationModelNames(true), "the illumination model");
   addText(command, "--set", "KNOB=V[,KNOB=V...]", o.knobs,
           "the model's quality knobs by name (an unknown knob exits 2 listing the model's knobs)");
   addChoice(command, "--task", "TASK", o.task,
@@ -182,6 +176,13 @@ int run(const RenderOptions& o) {
 }
 
 } // namespace
+
+std::vector<std::string> illuminationModelNames(bool withAuto) {
+  std::vector<std::string> names;
+  for (const ModelInfo& m : illuminationModels())
+    if (withAuto || m.model != IlluminationModel::Auto) names.push_back(m.name);
+  return names;
+}
 
 void addRenderCommand(CommandTable& table) {
   table.add(table.top(), "render", "CPU volume rendering of a NIfTI file or DICOM series with an illumination model", declare,

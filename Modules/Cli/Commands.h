@@ -5,6 +5,9 @@
 #include "CommandTable.h"
 #include "OptionDeclarations.h"
 
+#include <string>
+#include <vector>
+
 namespace tv::cli {
 
 /// In the order the help lists them.
@@ -24,5 +27,9 @@ void addStudyCommands(CommandTable& table);
 void addSegCommands(CommandTable& table);
 void addPacsCommands(CommandTable& table);
 void addBenchCommands(CommandTable& table);
+
+/// The illumination models' names from the models table (Rendering/Illumination/Models.h), in
+/// its order: `render --model` takes them all, `bench accuracy --models` all but auto.
+std::vector<std::string> illuminationModelNames(bool withAuto);
 
 } // namespace tv::cli
