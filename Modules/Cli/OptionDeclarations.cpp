@@ -37,13 +37,6 @@ CLI::Option* addPair(CLI::App& command, const std::string& name, const std::stri
   return pairOption(command, name, valueName, target, lo, hi, help);
 }
 
-CLI::Option* addNumberList(CLI::App& command, const std::string& name, const std::string& valueName,
-                           std::optional<std::vector<double>>& target, double lo, double hi, const std::string& help) {
-  return addParsed(
-      command, name, valueName, target, [name, lo, hi](const std::string& text) { return parseNumberList(text, name, lo, hi); },
-      help + " [each in " + rangeText(lo, hi) + "]");
-}
-
 CLI::Option* addSize(CLI::App& command, const std::string& name, ImageSize& target, int lo, int hi, bool squareAllowed,
                      const std::string& help) {
   CLI::Option* option = addParsed(

@@ -66,9 +66,6 @@ CLI::Option* addPair(CLI::App& command, const std::string& name, const std::stri
                      double lo, double hi, const std::string& help);
 CLI::Option* addPair(CLI::App& command, const std::string& name, const std::string& valueName,
                      std::optional<std::pair<double, double>>& target, double lo, double hi, const std::string& help);
-/// One or more comma-separated finite numbers within [lo, hi] (parseNumberList).
-CLI::Option* addNumberList(CLI::App& command, const std::string& name, const std::string& valueName,
-                           std::optional<std::vector<double>>& target, double lo, double hi, const std::string& help);
 /// "WxH" (or "N" when `squareAllowed`) with whole numbers within [lo, hi] (parseSize).
 CLI::Option* addSize(CLI::App& command, const std::string& name, ImageSize& target, int lo, int hi, bool squareAllowed,
                      const std::string& help);
