@@ -131,7 +131,7 @@ int runAccuracy(const AccuracyOptions& o) {
                    {"memory_mb", r.memoryMb}, {"rmse", r.rmse}, {"psnr", r.psnr},
                    {"truth_rmse", std::isfinite(r.truthRmse) ? nlohmann::json(r.truthRmse) : nlohmann::json()}});
     nlohmann::json out{{"rows", j}};
-    if (truth) {
+    if (o.truth) {
       out["scenes"] = nlohmann::json::array();
       for (const auto& r : sceneRows) out["scenes"].push_back({{"scene", r.scene}, {"model", r.model}, {"truth_rmse", r.rmse}, {"reference_noise_rmse", r.noiseRmse}});
       out["references"] = nlohmann::json::array();

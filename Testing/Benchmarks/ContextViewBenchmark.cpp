@@ -49,9 +49,8 @@ struct Scene {
   /// The context view's request for view `frame` (the views in turn).
   ContextViewRequest request(bool inBrain, std::uint64_t frame) {
     static const double views[4][2] = {{30, 15}, {100, 5}, {200, -10}, {300, 25}};
-    module.state().contextInBrain = inBrain;
-    module.state().azimuthDeg = views[frame % 4][0];
-    module.state().elevationDeg = views[frame % 4][1];
+    module.setContextInBrain(inBrain);
+    module.setOrbit(views[frame % 4][0], views[frame % 4][1]);
     return module.contextViewRequest(kWidth, kHeight);
   }
 };
