@@ -68,16 +68,16 @@ add_custom_target(tv_check_logic_qt_free ALL
           -P ${CMAKE_SOURCE_DIR}/cmake/CheckLogicQtFree.cmake
   COMMENT "Checking that Logic/ includes no Qt header")
 
-find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONIFTI ITKIOTransformBase
+find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONIFTI ITKIOPNG ITKIOTransformBase
   ITKIOTransformInsightLegacy ITKImageGrid ITKImageFunction ITKTransform ITKConnectedComponents
   ITKSmoothing ITKImageFilterBase ITKIOTransformHDF5 ITKRegistrationMethodsv4 ITKOptimizersv4
   ITKMetricsv4 ITKSpatialObjects ITKLabelMap)
 find_package(DCMTK REQUIRED CONFIG)
 find_package(ZLIB REQUIRED)
-# Logic links VTK's non-GUI parts only (PNG IO); rendering is for the peer benchmark and,
-# later, tv_widgets. One find_package for all: Debian's VTK config resolves its X11 and
-# GLEW dependencies only for the components of the first call.
-find_package(VTK 9.1 REQUIRED COMPONENTS IOImage ImagingCore ImagingGeneral FiltersCore CommonDataModel CommonCore
+# VTK: tv_comparison's change surface (ImagingGeneral, FiltersCore) and the peer benchmark's
+# rendering; tv_logic links none of it. One find_package for all: Debian's VTK config resolves
+# its X11 and GLEW dependencies only for the components of the first call.
+find_package(VTK 9.1 REQUIRED COMPONENTS ImagingGeneral FiltersCore CommonDataModel CommonCore
   RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2 RenderingCore FiltersSources FiltersGeneral
   CommonTransforms)
 find_package(glm REQUIRED CONFIG)
@@ -93,11 +93,15 @@ set(TUMORVIS_CH2BET_PATH "/usr/share/mricron/templates/ch2bet.nii.gz" CACHE FILE
   "Brain-extracted Colin27 (brain voxels for registration errors)")
 
 add_subdirectory(Logic)
-# Logic links no Qt (DESIGN.md): its include check runs at build time, this one on its link libraries.
+# Logic links no Qt (DESIGN.md): its include check runs at build time, this one on its link
+# libraries. tv_logic links no VTK either: only tv_comparison does (Logic/CMakeLists.txt).
 get_target_property(tv_logic_links tv_logic LINK_LIBRARIES)
 foreach(library IN LISTS tv_logic_links)
   if(library MATCHES "Qt[0-9]*::|[Qq]t5")
     message(FATAL_ERROR "tv_logic links ${library}: Logic must not depend on Qt")
+  endif()
+  if(library MATCHES "^VTK::|vtk")
+    message(FATAL_ERROR "tv_logic links ${library}: only tv_comparison may link VTK (the change surface)")
   endif()
 endforeach()
 add_subdirectory(SampleData)

@@ -1,4 +1,5 @@
-# tv_logic: everything that computes. No Qt (checked by tv_check_logic_qt_free).
+# tv_logic: everything that computes. No Qt (checked by tv_check_logic_qt_free), no VTK
+# (checked in the top-level CMakeLists.txt): PNG goes through ITK's PNGImageIO.
 add_library(tv_logic STATIC
   Core/ErrorText.cpp
   Core/Geometry.cpp
@@ -41,13 +42,9 @@ add_library(tv_logic STATIC
   Lab/IlluminationLab.cpp
   Comparison/EllipsoidDiagramRenderer.cpp
   Comparison/OverlapTable.cpp
-  Comparison/ChangeCloseup.cpp
   Comparison/ChangeColourMap.cpp
-  Comparison/ChangeSurface.cpp
-  Comparison/ChangeSurfaceCache.cpp
   Comparison/RingDiagram.cpp
   Comparison/SliceImage.cpp
-  Comparison/TumorComparison.cpp
   Comparison/TumorViewRenderer.cpp
   Slicing/BitmapFont.cpp
   Slicing/DisplayVolume.cpp
@@ -92,9 +89,20 @@ add_library(tv_logic STATIC
 target_include_directories(tv_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tv_logic SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
 target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmnet DCMTK::dcmseg DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmrt DCMTK::dcmjpeg DCMTK::dcmjpls
-  DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json ${QHULL_R_LIBRARY} ZLIB::ZLIB ITKniftiio
-  VTK::IOImage VTK::ImagingCore VTK::ImagingGeneral VTK::FiltersCore VTK::CommonDataModel VTK::CommonCore)
+  DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json ${QHULL_R_LIBRARY} ZLIB::ZLIB ITKniftiio)
 target_include_directories(tv_logic SYSTEM PRIVATE ${QHULL_INCLUDE_DIR})
 # The source tree's presets: the fallback of Core/Resources.h (an installed tree has its own).
 target_compile_definitions(tv_logic PRIVATE TUMORVIS_SOURCE_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/Resources")
 add_dependencies(tv_logic tv_check_logic_qt_free)
+
+# tv_comparison: the TumorComparison module's logic and its change closeup, the one part of
+# Logic that needs VTK (the change surface: vtkImageGaussianSmooth + vtkFlyingEdges3D, which
+# ITK 5.2 lacks). Only its users link it (the CLI, tv_widgets, the Python module, the
+# comparison tests and benchmarks), so everything else starts without VTK's libraries.
+add_library(tv_comparison STATIC
+  Comparison/ChangeCloseup.cpp
+  Comparison/ChangeSurface.cpp
+  Comparison/ChangeSurfaceCache.cpp
+  Comparison/TumorComparison.cpp
+)
+target_link_libraries(tv_comparison PUBLIC tv_logic PRIVATE VTK::ImagingGeneral VTK::FiltersCore VTK::CommonDataModel VTK::CommonCore)

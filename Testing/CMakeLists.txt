@@ -32,7 +32,7 @@ tv_add_test(tv_rendering_tests SOURCES Unit/Rendering/RenderingTest.cpp Unit/Ren
 target_compile_definitions(tv_rendering_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
 tv_add_test(tv_comparison_tests SOURCES Unit/Comparison/ComparisonTest.cpp Unit/Comparison/OverlapTableTest.cpp
   Unit/Comparison/EllipsoidDiagramTest.cpp Unit/Comparison/ChangeCloseupTest.cpp Unit/Slicing/PatientSlicerTest.cpp Unit/Slicing/SliceDisplayTest.cpp
-  Unit/Comparison/ContextViewTest.cpp LIBS tv_sampledata)
+  Unit/Comparison/ContextViewTest.cpp LIBS tv_comparison tv_sampledata)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
 tv_add_test(tv_widget_tests SOURCES Widgets/OffscreenQtMain.cpp Widgets/WidgetTest.cpp Widgets/StudyBrowserTest.cpp Widgets/OverlapTableTest.cpp Widgets/ChangeViewTest.cpp LIBS tv_TumorComparison_panel tv_IlluminationLab_panel tv_sampledata
   Qt5::Test)
@@ -67,6 +67,10 @@ target_compile_options(tv_pacs_dialog_tests PRIVATE -UNDEBUG)
 add_test(NAME PacsQueryDialog_against_Orthanc COMMAND env -u DISPLAY $<TARGET_FILE:tv_pacs_dialog_tests>)
 set_tests_properties(PacsQueryDialog_against_Orthanc PROPERTIES TIMEOUT 120 LABELS pacs)
 
+# tv_logic links no VTK (checked at configure time on its link libraries): a binary of tv_logic
+# alone, the IO tests, loads no VTK library.
+add_test(NAME Logic_alone_loads_no_VTK_library
+  COMMAND sh -c "readelf -d \"$1\" | grep NEEDED | grep -q libvtk && echo \"$1 needs VTK\" && exit 1; exit 0" sh $<TARGET_FILE:tv_io_tests>)
 # CI fails if a Logic file includes Qt (also checked at build time by tv_check_logic_qt_free).
 add_test(NAME Logic_includes_no_Qt_header
   COMMAND ${CMAKE_COMMAND} -DLOGIC_DIR=${CMAKE_SOURCE_DIR}/Logic -P ${CMAKE_SOURCE_DIR}/cmake/CheckLogicQtFree.cmake)

@@ -18,4 +18,4 @@ add_library(tv_widgets STATIC
 target_include_directories(tv_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # No VTK rendering here: every view (the ellipsoid diagram too) is Logic's CPU renderer, so
 # the workstation needs no OpenGL and runs under QT_QPA_PLATFORM=offscreen.
-target_link_libraries(tv_widgets PUBLIC tv_logic Qt5::Widgets Qt5::Concurrent)
+target_link_libraries(tv_widgets PUBLIC tv_comparison tv_logic Qt5::Widgets Qt5::Concurrent)

@@ -13,7 +13,7 @@ pybind11_add_module(tv_python MODULE
   bindings/RenderBindings.cpp
   bindings/ComparisonBindings.cpp
 )
-target_link_libraries(tv_python PRIVATE tv_logic)
+target_link_libraries(tv_python PRIVATE tv_comparison tv_logic)
 target_include_directories(tv_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bindings)
 set(TUMORVIS_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/tumorvis)
 set_target_properties(tv_python PROPERTIES OUTPUT_NAME _tumorvis

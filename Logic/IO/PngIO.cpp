@@ -3,55 +3,62 @@
 #include "Core/Error.h"
 #include "Core/PendingFile.h"
 
-#include <vtkImageData.h>
-#include <vtkNew.h>
-#include <vtkPNGReader.h>
-#include <vtkPNGWriter.h>
-#include <vtkUnsignedCharArray.h>
-#include <vtkPointData.h>
+#include <itkImage.h>
+#include <itkImageFileReader.h>
+#include <itkImageFileWriter.h>
+#include <itkPNGImageIO.h>
+#include <itkRGBPixel.h>
 
 #include <cstring>
 #include <filesystem>
 
 namespace tv {
 
+namespace {
+using RgbItkImage = itk::Image<itk::RGBPixel<std::uint8_t>, 2>;
+static_assert(sizeof(itk::RGBPixel<std::uint8_t>) == 3, "RgbImage rows are copied as bytes");
+} // namespace
+
 void writePng(const RgbImage& image, const std::string& path, const ProgressReporter* cancel) {
-  vtkNew<vtkImageData> data;
-  data->SetDimensions(image.width, image.height, 1);
-  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  auto* out = static_cast<std::uint8_t*>(data->GetScalarPointer());
-  // VTK's rows run bottom-up.
-  const std::size_t row = std::size_t(image.width) * 3;
-  for (int y = 0; y < image.height; ++y)
-    std::memcpy(out + std::size_t(image.height - 1 - y) * row, image.rgb.data() + std::size_t(y) * row, row);
+  auto data = RgbItkImage::New();
+  RgbItkImage::SizeType size;
+  size[0] = itk::SizeValueType(image.width);
+  size[1] = itk::SizeValueType(image.height);
+  data->SetRegions(RgbItkImage::RegionType(size));
+  data->Allocate();
+  // ITK's first row is the PNG's top row, as in RgbImage.
+  std::memcpy(data->GetBufferPointer(), image.rgb.data(), std::size_t(image.width) * std::size_t(image.height) * 3);
   PendingFile pending(path);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(data);
-  writer->SetFileName(pending.temporaryPath().c_str());
-  writer->Write();
-  if (writer->GetErrorCode() != 0) throw InputError(path, "cannot write PNG");
+  auto writer = itk::ImageFileWriter<RgbItkImage>::New();
+  writer->SetImageIO(itk::PNGImageIO::New()); // by type, whatever the temporary file's name
+  writer->SetInput(data);
+  writer->SetFileName(pending.temporaryPath());
+  try {
+    writer->Update();
+  } catch (const itk::ExceptionObject&) {
+    throw InputError(path, "cannot write PNG");
+  }
   pending.commit(cancel);
 }
 
 RgbImage readPng(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path, "no such file");
-  vtkNew<vtkPNGReader> reader;
-  if (!reader->CanReadFile(path.c_str())) throw InputError(path, "not a PNG file");
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkImageData* data = reader->GetOutput();
-  int dims[3];
-  data->GetDimensions(dims);
-  const int components = data->GetNumberOfScalarComponents();
-  RgbImage image{dims[0], dims[1], std::vector<std::uint8_t>(std::size_t(dims[0]) * std::size_t(dims[1]) * 3)};
-  const auto* in = static_cast<const std::uint8_t*>(data->GetScalarPointer());
-  for (int y = 0; y < dims[1]; ++y)
-    for (int x = 0; x < dims[0]; ++x)
-      for (int c = 0; c < 3; ++c)
-        image.rgb[(std::size_t(y) * std::size_t(dims[0]) + std::size_t(x)) * 3 + std::size_t(c)] =
-            in[(std::size_t(dims[1] - 1 - y) * std::size_t(dims[0]) + std::size_t(x)) * std::size_t(components) +
-               std::size_t(std::min(c, components - 1))];
+  auto io = itk::PNGImageIO::New();
+  if (!io->CanReadFile(path.c_str())) throw InputError(path, "not a PNG file");
+  // ITK converts grey, grey + alpha and RGBA files to RGB on the way in.
+  auto reader = itk::ImageFileReader<RgbItkImage>::New();
+  reader->SetImageIO(io);
+  reader->SetFileName(path);
+  try {
+    reader->Update();
+  } catch (const itk::ExceptionObject& e) {
+    throw InputError(path, std::string("cannot read PNG: ") + e.GetDescription());
+  }
+  const RgbItkImage* data = reader->GetOutput();
+  const auto size = data->GetLargestPossibleRegion().GetSize();
+  RgbImage image{int(size[0]), int(size[1]), std::vector<std::uint8_t>(std::size_t(size[0]) * std::size_t(size[1]) * 3)};
+  std::memcpy(image.rgb.data(), data->GetBufferPointer(), image.rgb.size());
   return image;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-/// 8-bit RGB PNG files through VTK's PNG reader and writer (atomically written).
+/// 8-bit RGB PNG files through ITK's PNGImageIO (atomically written).
 #include "Core/Progress.h"
 
 #include <cstdint>

@@ -19,6 +19,6 @@ add_executable(tumorvis
   CommandPacs.cpp
   PacsOptions.cpp
 )
-target_link_libraries(tumorvis PRIVATE tv_logic tv_sampledata)
+target_link_libraries(tumorvis PRIVATE tv_comparison tv_logic tv_sampledata)
 target_compile_definitions(tumorvis PRIVATE TUMORVIS_VERSION="${PROJECT_VERSION}")
 install(TARGETS tumorvis RUNTIME DESTINATION bin)

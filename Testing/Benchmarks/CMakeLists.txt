@@ -13,7 +13,7 @@ if(TARGET VTK::RenderingVolumeOpenGL2)
 endif()
 
 add_executable(tv_change_benchmark ChangeBenchmark.cpp)
-target_link_libraries(tv_change_benchmark PRIVATE tv_logic tv_sampledata benchmark::benchmark)
+target_link_libraries(tv_change_benchmark PRIVATE tv_comparison tv_sampledata benchmark::benchmark)
 target_compile_definitions(tv_change_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")
 
 add_executable(tv_raycast_benchmark RayCastBenchmark.cpp)
@@ -21,5 +21,5 @@ target_link_libraries(tv_raycast_benchmark PRIVATE tv_logic benchmark::benchmark
 target_compile_definitions(tv_raycast_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")
 
 add_executable(tv_slice_benchmark SliceBenchmark.cpp)
-target_link_libraries(tv_slice_benchmark PRIVATE tv_logic benchmark::benchmark)
+target_link_libraries(tv_slice_benchmark PRIVATE tv_comparison benchmark::benchmark)
 target_compile_definitions(tv_slice_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}" TUMORVIS_CH2BET_PATH="${TUMORVIS_CH2BET_PATH}")

@@ -15,8 +15,7 @@ target_include_directories(tv_fuzz_io PUBLIC ${logic})
 target_include_directories(tv_fuzz_io SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
 # As Logic/CMakeLists.txt links tv_logic.
 target_link_libraries(tv_fuzz_io PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmseg DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmrt
-  DCMTK::dcmjpeg DCMTK::dcmjpls DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json ZLIB::ZLIB ITKniftiio
-  VTK::IOImage VTK::ImagingCore VTK::CommonDataModel VTK::CommonCore)
+  DCMTK::dcmjpeg DCMTK::dcmjpls DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json ZLIB::ZLIB ITKniftiio)
 target_compile_definitions(tv_fuzz_io PUBLIC TUMORVIS_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/Resources"
   PRIVATE TUMORVIS_SOURCE_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/Resources") # Core/Resources.cpp
 
