@@ -2,6 +2,7 @@
 /// Between tv::Image and itk::Image with full geometry (borrowed views, copies back). Written by hand because
 /// Debian's ITK 5.2 has no ITKVtkGlue and our Image is plain data shared with the renderer.
 #include "Core/Image.h"
+#include "Core/ItkMatrix.h"
 #include "Core/Progress.h"
 
 #include <itkImage.h>
@@ -26,8 +27,8 @@ inline ItkGeometry toItkGeometry(const Geometry& g) {
     out.size[a] = g.size[a];
     out.spacing[a] = g.spacing[a];
     out.origin[a] = g.origin[a];
-    for (unsigned b = 0; b < 3; ++b) out.direction(a, b) = g.direction[b][a];
   }
+  out.direction = toItkMatrix(g.direction);
   return out;
 }
 
@@ -55,8 +56,8 @@ Geometry geometryOf(const itk::Image<T, 3>* image) {
     g.size[a] = size[a];
     g.spacing[a] = image->GetSpacing()[a];
     g.origin[a] = image->GetOrigin()[a];
-    for (unsigned b = 0; b < 3; ++b) g.direction[b][a] = image->GetDirection()(a, b);
   }
+  g.direction = toGlmMatrix(image->GetDirection());
   return g;
 }
 

@@ -12,19 +12,6 @@ namespace tv {
 
 namespace {
 
-itk::AffineTransform<double, 3>::Pointer toItkTransform(const RigidTransform& t) {
-  auto affine = itk::AffineTransform<double, 3>::New();
-  itk::AffineTransform<double, 3>::MatrixType m;
-  itk::AffineTransform<double, 3>::OutputVectorType offset;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) m(r, c) = t.rotation[c][r];
-    offset[r] = t.translation[r];
-  }
-  affine->SetMatrix(m);
-  affine->SetOffset(offset);
-  return affine;
-}
-
 template <typename T, typename Interpolator>
 Image<T> resample(const Image<T>& input, const Geometry& grid, const RigidTransform& outputToInput, T outside,
                   ProgressReporter& progress) {
@@ -32,7 +19,7 @@ Image<T> resample(const Image<T>& input, const Geometry& grid, const RigidTransf
   using ItkImage = itk::Image<T, 3>;
   auto filter = itk::ResampleImageFilter<ItkImage, ItkImage>::New();
   filter->SetInput(viewAsItk(input.geometry, input.voxels.data()));
-  filter->SetTransform(toItkTransform(outputToInput));
+  filter->SetTransform(toItkAffine(outputToInput));
   filter->SetInterpolator(Interpolator::New());
   filter->SetDefaultPixelValue(outside);
   const ItkGeometry g = toItkGeometry(grid);

@@ -1,6 +1,7 @@
 #include "Core/RigidTransform.h"
 
 #include "Core/Error.h"
+#include "Core/ItkMatrix.h"
 #include "Core/PendingFile.h"
 
 #include <itkAffineTransform.h>
@@ -58,16 +59,7 @@ void registerTransformIO() {
 
 void writeItkTransform(const RigidTransform& transform, const std::string& path) {
   registerTransformIO();
-  using Affine = itk::AffineTransform<double, 3>;
-  auto affine = Affine::New();
-  Affine::MatrixType m;
-  Affine::OutputVectorType offset;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) m(r, c) = transform.rotation[c][r];
-    offset[r] = transform.translation[r];
-  }
-  affine->SetMatrix(m);
-  affine->SetOffset(offset);
+  const auto affine = toItkAffine(transform);
   PendingFile pending(path); // a failed write leaves an older transform intact
   auto writer = itk::TransformFileWriterTemplate<double>::New();
   writer->SetInput(affine);
@@ -94,12 +86,7 @@ RigidTransform readItkTransform(const std::string& path) {
   using Base = itk::MatrixOffsetTransformBase<double, 3, 3>;
   const auto* base = dynamic_cast<const Base*>(list->front().GetPointer());
   if (!base) throw InputError(path, std::string("transform is not linear: ") + list->front()->GetNameOfClass());
-  RigidTransform out;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) out.rotation[c][r] = base->GetMatrix()(r, c);
-    out.translation[r] = base->GetOffset()[r];
-  }
-  return out;
+  return rigidTransformOf(*base);
 }
 
 } // namespace tv

@@ -221,11 +221,7 @@ RigidRegistrationResult registerRigid(const ImageF& fixed, const ImageF& moving,
     throw InputError("registration", "no mutual information between the images at the end (metric " +
                                          std::to_string(result.metricValue) + "): refusing to report a transform");
 
-  const Transform* final = registration->GetTransform();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) result.fixedToMoving.rotation[c][r] = final->GetMatrix()(r, c);
-    result.fixedToMoving.translation[r] = final->GetOffset()[r];
-  }
+  result.fixedToMoving = rigidTransformOf(*registration->GetTransform());
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.step(1.0, "registering");
   return result;

@@ -1,6 +1,7 @@
 #include "Tumor/MinimumVolumeEllipsoid.h"
 
 #include "Core/Error.h"
+#include "Core/ItkMatrix.h"
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
@@ -97,10 +98,9 @@ Ellipsoid minimumVolumeEllipsoid(const std::vector<glm::dvec3>& points, const Mv
   e.shape = shape;
 
   // Axes and semi-axes from the eigen decomposition of the shape matrix (ITK).
-  itk::Matrix<double, 3, 3> a, vectors;
+  const itk::Matrix<double, 3, 3> a = toItkMatrix(shape);
+  itk::Matrix<double, 3, 3> vectors;
   itk::FixedArray<double, 3> values;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) a(r, c) = shape[c][r];
   itk::SymmetricEigenAnalysis<itk::Matrix<double, 3, 3>, itk::FixedArray<double, 3>, itk::Matrix<double, 3, 3>> eigen(3);
   eigen.SetOrderEigenValues(true); // ascending eigenvalues = descending radii
   eigen.ComputeEigenValuesAndVectors(a, values, vectors);
