@@ -9,6 +9,7 @@ add_library(tv_logic STATIC
   Core/PendingFile.cpp
   Core/PendingFolder.cpp
   Core/Resampling.cpp
+  Core/VoxelBox.cpp
   Core/RigidTransform.cpp
   IO/DicomAcquisition.cpp
   IO/DicomAttributes.cpp

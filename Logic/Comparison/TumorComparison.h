@@ -178,7 +178,7 @@ private:
   std::unique_ptr<ImageF> context_;
   std::unique_ptr<ImageU8> index_;
   OverlapStatistics statistics_;
-  std::array<IndexBox, 2> boxes_;
+  std::array<VoxelBox, 2> boxes_;
   std::shared_ptr<ChangeSurfaceCache> changeCache_;
   std::array<std::optional<std::vector<ComponentEllipsoid>>, 2> ellipsoids_; ///< around the union of each time point's masks
   ComparisonState state_ = ComparisonState::allSelected();

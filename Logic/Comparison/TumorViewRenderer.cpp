@@ -16,24 +16,6 @@
 
 namespace tv {
 
-IndexBox boundingBoxOf(const ImageU8& index, std::uint8_t bits) {
-  IndexBox box;
-  const auto& n = index.geometry.size;
-  box.lo = {int(n[0]), int(n[1]), int(n[2])};
-  for (std::size_t k = 0; k < n[2]; ++k)
-    for (std::size_t j = 0; j < n[1]; ++j)
-      for (std::size_t i = 0; i < n[0]; ++i)
-        if (index.voxels[i + n[0] * (j + n[1] * k)] & bits) {
-          const int p[3] = {int(i), int(j), int(k)};
-          for (int a = 0; a < 3; ++a) {
-            box.lo[std::size_t(a)] = std::min(box.lo[std::size_t(a)], p[a]);
-            box.hi[std::size_t(a)] = std::max(box.hi[std::size_t(a)], p[a]);
-          }
-        }
-  if (box.hi[0] < 0) box = IndexBox{};
-  return box;
-}
-
 namespace {
 
 /// Overlap code of a voxel for one time point (nearest voxel of an index-space point).

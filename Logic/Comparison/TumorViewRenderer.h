@@ -13,6 +13,7 @@
 ///    filtering; black silhouettes and light-grey inner contours; SSAO with colour bleeding.
 #include "Comparison/ComparisonState.h"
 #include "Core/Image.h"
+#include "Core/VoxelBox.h"
 #include "Core/Progress.h"
 #include "Rendering/EffectGraph.h"
 #include "Rendering/RenderResult.h"
@@ -22,14 +23,6 @@
 
 namespace tv {
 
-/// The union's box in voxel indices, inclusive; empty when hi < lo.
-struct IndexBox {
-  std::array<int, 3> lo{0, 0, 0}, hi{-1, -1, -1};
-  bool empty() const { return hi[0] < lo[0]; }
-};
-/// Box of the voxels with any of `bits` set.
-IndexBox boundingBoxOf(const ImageU8& index, std::uint8_t bits);
-
 struct ContextViewRequest {
   /// The context; restricted to the brain, it is the T1 masked by maskedVolume().
   const ImageF* context = nullptr;
@@ -37,7 +30,7 @@ struct ContextViewRequest {
   TransferFunction contextTf;
   const ImageU8* index = nullptr; ///< on the context's grid
   int timePoint = 0;
-  IndexBox box;                   ///< around the union of the shown masks
+  VoxelBox box;                   ///< around the union of the shown masks
   Camera camera;
   int width = 256, height = 256;
   double stepMm = 0.5;
@@ -57,7 +50,7 @@ struct CloseupRequest {
   glm::dvec3 lensCentre{0.0};
   double lensRadiusMm = 20;
   double outsideOpacityPerMm = 0.03; ///< tumor outside the lens (and unselected inside)
-  IndexBox box;                      ///< around all tumor of the time point (empty: no limit)
+  VoxelBox box;                      ///< around all tumor of the time point (empty: no limit)
   /// The current axial slice as a semi-transparent plane within the lens (thesis 7.3): the
   /// patient axial plane at this LPS S coordinate (mm), whatever the volume's direction
   /// matrix, as the 2D axial view shows it; none when empty. Grey values of `context`

@@ -38,27 +38,6 @@ std::vector<Component> connectedComponents(const ImageU8& mask) {
   return out;
 }
 
-VoxelBox boundingBox(const ImageU8& mask, int margin, const ImageU8* second) {
-  VoxelBox box;
-  box.lo = {INT32_MAX, INT32_MAX, INT32_MAX};
-  box.hi = {-1, -1, -1};
-  const auto& size = mask.geometry.size;
-  std::size_t n = 0;
-  for (std::size_t k = 0; k < size[2]; ++k)
-    for (std::size_t j = 0; j < size[1]; ++j)
-      for (std::size_t i = 0; i < size[0]; ++i, ++n)
-        if (mask.voxels[n] || (second && second->voxels[n])) {
-          const int p[3] = {int(i), int(j), int(k)};
-          for (int a = 0; a < 3; ++a) box.lo[std::size_t(a)] = std::min(box.lo[std::size_t(a)], p[a]), box.hi[std::size_t(a)] = std::max(box.hi[std::size_t(a)], p[a]);
-        }
-  if (box.hi[0] < 0) return VoxelBox{};
-  for (std::size_t a = 0; a < 3; ++a) {
-    box.lo[a] = std::max(0, box.lo[a] - margin);
-    box.hi[a] = std::min(int(size[a]) - 1, box.hi[a] + margin);
-  }
-  return box;
-}
-
 ImageU8 crop(const ImageU8& image, const VoxelBox& box) {
   Geometry g = image.geometry;
   for (std::size_t a = 0; a < 3; ++a) g.size[a] = std::size_t(box.hi[a] - box.lo[a] + 1);
