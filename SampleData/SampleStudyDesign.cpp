@@ -10,7 +10,7 @@ namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
-glm::dvec3 gridCenter(const Geometry& g) { return g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5); }
+glm::dvec3 gridCenter(const Geometry& g) { return g.centre(); }
 
 /// A grid covering the same field of view as `reference`, with other spacing and tilt.
 Geometry coveringGrid(const Geometry& reference, const glm::dvec3& spacing, double tiltAboutLeftRightDeg) {

@@ -16,7 +16,7 @@ function(tv_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-tv_add_test(tv_core_tests SOURCES Unit/Core/CoreTest.cpp Unit/Core/OutputFilesTest.cpp)
+tv_add_test(tv_core_tests SOURCES Unit/Core/CoreTest.cpp Unit/Core/OutputFilesTest.cpp Unit/Core/GeometryHelpersTest.cpp)
 tv_add_test(tv_io_tests SOURCES Unit/IO/DicomLoadingTest.cpp Unit/IO/BadInputTest.cpp Unit/IO/NiftiTest.cpp
   Unit/IO/PetSuvTest.cpp Unit/IO/StudyImportTest.cpp Unit/IO/SegmentationTest.cpp Unit/IO/RtStructTest.cpp
   Unit/IO/CorruptInputTest.cpp)

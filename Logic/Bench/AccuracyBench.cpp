@@ -1,5 +1,6 @@
 #include "Bench/AccuracyBench.h"
 
+#include "Rendering/FramingCamera.h"
 #include "Rendering/Illumination/Knobs.h"
 #include "Rendering/Illumination/Models.h"
 #include "Rendering/Shading/BlinnPhong.h"
@@ -100,8 +101,7 @@ RenderRequest scene(const ImageF& volume, const AccuracySettings& s) {
   r.volume = &volume;
   r.transferFunction = TransferFunction::load("t1-skin");
   const Geometry& g = volume.geometry;
-  const glm::dvec3 center = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
-  r.camera = Camera::orbit(center, 0.5 * glm::length(g.extent()) / std::sin(glm::radians(15.0)), 30, 15);
+  r.camera = framingCamera(g, 30, 15);
   RenderLight light{25, 20, glm::dvec3(1.0), 1.0};
   light.fixedInWorld = true; // in the scene, so the light volume is the scene's
   light.worldToLight = glm::dvec3(worldLights({light}, r.camera).at(0).toLight);

@@ -5,6 +5,7 @@
 #include "IO/NiftiIO.h"
 #include "IO/StudyManifest.h"
 #include "IO/VolumeSource.h"
+#include "Rendering/FramingCamera.h"
 #include "Tumor/Components.h"
 #include "Tumor/StudyTumorIndex.h"
 
@@ -193,8 +194,7 @@ glm::dvec3 TumorComparison::unionCentre() const {
           sum += glm::dvec3(double(i), double(j), double(k));
           count += 1;
         }
-  const glm::dvec3 centre = count > 0 ? sum / count : glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5;
-  return g.indexToWorld(centre);
+  return count > 0 ? g.indexToWorld(sum / count) : g.centre();
 }
 
 std::vector<TumorComparison::ComponentEllipsoid> TumorComparison::activeEllipsoids() {
@@ -240,9 +240,7 @@ std::array<bool, 8> TumorComparison::regionsInLens() const {
 
 Camera TumorComparison::contextCamera() const {
   const Geometry& g = context_->geometry;
-  const glm::dvec3 centre = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
-  const double radius = 0.5 * glm::length(g.extent());
-  return Camera::orbit(centre, radius / std::sin(glm::radians(15.0)) / std::max(state_.zoom, 1e-3), state_.azimuthDeg, state_.elevationDeg);
+  return framingCamera(g, state_.azimuthDeg, state_.elevationDeg, state_.zoom);
 }
 
 Camera TumorComparison::closeupCamera() const {

@@ -27,6 +27,10 @@ struct Geometry {
   bool sameGrid(const Geometry& other, double tolerance = 1e-4) const;
   /// Physical extent of the grid along each axis, voxel centre to voxel centre (mm).
   glm::dvec3 extent() const;
+  /// World position of the grid's centre: halfway between the first and the last voxel centre.
+  glm::dvec3 centre() const {
+    return indexToWorld(glm::dvec3(double(size[0] - 1), double(size[1] - 1), double(size[2] - 1)) * 0.5);
+  }
   /// World positions of the 8 corner voxels' centres; corner c takes the last index on axis a
   /// when bit a of c is set.
   std::array<glm::dvec3, 8> cornerCentres() const {

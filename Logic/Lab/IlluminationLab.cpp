@@ -3,6 +3,7 @@
 #include "Core/Error.h"
 #include "IO/StudyManifest.h"
 #include "IO/VolumeSource.h"
+#include "Rendering/FramingCamera.h"
 #include "Rendering/Illumination/Models.h"
 #include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/VolumeRenderer.h"
@@ -43,12 +44,11 @@ RenderRequest IlluminationLab::request(IlluminationModel model, int width, int h
   r.volume = volume_.get();
   r.transferFunction = editedTransferFunction ? *editedTransferFunction : TransferFunction::load(transferFunction);
   const Geometry& g = volume_->geometry;
-  const glm::dvec3 centre = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
-  r.camera = Camera::orbit(centre, 0.5 * glm::length(g.extent()) / std::sin(glm::radians(15.0)), azimuthDeg, elevationDeg);
+  r.camera = framingCamera(g, azimuthDeg, elevationDeg);
   // The light belongs to the scene (as a shadow volume needs): placed relative to the
   // default view, so orbiting the camera moves no light.
   RenderLight light{lightAzimuthDeg, lightElevationDeg, glm::dvec3(1.0), 1.0};
-  light.worldToLight = glm::dvec3(worldLights({light}, Camera::orbit(centre, 1.0, 30, 15)).at(0).toLight);
+  light.worldToLight = glm::dvec3(worldLights({light}, Camera::orbit(g.centre(), 1.0, 30, 15)).at(0).toLight);
   light.fixedInWorld = true;
   r.lights = {light};
   r.width = width;

@@ -6,10 +6,10 @@
 namespace tv {
 
 Camera framingCamera(const Geometry& g, double azimuth, double elevation, double zoom) {
-  const glm::dvec3 center = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
+  // The bounding sphere of the voxel centres just fills the field of view at zoom 1.
   const double radius = 0.5 * glm::length(g.extent());
   const double fov = 30.0;
-  return Camera::orbit(center, radius / std::sin(glm::radians(fov) * 0.5) / std::max(zoom, 1e-3), azimuth, elevation, fov);
+  return Camera::orbit(g.centre(), radius / std::sin(glm::radians(fov) * 0.5) / std::max(zoom, 1e-3), azimuth, elevation, fov);
 }
 
 } // namespace tv

@@ -1,5 +1,6 @@
 #pragma once
-/// The camera `tumorvis render` and the Python module's render() frame a volume with.
+/// The camera that frames a volume: `tumorvis render`, the Python module's render(), the
+/// comparison's context view, the illumination lab, the accuracy bench and the benchmarks.
 #include "Core/Geometry.h"
 #include "Rendering/Camera.h"
 

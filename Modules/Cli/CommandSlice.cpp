@@ -111,7 +111,7 @@ int runSlice(int argc, char** argv) {
     request.index = &*overlay;
   }
   request.background = &volume;
-  request.through = position.value_or(g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5));
+  request.through = position.value_or(g.centre());
   // A plane beyond the volume would be a black image that looks like a result.
   const PatientSliceGrid extent = patientSliceGrid(g, request.axis, request.through);
   const double lo = extent.firstSlice - 0.5 * extent.sliceStep, hi = lo + extent.sliceCount * extent.sliceStep;

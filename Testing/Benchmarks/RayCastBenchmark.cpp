@@ -5,6 +5,7 @@
 // normals. Run:
 //   build/Testing/Benchmarks/tv_raycast_benchmark --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "IO/NiftiIO.h"
+#include "Rendering/FramingCamera.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include <benchmark/benchmark.h>
@@ -43,15 +44,13 @@ void frames(benchmark::State& state, const Image<T>& t1, IlluminationModel model
   r.rayCast.stepMm = 0.5;
   r.rayCast.earlyTerminationOpacity = 0.99;
   r.rayCast.brickSize = int(state.range(0));
-  const glm::dvec3 center = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
-  const double distance = 0.5 * glm::length(g.extent()) / std::sin(glm::radians(15.0));
   const double views[4][2] = {{0, 0}, {60, 15}, {150, -10}, {240, 30}};
   EffectGraph graph;
   renderVolume(r, graph); // builds the cached structures
   std::uint64_t samples = 0, frame = 0;
   for (auto _ : state) { // one frame per iteration, the views in turn
     const auto& v = views[frame++ % 4];
-    r.camera = Camera::orbit(center, distance, v[0], v[1], 30.0);
+    r.camera = framingCamera(g, v[0], v[1]);
     samples += renderVolume(r, graph).samples;
   }
   state.counters["samples"] = double(samples) / double(frame);

@@ -25,7 +25,7 @@ struct Scene {
   Scene() {
     const Geometry& g = t1.geometry;
     index = ImageU8(g, 0);
-    centre = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
+    centre = g.centre();
     // A T1+T2 ball of 20 mm radius with a PET core, so the overlay path is exercised.
     for (std::size_t k = 0; k < g.size[2]; ++k)
       for (std::size_t j = 0; j < g.size[1]; ++j)

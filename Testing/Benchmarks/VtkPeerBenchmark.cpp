@@ -8,6 +8,7 @@
 // times 16) are written there as PNG, to see where each renderer's error lies.
 #include "IO/NiftiIO.h"
 #include "IO/PngIO.h"
+#include "Rendering/FramingCamera.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include <vtkCamera.h>
@@ -179,8 +180,6 @@ int main(int argc, char** argv) {
   const ImageF t1 = readNiftiFloat(TUMORVIS_CH2_PATH);
   const TransferFunction tf = TransferFunction::load("t1-skin");
   const Geometry& g = t1.geometry;
-  const glm::dvec3 center = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
-  const double distance = 0.5 * glm::length(g.extent()) / std::sin(glm::radians(15.0));
   const std::vector<std::pair<double, double>> views = {{0, 0}, {60, 15}, {150, -10}, {240, 30}};
   vtkNew<vtkImageData> data;
   data->DeepCopy(toVtk(t1));
@@ -197,7 +196,7 @@ int main(int argc, char** argv) {
     EffectGraph graph;
     std::vector<double> ourTimes, vtkTimes, ratios;
     for (std::size_t v = 0; v < views.size(); ++v) {
-      request.camera = Camera::orbit(center, distance, views[v].first, views[v].second, 30.0);
+      request.camera = framingCamera(g, views[v].first, views[v].second);
       double ms = 0, vms = 0, ignore = 0;
       if (v == 0) ours(request, 0.5, graph, ignore); // builds the cached structures once
       const auto referenceOurs = ours(request, 0.05, graph, ignore);

@@ -28,7 +28,7 @@ TransferFunction constantTf(double alpha) {
 /// whole slab [0, n-1] along k.
 Camera axisCamera(const Geometry& g) {
   Camera c;
-  const glm::dvec3 center = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
+  const glm::dvec3 center = g.centre();
   c.target = center;
   c.eye = center - glm::dvec3(0, 0, 200);
   c.up = glm::dvec3(0, 1, 0);
