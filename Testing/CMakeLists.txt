@@ -19,7 +19,7 @@ endfunction()
 tv_add_test(tv_core_tests SOURCES Unit/Core/CoreTest.cpp Unit/Core/OutputFilesTest.cpp Unit/Core/GeometryHelpersTest.cpp)
 tv_add_test(tv_io_tests SOURCES Unit/IO/DicomLoadingTest.cpp Unit/IO/BadInputTest.cpp Unit/IO/NiftiTest.cpp
   Unit/IO/PetSuvTest.cpp Unit/IO/StudyImportTest.cpp Unit/IO/SegmentationTest.cpp Unit/IO/RtStructTest.cpp
-  Unit/IO/CorruptInputTest.cpp)
+  Unit/IO/CorruptInputTest.cpp Unit/IO/Int16LoadingTest.cpp)
 tv_add_test(tv_sampledata_tests SOURCES Unit/SampleData/SampleStudyTest.cpp Unit/SampleData/DicomConformanceTest.cpp
   LIBS tv_sampledata)
 tv_add_test(tv_tumor_tests SOURCES Unit/Tumor/TumorIndexTest.cpp Unit/Tumor/EllipsoidTest.cpp

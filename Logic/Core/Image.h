@@ -26,5 +26,6 @@ struct Image {
 
 using ImageF = Image<float>;
 using ImageU8 = Image<std::uint8_t>;
+using ImageS16 = Image<std::int16_t>;
 
 } // namespace tv

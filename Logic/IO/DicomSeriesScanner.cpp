@@ -11,9 +11,11 @@
 #include <dcmtk/dcmdata/dcmetinf.h>
 #include <dcmtk/dcmdata/dcuid.h>
 #include <dcmtk/dcmdata/dcxfer.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -393,12 +395,33 @@ DicomScanResult scanDicom(const std::string& path, ProgressReporter& progress) {
   DicomScanResult result;
   std::map<std::string, std::vector<FileHeader>> groups;
   std::vector<std::string> encounterOrder; // parts are numbered in the order files were met
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    if (i % 16 == 0) progress.step(double(i) / double(files.size()), "scanning DICOM headers");
+  // Headers in parallel (TBB), a chunk at a time so the progress line moves; the results are
+  // taken in file order, so the first bad file in that order is the one reported, as before.
+  struct Scanned {
     FileHeader header;
     std::string reason;
-    bool segmentation = false;
-    if (!readHeader(files[i], header, reason, segmentation)) {
+    bool read = false, segmentation = false;
+    std::exception_ptr error;
+  };
+  std::vector<Scanned> scanned(files.size());
+  constexpr std::size_t kChunk = 32;
+  for (std::size_t start = 0; start < files.size(); start += kChunk) {
+    progress.step(double(start) / double(files.size()), "scanning DICOM headers");
+    tbb::parallel_for(start, std::min(files.size(), start + kChunk), [&](std::size_t i) {
+      Scanned& s = scanned[i];
+      try {
+        s.read = readHeader(files[i], s.header, s.reason, s.segmentation);
+      } catch (...) {
+        s.error = std::current_exception();
+      }
+    });
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (scanned[i].error) std::rethrow_exception(scanned[i].error);
+    FileHeader& header = scanned[i].header;
+    const std::string& reason = scanned[i].reason;
+    const bool segmentation = scanned[i].segmentation;
+    if (!scanned[i].read) {
       if (segmentation) {
         if (auto object = inspectSegmentation(files[i])) {
           result.segmentations.push_back(std::move(*object));

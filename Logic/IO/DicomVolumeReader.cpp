@@ -10,15 +10,21 @@
 #include <dcmtk/dcmdata/dcxfer.h>
 #include <tbb/parallel_for.h>
 
+#include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <map>
+#include <type_traits>
 
 namespace tv {
 
 namespace {
 
-template <typename Raw>
-void convertFrame(const Raw* raw, std::size_t count, const DicomSeries& s, const DicomSlice& slice, float* out) {
+/// Stored bits -> rescaled value -> `out`; false (at the first voxel) when Out is int16 and the
+/// value as float is not a whole number in int16's range, the test writeNifti's compact
+/// storage applies, so both paths store the same voxels.
+template <typename Raw, typename Out>
+bool convertFrame(const Raw* raw, std::size_t count, const DicomSeries& s, const DicomSlice& slice, Out* out) {
   const int bits = s.bitsStored > 0 && s.bitsStored <= int(sizeof(Raw) * 8) ? s.bitsStored : int(sizeof(Raw) * 8);
   using Wide = std::uint64_t;
   const Wide mask = bits >= 64 ? ~Wide(0) : ((Wide(1) << bits) - 1);
@@ -29,13 +35,22 @@ void convertFrame(const Raw* raw, std::size_t count, const DicomSeries& s, const
     double value;
     if (isSigned && (bitsValue & signBit)) value = double(std::int64_t(bitsValue) - std::int64_t(mask) - 1);
     else value = double(bitsValue);
-    out[i] = float(value * slice.rescaleSlope + slice.rescaleIntercept);
+    const float rescaled = float(value * slice.rescaleSlope + slice.rescaleIntercept);
+    if constexpr (std::is_same_v<Out, float>) {
+      out[i] = rescaled;
+    } else {
+      if (!(rescaled >= -32768.0f && rescaled <= 32767.0f && rescaled == std::floor(rescaled))) return false;
+      out[i] = Out(rescaled);
+    }
   }
+  return true;
 }
 
-/// Decodes the listed frames of one file into their slice planes of `volume`.
-void readFile(const std::string& path, const std::vector<std::pair<std::size_t, const DicomSlice*>>& planes,
-              const DicomSeries& s, ImageF& volume) {
+/// Decodes the listed frames of one file into their slice planes of `volume`; false when a
+/// value does not fit T (see convertFrame).
+template <typename T>
+bool readFile(const std::string& path, const std::vector<std::pair<std::size_t, const DicomSlice*>>& planes,
+              const DicomSeries& s, Image<T>& volume) {
   DcmFileFormat file;
   OFCondition status = file.loadFile(path.c_str());
   if (status.bad()) throw InputError(path, std::string("truncated or corrupt DICOM file (") + status.text() + ")");
@@ -60,17 +75,17 @@ void readFile(const std::string& path, const std::vector<std::pair<std::size_t, 
     throw InputError(path, "pixel data truncated: " + std::to_string(available) + " bytes, " +
                                std::to_string(needed) + " expected");
   for (const auto& [planeIndex, slice] : planes) {
-    float* out = volume.voxels.data() + planeIndex * framePixels;
+    T* out = volume.voxels.data() + planeIndex * framePixels;
     const std::size_t offset = std::size_t(slice->frame) * framePixels;
-    bool ok = false;
+    bool ok = false, fits = true;
     if (s.bitsAllocated == 8) {
       Uint8* raw = nullptr;
       ok = pixels->getUint8Array(raw).good() && raw;
-      if (ok) convertFrame(raw + offset, framePixels, s, *slice, out);
+      if (ok) fits = convertFrame(raw + offset, framePixels, s, *slice, out);
     } else if (s.bitsAllocated == 16) {
       Uint16* raw = nullptr;
       ok = pixels->getUint16Array(raw).good() && raw;
-      if (ok) convertFrame(raw + offset, framePixels, s, *slice, out);
+      if (ok) fits = convertFrame(raw + offset, framePixels, s, *slice, out);
     } else {
       Uint32* raw = nullptr;
       ok = pixels->getUint32Array(raw).good() && raw;
@@ -79,23 +94,24 @@ void readFile(const std::string& path, const std::vector<std::pair<std::size_t, 
         ok = pixels->getUint16Array(words).good() && words;
         raw = reinterpret_cast<Uint32*>(words);
       }
-      if (ok) convertFrame(raw + offset, framePixels, s, *slice, out);
+      if (ok) fits = convertFrame(raw + offset, framePixels, s, *slice, out);
     }
     if (!ok) throw InputError(path, "cannot access pixel data as " + std::to_string(s.bitsAllocated) + "-bit values");
+    if (!fits) return false;
   }
+  return true;
 }
 
-} // namespace
-
-ImageF readDicomVolume(const DicomSeries& series, ProgressReporter& progress) {
+/// Both readers: false when a value does not fit T.
+template <typename T>
+bool readVolume(const DicomSeries& series, ProgressReporter& progress, Image<T>& volume) {
   // The series' folder; a bare file name ("IM0001.dcm", read in the current folder) names itself.
   const std::string folder = series.slices.empty() ? "" : std::filesystem::path(series.slices.front().path).parent_path().string();
   const std::string subject = series.slices.empty() ? series.uid : folder.empty() ? series.slices.front().path : folder;
   if (series.slices.empty()) throw InputError(subject, "series has no slices");
-  checkAllocation(subject, series.geometry.size, sizeof(float));
+  checkAllocation(subject, series.geometry.size, sizeof(T));
   registerDicomCodecs();
 
-  ImageF volume;
   volume.geometry = series.geometry;
   volume.voxels.resize(series.geometry.voxelCount());
 
@@ -105,11 +121,28 @@ ImageF readDicomVolume(const DicomSeries& series, ProgressReporter& progress) {
   std::vector<const decltype(byFile)::value_type*> tasks;
   for (const auto& entry : byFile) tasks.push_back(&entry);
 
+  std::atomic<bool> fits{true};
   tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t t) {
-    if (progress.cancelRequested()) return;
-    readFile(tasks[t]->first, tasks[t]->second, series, volume);
+    if (progress.cancelRequested() || !fits) return;
+    if (!readFile(tasks[t]->first, tasks[t]->second, series, volume)) fits = false;
   });
   progress.step(1.0, "reading DICOM pixels");
+  return fits;
+}
+
+} // namespace
+
+ImageF readDicomVolume(const DicomSeries& series, ProgressReporter& progress) {
+  ImageF volume;
+  readVolume(series, progress, volume);
+  return volume;
+}
+
+std::optional<ImageS16> readDicomVolumeInt16(const DicomSeries& series, ProgressReporter& progress) {
+  // 32-bit stored values rarely fit: read those as float at once instead of twice.
+  if (series.bitsAllocated > 16) return std::nullopt;
+  ImageS16 volume;
+  if (!readVolume(series, progress, volume)) return std::nullopt;
   return volume;
 }
 

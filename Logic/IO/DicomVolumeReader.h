@@ -11,5 +11,9 @@
 namespace tv {
 
 ImageF readDicomVolume(const DicomSeries& series, ProgressReporter& progress = silentProgress());
+/// The same voxels as int16 when every one of readDicomVolume's values is a whole number in
+/// int16's range (the stored type of most MR and CT series): no float volume, half the memory.
+/// nullopt when a value is not (then read the float volume); the same errors otherwise.
+std::optional<ImageS16> readDicomVolumeInt16(const DicomSeries& series, ProgressReporter& progress = silentProgress());
 
 } // namespace tv

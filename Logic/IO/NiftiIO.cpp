@@ -174,5 +174,8 @@ void writeNifti(const ImageF& image, const std::string& path, const NiftiWriteOp
 void writeNifti(const ImageU8& image, const std::string& path, ProgressReporter& progress) {
   writeAs(image.geometry, image.voxels.data(), path, progress);
 }
+void writeNifti(const ImageS16& image, const std::string& path, ProgressReporter& progress) {
+  writeAs(image.geometry, image.voxels.data(), path, progress);
+}
 
 } // namespace tv

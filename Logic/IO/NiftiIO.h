@@ -30,5 +30,7 @@ struct NiftiWriteOptions {
 void writeNifti(const ImageF& image, const std::string& path, const NiftiWriteOptions& options = {},
                 ProgressReporter& progress = silentProgress());
 void writeNifti(const ImageU8& image, const std::string& path, ProgressReporter& progress = silentProgress());
+/// int16 as stored: the same file writeNifti(ImageF, compactIntegers) writes for these values.
+void writeNifti(const ImageS16& image, const std::string& path, ProgressReporter& progress = silentProgress());
 
 } // namespace tv

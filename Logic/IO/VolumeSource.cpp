@@ -41,7 +41,10 @@ VolumeListing describeVolumes(const std::string& path, ProgressReporter& progres
   return listing;
 }
 
-ImageF loadVolume(const VolumeListing& listing, const std::string& uid, ProgressReporter& progress) {
+namespace {
+
+/// The volume with `uid` (empty: the only one).
+const VolumeDescription& chooseVolume(const VolumeListing& listing, const std::string& uid) {
   const VolumeDescription* chosen = nullptr;
   if (listing.volumes.empty() && !listing.segmentations.empty())
     throw InputError(listing.segmentations.front().path,
@@ -59,8 +62,21 @@ ImageF loadVolume(const VolumeListing& listing, const std::string& uid, Progress
       if (v.uid == uid) chosen = &v;
     if (!chosen) throw InputError(uid, "no series with this UID");
   }
-  if (chosen->dicom) return readDicomVolume(*chosen->dicom, progress);
-  return readNiftiFloat(chosen->source);
+  return *chosen;
+}
+
+} // namespace
+
+ImageF loadVolume(const VolumeListing& listing, const std::string& uid, ProgressReporter& progress) {
+  const VolumeDescription& chosen = chooseVolume(listing, uid);
+  if (chosen.dicom) return readDicomVolume(*chosen.dicom, progress);
+  return readNiftiFloat(chosen.source);
+}
+
+std::optional<ImageS16> loadVolumeInt16(const VolumeListing& listing, const std::string& uid, ProgressReporter& progress) {
+  const VolumeDescription& chosen = chooseVolume(listing, uid);
+  if (!chosen.dicom) return std::nullopt;
+  return readDicomVolumeInt16(*chosen.dicom, progress);
 }
 
 ValueRange valueRange(const ImageF& image) {

@@ -35,6 +35,10 @@ VolumeListing describeVolumes(const std::string& path, ProgressReporter& progres
 
 /// Loads the volume with `uid` (empty: the only one; an error if there are several).
 ImageF loadVolume(const VolumeListing& listing, const std::string& uid, ProgressReporter& progress = silentProgress());
+/// The volume loadVolume would load, as int16 when it is a DICOM series whose values are all
+/// whole numbers in int16's range (readDicomVolumeInt16); nullopt otherwise (NIfTI, other
+/// values): then loadVolume. The same errors as loadVolume.
+std::optional<ImageS16> loadVolumeInt16(const VolumeListing& listing, const std::string& uid, ProgressReporter& progress = silentProgress());
 
 struct ValueRange {
   float min = 0, max = 0;

@@ -12,6 +12,14 @@
 
 namespace tv::cli {
 
+namespace {
+int warnAbout(const VolumeListing& listing) {
+  for (const auto& v : listing.volumes)
+    for (const auto& w : v.warnings) std::fprintf(stderr, "warning: %s: %s\n", v.source.c_str(), w.c_str());
+  return 0;
+}
+} // namespace
+
 int runConvert(int argc, char** argv) {
   Arguments args(argc, argv, 2, {"-o", "--series"}, {"--suv"});
   if (args.positional().size() != 1) throw UsageError{"convert takes one PATH (a DICOM file or folder, or NIfTI)"};
@@ -22,6 +30,13 @@ int runConvert(int argc, char** argv) {
   TerminalProgress progress;
   const VolumeListing listing = describeVolumes(args.positional()[0], progress);
   const std::string uid = args.value("--series").value_or("");
+  // Most series are int16 through and through: no float volume, no second copy to write.
+  std::optional<ImageS16> compact;
+  if (!args.flag("--suv")) compact = loadVolumeInt16(listing, uid, progress);
+  if (compact) {
+    writeNifti(*compact, *output, progress);
+    return warnAbout(listing);
+  }
   ImageF image = loadVolume(listing, uid, progress);
   if (args.flag("--suv")) {
     const VolumeDescription* chosen = &listing.volumes.front();
@@ -34,9 +49,7 @@ int runConvert(int argc, char** argv) {
   NiftiWriteOptions options;
   options.compactIntegers = !args.flag("--suv"); // SUV values are fractional: keep float
   writeNifti(image, *output, options, progress);
-  for (const auto& v : listing.volumes)
-    for (const auto& w : v.warnings) std::fprintf(stderr, "warning: %s: %s\n", v.source.c_str(), w.c_str());
-  return 0;
+  return warnAbout(listing);
 }
 
 } // namespace tv::cli
