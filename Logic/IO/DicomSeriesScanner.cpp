@@ -417,11 +417,9 @@ DicomScanResult scanDicom(const std::string& path, ProgressReporter& progress) {
     });
   }
   for (std::size_t i = 0; i < files.size(); ++i) {
-    if (scanned[i].error) std::rethrow_exception(scanned[i].error);
-    FileHeader& header = scanned[i].header;
-    const std::string& reason = scanned[i].reason;
-    const bool segmentation = scanned[i].segmentation;
-    if (!scanned[i].read) {
+    auto& [header, reason, read, segmentation, error] = scanned[i];
+    if (error) std::rethrow_exception(error);
+    if (!read) {
       if (segmentation) {
         if (auto object = inspectSegmentation(files[i])) {
           result.segmentations.push_back(std::move(*object));
