@@ -3,6 +3,7 @@
 #include "Core/Error.h"
 #include "IO/StudyManifest.h"
 #include "IO/VolumeSource.h"
+#include "Rendering/FramingCamera.h"
 #include "Rendering/Illumination/Models.h"
 #include "Rendering/VolumeRenderer.h"
 
@@ -42,11 +43,10 @@ RenderRequest IlluminationLab::request(IlluminationModel model, int width, int h
   r.volume = volume_.get();
   r.transferFunction = editedTransferFunction ? *editedTransferFunction : TransferFunction::load(transferFunction);
   const Geometry& g = volume_->geometry;
-  const glm::dvec3 centre = g.indexToWorld(glm::dvec3(g.size[0] - 1, g.size[1] - 1, g.size[2] - 1) * 0.5);
-  r.camera = Camera::orbit(centre, 0.5 * glm::length(g.extent()) / std::sin(glm::radians(15.0)), azimuthDeg, elevationDeg);
+  r.camera = framingCamera(g, azimuthDeg, elevationDeg);
   // A model whose light belongs to the scene gets it placed relative to the default view,
   // so orbiting the camera moves no light; the others keep it relative to the camera.
-  r.lights = lightsFor(model, {RenderLight{lightAzimuthDeg, lightElevationDeg, glm::dvec3(1.0), 1.0}}, Camera::orbit(centre, 1.0, 30, 15));
+  r.lights = lightsFor(model, {RenderLight{lightAzimuthDeg, lightElevationDeg, glm::dvec3(1.0), 1.0}}, Camera::orbit(g.centre(), 1.0, 30, 15));
   r.width = width;
   r.height = height;
   return r;

@@ -8,10 +8,17 @@
 #include "IO/VolumeSource.h"
 
 #include <cstdio>
+#include <optional>
 
 namespace tv::cli {
 
 namespace {
+
+int warnAbout(const VolumeListing& listing) {
+  for (const auto& v : listing.volumes)
+    for (const auto& w : v.warnings) std::fprintf(stderr, "warning: %s: %s\n", v.source.c_str(), w.c_str());
+  return 0;
+}
 
 struct ConvertOptions {
   std::string path, output, series;
@@ -31,6 +38,13 @@ int run(const ConvertOptions& o) {
   TerminalProgress progress;
   const VolumeListing listing = describeVolumes(o.path, progress);
   const std::string uid = o.series;
+  // Most series are int16 through and through: no float volume, no second copy to write.
+  std::optional<ImageS16> compact;
+  if (!o.suv) compact = loadVolumeInt16(listing, uid, progress);
+  if (compact) {
+    writeNifti(*compact, o.output, progress);
+    return warnAbout(listing);
+  }
   ImageF image = loadVolume(listing, uid, progress);
   if (o.suv) {
     const VolumeDescription* chosen = &listing.volumes.front();
@@ -43,9 +57,7 @@ int run(const ConvertOptions& o) {
   NiftiWriteOptions options;
   options.compactIntegers = !o.suv; // SUV values are fractional: keep float
   writeNifti(image, o.output, options, progress);
-  for (const auto& v : listing.volumes)
-    for (const auto& w : v.warnings) std::fprintf(stderr, "warning: %s: %s\n", v.source.c_str(), w.c_str());
-  return 0;
+  return warnAbout(listing);
 }
 
 } // namespace
