@@ -24,7 +24,7 @@ add_executable(tv_slice_benchmark SliceBenchmark.cpp)
 target_link_libraries(tv_slice_benchmark PRIVATE tv_comparison benchmark::benchmark)
 target_compile_definitions(tv_slice_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}" TUMORVIS_CH2BET_PATH="${TUMORVIS_CH2BET_PATH}")
 add_executable(tv_context_view_benchmark ContextViewBenchmark.cpp)
-target_link_libraries(tv_context_view_benchmark PRIVATE tv_logic benchmark::benchmark)
+target_link_libraries(tv_context_view_benchmark PRIVATE tv_comparison tv_logic benchmark::benchmark)
 target_compile_definitions(tv_context_view_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}" TUMORVIS_CH2BET_PATH="${TUMORVIS_CH2BET_PATH}")
 
 add_executable(tv_slice_model_benchmark SliceModelBenchmark.cpp)
