@@ -90,6 +90,7 @@ add_library(tv_logic STATIC
   Rendering/VolumeRenderer.cpp
 )
 target_include_directories(tv_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+include(Rendering/Illumination/ShMaterials/ShMaterials.cmake)
 target_include_directories(tv_logic SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
 target_link_libraries(tv_logic PUBLIC ${ITK_LIBRARIES} DCMTK::dcmdata DCMTK::dcmnet DCMTK::dcmseg DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmrt DCMTK::dcmjpeg DCMTK::dcmjpls
   DCMTK::oflog DCMTK::ofstd glm::glm TBB::tbb nlohmann_json::nlohmann_json ${QHULL_R_LIBRARY} ZLIB::ZLIB ITKniftiio

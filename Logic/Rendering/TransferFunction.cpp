@@ -66,6 +66,25 @@ std::uint64_t TransferFunction::fingerprint() const {
   return h;
 }
 
+std::uint64_t TransferFunction::materialsFingerprint() const {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto mixBytes = [&](const void* data, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<const unsigned char*>(data)[i]) * 1099511628211ULL;
+  };
+  for (const Material& m : materials) {
+    mixBytes(&m.lo, sizeof m.lo);
+    mixBytes(&m.hi, sizeof m.hi);
+    mixBytes(m.type.data(), m.type.size());
+    for (const auto& [name, value] : m.parameters) {
+      mixBytes(name.data(), name.size());
+      mixBytes(&value, sizeof value);
+    }
+    mixBytes(m.medium.data(), m.medium.size());
+    mixBytes("|", 1);
+  }
+  return h;
+}
+
 namespace {
 
 std::string pointText(const char* list, std::size_t index, const nlohmann::json& point) {
@@ -88,6 +107,38 @@ void checkIncreasing(const std::vector<Point>& points, const nlohmann::json& lis
     if (!(points[i].x > points[i - 1].x))
       throw InputError(source, pointText(name, i, list[i]) + ": x must be greater than the previous point's " +
                                    nlohmann::json(points[i - 1].x).dump() + (points[i].x == points[i - 1].x ? " (duplicate x)" : " (unsorted)"));
+}
+
+/// The "materials" list: ranges and types are checked here, parameters' meanings and ranges
+/// by the sh-materials model (ShMaterials/Material.cpp), which names the material.
+std::vector<TransferFunction::Material> materialsFromJson(const nlohmann::json& list, const std::string& source) {
+  if (!list.is_array()) throw InputError(source, "\"materials\" must be a list of {\"range\": [a, b], \"type\": ...}");
+  std::vector<TransferFunction::Material> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const nlohmann::json& m = list[i];
+    const std::string name = "material " + std::to_string(i + 1);
+    if (!m.is_object() || !m.contains("range") || !m["range"].is_array() || m["range"].size() != 2 || !m.contains("type") ||
+        !m["type"].is_string())
+      throw InputError(source, name + ": needs \"range\": [a, b] and \"type\"");
+    TransferFunction::Material material;
+    material.lo = finiteOf(m["range"][0], source, name);
+    material.hi = finiteOf(m["range"][1], source, name);
+    if (!(material.hi > material.lo)) throw InputError(source, name + ": range must have b > a");
+    material.type = m["type"].get<std::string>();
+    if (material.type != "lambert" && material.type != "phong" && material.type != "ward" && material.type != "henyey-greenstein")
+      throw InputError(source, name + ": type \"" + material.type + "\" is not lambert, phong, ward or henyey-greenstein");
+    for (const auto& [key, value] : m.items()) {
+      if (key == "range" || key == "type") continue;
+      if (key == "medium") {
+        if (!value.is_string()) throw InputError(source, name + ": \"medium\" must be a name");
+        material.medium = value.get<std::string>();
+      } else {
+        material.parameters[key] = finiteOf(value, source, name + " " + key);
+      }
+    }
+    out.push_back(material);
+  }
+  return out;
 }
 
 } // namespace
@@ -125,6 +176,7 @@ TransferFunction TransferFunction::fromJson(const std::string& text, const std::
   if (tf.opacity.empty()) throw InputError(source, "transfer function has no opacity points");
   checkIncreasing(tf.color, colors, "colour", source);
   checkIncreasing(tf.opacity, opacities, "opacity", source);
+  if (j.contains("materials")) tf.materials = materialsFromJson(j["materials"], source);
   return tf;
 }
 
@@ -139,6 +191,15 @@ std::string TransferFunction::toJson() const {
   for (std::size_t i = 0; i < j["color"].size(); ++i) out += (i ? ",\n           " : "") + j["color"][i].dump();
   out += "],\n \"opacity\": [";
   for (std::size_t i = 0; i < j["opacity"].size(); ++i) out += (i ? ",\n             " : "") + j["opacity"][i].dump();
+  if (materials.empty()) return out + "]}\n";
+  out += "],\n \"materials\": [";
+  for (std::size_t i = 0; i < materials.size(); ++i) {
+    const Material& m = materials[i];
+    nlohmann::json o = {{"range", {m.lo, m.hi}}, {"type", m.type}};
+    for (const auto& [name, value] : m.parameters) o[name] = value;
+    if (!m.medium.empty()) o["medium"] = m.medium;
+    out += (i ? ",\n               " : "") + o.dump();
+  }
   return out + "]}\n";
 }
 

@@ -2,13 +2,16 @@
 /// 1D transfer function: piecewise-linear colour (linear RGB) and opacity over the scalar
 /// value. Opacity is per 1 mm of ray (VTK's default scalar-opacity unit distance); the ray
 /// caster corrects it for its actual step (Compositing.h).
-/// JSON: {"color": [[x, r, g, b], ...], "opacity": [[x, a], ...]}
+/// JSON: {"color": [[x, r, g, b], ...], "opacity": [[x, a], ...]}, optionally with
+/// "materials": [{"range": [a, b], "type": "lambert"|"phong"|"ward"|"henyey-greenstein", NAME: number | "medium": text}]
+/// (the sh-materials model, Illumination/ShMaterials/Material.h says what each parameter means).
 #include "Core/Inline.h"
 
 #include <glm/glm.hpp>
 
 #include <algorithm>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,6 +28,15 @@ struct TransferFunction {
   };
   std::vector<ColorPoint> color;     ///< sorted by x
   std::vector<OpacityPoint> opacity; ///< sorted by x
+  /// A material function assigned to the values in [lo, hi] (sh-materials): a type, numeric
+  /// parameters by name, and an optional subsurface medium (a name of Jensen et al.'s table).
+  struct Material {
+    double lo = 0, hi = 0;
+    std::string type;
+    std::map<std::string, double> parameters;
+    std::string medium;
+  };
+  std::vector<Material> materials; ///< not part of fingerprint(): see materialsFingerprint()
 
   glm::dvec3 colorAt(double x) const;
   double opacityAt(double x) const;
@@ -32,6 +44,8 @@ struct TransferFunction {
   double maxOpacity(double lo, double hi) const;
   /// A hash of the points: the effect graph's cache key for everything the TF feeds.
   std::uint64_t fingerprint() const;
+  /// A hash of the materials alone: a material change keeps everything fingerprint() keys.
+  std::uint64_t materialsFingerprint() const;
 
   static TransferFunction fromJson(const std::string& text, const std::string& source);
   /// The JSON fromJson reads (and `render --tf FILE`): numbers written so that they read back

@@ -1,0 +1,9 @@
+# The sh-materials model (thesis chapter 5): its sources join tv_logic, and the generator of
+# the procedural light probes (run by hand; its PNGs are committed in Resources/LightProbes/).
+set(TV_SHMATERIALS_DIR ${CMAKE_CURRENT_LIST_DIR})
+target_sources(tv_logic PRIVATE
+  ${TV_SHMATERIALS_DIR}/LightProbe.cpp
+  ${TV_SHMATERIALS_DIR}/Material.cpp
+)
+add_executable(tv_make_light_probes ${TV_SHMATERIALS_DIR}/MakeLightProbes.cpp)
+target_link_libraries(tv_make_light_probes PRIVATE tv_logic)
