@@ -30,7 +30,8 @@ tv_add_test(tv_rendering_tests SOURCES Unit/Rendering/RenderingTest.cpp Unit/Ren
   Unit/Rendering/IlluminationTest.cpp Unit/Rendering/SlicingTest.cpp Unit/Rendering/NormalShadingTest.cpp
   Unit/Rendering/AmbientOcclusionTest.cpp Unit/Rendering/AutoModelTest.cpp)
 target_compile_definitions(tv_rendering_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
-tv_add_test(tv_shmaterials_tests SOURCES Unit/ShMaterials/LightProbeTest.cpp Unit/ShMaterials/MaterialTest.cpp)
+tv_add_test(tv_shmaterials_tests SOURCES Unit/ShMaterials/LightProbeTest.cpp Unit/ShMaterials/MaterialTest.cpp
+  Unit/ShMaterials/ShMaterialsModelTest.cpp)
 tv_add_test(tv_comparison_tests SOURCES Unit/Comparison/ComparisonTest.cpp Unit/Comparison/OverlapTableTest.cpp
   Unit/Comparison/EllipsoidDiagramTest.cpp Unit/Comparison/ChangeCloseupTest.cpp Unit/Slicing/PatientSlicerTest.cpp Unit/Slicing/SliceDisplayTest.cpp
   Unit/Comparison/ContextViewTest.cpp LIBS tv_sampledata)

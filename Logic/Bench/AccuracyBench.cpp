@@ -76,6 +76,14 @@ const std::vector<ModelSweep>& sweeps() {
          r.ambientOcclusion.bins = 32;
          r.ambientOcclusion.resolutionScale = 0.625;
        }},
+      {IlluminationModel::ShMaterials,
+       {{"bands", {1, 2, 3}, 0.5}, {"samples", {8, 16, 32}, 0.5}, {"shm_scale", {0.2, 0.25, 0.33}, 0.5}, {"chroma_bands", {1, 2, 3}, 0.5}},
+       [](RenderRequest& r) {
+         r.shMaterials.bleeding = true; // so chroma_bands has something to compress
+         r.shMaterials.chromaBands = 4;
+         r.shMaterials.samples = 64;
+         r.shMaterials.resolutionScale = 0.4;
+       }},
   };
   return all;
 }

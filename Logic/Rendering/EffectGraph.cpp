@@ -203,6 +203,7 @@ std::size_t EffectGraph::cachedBytes() const {
   if (shVolume_.value) bytes += shVolume_.value->bytes();
   if (aoHistograms_.value) bytes += aoHistograms_.value->bytes();
   if (aoTable_.value) bytes += aoTable_.value->size() * sizeof(float);
+  bytes += shMaterials_.bytes();
   return bytes;
 }
 

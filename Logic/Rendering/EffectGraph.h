@@ -8,6 +8,7 @@
 #include "Rendering/AuxiliaryVolumes.h"
 #include "Rendering/Illumination/AmbientOcclusion/LocalHistograms.h"
 #include "Rendering/Illumination/Auto/AutoModel.h"
+#include "Rendering/Illumination/ShMaterials/ShMaterialsCache.h"
 #include "Rendering/Illumination/ShadowVolume/LightVolume.h"
 #include "Rendering/Illumination/SphericalHarmonicLighting/ShVolume.h"
 #include "Rendering/RenderRequest.h"
@@ -52,6 +53,8 @@ public:
   bool useCachedNormals(const RenderRequest& r) const;
 
   const Counters& counters() const { return counters_; }
+  /// The sh-materials model's structures, with their own keys and counters.
+  ShMaterialsCache& shMaterials() { return shMaterials_; }
 
   /// While it lives, long builds (the SH volume, the light volume, the AO histograms) poll
   /// `progress` and stop with tv::Cancelled.
@@ -99,6 +102,7 @@ private:
   glm::dvec3 lightDirection_{0.0};
   ShadowVolumeSettings lightSettings_;
   Counters counters_;
+  ShMaterialsCache shMaterials_;
 };
 
 } // namespace tv

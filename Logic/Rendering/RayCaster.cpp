@@ -156,14 +156,15 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
         rgb = in.shading->shade(rgb, cell, [&](std::size_t offset) { return voxelNormalCode(sampler, f.space.indexGradientToWorld, cell.base + offset); },
                                 reaching);
       }
-    } else if (in.shVolume || in.aoHistograms) {
+    } else if (in.shVolume || in.aoHistograms || in.shMaterials) {
       // Read the coarse grid one grid spacing outside the surface: a grid point inside the
       // material sees no light, and would darken the surface between grid points.
       const glm::vec3 g = in.gradients ? in.gradients->trilinearAt(cell) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
       const glm::vec3 world = f.space.indexGradientToWorld * g;
       const float norm = glm::length(world);
       const glm::vec3 lookup = norm > 1e-6f ? q - f.gridLookupDistance * glm::vec3(f.space.vector(glm::dvec3(world / norm))) : q;
-      if (in.shVolume) rgb *= f.shLightColor * std::max(0.f, in.shVolume->dot(lookup, f.shLight.data()));
+      if (in.shMaterials) rgb = in.shMaterials->shade(rgb, value, q, world, glm::vec3(ray.direction));
+      else if (in.shVolume) rgb *= f.shLightColor * std::max(0.f, in.shVolume->dot(lookup, f.shLight.data()));
       else rgb *= in.aoHistograms->visibility(lookup, *in.aoTable);
     }
     const float before = out.color.a;
@@ -207,7 +208,7 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
   const glm::dvec3 qEye = frame.space.point(rays.eye); // every ray starts at the eye
   // Rays outside the box's projection miss it: they need no setup (their pixels stay empty).
   const Camera::PixelRays::Rect boxPixels = rays.bounds(volume.geometry.cornerCentres());
-  const bool trilinear = r.rayCast.interpolation == Interpolation::Trilinear, plain = !in.lightVolume && !in.shVolume && !in.aoHistograms;
+  const bool trilinear = r.rayCast.interpolation == Interpolation::Trilinear, plain = !in.lightVolume && !in.shVolume && !in.aoHistograms && !in.shMaterials;
   const SampleKind kind = !trilinear || !plain ? SampleKind::Other
                           : !frame.phong       ? SampleKind::Unshaded
                           : in.normals         ? SampleKind::PhongCachedNormals

@@ -6,6 +6,7 @@
 #include "Core/Progress.h"
 #include "Rendering/AuxiliaryVolumes.h"
 #include "Rendering/Illumination/AmbientOcclusion/LocalHistograms.h"
+#include "Rendering/Illumination/ShMaterials/ShMaterialsShading.h"
 #include "Rendering/Illumination/ShadowVolume/LightVolume.h"
 #include "Rendering/Illumination/SphericalHarmonicLighting/ShVolume.h"
 #include "Rendering/RenderRequest.h"
@@ -29,6 +30,7 @@ struct RayCastInputs {
   const ShVolume* shVolume = nullptr;                ///< spherical-harmonics model only
   const LocalHistograms* aoHistograms = nullptr;     ///< ambient-occlusion model only
   const std::vector<float>* aoTable = nullptr;
+  const ShMaterialsFrame* shMaterials = nullptr;     ///< sh-materials model only
 };
 
 /// Throws Cancelled (leaving `result` incomplete) when `progress` asks to stop.

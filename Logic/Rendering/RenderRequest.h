@@ -2,6 +2,7 @@
 /// Plain parameter data of one render, shared by every pass (and by a later GPU backend).
 #include "Core/Image.h"
 #include "Rendering/Camera.h"
+#include "Rendering/Illumination/ShMaterials/ShMaterialsSettings.h"
 #include "Rendering/TransferFunction.h"
 #include "Rendering/VolumeRef.h"
 #include "Rendering/VolumeSampler.h"
@@ -31,6 +32,7 @@ enum class IlluminationModel {
   MultidirectionalOcclusion,
   SphericalHarmonics,
   AmbientOcclusion,
+  ShMaterials, ///< thesis chapter 5 (Illumination/ShMaterials/)
   Auto
 };
 
@@ -137,6 +139,7 @@ struct RenderRequest {
   OcclusionSettings multidirectionalOcclusion;
   SphericalHarmonicsSettings sphericalHarmonics;
   AmbientOcclusionSettings ambientOcclusion;
+  ShMaterialsSettings shMaterials;
   ViewingTask task = ViewingTask::RelativeDepth;
   ScreenSpaceSettings screenSpace;
   int width = 256, height = 256;

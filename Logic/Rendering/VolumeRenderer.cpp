@@ -38,6 +38,7 @@ RenderResult renderResolved(const RenderRequest& r, EffectGraph& graph, Progress
   const ModelInfo& info = modelInfo(r.model);
   const EffectGraph::ProgressScope cancellable(graph, progress);
   RayCastInputs inputs;
+  ShMaterialsFrame shMaterials; // the frame's probe and materials over the cached coefficient volumes
   {
     PassTimer timer(result, "auxiliary");
     inputs.table = &graph.table(r, result.built);
@@ -53,6 +54,11 @@ RenderResult renderResolved(const RenderRequest& r, EffectGraph& graph, Progress
       inputs.bricks = &graph.bricks(r, result.built);
       inputs.brickClasses = &graph.brickClasses(r, result.built);
       if (!info.slicing) inputs.cells = &graph.cellOccupancy(r, result.built);
+    }
+    if (r.model == IlluminationModel::ShMaterials) { // within "auxiliary", timed on its own too
+      PassTimer shTimer(result, "sh-materials");
+      shMaterials = graph.shMaterials().frame(r, *inputs.table, BrickLookup(inputs.bricks, inputs.brickClasses), result.built, result.notes, progress);
+      inputs.shMaterials = &shMaterials;
     }
   }
   ShadingTable shading; // depends on the camera: every frame

@@ -23,3 +23,8 @@ target_compile_definitions(tv_raycast_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUM
 add_executable(tv_slice_benchmark SliceBenchmark.cpp)
 target_link_libraries(tv_slice_benchmark PRIVATE tv_logic benchmark::benchmark)
 target_compile_definitions(tv_slice_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}" TUMORVIS_CH2BET_PATH="${TUMORVIS_CH2BET_PATH}")
+# Table 5.1 of the thesis on this machine and the sh-materials gallery (a plain program: its
+# rows are minutes of projection, not Google Benchmark iterations).
+add_executable(tv_shmaterials_table ShMaterialsTable.cpp)
+target_link_libraries(tv_shmaterials_table PRIVATE tv_logic)
+target_compile_definitions(tv_shmaterials_table PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")

@@ -50,6 +50,18 @@ const std::vector<ModelKnob>& modelKnobs() {
       TV_KNOB(AmbientOcclusion, "bins", "histogram bins", ambientOcclusion.bins, 2, 256),
       TV_KNOB(AmbientOcclusion, "layers", "concentric layers within the radius", ambientOcclusion.layers, 1, 16),
       TV_KNOB(AmbientOcclusion, "ao_scale", "histogram-grid points per volume voxel", ambientOcclusion.resolutionScale, 0.05, 1),
+      TV_KNOB(ShMaterials, "bands", "SH bands of Lmi, M and Li (1..4)", shMaterials.bands, 1, 4),
+      TV_KNOB(ShMaterials, "samples", "Lmi rays per grid point", shMaterials.samples, 1, 4096),
+      TV_KNOB(ShMaterials, "shm_scale", "coefficient-grid points per volume voxel", shMaterials.resolutionScale, 0.05, 1),
+      TV_KNOB(ShMaterials, "ray_length_mm", "how far Lmi rays look", shMaterials.rayLengthMm, 0, 1000),
+      TV_KNOB(ShMaterials, "scattering", "dipole scattering pass (0 off, 1 on)", shMaterials.scattering, 0, 1),
+      TV_KNOB(ShMaterials, "bleeding", "colour bleeding: three coefficient volumes (0 off, 1 on)", shMaterials.bleeding, 0, 1),
+      TV_KNOB(ShMaterials, "material_samples", "directions projecting each material function", shMaterials.materialSamples, 16, 100000),
+      TV_KNOB(ShMaterials, "chroma_bands", "SH bands of the chroma volumes (1..4)", shMaterials.chromaBands, 1, 4),
+      TV_KNOB(ShMaterials, "scattering_radius_mm", "scattering neighbourhood (0 = 5 % of the box)", shMaterials.scatteringRadiusMm, 0, 100),
+      TV_KNOB(ShMaterials, "probe", "light probe: 0 disk light, 1 sky, 2 studio", shMaterials.probe, 0, 2),
+      TV_KNOB(ShMaterials, "probe_rotation_deg", "probe turned about the superior axis", shMaterials.probeRotationDeg, -360, 360),
+      TV_KNOB(ShMaterials, "light_radius_deg", "angular radius of the disk probe", shMaterials.lightRadiusDeg, 0.1, 180),
   };
   return all;
 }

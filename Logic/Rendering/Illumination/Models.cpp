@@ -12,6 +12,7 @@ const std::vector<ModelInfo>& illuminationModels() {
       {IlluminationModel::ShadowVolume, "shadow-volume", false, true, false},
       {IlluminationModel::SphericalHarmonics, "spherical-harmonics", true, false, false},
       {IlluminationModel::AmbientOcclusion, "ambient-occlusion", true, false, false},
+      {IlluminationModel::ShMaterials, "sh-materials", true, false, false},
       {IlluminationModel::Auto, "auto", false, false, false},
   };
   return all;

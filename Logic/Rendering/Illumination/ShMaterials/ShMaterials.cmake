@@ -4,6 +4,10 @@ set(TV_SHMATERIALS_DIR ${CMAKE_CURRENT_LIST_DIR})
 target_sources(tv_logic PRIVATE
   ${TV_SHMATERIALS_DIR}/LightProbe.cpp
   ${TV_SHMATERIALS_DIR}/Material.cpp
+  ${TV_SHMATERIALS_DIR}/CoefficientVolumes.cpp
+  ${TV_SHMATERIALS_DIR}/Scattering.cpp
+  ${TV_SHMATERIALS_DIR}/ShMaterialsShading.cpp
+  ${TV_SHMATERIALS_DIR}/ShMaterialsCache.cpp
 )
 add_executable(tv_make_light_probes ${TV_SHMATERIALS_DIR}/MakeLightProbes.cpp)
 target_link_libraries(tv_make_light_probes PRIVATE tv_logic)

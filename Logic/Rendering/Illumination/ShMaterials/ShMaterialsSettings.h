@@ -17,9 +17,10 @@ struct ShMaterialsSettings {
   bool bleeding = false;          ///< colour bleeding (5.4.1): three coefficient volumes instead of one
   int materialSamples = 1250;     ///< directions projecting each material function (5.4.3)
   double scatteringRadiusMm = 0;  ///< the neighbourhood N(x) of 5.5; 0: 5 % of the largest box extent (|N| = 10 %)
-  /// "disk" (the first light as a disk of `lightRadiusDeg`, with Blinn-Phong's ambient as a
-  /// uniform environment), "sky", "studio" (Resources/LightProbes/NAME.png) or a lat-long PNG path.
-  std::string probe = "disk";
+  /// 0: the first light as a disk of `lightRadiusDeg`, with Blinn-Phong's ambient as a
+  /// uniform environment; 1: "sky", 2: "studio" (Resources/LightProbes/NAME.png).
+  int probe = 0;
+  std::string probePath; ///< a lat-long PNG; when set it replaces `probe`
   double probeRotationDeg = 0;    ///< the probe turned about the patient's superior axis: rebuilds nothing
   double lightRadiusDeg = 20;
 };
