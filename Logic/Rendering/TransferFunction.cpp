@@ -2,6 +2,7 @@
 
 #include "Core/Error.h"
 #include "Core/Resources.h"
+#include "Rendering/Illumination/ShMaterials/Material.h"
 
 #include <nlohmann/json.hpp>
 
@@ -135,6 +136,11 @@ std::vector<TransferFunction::Material> materialsFromJson(const nlohmann::json& 
       } else {
         material.parameters[key] = finiteOf(value, source, name + " " + key);
       }
+    }
+    try {
+      checkMaterial(material); // parameters and medium, as the sh-materials model reads them
+    } catch (const InputError& e) {
+      throw InputError(source, name + ": " + e.problem());
     }
     out.push_back(material);
   }

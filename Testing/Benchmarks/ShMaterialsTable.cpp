@@ -94,7 +94,7 @@ int gallery(const std::string& folder, const ImageF& head) {
     save(renderVolume(r, graph), folder + "/sh-materials-skin.png");
     r.shMaterials.scattering = false;
     r.shMaterials.probe = 2; // studio
-    r.transferFunction.materials = {TransferFunction::Material{0, 1e9, "phong", {{"exponent", 12}}, ""}};
+    r.transferFunction.materials = {TransferFunction::Material{0, 1e9, "phong", {{"exponent", 4}}, ""}};
     save(renderVolume(r, graph), folder + "/sh-materials-probe.png");
   }
   {
@@ -103,7 +103,7 @@ int gallery(const std::string& folder, const ImageF& head) {
     r.transferFunction = TransferFunction{};
     r.transferFunction.color = {{0, glm::dvec3(0.9, 0.1, 0.05)}, {50, glm::dvec3(0.9, 0.1, 0.05)}, {150, glm::dvec3(1)}};
     r.transferFunction.opacity = {{0, 1.0}, {40, 1.0}, {50, 0.0}, {150, 0.0}, {160, 1.0}};
-    r.camera = framingCamera(scene.geometry, -60, 35);
+    r.camera = framingCamera(scene.geometry, -60, 60); // from above: the floor between the ball and the wall
     r.shMaterials.bleeding = true;
     r.shMaterials.resolutionScale = 0.5;
     r.shMaterials.chromaBands = 4;

@@ -121,4 +121,11 @@ TEST(Material, The_TF_JSON_materials_read_back_from_toJson_and_leave_the_TF_fing
   EXPECT_NE(plain.materialsFingerprint(), tf.materialsFingerprint());
   EXPECT_THROW(TransferFunction::fromJson(R"({"opacity": [[0, 1]], "materials": [{"range": [1, 0], "type": "phong"}]})", "x.json"), InputError);
   EXPECT_THROW(TransferFunction::fromJson(R"({"opacity": [[0, 1]], "materials": [{"range": [0, 1], "type": "glass"}]})", "x.json"), InputError);
+  try {
+    TransferFunction::fromJson(R"({"opacity": [[0, 1]], "materials": [{"range": [0, 1], "type": "lambert", "medium": "jelly"}]})", "y.json");
+    FAIL() << "an unknown medium is read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.subject(), "y.json");
+    EXPECT_NE(std::string(e.what()).find("jelly"), std::string::npos);
+  }
 }

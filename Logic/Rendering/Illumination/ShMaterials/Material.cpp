@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace tv {
 
@@ -20,7 +21,9 @@ double parameter(const TransferFunction::Material& m, const std::string& name, d
 }
 
 std::string nameOf(const TransferFunction::Material& m) {
-  return "material " + m.type + " [" + std::to_string(m.lo) + ", " + std::to_string(m.hi) + "]";
+  char range[64];
+  std::snprintf(range, sizeof range, " [%g, %g]", m.lo, m.hi);
+  return "material " + m.type + range;
 }
 } // namespace
 
@@ -70,6 +73,12 @@ LobeFunction lobeOf(const TransferFunction::Material& m, LobeAxis& axis) {
     return [g](const glm::dvec3& w) { return (1.0 - g * g) / (4.0 * kPi * std::pow(1.0 + g * g - 2.0 * g * w.z, 1.5)); };
   }
   throw InputError(which, "unknown material type");
+}
+
+void checkMaterial(const TransferFunction::Material& m) {
+  TransferFunction tf;
+  tf.materials = {m};
+  projectMaterials(tf, 1);
 }
 
 std::vector<ProjectedMaterial> projectMaterials(const TransferFunction& tf, int samples) {
