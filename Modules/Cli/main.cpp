@@ -46,7 +46,7 @@ const char* kUsage =
     "         -o OUT.png [--json]                 CPU volume rendering; --view 0,0 looks at the face; MODEL:\n"
     "                                             none phong half-angle directional-occlusion\n"
     "                                             multidirectional-occlusion shadow-volume spherical-harmonics\n"
-    "                                             ambient-occlusion auto\n"
+    "                                             ambient-occlusion sh-materials auto\n"
     "  compare --study DIR [--transforms DIR] [--size N] [--timepoint 1|2] [--lens X,Y,Z,R]\n"
     "          [--change-region T1|T2|PET] [--change-arrows] [--change-skeleton] [--change-height-map F]\n"
     "          -o PREFIX [--json]                 the TumorComparison views headless: TCV, TIC, axial, coronal,\n"

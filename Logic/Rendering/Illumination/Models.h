@@ -17,6 +17,7 @@
   X(shadowVolumeModel)              /* ShadowVolume/Descriptor.cpp */                            \
   X(sphericalHarmonicsModel)        /* SphericalHarmonicLighting/Descriptor.cpp */               \
   X(ambientOcclusionModel)          /* AmbientOcclusion/Descriptor.cpp */                        \
+  X(shMaterialsModel)               /* ShMaterials/Descriptor.cpp */                             \
   X(autoModel)                      /* Auto/Descriptor.cpp */
 
 namespace tv {

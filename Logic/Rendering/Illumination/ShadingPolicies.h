@@ -5,6 +5,7 @@
 #include "Rendering/Illumination/AmbientOcclusion/AoShading.h"
 #include "Rendering/Illumination/None/UnshadedShading.h"
 #include "Rendering/Illumination/Phong/BlinnPhongShading.h"
+#include "Rendering/Illumination/ShMaterials/ShmShading.h"
 #include "Rendering/Illumination/ShadowVolume/LightVolumeShading.h"
 #include "Rendering/Illumination/SphericalHarmonicLighting/ShShading.h"
 
@@ -15,4 +16,5 @@
   X(BlinnPhongShading<UnitLight>)                                                                  \
   X(LightVolumeShading)                                                                            \
   X(ShShading)                                                                                     \
-  X(AoShading)
+  X(AoShading)                                                                                     \
+  X(ShmShading)
