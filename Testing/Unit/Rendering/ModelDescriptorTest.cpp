@@ -45,7 +45,7 @@ TEST(ModelDescriptor, Every_registered_model_has_a_unique_name_and_exactly_one_w
     EXPECT_EQ(int(!!m.resolve) + int(!!m.slicePlan) + int(!!m.castRays), 1) << m.name << ": resolve, slice plan or ray cast";
     EXPECT_EQ(m.slicing, m.slicePlan != nullptr) << m.name;
   }
-  EXPECT_EQ(names.size(), 9u); // the thesis's seven models, none and auto
+  EXPECT_EQ(names.size(), 10u); // the thesis's seven models, sh-materials (its chapter 5), none and auto
   EXPECT_FALSE(modelByName("phong-typo"));
 }
 
