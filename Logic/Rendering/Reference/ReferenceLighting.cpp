@@ -47,6 +47,7 @@ LightDefinition lightDefinition(const RenderRequest& r) {
     d.integral = LightIntegral::Sphere;
     d.lengthMm = r.ambientOcclusion.radiusMm;
     break;
+  case IlluminationModel::ShMaterials: break; // no reference for materials and probes yet: its truth rows compare with unlit
   case IlluminationModel::Auto: throw std::logic_error("reference: resolve 'auto' to a model first");
   }
   return d;
