@@ -13,6 +13,7 @@
 #include "Rendering/Shading/NormalShading.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace tv {
@@ -32,6 +33,9 @@ struct RayCastInputs {
   /// A model's own prepared structure (its descriptor's prepare sets it, its shading policy
   /// reads it), for models that need no field of their own here.
   const void* prepared = nullptr;
+  /// What `prepared` points into when the model builds it per frame (not in the effect graph):
+  /// held for the frame.
+  std::shared_ptr<const void> owned;
 };
 
 /// The ray loop with one shading policy (Shading/ShadingPolicy.h); instantiated for each of

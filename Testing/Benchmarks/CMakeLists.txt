@@ -30,3 +30,9 @@ target_compile_definitions(tv_context_view_benchmark PRIVATE TUMORVIS_CH2_PATH="
 add_executable(tv_slice_model_benchmark SliceModelBenchmark.cpp)
 target_link_libraries(tv_slice_model_benchmark PRIVATE tv_logic benchmark::benchmark)
 target_compile_definitions(tv_slice_model_benchmark PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")
+
+# Table 5.1 of the thesis on this machine and the sh-materials gallery (a plain program: its
+# rows are minutes of projection, not Google Benchmark iterations).
+add_executable(tv_shmaterials_table ShMaterialsTable.cpp)
+target_link_libraries(tv_shmaterials_table PRIVATE tv_logic)
+target_compile_definitions(tv_shmaterials_table PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")
