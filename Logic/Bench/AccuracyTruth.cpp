@@ -2,12 +2,14 @@
 
 #include "Rendering/Illumination/Models.h"
 #include "Rendering/Reference/AnalyticScenes.h"
+#include "Rendering/Reference/ReferenceLighting.h"
 #include "Rendering/Reference/ReferenceRenderer.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace tv::bench {
@@ -27,21 +29,12 @@ std::string referenceKey(const RenderRequest& r) {
   key << modelInfo(r.model).name << " vol " << volumeVoxels(r.volume) << " v" << r.volumeVersion << " tf " << r.transferFunction.fingerprint()
       << " " << r.width << "x" << r.height << " eye " << r.camera.eye.x << "," << r.camera.eye.y << "," << r.camera.eye.z;
   for (const RenderLight& l : r.lights) key << " light " << l.azimuthDeg << "," << l.elevationDeg << "," << l.fixedInWorld << "," << l.worldToLight.x << "," << l.worldToLight.y << "," << l.worldToLight.z;
-  switch (r.model) {
-  case IlluminationModel::AmbientOcclusion: key << " radius " << r.ambientOcclusion.radiusMm; break;
-  case IlluminationModel::DirectionalOcclusion:
-    key << " cone " << r.directionalOcclusion.coneAngleDeg << "," << r.directionalOcclusion.coneLengthMm;
-    break;
-  case IlluminationModel::MultidirectionalOcclusion:
-    key << " cone " << r.multidirectionalOcclusion.coneAngleDeg << "," << r.multidirectionalOcclusion.coneLengthMm;
-    break;
-  case IlluminationModel::SphericalHarmonics:
-    key << " disk " << r.sphericalHarmonics.lightRadiusDeg << " length " << r.sphericalHarmonics.rayLengthMm << " ambient " << r.phong.ambient;
-    break;
-  default: break;
-  }
-  if (r.model == IlluminationModel::Phong || r.model == IlluminationModel::ShadowVolume || r.model == IlluminationModel::HalfAngle)
-    key << " phong " << r.phong.ambient << "," << r.phong.diffuse << "," << r.phong.specular << "," << r.phong.shininess;
+  // The model's light definition is what its reference integrates: the same definition, the
+  // same reference (the descriptor says it; no model ids here).
+  const reference::LightDefinition d = reference::lightDefinition(r);
+  key << " integral " << int(d.integral) << " axis " << d.axis.x << "," << d.axis.y << "," << d.axis.z << " cos " << d.cosHalfAngle
+      << " length " << d.lengthMm << " ambient " << d.ambient << " gradient " << d.opacityGradient;
+  if (d.blinnPhong) key << " phong " << r.phong.ambient << "," << r.phong.diffuse << "," << r.phong.specular << "," << r.phong.shininess;
   return key.str();
 }
 
@@ -51,6 +44,7 @@ TruthReferences::TruthReferences(const TruthSettings& settings, ProgressReporter
 TruthReferences::~TruthReferences() = default;
 
 double TruthReferences::rmseAgainstTruth(const RenderRequest& request, const RenderResult& image) {
+  if (!modelInfo(request.model).reference) return std::numeric_limits<double>::quiet_NaN(); // no reference: no truth column
   const std::string key = referenceKey(request);
   auto it = cache_.find(key);
   if (it == cache_.end()) {
@@ -81,7 +75,7 @@ std::vector<TruthSceneRow> runTruthScenes(const AccuracySettings& settings, Trut
     for (const ModelInfo& info : illuminationModels()) {
       const IlluminationModel model = info.model;
       const std::string name = modelInfo(model).name;
-      if (model == IlluminationModel::Auto) continue;
+      if (!info.reference) continue; // auto stands for another model; a model may have no reference yet
       if (!settings.models.empty() && std::find(settings.models.begin(), settings.models.end(), name) == settings.models.end()) continue;
       RenderRequest r = scene.request();
       r.model = model;

@@ -174,7 +174,7 @@ int run(const RenderOptions& o) {
 std::vector<std::string> illuminationModelNames(bool withAuto) {
   std::vector<std::string> names;
   for (const ModelInfo& m : illuminationModels())
-    if (withAuto || m.model != IlluminationModel::Auto) names.push_back(m.name);
+    if (withAuto || !m.resolve) names.push_back(m.name); // resolve: a model standing for another (auto)
   return names;
 }
 

@@ -5,6 +5,7 @@
 /// never compare model ids.
 #include "Core/Progress.h"
 #include "Rendering/Illumination/Knobs.h"
+#include "Rendering/Reference/LightDefinition.h"
 #include "Rendering/RenderRequest.h"
 
 #include <string>
@@ -54,6 +55,9 @@ struct ModelDescriptor {
   /// Models that stand for another (Auto): the request to render instead and why (null:
   /// renders itself).
   RenderRequest (*resolve)(const RenderRequest&, EffectGraph&, std::vector<std::string>& built, std::string& reason) = nullptr;
+  /// What the model approximates, for the brute-force reference (Rendering/Reference) and
+  /// `bench accuracy --truth` (null: no reference yet; its truth column stays empty).
+  reference::LightDefinition (*reference)(const RenderRequest&) = nullptr;
 };
 
 /// The bench's sweeps of the ray-cast sampling, shared by the ray-cast models.

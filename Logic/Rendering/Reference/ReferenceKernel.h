@@ -3,6 +3,7 @@
 /// referenceLight and the reference renderer). Internal to Rendering/Reference.
 #include "Rendering/Compositing.h"
 #include "Rendering/IndexSpace.h"
+#include "Rendering/Reference/LightDefinition.h"
 #include "Rendering/Reference/ReferenceLighting.h"
 #include "Rendering/VolumeSampler.h"
 
@@ -21,21 +22,6 @@ inline std::uint64_t mix(std::uint64_t x) {
 }
 inline double uniform01(std::uint64_t x) { return double(mix(x) >> 11) * (1.0 / 9007199254740992.0); }
 
-/// How a model's light factor is integrated.
-enum class LightIntegral { One, Sphere, Cone, LightRay, DiskAndSphere };
-
-struct LightDefinition {
-  LightIntegral integral = LightIntegral::One;
-  glm::dvec3 axis{0.0, 0.0, 1.0}; ///< unit, world: toward the light (or the camera)
-  double cosHalfAngle = 1.0;      ///< of the cone or the disk light
-  double lengthMm = 0;            ///< visibility ray length (LightRay: to the box)
-  double ambient = 0;             ///< DiskAndSphere: weight of the sphere term
-  bool blinnPhong = false;        ///< the factor scales the Blinn-Phong light (else the colour)
-  bool opacityGradient = false;   ///< Blinn-Phong normal from the opacity (else the scalar) gradient
-};
-
-/// What `request.model` approximates (ReferenceLighting.h's table).
-LightDefinition lightDefinition(const RenderRequest& request);
 
 template <typename T>
 class ReferenceKernel {

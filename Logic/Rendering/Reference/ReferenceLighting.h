@@ -16,6 +16,7 @@
 /// direction is uniform, so the mean is unbiased; neighbouring points get independent
 /// rotations, so the residual error is noise, not structure. Slow on purpose: tests and
 /// `bench accuracy --truth` only.
+#include "Rendering/Reference/LightDefinition.h"
 #include "Rendering/RenderRequest.h"
 
 #include <cstdint>
@@ -33,6 +34,13 @@ struct ReferenceSettings {
 /// table above); `stream` selects the point's random rotation (same stream, same answer).
 double referenceLight(const RenderRequest& request, const glm::dvec3& indexPoint, const ReferenceSettings& settings = {},
                       std::uint64_t stream = 0);
+
+/// What `request.model` approximates (the table above): its descriptor's `reference`.
+/// Throws InputError for a model that has none (auto, or a model without a reference yet).
+LightDefinition lightDefinition(const RenderRequest& request);
+
+/// Toward the request's first light in the world this frame (the camera's back when it has none).
+glm::dvec3 toLightOf(const RenderRequest& request);
 
 /// The TF table the renderer uses for this request (over the volume's value range).
 TransferFunctionTable referenceTable(const RenderRequest& request);

@@ -51,6 +51,12 @@ const ModelDescriptor& ambientOcclusionModel() {
       in.aoTable = &tableOf(r, graph, built);
     };
     m.castRays = &castRaysWith<AoShading>;
+    m.reference = [](const RenderRequest& r) { // visibility over the sphere within the radius
+      reference::LightDefinition d;
+      d.integral = reference::LightIntegral::Sphere;
+      d.lengthMm = r.ambientOcclusion.radiusMm;
+      return d;
+    };
     return m;
   }();
   return model;

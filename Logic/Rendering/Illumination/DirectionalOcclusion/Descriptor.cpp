@@ -3,6 +3,9 @@
 #include "Rendering/Illumination/DirectionalOcclusion/DirectionalOcclusion.h"
 #include "Rendering/Illumination/Models.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace tv {
 
 const ModelDescriptor& directionalOcclusionModel() {
@@ -22,6 +25,14 @@ const ModelDescriptor& directionalOcclusionModel() {
       r.directionalOcclusion.bufferSize = 256;
     };
     m.slicePlan = [](const RenderRequest& r, std::string*) { return directionalOcclusionPlan(r); };
+    m.reference = [](const RenderRequest& r) { // cone visibility toward the model's light (the camera)
+      reference::LightDefinition d;
+      d.integral = reference::LightIntegral::Cone;
+      d.axis = directionalOcclusionPlan(r).toLight;
+      d.cosHalfAngle = std::cos(glm::radians(std::clamp(r.directionalOcclusion.coneAngleDeg, 0.0, 89.0)));
+      d.lengthMm = r.directionalOcclusion.coneLengthMm;
+      return d;
+    };
     return m;
   }();
   return model;

@@ -3,6 +3,7 @@
 // nothing it builds belongs to the scene.
 #include "Rendering/Illumination/HalfAngle/HalfAngle.h"
 #include "Rendering/Illumination/Models.h"
+#include "Rendering/Reference/ReferenceLighting.h"
 
 namespace tv {
 
@@ -23,6 +24,14 @@ const ModelDescriptor& halfAngleModel() {
       r.halfAngle.lightBufferSize = 256;
     };
     m.slicePlan = [](const RenderRequest& r, std::string*) { return halfAnglePlan(r); };
+    m.reference = [](const RenderRequest& r) { // single scattering toward the light, shaded as the slices shade
+      reference::LightDefinition d;
+      d.integral = reference::LightIntegral::LightRay;
+      d.axis = reference::toLightOf(r);
+      d.blinnPhong = true;
+      d.opacityGradient = true;
+      return d;
+    };
     return m;
   }();
   return model;

@@ -5,6 +5,9 @@
 #include "Rendering/Illumination/Models.h"
 #include "Rendering/Illumination/MultidirectionalOcclusion/MultidirectionalOcclusion.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace tv {
 
 const ModelDescriptor& multidirectionalOcclusionModel() {
@@ -25,6 +28,14 @@ const ModelDescriptor& multidirectionalOcclusionModel() {
       r.multidirectionalOcclusion.bufferSize = 256;
     };
     m.slicePlan = [](const RenderRequest& r, std::string* note) { return multidirectionalOcclusionPlan(r, note); };
+    m.reference = [](const RenderRequest& r) { // cone visibility toward the light, clamped toward the viewer
+      reference::LightDefinition d;
+      d.integral = reference::LightIntegral::Cone;
+      d.axis = multidirectionalOcclusionPlan(r, nullptr).toLight;
+      d.cosHalfAngle = std::cos(glm::radians(std::clamp(r.multidirectionalOcclusion.coneAngleDeg, 0.0, 89.0)));
+      d.lengthMm = r.multidirectionalOcclusion.coneLengthMm;
+      return d;
+    };
     return m;
   }();
   return model;

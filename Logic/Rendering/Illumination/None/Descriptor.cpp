@@ -12,6 +12,7 @@ const ModelDescriptor& noneModel() {
       if (r.rayCast.interpolation == Interpolation::Trilinear) castRaysWith<UnshadedShading<true>>(r, in, out, p);
       else castRaysWith<UnshadedShading<false>>(r, in, out, p);
     };
+    m.reference = [](const RenderRequest&) { return reference::LightDefinition{}; }; // light factor 1
     return m;
   }();
   return model;

@@ -14,6 +14,11 @@ const ModelDescriptor& phongModel() {
       if (r.rayCast.interpolation == Interpolation::Trilinear && in.normals) castRaysWith<BlinnPhongCachedNormals>(r, in, out, p);
       else castRaysWith<BlinnPhongShading<UnitLight>>(r, in, out, p);
     };
+    m.reference = [](const RenderRequest&) {
+      reference::LightDefinition d; // light factor 1 on Blinn-Phong: no light transport to approximate
+      d.blinnPhong = true;
+      return d;
+    };
     return m;
   }();
   return model;

@@ -4,6 +4,7 @@
 // changes, not the view).
 #include "Rendering/EffectGraph.h"
 #include "Rendering/Illumination/Models.h"
+#include "Rendering/Reference/ReferenceLighting.h"
 #include "Rendering/Illumination/ShadowVolume/LightVolumeShading.h"
 
 namespace tv {
@@ -53,6 +54,13 @@ const ModelDescriptor& shadowVolumeModel() {
       in.lightVolume = &lightVolumeOf(r, graph, built);
     };
     m.castRays = &castRaysWith<LightVolumeShading>;
+    m.reference = [](const RenderRequest& r) { // single scattering: attenuation toward the light, hard light
+      reference::LightDefinition d;
+      d.integral = reference::LightIntegral::LightRay;
+      d.axis = reference::toLightOf(r);
+      d.blinnPhong = true;
+      return d;
+    };
     return m;
   }();
   return model;

@@ -6,6 +6,9 @@
 
 #include "Rendering/Illumination/Models.h"
 #include "Rendering/Illumination/SphericalHarmonicLighting/ShShading.h"
+#include "Rendering/Reference/ReferenceLighting.h"
+
+#include <cmath>
 
 namespace tv {
 
@@ -44,6 +47,15 @@ const ModelDescriptor& sphericalHarmonicsModel() {
       in.shVolume = &shVolumeOf(r, graph, built);
     };
     m.castRays = &castRaysWith<ShShading>;
+    m.reference = [](const RenderRequest& r) { // visibility of the disk light, plus the ambient sphere
+      reference::LightDefinition d;
+      d.integral = reference::LightIntegral::DiskAndSphere;
+      d.axis = reference::toLightOf(r);
+      d.cosHalfAngle = std::cos(glm::radians(r.sphericalHarmonics.lightRadiusDeg));
+      d.lengthMm = r.sphericalHarmonics.rayLengthMm;
+      d.ambient = r.phong.ambient;
+      return d;
+    };
     return m;
   }();
   return model;
