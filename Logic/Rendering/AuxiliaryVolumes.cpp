@@ -1,6 +1,7 @@
 #include "Rendering/AuxiliaryVolumes.h"
 
 #include "Rendering/VolumeSampler.h"
+#include "Rendering/VolumeRef.h"
 
 #include <tbb/parallel_for.h>
 
@@ -130,10 +131,7 @@ CellOccupancy CellOccupancy::build(const Image<T>& volume, const TransferFunctio
   template CellOccupancy CellOccupancy::build<T>(const Image<T>&, const TransferFunctionTable&, const BrickLookup*); \
   template GradientVolume GradientVolume::build<T>(const Image<T>&, const TransferFunctionTable&); \
   template BrickMinMax BrickMinMax::build<T>(const Image<T>&, int);
-TV_INSTANTIATE(float)
-TV_INSTANTIATE(std::uint8_t)
-TV_INSTANTIATE(std::uint16_t)
-TV_INSTANTIATE(std::int16_t)
+TV_FOR_EACH_VOXEL_TYPE(TV_INSTANTIATE)
 #undef TV_INSTANTIATE
 
 std::vector<std::uint8_t> classifyBricks(const BrickMinMax& bricks, const TransferFunctionTable& table) {

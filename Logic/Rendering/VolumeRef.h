@@ -9,6 +9,10 @@
 
 namespace tv {
 
+/// Calls X(T) for every voxel type a VolumeRef can hold: the explicit instantiations of the
+/// renderer's templates use it, so a new voxel type is one edit here and in VolumeRef.
+#define TV_FOR_EACH_VOXEL_TYPE(X) X(float) X(std::uint8_t) X(std::uint16_t) X(std::int16_t)
+
 using VolumeRef = std::variant<const ImageF*, const Image<std::uint8_t>*, const Image<std::uint16_t>*, const Image<std::int16_t>*>;
 
 inline const Geometry* volumeGeometry(const VolumeRef& v) {

@@ -1,6 +1,7 @@
 #include "Rendering/Shading/NormalShading.h"
 
 #include "Rendering/IndexSpace.h"
+#include "Rendering/VolumeRef.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -146,10 +147,7 @@ ShadingTable ShadingTable::build(const std::vector<ShadingLight>& lights, const 
 #define TV_INSTANTIATE(T)                                                                                              \
   template NormalVolume NormalVolume::build<T>(const Image<T>&);                                                     \
   template std::uint16_t voxelNormalCode<T>(const VolumeSampler<T>&, const glm::mat3&, int, int, int);
-TV_INSTANTIATE(std::uint8_t)
-TV_INSTANTIATE(std::int16_t)
-TV_INSTANTIATE(std::uint16_t)
-TV_INSTANTIATE(float)
+TV_FOR_EACH_VOXEL_TYPE(TV_INSTANTIATE)
 #undef TV_INSTANTIATE
 
 } // namespace tv

@@ -4,6 +4,7 @@
 #include "Rendering/Compositing.h"
 #include "Rendering/GridInterpolation.h"
 #include "Rendering/VolumeSampler.h"
+#include "Rendering/VolumeRef.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -373,10 +374,7 @@ float LocalHistograms::visibility(const glm::vec3& volumeIndex, const std::vecto
 }
 
 #define TV_INSTANTIATE(T) template LocalHistograms LocalHistograms::build<T>(const Image<T>&, const AmbientOcclusionSettings&, ProgressReporter&);
-TV_INSTANTIATE(float)
-TV_INSTANTIATE(std::uint8_t)
-TV_INSTANTIATE(std::uint16_t)
-TV_INSTANTIATE(std::int16_t)
+TV_FOR_EACH_VOXEL_TYPE(TV_INSTANTIATE)
 #undef TV_INSTANTIATE
 
 } // namespace tv

@@ -5,6 +5,7 @@
 #include "Rendering/GridInterpolation.h"
 #include "Rendering/IndexSpace.h"
 #include "Rendering/VolumeSampler.h"
+#include "Rendering/VolumeRef.h"
 
 #include <tbb/parallel_for.h>
 
@@ -162,10 +163,7 @@ glm::vec3 ShmCoefficients::integrate(const glm::vec3& volumeIndex, const std::ar
 #define TV_INSTANTIATE(T)                                                                                            \
   template ShmCoefficients ShmCoefficients::build<T>(const Image<T>&, const TransferFunctionTable&, const BrickLookup&, \
                                                      const ShMaterialsSettings&, ProgressReporter&);
-TV_INSTANTIATE(float)
-TV_INSTANTIATE(std::uint8_t)
-TV_INSTANTIATE(std::uint16_t)
-TV_INSTANTIATE(std::int16_t)
+TV_FOR_EACH_VOXEL_TYPE(TV_INSTANTIATE)
 #undef TV_INSTANTIATE
 
 } // namespace tv

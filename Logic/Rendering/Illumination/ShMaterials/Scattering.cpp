@@ -3,6 +3,7 @@
 #include "Core/Error.h"
 #include "Rendering/GridInterpolation.h"
 #include "Rendering/VolumeSampler.h"
+#include "Rendering/VolumeRef.h"
 
 #include <tbb/parallel_for.h>
 
@@ -121,10 +122,7 @@ std::vector<std::uint8_t> gridMaterials(const Image<T>& volume, const ShmCoeffic
 
 #define TV_INSTANTIATE(T) \
   template std::vector<std::uint8_t> gridMaterials<T>(const Image<T>&, const ShmCoefficients&, const std::vector<ProjectedMaterial>&);
-TV_INSTANTIATE(float)
-TV_INSTANTIATE(std::uint8_t)
-TV_INSTANTIATE(std::uint16_t)
-TV_INSTANTIATE(std::int16_t)
+TV_FOR_EACH_VOXEL_TYPE(TV_INSTANTIATE)
 #undef TV_INSTANTIATE
 
 } // namespace tv

@@ -7,6 +7,7 @@
 #include "Rendering/Illumination/Slicing/OpticalDepthTable.h"
 #include "Rendering/Illumination/Slicing/SliceRenderer.h"
 #include "Rendering/VolumeSampler.h"
+#include "Rendering/VolumeRef.h"
 
 #include <tbb/parallel_for.h>
 
@@ -141,10 +142,7 @@ std::array<float, sh::kCoefficients> shLightCoefficients(const glm::dvec3& toLig
 #define TV_INSTANTIATE(T)                                                                                               \
   template ShVolume ShVolume::build<T>(const Image<T>&, const TransferFunctionTable&, const BrickLookup&,                 \
                                        const SphericalHarmonicsSettings&, ProgressReporter&);
-TV_INSTANTIATE(float)
-TV_INSTANTIATE(std::uint8_t)
-TV_INSTANTIATE(std::uint16_t)
-TV_INSTANTIATE(std::int16_t)
+TV_FOR_EACH_VOXEL_TYPE(TV_INSTANTIATE)
 #undef TV_INSTANTIATE
 
 } // namespace tv
