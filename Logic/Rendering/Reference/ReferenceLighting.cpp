@@ -16,6 +16,15 @@ glm::dvec3 toLightOf(const RenderRequest& r) {
   return lights.empty() ? -r.camera.forward() : glm::dvec3(lights.front().toLight);
 }
 
+LightDefinition coneVisibility(const glm::dvec3& axis, const OcclusionSettings& s) {
+  LightDefinition d;
+  d.integral = LightIntegral::Cone;
+  d.axis = axis;
+  d.cosHalfAngle = std::cos(glm::radians(std::clamp(s.coneAngleDeg, 0.0, 89.0)));
+  d.lengthMm = s.coneLengthMm;
+  return d;
+}
+
 LightDefinition lightDefinition(const RenderRequest& r) {
   const ModelDescriptor& model = modelInfo(r.model);
   if (!model.reference)

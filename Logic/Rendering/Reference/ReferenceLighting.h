@@ -39,6 +39,10 @@ double referenceLight(const RenderRequest& request, const glm::dvec3& indexPoint
 /// Throws InputError for a model that has none (auto, or a model without a reference yet).
 LightDefinition lightDefinition(const RenderRequest& request);
 
+/// Visibility over a cone of `settings` (half angle clamped to 0..89 degrees, cone length)
+/// around `axis`: what directional and multidirectional occlusion approximate.
+LightDefinition coneVisibility(const glm::dvec3& axis, const OcclusionSettings& settings);
+
 /// Toward the request's first light in the world this frame (the camera's back when it has none).
 glm::dvec3 toLightOf(const RenderRequest& request);
 

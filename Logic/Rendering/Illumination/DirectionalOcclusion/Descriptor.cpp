@@ -2,9 +2,7 @@
 // the light at the camera by construction (it takes no light).
 #include "Rendering/Illumination/DirectionalOcclusion/DirectionalOcclusion.h"
 #include "Rendering/Illumination/Models.h"
-
-#include <algorithm>
-#include <cmath>
+#include "Rendering/Reference/ReferenceLighting.h"
 
 namespace tv {
 
@@ -26,12 +24,7 @@ const ModelDescriptor& directionalOcclusionModel() {
     };
     m.slicePlan = [](const RenderRequest& r, std::string*) { return directionalOcclusionPlan(r); };
     m.reference = [](const RenderRequest& r) { // cone visibility toward the model's light (the camera)
-      reference::LightDefinition d;
-      d.integral = reference::LightIntegral::Cone;
-      d.axis = directionalOcclusionPlan(r).toLight;
-      d.cosHalfAngle = std::cos(glm::radians(std::clamp(r.directionalOcclusion.coneAngleDeg, 0.0, 89.0)));
-      d.lengthMm = r.directionalOcclusion.coneLengthMm;
-      return d;
+      return reference::coneVisibility(directionalOcclusionPlan(r).toLight, r.directionalOcclusion);
     };
     return m;
   }();

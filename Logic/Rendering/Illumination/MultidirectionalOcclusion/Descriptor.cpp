@@ -3,10 +3,8 @@
 // the viewer's hemisphere (at most 90 degrees from the view), which a light fixed in the
 // scene would leave as the camera orbits.
 #include "Rendering/Illumination/Models.h"
+#include "Rendering/Reference/ReferenceLighting.h"
 #include "Rendering/Illumination/MultidirectionalOcclusion/MultidirectionalOcclusion.h"
-
-#include <algorithm>
-#include <cmath>
 
 namespace tv {
 
@@ -29,12 +27,7 @@ const ModelDescriptor& multidirectionalOcclusionModel() {
     };
     m.slicePlan = [](const RenderRequest& r, std::string* note) { return multidirectionalOcclusionPlan(r, note); };
     m.reference = [](const RenderRequest& r) { // cone visibility toward the light, clamped toward the viewer
-      reference::LightDefinition d;
-      d.integral = reference::LightIntegral::Cone;
-      d.axis = multidirectionalOcclusionPlan(r, nullptr).toLight;
-      d.cosHalfAngle = std::cos(glm::radians(std::clamp(r.multidirectionalOcclusion.coneAngleDeg, 0.0, 89.0)));
-      d.lengthMm = r.multidirectionalOcclusion.coneLengthMm;
-      return d;
+      return reference::coneVisibility(multidirectionalOcclusionPlan(r, nullptr).toLight, r.multidirectionalOcclusion);
     };
     return m;
   }();
