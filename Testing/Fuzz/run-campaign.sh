@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# The long fuzz run of issue 14: each target in turn (one process, nice 19), until it has
-# done RUNS executions or the deadline's share for it is spent, whichever comes first.
+# The long fuzz run of issue 14: each target in turn (one process, nice TV_FUZZ_NICE, default
+# 19), until it has done RUNS executions or the deadline's share for it is spent, whichever comes first.
 # A crash does not end a target's turn: its input is copied to Testing/Fuzz/regressions/
 # TARGET/ and the target starts again on its grown corpus. One summary line per target
 # (executions, seconds, crashes) goes to OUT/summary.txt.
 #
 #   Testing/Fuzz/run-campaign.sh BUILD_FUZZ OUT DEADLINE_EPOCH [RUNS] [TARGET ...]
 #   e.g. Testing/Fuzz/run-campaign.sh build-fuzz /tmp/campaign "$(date -d 12:15 +%s)" 1000000
+# Two campaigns with disjoint targets and OUT folders can run side by side, one per core.
 set -uo pipefail
 build=$1 out=$2 deadline=$3 runs=${4:-1000000}
 shift $(( $# >= 4 ? 4 : 3 ))
@@ -35,7 +36,7 @@ for target in "${targets[@]}"; do
   done_runs=0 crashes=0 start=$now
   while [ "$done_runs" -lt "$runs" ] && [ "$(date +%s)" -lt $((end - 5)) ]; do
     log=$out/$target-$(date +%s).log
-    nice -n 19 "$fuzz/tv_fuzz_$target" -runs=$((runs - done_runs)) -max_total_time=$((end - $(date +%s))) \
+    nice -n "${TV_FUZZ_NICE:-19}" "$fuzz/tv_fuzz_$target" -runs=$((runs - done_runs)) -max_total_time=$((end - $(date +%s))) \
       -max_len=${max_len[$target]} -timeout=30 -rss_limit_mb=3072 -print_final_stats=1 \
       -artifact_prefix="$artifacts/" "$corpus" "${seeds[@]}" > "$log" 2>&1
     status=$?
