@@ -10,7 +10,9 @@ set(TV_FUZZ_RUNS 3000 CACHE STRING "Executions per fuzz target in the CTest run"
 set(logic ${CMAKE_SOURCE_DIR}/Logic)
 file(GLOB fuzz_io_sources ${logic}/Core/*.cpp ${logic}/IO/*.cpp)
 add_library(tv_fuzz_io STATIC ${fuzz_io_sources} ${logic}/Tumor/TumorIndex.cpp ${logic}/Tumor/OverlapStatistics.cpp
-  ${logic}/Rendering/TransferFunction.cpp)
+  ${logic}/Rendering/TransferFunction.cpp
+  # The TF's "materials" are checked as the sh-materials model projects them.
+  ${logic}/Rendering/Illumination/ShMaterials/Material.cpp ${logic}/Rendering/SphericalHarmonics/SphericalHarmonics.cpp)
 target_include_directories(tv_fuzz_io PUBLIC ${logic})
 target_include_directories(tv_fuzz_io SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
 # As Logic/CMakeLists.txt links tv_logic.
