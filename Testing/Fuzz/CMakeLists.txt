@@ -31,25 +31,32 @@ endif()
 # and SampleData); both through the sanitizers, like everything in this tree.
 add_executable(tv_fuzz_seeds FuzzSeeds.cpp)
 target_link_libraries(tv_fuzz_seeds PRIVATE tv_fuzz_io)
-add_executable(tv_fuzz_sample_seeds FuzzSampleSeeds.cpp)
-# The generator's own files reach more of ITK's neighborhood iterators (see the list).
-target_compile_options(tv_sampledata PRIVATE -fsanitize-ignorelist=${CMAKE_SOURCE_DIR}/cmake/ubsan-itk-sampledata-ignorelist.txt)
-target_link_libraries(tv_fuzz_sample_seeds PRIVATE tv_logic tv_sampledata)
 set(seeds ${CMAKE_CURRENT_BINARY_DIR}/seeds)
-set(sample_seeds ${CMAKE_CURRENT_BINARY_DIR}/seeds-sample)
 add_custom_command(OUTPUT ${seeds}/stamp
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${seeds}
   COMMAND $<TARGET_FILE:tv_fuzz_seeds> ${seeds} ${pydicom_seeds}
   COMMAND ${CMAKE_COMMAND} -E touch ${seeds}/stamp
   DEPENDS tv_fuzz_seeds
   COMMENT "Generating the synthetic fuzz seed corpus")
-add_custom_command(OUTPUT ${sample_seeds}/stamp
-  COMMAND ${CMAKE_COMMAND} -E rm -rf ${sample_seeds}
-  COMMAND $<TARGET_FILE:tv_fuzz_sample_seeds> ${sample_seeds} ${TUMORVIS_CH2_PATH}
-  COMMAND ${CMAKE_COMMAND} -E touch ${sample_seeds}/stamp
-  DEPENDS tv_fuzz_sample_seeds
-  COMMENT "Generating the sample study's fuzz seeds")
-add_custom_target(tv_fuzz_corpus ALL DEPENDS ${seeds}/stamp ${sample_seeds}/stamp)
+set(sample_seeds ${CMAKE_CURRENT_BINARY_DIR}/seeds-sample)
+set(corpus_stamps ${seeds}/stamp)
+# The sample study's seeds need the whole of Logic and SampleData built with the fuzz flags; the
+# test suite's short run (scripts/test.sh) does without them and builds only the readers.
+option(TUMORVIS_FUZZ_SAMPLE_SEEDS "Seed the fuzz targets with the sample study's files too" ON)
+if(TUMORVIS_FUZZ_SAMPLE_SEEDS)
+  add_executable(tv_fuzz_sample_seeds FuzzSampleSeeds.cpp)
+  # The generator's own files reach more of ITK's neighborhood iterators (see the list).
+  target_compile_options(tv_sampledata PRIVATE -fsanitize-ignorelist=${CMAKE_SOURCE_DIR}/cmake/ubsan-itk-sampledata-ignorelist.txt)
+  target_link_libraries(tv_fuzz_sample_seeds PRIVATE tv_logic tv_sampledata)
+  add_custom_command(OUTPUT ${sample_seeds}/stamp
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${sample_seeds}
+    COMMAND $<TARGET_FILE:tv_fuzz_sample_seeds> ${sample_seeds} ${TUMORVIS_CH2_PATH}
+    COMMAND ${CMAKE_COMMAND} -E touch ${sample_seeds}/stamp
+    DEPENDS tv_fuzz_sample_seeds
+    COMMENT "Generating the sample study's fuzz seeds")
+  list(APPEND corpus_stamps ${sample_seeds}/stamp)
+endif()
+add_custom_target(tv_fuzz_corpus ALL DEPENDS ${corpus_stamps})
 
 foreach(target Dicom Nifti Json Seg RtStruct)
   string(TOLOWER ${target} kind)
@@ -57,7 +64,7 @@ foreach(target Dicom Nifti Json Seg RtStruct)
   target_link_libraries(tv_fuzz_${kind} PRIVATE tv_fuzz_io)
   target_link_options(tv_fuzz_${kind} PRIVATE -fsanitize=fuzzer,address,undefined)
   set(corpora ${seeds}/${kind})
-  if(kind MATCHES "^(dicom|json|seg)$")
+  if(TUMORVIS_FUZZ_SAMPLE_SEEDS AND kind MATCHES "^(dicom|json|seg)$")
     list(APPEND corpora ${sample_seeds}/${kind})
   endif()
   if(kind STREQUAL "dicom" AND EXISTS ${pydicom_files})
