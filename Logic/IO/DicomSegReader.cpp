@@ -11,6 +11,7 @@
 #include <dcmtk/dcmfg/fgplanor.h>
 #include <dcmtk/dcmfg/fgplanpo.h>
 #include <dcmtk/dcmfg/fgseg.h>
+#include <dcmtk/dcmiod/iodutil.h>
 #include <dcmtk/dcmseg/segdoc.h>
 
 #include <algorithm>
@@ -20,6 +21,25 @@
 namespace tv {
 
 namespace {
+
+/// DcmSegmentation::loadDataset of DCMTK 3.6.7 loses the object it made when reading fails: it
+/// deletes its out-parameter, still null there, instead of the object (about 10 KB per bad
+/// file, and the fuzzer's memory grows without bound). This subclass reaches the protected
+/// constructor and read(), so the caller owns the object on every path. The decompression is
+/// the one loadDataset does first (RLE and the other encapsulated syntaxes through the codecs
+/// registerDicomCodecs registered).
+struct OwnedSegmentation : DcmSegmentation {
+  static std::unique_ptr<DcmSegmentation> load(DcmDataset& dataset, OFCondition& status) {
+    status = EC_Normal;
+    if (!dataset.hasRepresentation(EXS_LittleEndianExplicit, nullptr) && dataset.getOriginalXfer() != EXS_Unknown &&
+        DcmXfer(dataset.getOriginalXfer()).isEncapsulated())
+      status = DcmIODUtil::decompress(dataset);
+    if (status.bad()) return nullptr;
+    std::unique_ptr<OwnedSegmentation> segmentation(new OwnedSegmentation());
+    status = segmentation->read(dataset);
+    return segmentation;
+  }
+};
 
 /// Where one frame lies in LPS and what its pixels mean.
 struct FramePlane {
@@ -143,9 +163,7 @@ ImageU8 readDicomSegMask(const SegmentationObject& object, int segmentNumber, co
   if (!file.getDataset()->tagExists(DCM_NumberOfFrames))
     throw InputError(object.path, "DICOM SEG without NumberOfFrames (" + std::to_string(object.frameCount) +
                                       " per-frame groups): its pixel data cannot be split into frames");
-  DcmSegmentation* loaded = nullptr;
-  status = DcmSegmentation::loadDataset(*file.getDataset(), loaded); // decompresses the dataset in place
-  std::unique_ptr<DcmSegmentation> segmentation(loaded);
+  const std::unique_ptr<DcmSegmentation> segmentation = OwnedSegmentation::load(*file.getDataset(), status);
   if (status.bad() || !segmentation)
     throw InputError(object.path, "cannot read the DICOM SEG (" + std::string(status.text()) + ")");
   // BINARY frames are unpacked here from the bit stream, frame f's pixel p at bit f * rows *

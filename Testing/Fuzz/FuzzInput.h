@@ -37,9 +37,3 @@ inline void limitMemory() { setenv("TUMORVIS_MEMORY_LIMIT_MB", "512", 1); }
 /// out untouched pages. Above 1 GiB - twice our own memory limit here - the allocation fails
 /// at once instead. Our code never asks for that much: its size checks refuse first.
 extern "C" const char* __asan_default_options() { return "allocator_may_return_null=1:max_allocation_size_mb=1024"; }
-/// DCMTK 3.6.7 leaks the segmentation it created when reading it fails:
-/// DcmSegmentation::loadDataset deletes its (still null) out-parameter instead of the object
-/// it made, so the object and its modules (~90 KB for a small SEG) are lost, and nothing the
-/// caller gets can free them. Suppressed for that one DCMTK function only; our own
-/// allocations keep every check.
-extern "C" const char* __lsan_default_suppressions() { return "leak:DcmSegmentation::loadDataset\n"; }

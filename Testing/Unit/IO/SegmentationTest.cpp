@@ -409,6 +409,25 @@ TEST(DicomSeg, Pydicom_liver_SEG_files_are_listed_as_their_tags_say) {
   }
 }
 
+TEST(DicomSeg, A_SEG_that_DCMTK_cannot_read_is_refused_and_frees_what_the_reader_made) {
+  // Without PixelData DCMTK's DcmSegmentation::read fails after it built the modules; its own
+  // loadDataset would lose that object (LeakSanitizer fails this test in the sanitized build
+  // if the reader's object is not freed on that path).
+  TempFolder folder;
+  const DicomSeries series = writeSeries(folder / "series", smallGeometry());
+  DicomSegDocument document = segDocumentFor(series);
+  document.segments.push_back(segment("GTV"));
+  addMaskFrames(document, 1, ballMask(series.geometry, {5, 4, 4}, 2, 3, 4), series);
+  const SegmentationObject object = writeAndInspect(document, folder / "seg.dcm");
+  DcmFileFormat file;
+  ASSERT_TRUE(file.loadFile((folder / "seg.dcm").c_str()).good());
+  delete file.getDataset()->remove(DCM_PixelData);
+  ASSERT_TRUE(file.saveFile((folder / "seg.dcm").c_str(), EXS_LittleEndianExplicit).good());
+  const std::string message = test::inputErrorOf([&] { readSegmentationMask(object, 1, series); });
+  EXPECT_EQ(message.rfind(folder / "seg.dcm: ", 0), 0u) << message;
+  EXPECT_NE(message.find("cannot read the DICOM SEG"), std::string::npos) << message;
+}
+
 TEST(DicomSeg, Pydicom_liver_SEG_cut_to_one_frame_of_three_is_refused_on_its_series_without_a_crash) {
   // liver_1frame.dcm describes three frames (per-frame groups at z -128.69, -127.69, -126.69) but
   // holds the pixels of one: reading it onto a series built to its geometry must end in one line.
