@@ -38,8 +38,10 @@ void togglePolygon(const std::vector<glm::dvec2>& polygon, std::size_t nx, std::
     }
     std::sort(crossings.begin(), crossings.end());
     for (std::size_t c = 0; c + 1 < crossings.size(); c += 2) {
-      const long first = std::max(0L, long(std::ceil(crossings[c])));
-      const long last = std::min(long(nx) - 1, long(std::ceil(crossings[c + 1])) - 1);
+      // Clamped to the row in floating point first: a contour far off the grid gives crossings
+      // (1e115 mm) that no integer holds.
+      const long first = long(std::clamp(std::ceil(crossings[c]), 0.0, double(nx)));
+      const long last = long(std::clamp(std::ceil(crossings[c + 1]) - 1.0, -1.0, double(nx) - 1.0));
       for (long i = first; i <= last; ++i) parity[j * nx + std::size_t(i)] ^= 1;
     }
   }
@@ -140,6 +142,8 @@ ImageU8 readRtStructMask(const SegmentationObject& object, int roiNumber, const 
       std::vector<glm::dvec2> polygon;
       for (std::size_t p = 0; p < data.size(); p += 3) {
         const glm::dvec3 point(data[p], data[p + 1], data[p + 2]);
+        if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z))
+          throw InputError(object.path, contourName + ": ContourData point " + std::to_string(p / 3 + 1) + " is not a finite number");
         double distance = 0;
         const int k = nearestSlice(reference, point, &distance);
         if (k < 0)

@@ -175,6 +175,26 @@ TEST(RtStruct, Contours_off_every_slice_plane_or_across_slices_are_refused) {
   EXPECT_NE(test::inputErrorOf([&] { readSegmentationMask(*object, 3, series); }).find("empty"), std::string::npos);
 }
 
+TEST(RtStruct, A_contour_vertex_far_off_the_grid_fills_to_the_grid_edge_and_a_non_finite_one_is_refused) {
+  // Found by the rtstruct fuzz campaign: a vertex at 1e115 mm gave a row crossing no integer
+  // holds (undefined behaviour in the conversion); it is clamped to the row first.
+  TempFolder folder;
+  const DicomSeries series = writeSeries(folder / "series", latticeGeometry());
+  Roi far{1, "far"}, nan{2, "nan"};
+  far.contours = {{{-3.5, -3.5, 1}, {1e115, 0, 1}, {-3.5, 3.5, 1}}};
+  nan.contours = {{{-3, -3, 1}, {std::nan(""), 0, 1}, {-3, 3, 1}}};
+  writeRtStruct(folder / "rt.dcm", series.seriesInstanceUid, series.frameOfReferenceUid, {far, nan});
+  const auto object = inspectSegmentation(folder / "rt.dcm");
+  ASSERT_TRUE(object.has_value());
+  const ImageU8 mask = readSegmentationMask(*object, 1, series);
+  EXPECT_EQ(mask.at(20 - 4, 20, 1), 0); // left of the contour's edge at x = -3.5
+  EXPECT_EQ(mask.at(20 - 3, 20, 1), 1);
+  EXPECT_EQ(mask.at(40, 20, 1), 1); // the row is filled to the last column
+  EXPECT_EQ(mask.at(20, 20 + 5, 1), 0); // beyond the contour's y extent
+  const std::string message = test::inputErrorOf([&] { readSegmentationMask(*object, 2, series); });
+  EXPECT_EQ(message.rfind(folder / "rt.dcm: ", 0), 0u) << message;
+}
+
 TEST(RtStruct, A_structure_set_of_another_series_is_refused) {
   TempFolder folder;
   const DicomSeries series = writeSeries(folder / "series", latticeGeometry());
