@@ -45,7 +45,7 @@ RenderResult renderResolved(const RenderRequest& r, EffectGraph& graph, Progress
     if (r.rayCast.emptySpaceSkipping) {
       inputs.bricks = &graph.bricks(r, result.built);
       inputs.brickClasses = &graph.brickClasses(r, result.built);
-      if (!info.slicing) inputs.cells = &graph.cellOccupancy(r, result.built);
+      inputs.cells = &graph.cellOccupancy(r, result.built);
     }
   }
   ShadingTable shading; // depends on the camera: every frame

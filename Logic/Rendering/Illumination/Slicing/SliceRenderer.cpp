@@ -146,6 +146,20 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
   auto inside = [&](const glm::vec3& q) {
     return q.x >= 0.f && q.y >= 0.f && q.z >= 0.f && q.x <= boxHi.x && q.y <= boxHi.y && q.z <= boxHi.z;
   };
+  // A sample in an empty brick, or in a cell whose 8 voxels all classify to zero opacity,
+  // draws and attenuates nothing: neither is interpolated. The cell of a sample inside the
+  // box (up to rounding: its fractions may leave [0, 1] by a rounding error) serves the
+  // scalar and the cached gradients.
+  const std::uint64_t* cellBits = in.cells ? in.cells->bits.data() : nullptr;
+  auto visibleCell = [&](const glm::vec3& q, GridCell& cell) {
+    if (bricks.empty(q)) return false;
+    const auto index = sampler.cellIndexInside(q);
+    if (cellBits && !CellOccupancy::visible(cellBits, index.base)) return false;
+    cell = sampler.cellAt(index, q);
+    return true;
+  };
+  const bool nearest = r.rayCast.interpolation == Interpolation::Nearest;
+  auto valueAt = [&](const GridCell& cell) { return nearest ? sampler.nearestAt(cell) : sampler.trilinearAt(cell); };
   const float surface = float(r.rayCast.surfaceOpacity), termination = float(r.rayCast.earlyTerminationOpacity);
   std::vector<std::uint64_t> rowSamples(std::size_t(r.height), 0);
   const OpticalDepthTable opticalDepth(*in.table); // the view's segments differ per pixel
@@ -234,8 +248,9 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
         PixelSlices& p = pixels[i];
         bool done = s >= p.last;
         const glm::vec3 q = p.start + p.perSlice * float(s);
-        if (!bricks.empty(q)) {
-          const float value = sampler.sample(q, r.rayCast.interpolation);
+        GridCell cell;
+        if (visibleCell(q, cell)) {
+          const float value = valueAt(cell);
           ++count;
           const glm::vec4 classified = opticalDepth.segment(value, p.segmentMm);
           const float alpha = classified.a;
@@ -244,7 +259,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
             glm::vec3 rgb(classified);
             if (plan.phong) {
               const glm::vec3 gradient =
-                  in.gradients ? in.gradients->trilinear(q) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
+                  in.gradients ? in.gradients->trilinearAt(cell) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
               rgb = shadeBlinnPhong(rgb, space.indexGradientToWorld * gradient, p.toEye, lights, r.phong, glm::vec3(light));
             } else {
               rgb *= light;
@@ -296,7 +311,9 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
           a = leapTo(leaper.region(q).leave, a, aHi + 1) - 1;
           continue;
         }
-        const float alpha = lightTable.lookup(sampler.trilinear(q)).a;
+        const auto index = sampler.cellIndexInside(q); // q is inside: the same cell as trilinear(q)
+        if (cellBits && !CellOccupancy::visible(cellBits, index.base)) continue; // air
+        const float alpha = lightTable.lookup(sampler.trilinearAt(sampler.cellAt(index, q))).a;
         if (!(alpha > 0.f)) continue;
         light[a] *= 1.f - alpha;
         // Light below kDark is taken as none (an error below kDark in the light; the samples
@@ -323,8 +340,9 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
         float accumulated = 0.f;
         for (int s = p.last; s >= p.first; --s) {
           const glm::vec3 q = p.start + p.perSlice * float(s);
-          if (bricks.empty(q)) continue;
-          const float alpha = opticalDepth.segment(sampler.sample(q, r.rayCast.interpolation), p.segmentMm).a;
+          GridCell cell;
+          if (!visibleCell(q, cell)) continue;
+          const float alpha = opticalDepth.segment(valueAt(cell), p.segmentMm).a;
           accumulated += (1.f - accumulated) * alpha;
           if (accumulated >= surface) {
             const float t = p.tStart + p.tPerSlice * float(s);

@@ -13,9 +13,10 @@
 /// pixel and texel depends only on the previous slice: the image is the same for any thread
 /// count, and the two per-slice loops are the shape a GPU backend draws as two passes.
 /// Work is skipped only where it changes nothing: slices outside the range of bricks that may
-/// be visible, pixels outside their first..last non-empty brick or already terminated, light
-/// texels in empty bricks (leaped) or dark (light below 1e-3 is taken as none), and the
-/// blur outside the rectangle where the light differs from 1.
+/// be visible, pixels outside their first..last non-empty brick or already terminated, samples
+/// (of pixels and of light texels) in cells whose voxels all classify to zero opacity (the
+/// cell-occupancy bits), light texels in empty bricks (leaped) or dark (light below 1e-3 is
+/// taken as none), and the blur outside the rectangle where the light differs from 1.
 #include "Core/Progress.h"
 #include "Rendering/RayCaster.h"
 
