@@ -54,7 +54,7 @@ struct ShadowVolumeSettings {
 /// buffer and a light buffer updated per slice.
 struct HalfAngleSettings {
   int slices = 512;            ///< across the volume's box along the slice normal
-  int lightBufferSize = 256;   ///< light-buffer texels along its longer side
+  int lightBufferSize = 128;   ///< light-buffer texels along its longer side (docs/notes/slice.md: error and time at 128 and 256)
   double scatteringConeDeg = 0; ///< forward-scattering blur of the light buffer (0 = hard shadows)
   int scatteringSamples = 7;
   double scatteringLengthMm = 16; ///< see OcclusionSettings::coneLengthMm
@@ -71,7 +71,7 @@ struct OcclusionSettings {
   /// gap tan(angle), as in Schott et al., shrinks the halo as slices are added.)
   double coneLengthMm = 16;
   int samples = 9;          ///< occlusion-buffer samples per texel and slice (on a disk)
-  int bufferSize = 256;     ///< occlusion-buffer texels along its longer side
+  int bufferSize = 128;     ///< occlusion-buffer texels along its longer side (docs/notes/slice.md: error and time at 128 and 256)
 };
 
 /// Spherical harmonic lighting (Ritschel 2007): per-voxel visibility by Monte Carlo rays,
