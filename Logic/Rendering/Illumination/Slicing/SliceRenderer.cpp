@@ -44,6 +44,7 @@ using slicing::TexelRect;
 /// One pixel's ray, in the slice parameterisation: the sample on slice s is at index-space
 /// q = start + s * perSlice; `first..last` are the slices inside the box (last < first: none).
 constexpr float kDark = 1e-3f;
+constexpr int kBatch = 8; ///< slices per view pass (see the slice loop)
 
 /// The first whole number at or after a leap's `leave` parameter, in current + 1 .. limit
 /// (any leave, NaN included, moves at least one on and never past the limit).
@@ -231,66 +232,11 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
   int remaining = 0;
   for (const RowState& row : rowStates) remaining += row.remaining;
 
-  TexelRect dirty; // outside it every texel of `arriving` (and of `transmitted`) is exactly 1
+  TexelRect dirty; // outside it every texel of `arriving` (and of `transmitted`, `lit`) is exactly 1
   std::vector<TexelRect> attenuatedRows(std::size_t(arriving.nv));
-  for (int s = sFirst; s <= sLast && remaining > 0; ++s) {
-    if (progress.cancelRequested()) throw Cancelled();
-    // 1. View: each pixel's sample on this slice, lit by the light arriving at the slice.
-    tbb::parallel_for(0, r.height, [&](int y) {
-      RowState& row = rowStates[std::size_t(y)];
-      while (row.next < row.order.size() && pixels[result.index(row.order[row.next], y)].first <= s)
-        row.active.push_back(row.order[row.next++]);
-      if (row.active.empty()) return;
-      std::uint64_t count = 0;
-      std::size_t kept = 0;
-      for (const int x : row.active) {
-        const std::size_t i = result.index(x, y);
-        PixelSlices& p = pixels[i];
-        bool done = s >= p.last;
-        const glm::vec3 q = p.start + p.perSlice * float(s);
-        GridCell cell;
-        if (visibleCell(q, cell)) {
-          const float value = valueAt(cell);
-          ++count;
-          const glm::vec4 classified = opticalDepth.segment(value, p.segmentMm);
-          const float alpha = classified.a;
-          if (alpha > 0.f) {
-            const float light = arriving.at(glm::dot(aFromIndex, q) + aOffset, glm::dot(bFromIndex, q) + bOffset);
-            glm::vec3 rgb(classified);
-            if (plan.phong) {
-              const glm::vec3 gradient =
-                  in.gradients ? in.gradients->trilinearAt(cell) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
-              rgb = shadeBlinnPhong(rgb, space.indexGradientToWorld * gradient, p.toEye, lights, r.phong, glm::vec3(light));
-            } else {
-              rgb *= light;
-            }
-            glm::vec4& c = result.color[i];
-            if (frontToBack) {
-              const float before = c.a;
-              compositeFrontToBack(c, rgb, alpha);
-              if (before < surface && c.a >= surface) {
-                const float t = p.tStart + p.tPerSlice * float(s);
-                result.depth[i] = t;
-                result.firstHit[i] = glm::vec3(rays.eye + glm::dvec3(-p.toEye) * double(t));
-              }
-              if (c.a >= termination) done = true; // early ray termination
-            } else {
-              c = glm::vec4(rgb * alpha, alpha) + (1.f - alpha) * c; // "over", back to front
-            }
-          }
-        }
-        if (done) --row.remaining;
-        else row.active[kept++] = x;
-      }
-      row.active.resize(kept);
-      rowSamples[std::size_t(y)] += count;
-    });
-    remaining = 0;
-    for (const RowState& row : rowStates) remaining += row.remaining;
-    if (remaining == 0 || s == sLast) break; // the light of later slices lights nothing
-
-    // 2. Light: attenuate each texel's light by this slice (in place), then gather the cone
-    // for the next.
+  // The light pass of slice s: attenuate each texel's light by the slice (in place), then
+  // gather the cone for the next slice; `dirty` grows by what it touched.
+  auto propagateLight = [&](int s) {
     const double lambda0 = sliceD(s) / lightDotNormal - normalBase;
     tbb::parallel_for(0, arriving.nv, [&](int b) {
       // Along a row the texel's point moves on a line: only the part inside the box attenuates.
@@ -328,6 +274,77 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
       tbb::parallel_for(dirty.bLo, dirty.bHi + 1, [&](int b) { blur.applyRow(arriving, transmitted, b, dirty.aLo, dirty.aHi); });
       std::swap(arriving, transmitted);
     }
+  };
+
+  // The slices go in batches: the light pass runs over the batch's slices first, keeping the
+  // light arriving at each, then one view pass composites every pixel over all of them. Each
+  // pixel's samples and the light they read are those of one slice at a time, in the same
+  // order: the image is the same as one view pass per slice. (Profile: with one view pass per
+  // slice, every slice streamed the whole image's pixel state - 7 MB at 384 x 384 - through
+  // the cache, and paid one more join of the threads.)
+  std::vector<LightBuffer> lit(std::size_t(std::clamp(sLast - sFirst + 1, 0, kBatch))); // the light arriving at each slice of a batch
+  for (LightBuffer& buffer : lit) buffer.allocate(bufferU, bufferV, 0);
+  result.workingBytes += lit.size() * (lit.empty() ? 0 : lit[0].data.size()) * sizeof(float);
+  for (int s0 = sFirst; s0 <= sLast && remaining > 0; s0 += kBatch) {
+    const int s1 = std::min(sLast, s0 + kBatch - 1);
+    for (int s = s0; s <= s1; ++s) {
+      if (progress.cancelRequested()) throw Cancelled();
+      lit[std::size_t(s - s0)].copy(arriving, dirty);
+      if (s < sLast) propagateLight(s);
+    }
+    // View: each pixel's samples on the batch's slices, each lit by the light arriving at its slice.
+    tbb::parallel_for(0, r.height, [&](int y) {
+      RowState& row = rowStates[std::size_t(y)];
+      while (row.next < row.order.size() && pixels[result.index(row.order[row.next], y)].first <= s1)
+        row.active.push_back(row.order[row.next++]);
+      if (row.active.empty()) return;
+      std::uint64_t count = 0;
+      std::size_t kept = 0;
+      for (const int x : row.active) {
+        const std::size_t i = result.index(x, y);
+        PixelSlices& p = pixels[i];
+        bool done = false;
+        for (int s = std::max(s0, p.first); s <= s1 && !done; ++s) {
+          done = s >= p.last;
+          const glm::vec3 q = p.start + p.perSlice * float(s);
+          GridCell cell;
+          if (!visibleCell(q, cell)) continue;
+          const float value = valueAt(cell);
+          ++count;
+          const glm::vec4 classified = opticalDepth.segment(value, p.segmentMm);
+          const float alpha = classified.a;
+          if (!(alpha > 0.f)) continue;
+          const float light = lit[std::size_t(s - s0)].at(glm::dot(aFromIndex, q) + aOffset, glm::dot(bFromIndex, q) + bOffset);
+          glm::vec3 rgb(classified);
+          if (plan.phong) {
+            const glm::vec3 gradient =
+                in.gradients ? in.gradients->trilinearAt(cell) : opacityGradient(sampler, *in.table, q, r.rayCast.interpolation);
+            rgb = shadeBlinnPhong(rgb, space.indexGradientToWorld * gradient, p.toEye, lights, r.phong, glm::vec3(light));
+          } else {
+            rgb *= light;
+          }
+          glm::vec4& c = result.color[i];
+          if (frontToBack) {
+            const float before = c.a;
+            compositeFrontToBack(c, rgb, alpha);
+            if (before < surface && c.a >= surface) {
+              const float t = p.tStart + p.tPerSlice * float(s);
+              result.depth[i] = t;
+              result.firstHit[i] = glm::vec3(rays.eye + glm::dvec3(-p.toEye) * double(t));
+            }
+            if (c.a >= termination) done = true; // early ray termination
+          } else {
+            c = glm::vec4(rgb * alpha, alpha) + (1.f - alpha) * c; // "over", back to front
+          }
+        }
+        if (done) --row.remaining;
+        else row.active[kept++] = x;
+      }
+      row.active.resize(kept);
+      rowSamples[std::size_t(y)] += count;
+    });
+    remaining = 0;
+    for (const RowState& row : rowStates) remaining += row.remaining;
   }
 
   if (!frontToBack) {
