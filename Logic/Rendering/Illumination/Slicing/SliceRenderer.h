@@ -11,7 +11,9 @@
 /// The per-slice ray length of each pixel (and of the light) enters the opacity correction,
 /// so any angle between view, light and slices integrates the same opacity per mm. Each
 /// pixel and texel depends only on the previous slice: the image is the same for any thread
-/// count, and the two per-slice loops are the shape a GPU backend draws as two passes.
+/// count, and the two per-slice loops are the shape a GPU backend draws as two passes. (On
+/// the CPU the view pass runs once per batch of slices, over the light kept for each slice:
+/// the same samples in the same order per pixel, with the pixel state read once per batch.)
 /// Work is skipped only where it changes nothing: slices outside the range of bricks that may
 /// be visible, pixels outside their first..last non-empty brick or already terminated, samples
 /// (of pixels and of light texels) in cells whose voxels all classify to zero opacity (the
