@@ -7,7 +7,8 @@
 //     (cached structures); counter `per_phong` = model frame / Phong frame.
 //   Build/<model>: a first frame on a fresh effect graph; `build_per_phong` = its auxiliary pass
 //     (everything the model builds: TF table, gradients or normals, bricks, the light or SH
-//     volume) / a cached Blinn-Phong frame.
+//     volume; for ambient-occlusion the local histograms and their visibility table) / a cached
+//     Blinn-Phong frame.
 // Run (medians of 5):
 //   build/Testing/Benchmarks/tv_slice_model_benchmark --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "IO/NiftiIO.h"
@@ -105,6 +106,10 @@ BENCHMARK_CAPTURE(Build, shadow_volume, IlluminationModel::ShadowVolume)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK_CAPTURE(Build, spherical_harmonics, IlluminationModel::SphericalHarmonics)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(Build, ambient_occlusion, IlluminationModel::AmbientOcclusion)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
