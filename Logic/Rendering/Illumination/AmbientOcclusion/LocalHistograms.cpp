@@ -180,20 +180,28 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   std::vector<float> weight(std::size_t(h.layers), 0.f);
   for (const Offset& o : offsets) weight[std::size_t(o.layer)] += 1.f;
   for (float& w : weight) w = w > 0 ? 1.f / w : 0.f;
-  std::vector<float> lowBox = value, highBox = value;
+  // Profile (perf, tv_slice_model_benchmark Build/ambient_occlusion, issue 20): these passes
+  // were ~6 % of the build, most of it a division and a modulo per point to find its row;
+  // they now run row by row (and swap buffers instead of copying them).
+  std::vector<float> lowBox = value, highBox = value, lowIn(points), highIn(points);
   for (int a = 0; a < 3; ++a) {
     if (reach[a] == 0) continue;
     const std::ptrdiff_t stride = a == 0 ? 1 : a == 1 ? gs[0] : std::ptrdiff_t(gs[0]) * gs[1];
-    const std::vector<float> lowIn = lowBox, highIn = highBox;
-    tbb::parallel_for(std::size_t(0), points, [&](std::size_t n) {
-      const int at = a == 0 ? int(n % std::size_t(gs[0])) : a == 1 ? int((n / std::size_t(gs[0])) % std::size_t(gs[1]))
-                                                                    : int(n / (std::size_t(gs[0]) * std::size_t(gs[1])));
-      float l = lowIn[n], u = highIn[n];
-      for (int d = std::max(-reach[a], -at); d <= std::min(reach[a], gs[std::size_t(a)] - 1 - at); ++d) {
-        l = std::min(l, lowIn[std::size_t(std::ptrdiff_t(n) + d * stride)]);
-        u = std::max(u, highIn[std::size_t(std::ptrdiff_t(n) + d * stride)]);
+    lowIn.swap(lowBox), highIn.swap(highBox);
+    tbb::parallel_for(0, gs[2], [&](int gk) {
+      for (int gj = 0; gj < gs[1]; ++gj) {
+        const std::size_t row = gridIndex(gs, 0, gj, gk);
+        for (int gi = 0; gi < gs[0]; ++gi) {
+          const std::size_t n = row + std::size_t(gi);
+          const int at = a == 0 ? gi : a == 1 ? gj : gk;
+          float l = lowIn[n], u = highIn[n];
+          for (int d = std::max(-reach[a], -at); d <= std::min(reach[a], gs[std::size_t(a)] - 1 - at); ++d) {
+            l = std::min(l, lowIn[std::size_t(std::ptrdiff_t(n) + d * stride)]);
+            u = std::max(u, highIn[std::size_t(std::ptrdiff_t(n) + d * stride)]);
+          }
+          lowBox[n] = l, highBox[n] = u;
+        }
       }
-      lowBox[n] = l, highBox[n] = u;
     });
   }
 
@@ -207,6 +215,14 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   std::sort(sorted.begin(), sorted.end(), [](const Offset& a, const Offset& b) { return a.layer != b.layer ? a.layer < b.layer : a.linear < b.linear; });
   // `out` holds dimension + 1 floats: a value at the last node adds its zero weight to the
   // next one, which may be the pad.
+  // The node below each point's value and the next node's weight, split once per point
+  // instead of once per neighbour that reads it (two conversions per read in the hot loop).
+  std::vector<std::int32_t> lowerBin(points);
+  std::vector<float> upperWeight(points);
+  for (std::size_t n = 0; n < points; ++n) {
+    lowerBin[n] = int(position[n]);
+    upperWeight[n] = position[n] - float(lowerBin[n]);
+  }
   auto histogram = [&](std::size_t n, float* out) {
     thread_local std::vector<float> scratch;
     scratch.resize(std::size_t(4 * (bins + 1)));
@@ -225,7 +241,8 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
         }
       return;
     }
-    const float* at = position.data() + n;
+    const std::int32_t* binAt = lowerBin.data() + n;
+    const float* weightAt = upperWeight.data() + n;
     for (std::size_t o = 0; o < sorted.size();) {
       const int layer = sorted[o].layer;
       float* histogramOfLayer = out + std::size_t(layer * bins);
@@ -238,17 +255,16 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
         std::fill(partial, partial + 4 * (bins + 1), 0.f);
         for (; o + 4 <= end; o += 4)
           for (int lane = 0; lane < 4; ++lane) {
-            const float x = at[sorted[o + std::size_t(lane)].linear];
-            const int b = int(x);
-            const float f = x - float(b);
+            const std::ptrdiff_t linear = sorted[o + std::size_t(lane)].linear;
+            const int b = binAt[linear];
+            const float f = weightAt[linear];
             float* copy = partial + lane * (bins + 1);
             copy[b] += 1.f - f;
             copy[b + 1] += f;
           }
         for (; o < end; ++o) {
-          const float x = at[sorted[o].linear];
-          const int b = int(x);
-          const float f = x - float(b);
+          const int b = binAt[sorted[o].linear];
+          const float f = weightAt[sorted[o].linear];
           partial[b] += 1.f - f;
           partial[b + 1] += f;
         }
@@ -277,15 +293,17 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
         if (cancel.stop()) return;
         histogram(n, own.data());
         std::uint8_t* stored = &h.histograms[n * dimension];
-        for (int l = 0; l < h.layers; ++l) {
-          float carry = 0.f; // rounding carried along the bins: cumulative sums stay exact
-          for (int b = 0; b < bins; ++b) {
-            const float x = own[std::size_t(l * bins + b)] * 255.f + carry;
+        // Rounding carried along the bins: cumulative sums stay exact. The carry is a chain
+        // of dependent operations per layer (~9 % of the build in perf, latency-bound): the
+        // layers' chains run side by side, the same operations in the same order per layer.
+        float carry[16] = {};
+        for (int b = 0; b < bins; ++b)
+          for (int l = 0; l < h.layers; ++l) {
+            const float x = own[std::size_t(l * bins + b)] * 255.f + carry[l];
             const float q = float(int(std::clamp(x, 0.f, 255.f) + 0.5f)); // round half up (std::round is a libm call)
-            carry = x - q;
+            carry[l] = x - q;
             stored[l * bins + b] = std::uint8_t(q);
           }
-        }
       }
     });
     cancel.throwIfStopped();
