@@ -8,40 +8,14 @@
 #include <array>
 #include <cstdint>
 #include <limits>
-#include <memory>
-#include <type_traits>
-#include <utility>
 #include <vector>
 
 namespace tv {
 
-/// An allocator whose `resize` leaves new elements default-initialised: for buffers a
-/// parallel build writes in full. Profile (perf, tv_slice_model_benchmark Build/spherical_harmonics
-/// and Build/ambient_occlusion, issue 20): the zero fill of the 85 MB gradient volume of the
-/// Colin27 T1 (std::vector's value-initialising resize, on one thread) was 6 % of each build.
-template <typename T>
-struct DefaultInitAllocator : std::allocator<T> {
-  template <typename U>
-  struct rebind {
-    using other = DefaultInitAllocator<U>;
-  };
-  DefaultInitAllocator() = default;
-  template <typename U>
-  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
-  template <typename U>
-  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value) {
-    ::new (static_cast<void*>(p)) U;
-  }
-  template <typename U, typename... Args>
-  void construct(U* p, Args&&... args) {
-    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
-};
-
 /// Central-difference gradient of the classified opacity, per voxel, in index space.
 struct GradientVolume {
   std::array<std::size_t, 3> size{};
-  std::vector<glm::vec3, DefaultInitAllocator<glm::vec3>> gradients; ///< every element written by build
+  std::vector<glm::vec3> gradients;
   template <typename T>
   static GradientVolume build(const Image<T>& volume, const TransferFunctionTable& table);
   glm::vec3 trilinear(const glm::vec3& p) const;
