@@ -30,7 +30,8 @@ tv_add_test(tv_rendering_tests SOURCES Unit/Rendering/RenderingTest.cpp Unit/Ren
   Unit/Rendering/IlluminationTest.cpp Unit/Rendering/SlicingTest.cpp Unit/Rendering/NormalShadingTest.cpp
   Unit/Rendering/AmbientOcclusionTest.cpp Unit/Rendering/AutoModelTest.cpp Unit/Rendering/ModelDescriptorTest.cpp
   Unit/Rendering/RayMarchTest.cpp
-  Unit/Rendering/ReferenceTest.cpp Unit/Rendering/AmbientOcclusionTruthTest.cpp Unit/Rendering/AccuracyPlotTest.cpp
+  Unit/Rendering/ReferenceTest.cpp Unit/Rendering/AmbientOcclusionTruthTest.cpp Unit/Rendering/GridLookupTruthTest.cpp
+  Unit/Rendering/AccuracyPlotTest.cpp
   Unit/Rendering/SkippingEquivalenceTest.cpp)
 target_compile_definitions(tv_rendering_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
 tv_add_test(tv_shmaterials_tests SOURCES Unit/ShMaterials/LightProbeTest.cpp Unit/ShMaterials/MaterialTest.cpp
