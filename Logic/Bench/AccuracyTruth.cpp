@@ -22,11 +22,12 @@ struct TruthReferences::Cached {
 namespace {
 
 /// What the reference of a request depends on besides the scene (volume, TF, camera, size,
-/// which a bench run keeps per scene): the model and the settings that define its light.
+/// which a bench run keeps per scene): the settings that define the light the model
+/// approximates - not the model's name, so models of one definition share a reference.
 std::string referenceKey(const RenderRequest& r) {
   std::ostringstream key;
   key.precision(10);
-  key << modelInfo(r.model).name << " vol " << volumeVoxels(r.volume) << " v" << r.volumeVersion << " tf " << r.transferFunction.fingerprint()
+  key << "vol " << volumeVoxels(r.volume) << " v" << r.volumeVersion << " tf " << r.transferFunction.fingerprint()
       << " " << r.width << "x" << r.height << " eye " << r.camera.eye.x << "," << r.camera.eye.y << "," << r.camera.eye.z;
   for (const RenderLight& l : r.lights) key << " light " << l.azimuthDeg << "," << l.elevationDeg << "," << l.fixedInWorld << "," << l.worldToLight.x << "," << l.worldToLight.y << "," << l.worldToLight.z;
   // The model's light definition is what its reference integrates: the same definition, the
@@ -52,7 +53,7 @@ double TruthReferences::rmseAgainstTruth(const RenderRequest& request, const Ren
     reference::ConvergenceEstimate estimate = reference::convergedReference(request, settings_.reference, progress_);
     auto cached = std::make_unique<Cached>();
     cached->image = std::move(estimate.image);
-    cached->info = {modelInfo(request.model).name, key, estimate.differenceRmse / std::sqrt(5.0),
+    cached->info = {modelInfo(request.model).name, key, estimate.noiseRmse, estimate.directions,
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
     it = cache_.emplace(key, std::move(cached)).first;
   }

@@ -3,7 +3,8 @@
 /// (Rendering/Reference) of its model, and every model at its default settings against the
 /// reference on the analytic scenes. One converged reference per model and per value of
 /// the settings that define what the model approximates (AO radius, cone angle and length,
-/// SH disk radius and ray length, the light): quality knobs share it.
+/// SH disk radius and ray length, the light): quality knobs share it, and so do models whose
+/// definitions are the same (none and phong).
 #include "Bench/AccuracyBench.h"
 #include "Rendering/Reference/ReferenceLighting.h"
 
@@ -15,13 +16,17 @@
 namespace tv::bench {
 
 struct TruthSettings {
-  reference::ReferenceSettings reference{64, 0.5, 0.5, 1}; ///< directions, visibility step, view step, seed
+  /// Directions start at 2 x 16 and double until the reference's estimated noise is below
+  /// 4e-3 (a tenth of the smallest model errors against it, ~0.01-0.02: it adds under 5 % to
+  /// them in quadrature); steps 0.5 mm.
+  reference::ReferenceSettings reference{16, 0.5, 0.5, 1, 4e-3, 1024}; ///< directions, visibility step, view step, seed, noise, max
 };
 
-/// The references made so far, with their error estimates (N against 4N directions).
+/// The references made so far, with their error estimates.
 struct TruthReferenceInfo {
   std::string model, key;
-  double noiseRmse = 0; ///< RMSE(N, 4N) / sqrt(5): the 4N image's own Monte Carlo noise
+  double noiseRmse = 0; ///< the reference's own Monte Carlo noise (ReferenceRenderer.h's estimate)
+  int directions = 0;   ///< per point, that the noise target took
   double seconds = 0;
 };
 

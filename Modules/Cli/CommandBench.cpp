@@ -136,7 +136,7 @@ int runAccuracy(const AccuracyOptions& o) {
       for (const auto& r : sceneRows) out["scenes"].push_back({{"scene", r.scene}, {"model", r.model}, {"truth_rmse", r.rmse}, {"reference_noise_rmse", r.noiseRmse}});
       out["references"] = nlohmann::json::array();
       for (const auto& r : references.references())
-        out["references"].push_back({{"model", r.model}, {"noise_rmse", r.noiseRmse}, {"seconds", r.seconds}});
+        out["references"].push_back({{"model", r.model}, {"noise_rmse", r.noiseRmse}, {"directions", r.directions}, {"seconds", r.seconds}});
     }
     std::cout << out.dump(2) << std::endl;
   } else {

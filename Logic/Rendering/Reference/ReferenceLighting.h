@@ -28,6 +28,10 @@ struct ReferenceSettings {
   double visibilityStepMm = 0.25; ///< march step of the visibility rays
   double viewStepMm = 0.25;       ///< march step of the view rays (ReferenceRenderer)
   std::uint64_t seed = 1;
+  /// convergedReference only: when > 0, directions are added (doubling) until the estimated
+  /// noise RMSE of the image is below this, up to `maxDirections`.
+  double targetNoise = 0;
+  int maxDirections = 1024;
 };
 
 /// The light factor in [0, 1] of `request.model` at a continuous volume-index point (see the

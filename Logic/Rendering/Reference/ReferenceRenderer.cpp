@@ -101,14 +101,45 @@ double rmse(const RenderResult& a, const RenderResult& b) {
   return a.color.empty() ? 0.0 : std::sqrt(sum / (3.0 * double(a.color.size())));
 }
 
+namespace {
+
+/// a += w * b over colour (depth and first hits stay a's: the same view rays).
+void accumulate(RenderResult& a, const RenderResult& b, float wa, float wb) {
+  for (std::size_t n = 0; n < a.color.size(); ++n) a.color[n] = a.color[n] * wa + b.color[n] * wb;
+  a.samples += b.samples;
+}
+
+} // namespace
+
 ConvergenceEstimate convergedReference(const RenderRequest& r, const ReferenceSettings& s, ProgressReporter& progress) {
-  const RenderResult coarse = renderReference(r, s, progress);
-  ReferenceSettings fine = s;
-  fine.directions = 4 * s.directions;
-  fine.seed = mix(s.seed + 1);
   ConvergenceEstimate e;
-  e.image = renderReference(r, fine, progress);
-  e.differenceRmse = rmse(coarse, e.image);
+  if (lightDefinition(r).integral == LightIntegral::One) { // no directions: nothing to converge
+    e.image = renderReference(r, s, progress);
+    return e;
+  }
+  ReferenceSettings pair = s;
+  pair.directions = std::max(1, s.directions);
+  std::uint64_t seed = s.seed;
+  for (;;) {
+    pair.seed = mix(seed++);
+    const RenderResult a = renderReference(r, pair, progress);
+    pair.seed = mix(seed++);
+    RenderResult b = renderReference(r, pair, progress);
+    e.differenceRmse = rmse(a, b);
+    accumulate(b, a, 0.5f, 0.5f); // b = the pair's mean
+    const double pairNoise = 0.5 * e.differenceRmse;
+    if (e.directions == 0) {
+      e.image = std::move(b);
+      e.noiseRmse = pairNoise;
+    } else { // weigh the pairs by their directions; noise variances add with the weights squared
+      const double wOld = double(e.directions) / double(e.directions + 2 * pair.directions), wNew = 1.0 - wOld;
+      accumulate(e.image, b, float(wOld), float(wNew));
+      e.noiseRmse = std::sqrt(wOld * wOld * e.noiseRmse * e.noiseRmse + wNew * wNew * pairNoise * pairNoise);
+    }
+    e.directions += 2 * pair.directions;
+    if (!(s.targetNoise > 0) || e.noiseRmse <= s.targetNoise || e.directions + 4 * pair.directions > s.maxDirections) break;
+    pair.directions *= 2;
+  }
   return e;
 }
 

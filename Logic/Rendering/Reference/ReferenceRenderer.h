@@ -19,14 +19,19 @@ RenderResult renderReference(const RenderRequest& request, const ReferenceSettin
 /// Root mean square difference over linear premultiplied RGB of two images of one size.
 double rmse(const RenderResult& a, const RenderResult& b);
 
-/// The error estimate of a reference: RMSE between the image at `settings` and at four times
-/// its directions with another seed. Monte Carlo noise falls as 1/sqrt(N) and the two runs are
-/// independent, so RMSE(N, 4N)^2 = e_N^2 + e_N^2 / 4: the 4N image's own noise is about
-/// RMSE(N, 4N) / sqrt(5). (The view and visibility steps add a bias this does not see: halve
-/// them to check it; the tests and bench state both.)
+/// A reference with its error estimate: two independent images of N directions each (other
+/// seeds), averaged. Monte Carlo noise is independent between them, so the mean's own noise
+/// is RMSE(A, B) / 2 (each image's noise is RMSE(A, B) / sqrt 2, the mean of two halves it by
+/// sqrt 2) - one image's worth of extra work, where N against 4N cost five. With
+/// `targetNoise`, N doubles (the new pair at the new N, averaged with the old by directions)
+/// until the estimate is below it or `maxDirections` is reached. A model whose light needs no
+/// directions (LightIntegral::One) renders once, noise 0. (The view and visibility steps add
+/// a bias this does not see: halve them to check it; the tests and bench state both.)
 struct ConvergenceEstimate {
-  RenderResult image;         ///< at 4N directions: the reference to use
-  double differenceRmse = 0;  ///< RMSE(N, 4N)
+  RenderResult image;         ///< the mean of all images: the reference to use
+  double differenceRmse = 0;  ///< RMSE(A, B) of the last pair
+  double noiseRmse = 0;       ///< the estimated noise of `image`
+  int directions = 0;         ///< directions per point in `image`, all pairs together
 };
 ConvergenceEstimate convergedReference(const RenderRequest& request, const ReferenceSettings& settings = {},
                                        ProgressReporter& progress = silentProgress());

@@ -95,3 +95,30 @@ TEST(Reference, Its_images_converge_and_are_the_same_for_any_thread_order) {
   EXPECT_GT(coarse, 0.0);
   EXPECT_LT(fine, 0.75 * coarse);
 }
+
+TEST(Reference, Its_noise_estimate_predicts_its_error_against_a_much_finer_reference) {
+  // Two independent halves: the estimate RMSE(A, B) / 2 is the mean's own noise. Checked
+  // against the error actually left (against 32x the directions, whose own noise is sqrt(32)
+  // smaller): within a factor 1.5 either way (the estimate from 24^2 pixels is itself noisy).
+  const AnalyticScene slab = slabWithPit();
+  RenderRequest r = slab.request();
+  r.width = r.height = 24;
+  r.model = IlluminationModel::AmbientOcclusion;
+  ReferenceSettings s;
+  s.directions = 8;
+  s.viewStepMm = s.visibilityStepMm = 0.5;
+  const ConvergenceEstimate coarse = convergedReference(r, s);
+  EXPECT_EQ(coarse.directions, 16);
+  s.directions = 256;
+  s.seed = 99;
+  const ConvergenceEstimate fine = convergedReference(r, s);
+  const double actual = rmse(coarse.image, fine.image);
+  EXPECT_GT(coarse.noiseRmse, actual / 1.5);
+  EXPECT_LT(coarse.noiseRmse, actual * 1.5);
+  // With a target, directions double until the estimate meets it.
+  s.directions = 8;
+  s.targetNoise = 0.5 * coarse.noiseRmse;
+  const ConvergenceEstimate targeted = convergedReference(r, s);
+  EXPECT_LE(targeted.noiseRmse, s.targetNoise);
+  EXPECT_GT(targeted.directions, 16);
+}
