@@ -113,7 +113,8 @@ void accumulate(RenderResult& a, const RenderResult& b, float wa, float wb) {
 
 ConvergenceEstimate convergedReference(const RenderRequest& r, const ReferenceSettings& s, ProgressReporter& progress) {
   ConvergenceEstimate e;
-  if (lightDefinition(r).integral == LightIntegral::One) { // no directions: nothing to converge
+  const LightIntegral integral = lightDefinition(r).integral;
+  if (integral == LightIntegral::One || integral == LightIntegral::LightRay) { // no random directions: nothing to converge
     e.image = renderReference(r, s, progress);
     return e;
   }

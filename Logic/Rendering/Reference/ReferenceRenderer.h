@@ -25,7 +25,7 @@ double rmse(const RenderResult& a, const RenderResult& b);
 /// sqrt 2) - one image's worth of extra work, where N against 4N cost five. With
 /// `targetNoise`, N doubles (the new pair at the new N, averaged with the old by directions)
 /// until the estimate is below it or `maxDirections` is reached. A model whose light needs no
-/// directions (LightIntegral::One) renders once, noise 0. (The view and visibility steps add
+/// random directions (LightIntegral::One, LightRay) renders once, noise 0. (The view and visibility steps add
 /// a bias this does not see: halve them to check it; the tests and bench state both.)
 struct ConvergenceEstimate {
   RenderResult image;         ///< the mean of all images: the reference to use

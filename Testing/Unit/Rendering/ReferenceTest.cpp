@@ -121,4 +121,9 @@ TEST(Reference, Its_noise_estimate_predicts_its_error_against_a_much_finer_refer
   const ConvergenceEstimate targeted = convergedReference(r, s);
   EXPECT_LE(targeted.noiseRmse, s.targetNoise);
   EXPECT_GT(targeted.directions, 16);
+  // A light ray to the box has no random directions: one image, no noise, the same image.
+  r.model = IlluminationModel::ShadowVolume;
+  const ConvergenceEstimate ray = convergedReference(r, s);
+  EXPECT_EQ(ray.directions, 0);
+  EXPECT_EQ(rmse(ray.image, renderReference(r, s)), 0.0);
 }
