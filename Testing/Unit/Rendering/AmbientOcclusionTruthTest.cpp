@@ -108,10 +108,9 @@ TEST(AmbientOcclusionTruth, The_Colin27_face_is_within_the_stated_RMSE_of_the_re
   EffectGraph clusteredGraph;
   const RenderResult clustered = renderVolume(r, clusteredGraph);
   // Stated RMSE: 0.13 (measured 0.116 at 48x48, 64 + 4x64 directions: the reference's own
-  // noise is below 0.005). What is left is not the histograms: the reference integrates at
-  // each sample, inside the semi-opaque skin (0.6-0.8 per mm), where the skin above the
-  // sample already attenuates the sky; the renderer reads the AO grid one grid spacing
-  // outside the surface (RayCaster's gridLookupDistance), so it is about 3x brighter there.
+  // noise is below 0.005) when the renderer read the AO grid alone, one grid spacing outside
+  // the surface: 3x too bright in the semi-opaque skin. With the near field at the sample
+  // (GridLookupShading.h) it is far below this bound (GridLookupTruthTest states its own).
   const double error = rmse(exact, truth);
   EXPECT_LT(error, 0.13) << "RMSE against the reference";
   EXPECT_LE(error, rmse(clustered, truth));
