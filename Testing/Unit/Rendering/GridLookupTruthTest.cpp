@@ -77,6 +77,30 @@ RenderRequest colin27Face(const ImageF& volume, IlluminationModel model) {
   return r;
 }
 
+/// Both analytic scenes at 48x48: RMSE below `rmseBound`, mean brightness below `meanRatio`
+/// times the reference's (and above 1 / meanRatio of it).
+void expectAnalyticScenes(IlluminationModel model, double rmseBound, double meanRatio) {
+  for (const AnalyticScene& scene : analyticScenes()) {
+    RenderRequest r = scene.request();
+    r.model = model;
+    r.width = r.height = 48;
+    const Comparison c = compare(r, scene.name.c_str());
+    EXPECT_LT(c.rmse, rmseBound) << scene.name;
+    EXPECT_LT(c.model.mean / c.truth.mean, meanRatio) << scene.name;
+    EXPECT_GT(c.model.mean / c.truth.mean, 1.0 / meanRatio) << scene.name;
+  }
+}
+
+/// The Colin27 gallery view: RMSE below `rmseBound`, mean within `meanTolerance` of the
+/// reference's (relative), contrast within 0.1.
+void expectColin27Face(IlluminationModel model, double rmseBound, double meanTolerance) {
+  const ImageF volume = readNiftiFloat(TUMORVIS_CH2_PATH);
+  const Comparison c = compare(colin27Face(volume, model), "colin27 gallery view 48x48");
+  EXPECT_LT(c.rmse, rmseBound);
+  EXPECT_NEAR(c.model.mean / c.truth.mean, 1.0, meanTolerance);
+  EXPECT_NEAR(c.model.contrast, c.truth.contrast, 0.1);
+}
+
 } // namespace
 
 // Figures (48x48, 64 directions, 0.5 mm steps; new / old shading / reference), measured on
@@ -92,25 +116,11 @@ RenderRequest colin27Face(const ImageF& volume, IlluminationModel model) {
 // as the normal's, where the reference's oblique rays from that sample hit the wall: AO stays
 // about 2x bright on them (1.3x on the semi-opaque skin below).
 TEST(GridLookupTruth, Spherical_harmonics_on_the_analytic_scenes_has_the_references_brightness) {
-  for (const AnalyticScene& scene : analyticScenes()) {
-    RenderRequest r = scene.request();
-    r.model = IlluminationModel::SphericalHarmonics;
-    r.width = r.height = 48;
-    const Comparison c = compare(r, scene.name.c_str());
-    EXPECT_LT(c.rmse, 0.05) << scene.name;
-    EXPECT_NEAR(c.model.mean / c.truth.mean, 1.0, 0.3) << scene.name;
-  }
+  expectAnalyticScenes(IlluminationModel::SphericalHarmonics, 0.05, 1.3);
 }
 
 TEST(GridLookupTruth, Ambient_occlusion_on_the_analytic_scenes_is_closer_to_the_reference) {
-  for (const AnalyticScene& scene : analyticScenes()) {
-    RenderRequest r = scene.request();
-    r.model = IlluminationModel::AmbientOcclusion;
-    r.width = r.height = 48;
-    const Comparison c = compare(r, scene.name.c_str());
-    EXPECT_LT(c.rmse, 0.1) << scene.name;
-    EXPECT_LT(c.model.mean / c.truth.mean, 2.2) << scene.name;
-  }
+  expectAnalyticScenes(IlluminationModel::AmbientOcclusion, 0.1, 2.2);
 }
 
 // The gallery's view of Colin27 (t1-skin, view 30,15, light -40,30), 48x48: the skin is
@@ -118,19 +128,11 @@ TEST(GridLookupTruth, Ambient_occlusion_on_the_analytic_scenes_is_closer_to_the_
 //   spherical-harmonics  RMSE 0.014 / 0.158, mean red 0.261 / 0.595 / 0.240, contrast 0.45 / 0.18 / 0.46
 //   ambient-occlusion    RMSE 0.024 / 0.126, mean red 0.199 / 0.441 / 0.152, contrast 0.28 / 0.10 / 0.25
 TEST(GridLookupTruth, The_Colin27_face_in_spherical_harmonics_is_not_washed_out) {
-  const ImageF volume = readNiftiFloat(TUMORVIS_CH2_PATH);
-  const Comparison c = compare(colin27Face(volume, IlluminationModel::SphericalHarmonics), "colin27 gallery view 48x48");
-  EXPECT_LT(c.rmse, 0.04);
-  EXPECT_NEAR(c.model.mean / c.truth.mean, 1.0, 0.15);
-  EXPECT_NEAR(c.model.contrast, c.truth.contrast, 0.1);
+  expectColin27Face(IlluminationModel::SphericalHarmonics, 0.04, 0.15);
 }
 
 TEST(GridLookupTruth, The_Colin27_face_in_ambient_occlusion_has_the_references_brightness) {
-  const ImageF volume = readNiftiFloat(TUMORVIS_CH2_PATH);
-  const Comparison c = compare(colin27Face(volume, IlluminationModel::AmbientOcclusion), "colin27 gallery view 48x48");
-  EXPECT_LT(c.rmse, 0.05);
-  EXPECT_NEAR(c.model.mean / c.truth.mean, 1.0, 0.4);
-  EXPECT_NEAR(c.model.contrast, c.truth.contrast, 0.1);
+  expectColin27Face(IlluminationModel::AmbientOcclusion, 0.05, 0.4);
 }
 
 // Not a check: the README's table of every occlusion model at its defaults against the truth
