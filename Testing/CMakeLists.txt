@@ -34,7 +34,7 @@ tv_add_test(tv_rendering_tests SOURCES Unit/Rendering/RenderingTest.cpp Unit/Ren
   Unit/Rendering/SkippingEquivalenceTest.cpp)
 target_compile_definitions(tv_rendering_tests PRIVATE TUMORVIS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
 tv_add_test(tv_shmaterials_tests SOURCES Unit/ShMaterials/LightProbeTest.cpp Unit/ShMaterials/MaterialTest.cpp
-  Unit/ShMaterials/ShMaterialsModelTest.cpp)
+  Unit/ShMaterials/ShMaterialsModelTest.cpp Unit/ShMaterials/ShMaterialsReferenceTest.cpp)
 tv_add_test(tv_comparison_tests SOURCES Unit/Comparison/ComparisonTest.cpp Unit/Comparison/OverlapTableTest.cpp
   Unit/Comparison/EllipsoidDiagramTest.cpp Unit/Comparison/ChangeCloseupTest.cpp Unit/Slicing/PatientSlicerTest.cpp Unit/Slicing/SliceDisplayTest.cpp
   Unit/Comparison/ContextViewTest.cpp Unit/Comparison/LinkedStateTest.cpp LIBS tv_comparison tv_sampledata)
@@ -48,7 +48,8 @@ add_dependencies(tv_widget_tests tumorvis-workstation TumorComparison Illuminati
 tv_add_test(tv_view_tests SOURCES Widgets/OffscreenQtMain.cpp Widgets/SliceViewTest.cpp Widgets/TransferFunctionEditorTest.cpp Widgets/RenderSchedulerTest.cpp
   LIBS tv_TumorComparison_panel Qt5::Test)
 tv_add_test(tv_cli_tests SOURCES Cli/CliTest.cpp Cli/CliOutputSafetyTest.cpp Cli/CliStudyImportTest.cpp Cli/CliSegTest.cpp
-  Cli/CliSliceTest.cpp Cli/CliBadInputTest.cpp Cli/CliCompareTest.cpp Cli/CliCompareChangeTest.cpp Cli/CliHelpTest.cpp Cli/CliUsageTest.cpp)
+  Cli/CliSliceTest.cpp Cli/CliBadInputTest.cpp Cli/CliCompareTest.cpp Cli/CliCompareChangeTest.cpp Cli/CliHelpTest.cpp Cli/CliUsageTest.cpp
+  Cli/CliProbeTest.cpp)
 target_compile_definitions(tv_cli_tests PRIVATE TUMORVIS_EXECUTABLE="$<TARGET_FILE:tumorvis>" TUMORVIS_README="${CMAKE_SOURCE_DIR}/README.md")
 add_dependencies(tv_cli_tests tumorvis)
 

@@ -34,6 +34,7 @@ std::string referenceKey(const RenderRequest& r) {
   const reference::LightDefinition d = reference::lightDefinition(r);
   key << " integral " << int(d.integral) << " axis " << d.axis.x << "," << d.axis.y << "," << d.axis.z << " cos " << d.cosHalfAngle
       << " length " << d.lengthMm << " ambient " << d.ambient << " gradient " << d.opacityGradient;
+  if (!d.key.empty()) key << " " << d.key;
   if (d.blinnPhong) key << " phong " << r.phong.ambient << "," << r.phong.diffuse << "," << r.phong.specular << "," << r.phong.shininess;
   return key.str();
 }

@@ -21,6 +21,7 @@ void renderWith(const Image<T>& volume, const RenderRequest& r, const ReferenceS
   const TransferFunctionTable table = referenceTable(r);
   const LightDefinition light = lightDefinition(r);
   const ReferenceKernel<T> kernel(volume, table, light, s);
+  const std::unique_ptr<const SampleShading> shading = light.shading ? light.shading(r, s) : nullptr;
   const IndexSpace& space = kernel.space();
   const VolumeSampler<T>& sampler = kernel.sampler();
   const std::vector<ShadingLight> lights = worldLights(r.lights, r.camera);
@@ -49,9 +50,11 @@ void renderWith(const Image<T>& volume, const RenderRequest& r, const ReferenceS
         const float alpha = correctedOpacity(classified.a, float(length));
         if (!(alpha > 0.f)) continue;
         ++count;
-        const float factor = float(kernel.light(q, pixel * 1000003ull + k));
+        const float factor = shading ? 1.f : float(kernel.light(q, pixel * 1000003ull + k));
         glm::vec3 rgb(classified);
-        if (light.blinnPhong) {
+        if (shading) {
+          rgb = shading->shade(q, value, rgb, glm::dvec3(ray.direction), pixel * 1000003ull + k);
+        } else if (light.blinnPhong) {
           const glm::vec3 p(q);
           glm::vec3 g;
           if (light.opacityGradient) {

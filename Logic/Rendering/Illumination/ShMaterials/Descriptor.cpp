@@ -17,6 +17,7 @@
 #include "Rendering/Illumination/ShMaterials/ShmShading.h"
 #include "Rendering/Illumination/ShMaterials/LightProbe.h"
 #include "Rendering/IndexSpace.h"
+#include "Rendering/Reference/ShMaterialsReference.h"
 #include "Rendering/Shading/BlinnPhong.h"
 
 #include <algorithm>
@@ -49,7 +50,7 @@ std::size_t coefficientBytes(const ShmCoefficients& c) { return c.bytes(); }
 /// The frame's probe, turned by its rotation: the disk from the first light, or a probe file.
 LightProbe probeOf(const RenderRequest& r, EffectGraph& graph, std::vector<std::string>& built) {
   const ShMaterialsSettings& s = r.shMaterials;
-  const std::string name = !s.probePath.empty() ? s.probePath : s.probe == 1 ? "sky" : s.probe == 2 ? "studio" : "disk";
+  const std::string name = probeName(s);
   LightProbe probe;
   if (name == "disk") {
     const std::vector<ShadingLight> lights = worldLights(r.lights, r.camera);
@@ -61,10 +62,7 @@ LightProbe probeOf(const RenderRequest& r, EffectGraph& graph, std::vector<std::
     const EffectGraph::Key key{{}, 0, std::vector<double>(name.begin(), name.end())};
     probe = graph.cached<LightProbe>("shm-probe", key, built, [&] { return LightProbe::load(name); }, [](const LightProbe&) { return sizeof(LightProbe); });
   }
-  if (s.probeRotationDeg != 0) {
-    const double a = glm::radians(s.probeRotationDeg);
-    probe = probe.rotated(glm::dmat3(std::cos(a), std::sin(a), 0, -std::sin(a), std::cos(a), 0, 0, 0, 1)); // about +z (superior)
-  }
+  if (s.probeRotationDeg != 0) probe = probe.rotated(probeRotation(s.probeRotationDeg)); // about +z (superior)
   return probe;
 }
 
@@ -162,6 +160,7 @@ const ModelDescriptor& shMaterialsModel() {
       r.shMaterials.samples = 64;
       r.shMaterials.resolutionScale = 0.4;
     };
+    m.reference = reference::shMaterialsReference; // shadows only: probe x transmittance x material over the sphere
     m.prepare = [](const RenderRequest& r, EffectGraph& graph, RayCastInputs& in, std::vector<std::string>& built) {
       std::shared_ptr<ShmPrepared> prepared = prepareFrame(r, graph, built);
       in.prepared = &prepared->frame;

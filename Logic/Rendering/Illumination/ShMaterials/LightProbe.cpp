@@ -1,20 +1,17 @@
 #include "Rendering/Illumination/ShMaterials/LightProbe.h"
 
 #include "Core/Error.h"
-#include "Core/Resources.h"
-#include "IO/PngIO.h"
+#include "Rendering/Illumination/ShMaterials/ProbeImage.h"
 #include "Rendering/Illumination/Slicing/SliceRenderer.h"
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 namespace tv {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-double srgbToLinear(double s) { return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4); }
 double linearToSrgb(double l) {
   l = std::clamp(l, 0.0, 1.0);
   return l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
@@ -62,32 +59,20 @@ LightProbe LightProbe::fromLatLong(int width, int height, const std::function<gl
   return p;
 }
 
-LightProbe LightProbe::fromPng(const std::string& path) {
-  RgbImage image;
-  try {
-    image = readPng(path);
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw InputError(path, std::string("not a light probe PNG: ") + e.what());
-  }
-  if (image.width < 2 || image.height < 1) throw InputError(path, "light probe has no pixels");
-  std::array<double, 256> linear{};
-  for (int v = 0; v < 256; ++v) linear[std::size_t(v)] = srgbToLinear(v / 255.0);
-  return fromLatLong(image.width, image.height, [&](int x, int y) {
-    const std::uint8_t* px = &image.rgb[(std::size_t(y) * std::size_t(image.width) + std::size_t(x)) * 3];
-    return glm::dvec3(linear[px[0]], linear[px[1]], linear[px[2]]);
-  });
+LightProbe LightProbe::fromImage(const ProbeImage& image) {
+  return fromLatLong(image.width, image.height,
+                     [&](int x, int y) { return glm::dvec3(image.radiance[std::size_t(y) * std::size_t(image.width) + std::size_t(x)]); });
 }
 
-LightProbe LightProbe::load(const std::string& nameOrPath) {
-  const auto& names = proceduralProbeNames();
-  if (std::find(names.begin(), names.end(), nameOrPath) != names.end())
-    return fromPng(resourcesFolder() + "/LightProbes/" + nameOrPath + ".png");
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(nameOrPath, ec))
-    throw InputError(nameOrPath, "no such light probe file (or one of: disk, sky, studio)");
-  return fromPng(nameOrPath);
+LightProbe LightProbe::load(const std::string& nameOrPath) { return fromImage(ProbeImage::load(nameOrPath)); }
+
+std::string probeName(const ShMaterialsSettings& s) {
+  return !s.probePath.empty() ? s.probePath : s.probe == 1 ? "sky" : s.probe == 2 ? "studio" : "disk";
+}
+
+glm::dmat3 probeRotation(double degrees) {
+  const double a = glm::radians(degrees);
+  return glm::dmat3(std::cos(a), std::sin(a), 0, -std::sin(a), std::cos(a), 0, 0, 0, 1);
 }
 
 LightProbe LightProbe::disk(const glm::dvec3& toLight, double radius, const glm::dvec3& color, double ambient) {

@@ -81,7 +81,7 @@ void checkMaterial(const TransferFunction::Material& m) {
   projectMaterials(tf, 1);
 }
 
-std::vector<ProjectedMaterial> projectMaterials(const TransferFunction& tf, int samples) {
+std::vector<TransferFunction::Material> materialsOf(const TransferFunction& tf) {
   std::vector<TransferFunction::Material> materials = tf.materials;
   if (materials.empty()) {
     TransferFunction::Material white;
@@ -91,8 +91,12 @@ std::vector<ProjectedMaterial> projectMaterials(const TransferFunction& tf, int 
     white.medium = "skin1";
     materials.push_back(white);
   }
+  return materials;
+}
+
+std::vector<ProjectedMaterial> projectMaterials(const TransferFunction& tf, int samples) {
   std::vector<ProjectedMaterial> out;
-  for (const TransferFunction::Material& m : materials) {
+  for (const TransferFunction::Material& m : materialsOf(tf)) {
     ProjectedMaterial p;
     p.lo = m.lo;
     p.hi = m.hi;

@@ -47,6 +47,8 @@ LobeFunction lobeOf(const TransferFunction::Material& material, LobeAxis& axis);
 /// Throws InputError for a material whose parameters or medium this model does not know (the
 /// TF reader calls it, so the error names the file).
 void checkMaterial(const TransferFunction::Material& material);
+/// The TF's materials, or (a TF without any) the one white Lambert over all values, medium skin1.
+std::vector<TransferFunction::Material> materialsOf(const TransferFunction& tf);
 /// Every material of the TF projected with `samples` directions; a TF without materials has
 /// one: white Lambert over all values, medium skin1.
 std::vector<ProjectedMaterial> projectMaterials(const TransferFunction& tf, int samples);
