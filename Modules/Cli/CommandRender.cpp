@@ -12,6 +12,7 @@
 #include "Rendering/FrameReport.h"
 #include "Rendering/FramingCamera.h"
 #include "Rendering/Illumination/Knobs.h"
+#include "Rendering/Illumination/ShMaterials/LightProbe.h"
 #include "Rendering/Illumination/Models.h"
 #include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/VolumeRenderer.h"
@@ -42,7 +43,7 @@ std::string framePath(const std::string& output, int frame) {
 
 struct RenderOptions {
   std::string volume, output, tf = "t1-brain", model = "phong";
-  std::optional<std::string> knobs, brainMask;
+  std::optional<std::string> knobs, brainMask, probe;
   std::optional<ViewingTask> task;
   double stepMm = RenderRequest{}.rayCast.stepMm;
   double earlyTermination = RenderRequest{}.rayCast.earlyTerminationOpacity;
@@ -70,6 +71,8 @@ void declare(CLI::App& command, RenderOptions& o) {
   addChoice(command, "--model", "MODEL", o.model, illuminationModelNames(true), "the illumination model");
   addText(command, "--set", "KNOB=V[,KNOB=V...]", o.knobs,
           "the model's quality knobs by name (an unknown knob exits 2 listing the model's knobs)");
+  addText(command, "--probe", "FILE", o.probe,
+          "sh-materials: light with a lat-long environment map (2:1 .png, sRGB, or Radiance .hdr, linear; or sky, studio)");
   addChoice(command, "--task", "TASK", o.task,
             std::vector<std::pair<std::string, ViewingTask>>{{"relative-depth", ViewingTask::RelativeDepth},
                                                              {"absolute-depth", ViewingTask::AbsoluteDepth},
@@ -108,6 +111,11 @@ int run(const RenderOptions& o) {
   request.rayCast.emptySpaceSkipping = !o.noSkipping;
   if (auto knobs = o.knobs) applyKnobs(request, *knobs);
   if (o.task) request.task = *o.task;
+  if (auto probe = o.probe) {
+    if (request.model != IlluminationModel::ShMaterials) throw InputError("--probe", "only --model sh-materials is lit by a light probe");
+    LightProbe::load(*probe); // a bad file exits before the volume loads
+    request.shMaterials.probePath = *probe;
+  }
   const ImageSize size = o.size;
   request.width = size.width;
   request.height = size.height;
