@@ -46,7 +46,7 @@ const std::map<std::string, Options>& handWrittenOptions() {
       {"render",
        {"--volume", "--tf", "--model", "--step", "--size", "--view", "--zoom", "--light", "--orbit", "--threads",
         "--early-termination", "--set", "--task", "--brain-mask", "-o", "--ssao", "--depth-darkening", "--contours", "--json",
-        "--last", "--no-skipping"}},
+        "--last", "--no-skipping", "--probe"}},
       {"compare",
        {"--study", "--transforms", "--size", "--timepoint", "--lens", "--repeat", "--change-region", "--change-height-map", "-o",
         "--json", "--change-arrows", "--change-skeleton"}},
