@@ -95,6 +95,21 @@ def test_bad_settings_raise_input_errors(t1):
         tumorvis.render(tumorvis.Volume.from_array(np.zeros((4, 4, 4), np.uint8)))
 
 
+def test_a_probe_file_lights_sh_materials_and_a_bad_one_raises_naming_it(small_t1, tmp_path):
+    # Radiance .hdr of 16 x 8 flat pixels: radiance 0.25 (RGBE 128,128,128 at 127), then 1 (at 129).
+    images = []
+    for exponent in (127, 129):
+        path = tmp_path / ("uniform%d.hdr" % exponent)
+        path.write_bytes(b"#?RADIANCE\n\n-Y 8 +X 16\n" + bytes([128, 128, 128, exponent]) * 128)
+        r = tumorvis.render(small_t1, model="sh-materials", size=(24, 20), probe=str(path), knobs={"samples": 8})
+        images.append(r.image[..., :3].astype(float))
+    assert images[1].sum() > 1.5 * images[0].sum()  # four times the radiance, through sRGB
+    bad = tmp_path / "square.hdr"
+    bad.write_bytes(b"#?RADIANCE\n\n-Y 8 +X 8\n" + bytes([128, 128, 128, 128]) * 64)
+    with pytest.raises(tumorvis.InputError, match="square.hdr.*twice as wide"):
+        tumorvis.render(small_t1, model="sh-materials", size=(24, 20), probe=str(bad))
+
+
 def test_ctrl_c_stops_a_render_and_the_next_one_works(t1):
     import signal
     import threading

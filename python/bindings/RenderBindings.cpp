@@ -12,6 +12,7 @@
 #include "Rendering/FramingCamera.h"
 #include "Rendering/Illumination/Knobs.h"
 #include "Rendering/Illumination/Models.h"
+#include "Rendering/Illumination/ShMaterials/LightProbe.h"
 #include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/VolumeRenderer.h"
 
@@ -108,6 +109,10 @@ struct Renderer {
       else if (key == "depth_darkening") request.screenSpace.depthDarkening = v.cast<bool>();
       else if (key == "contours") request.screenSpace.contours = v.cast<bool>();
       else if (key == "threads") request.threads = v.cast<int>();
+      else if (key == "probe") { // sh-materials: a lat-long .png or .hdr (or sky, studio); None: the probe knob
+        request.shMaterials.probePath = v.is_none() ? std::string() : v.cast<std::string>();
+        if (!request.shMaterials.probePath.empty()) LightProbe::load(request.shMaterials.probePath); // InputError now, naming the file
+      }
       else if (key == "task") {
         const std::string task = v.cast<std::string>();
         if (task == "relative-depth") request.task = ViewingTask::RelativeDepth;
@@ -115,7 +120,7 @@ struct Renderer {
         else if (task == "relative-size") request.task = ViewingTask::RelativeSize;
         else throw InputError(task, "unknown task (relative-depth, absolute-depth, relative-size)");
       } else throw InputError(key, "unknown render setting (tf, model, size, view, zoom, light, knobs, ssao, "
-                                   "depth_darkening, contours, threads, task)");
+                                   "depth_darkening, contours, threads, task, probe)");
       if (key == "light" || key == "model") lightPlaced = false;
     }
   }

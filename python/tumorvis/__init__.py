@@ -25,13 +25,16 @@ __all__ = ["Cancelled", "Comparison", "Error", "IlluminationLab", "InputError", 
 
 
 def render(volume, tf="t1-skin", model="phong", size=(512, 512), view=(0.0, 0.0), light=None, knobs=None,
-           ssao=False, depth_darkening=False, contours=False, zoom=1.0, threads=0, task=None, progress=None):
+           ssao=False, depth_darkening=False, contours=False, zoom=1.0, threads=0, task=None, probe=None, progress=None):
     """One frame of `volume` (as `tumorvis render`): returns a RenderResult with .image
     (H x W x 4 uint8), .frame (the frame dict of `render --json`) and .save(png).
-    knobs: {name: value} of the model (the `render --set` table). For several frames of one
+    knobs: {name: value} of the model (the `render --set` table). probe: sh-materials' light
+    probe, a 2:1 lat-long .png or Radiance .hdr path (as `render --probe`). For several frames of one
     volume use a Renderer: it keeps its effect graph, so an orbit builds once."""
     settings = dict(tf=tf, model=model, size=size, view=view, light=light, knobs=knobs, ssao=ssao,
                     depth_darkening=depth_darkening, contours=contours, zoom=zoom, threads=threads)
     if task is not None:
         settings["task"] = task
+    if probe is not None:
+        settings["probe"] = probe
     return Renderer(volume, **settings).render(progress=progress)
