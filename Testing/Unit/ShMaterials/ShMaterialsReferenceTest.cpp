@@ -2,6 +2,7 @@
 // against closed forms, the model against it, and the Radiance .hdr probes it reads.
 #include "Fixtures/TestFixtures.h"
 
+#include "Bench/AccuracyTruth.h"
 #include "Core/Error.h"
 #include "Rendering/Illumination/ShMaterials/LightProbe.h"
 #include "Rendering/Illumination/ShMaterials/ProbeImage.h"
@@ -182,6 +183,20 @@ TEST(ShMaterialsReference, The_model_at_converged_settings_is_within_a_stated_er
   EXPECT_LT(noise, 0.002);
   EXPECT_LT(error, 0.12);
   EXPECT_GT(error, 10 * noise); // the figure is the model's error, not the reference's noise
+}
+
+TEST(ShMaterialsReference, The_truth_bench_measures_sh_materials_with_one_reference_per_probe) {
+  PlaneScene scene(glm::dvec3(0, 0, 1));
+  bench::TruthReferences references(bench::TruthSettings{{16, 0.5, 0.5, 1}});
+  EffectGraph graph;
+  const RenderResult image = renderVolume(scene.request, graph);
+  EXPECT_TRUE(std::isfinite(references.rmseAgainstTruth(scene.request, image)));
+  scene.request.shMaterials.bands = 2; // a quality knob: the same reference
+  references.rmseAgainstTruth(scene.request, image);
+  EXPECT_EQ(references.references().size(), 1u);
+  scene.request.shMaterials.probe = 1; // another probe: another reference
+  EXPECT_TRUE(std::isfinite(references.rmseAgainstTruth(scene.request, image)));
+  EXPECT_EQ(references.references().size(), 2u);
 }
 
 TEST(RgbeImage, Run_length_rows_decode_to_the_same_pixels_as_flat_ones_and_cut_files_are_errors) {
