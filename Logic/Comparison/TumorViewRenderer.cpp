@@ -10,6 +10,7 @@
 #include "Rendering/ScreenSpace/ScreenSpacePasses.h"
 #include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/Shading/NormalShading.h"
+#include "Rendering/TileOrder.h"
 #include "Rendering/VolumeSampler.h"
 
 #include <tbb/parallel_for.h>
@@ -34,15 +35,17 @@ struct PixelRay {
   std::size_t n;     ///< pixel index
 };
 
-/// Calls `kernel(PixelRay)` for every pixel whose ray meets the volume, rows in parallel;
-/// throws Cancelled (after the rows in flight) when asked.
+/// Calls `kernel(PixelRay)` for every pixel whose ray meets the volume, tiles in parallel and
+/// a tile's pixels in Z order (Rendering/TileOrder.h: neighbouring rays in turn, for the
+/// caches; rows in parallel left 548 rays between vertical neighbours); throws Cancelled
+/// (after the tiles in flight) when asked.
 template <typename Kernel>
 void forEachPixelRay(const Camera& camera, int width, int height, const IndexSpace& space, ProgressReporter& progress,
                      const Kernel& kernel) {
   const Camera::PixelRays rays = camera.pixelRays(width, height);
-  tbb::parallel_for(0, height, [&](int y) {
+  tbb::parallel_for(0, tileCount(width, height), [&](int tile) {
     if (progress.cancelRequested()) return;
-    for (int x = 0; x < width; ++x) {
+    forEachTilePixel(tileRect(tile, width, height), [&](int x, int y) {
       PixelRay p;
       p.ray = rays(x, y);
       p.qo = space.point(p.ray.origin);
@@ -51,7 +54,7 @@ void forEachPixelRay(const Camera& camera, int width, int height, const IndexSpa
       p.n = std::size_t(y) * std::size_t(width) + std::size_t(x);
       // A non-finite exit comes only from a non-finite camera: its march would never end.
       if (!p.volume.empty() && std::isfinite(p.volume.exit)) kernel(p);
-    }
+    });
   });
   if (progress.cancelRequested()) throw Cancelled();
 }

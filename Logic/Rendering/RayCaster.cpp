@@ -7,6 +7,7 @@
 #include "Rendering/RayBox.h"
 #include "Rendering/RayMarch.h"
 #include "Rendering/RayMarchPolicies.h"
+#include "Rendering/TileOrder.h"
 #include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/VolumeSampler.h"
 
@@ -22,7 +23,6 @@ namespace tv {
 
 namespace {
 
-constexpr int kTile = 16;
 
 /// Everything a ray needs, computed once per frame.
 struct FrameSetup {
@@ -123,28 +123,27 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
   // Rays outside the box's projection miss it: they need no setup (their pixels stay empty).
   const Camera::PixelRays::Rect boxPixels = rays.bounds(volume.geometry.cornerCentres());
   const typename Policy::Frame shading = Policy::frame(ShadingSetup{r, in, frame.space, frame.lights});
-  const int tilesX = (r.width + kTile - 1) / kTile, tilesY = (r.height + kTile - 1) / kTile;
-  std::vector<std::uint64_t> tileSamples(std::size_t(tilesX * tilesY), 0);
-  tbb::parallel_for(0, tilesX * tilesY, [&](int tile) {
+  const int tiles = tileCount(r.width, r.height);
+  std::vector<std::uint64_t> tileSamples(std::size_t(tiles), 0);
+  tbb::parallel_for(0, tiles, [&](int tile) {
     if (progress.cancelRequested()) return; // the remaining tiles are skipped
-    const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
-    const int x1 = std::min(x0 + kTile, r.width), y1 = std::min(y0 + kTile, r.height);
+    const TileRect t = tileRect(tile, r.width, r.height);
+    const int x0 = t.x0, y0 = t.y0, x1 = t.x1, y1 = t.y1;
     if (x1 <= boxPixels.x0 || x0 >= boxPixels.x1 || y1 <= boxPixels.y0 || y0 >= boxPixels.y1) return; // the tile stays empty
     std::array<RaySetup, kTile * kTile> setups;
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x)
         setups[std::size_t((y - y0) * kTile + (x - x0))] = boxPixels.contains(x, y) ? setupRay(frame, rays(x, y), qEye) : RaySetup{};
     std::uint64_t samples = 0;
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) {
-        const RaySetup& setup = setups[std::size_t((y - y0) * kTile + (x - x0))];
-        const PixelOutput p = castOne<T, Policy>(r, in, frame, shading, sampler, bricks, qEye, setup);
-        const std::size_t n = result.index(x, y);
-        result.color[n] = p.color;
-        result.depth[n] = p.depth;
-        result.firstHit[n] = p.hit;
-        samples += p.samples;
-      }
+    forEachTilePixel(t, [&](int x, int y) {
+      const RaySetup& setup = setups[std::size_t((y - y0) * kTile + (x - x0))];
+      const PixelOutput p = castOne<T, Policy>(r, in, frame, shading, sampler, bricks, qEye, setup);
+      const std::size_t pixel = result.index(x, y);
+      result.color[pixel] = p.color;
+      result.depth[pixel] = p.depth;
+      result.firstHit[pixel] = p.hit;
+      samples += p.samples;
+    });
     tileSamples[std::size_t(tile)] = samples;
   });
   if (progress.cancelRequested()) throw Cancelled();
