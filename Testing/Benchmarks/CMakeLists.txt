@@ -33,6 +33,9 @@ target_compile_definitions(tv_slice_model_benchmark PRIVATE TUMORVIS_CH2_PATH="$
 
 # Table 5.1 of the thesis on this machine and the sh-materials gallery (a plain program: its
 # rows are minutes of projection, not Google Benchmark iterations).
+add_executable(tv_truth_table TruthTable.cpp)
+target_link_libraries(tv_truth_table PRIVATE tv_logic)
+target_compile_definitions(tv_truth_table PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")
 add_executable(tv_shmaterials_table ShMaterialsTable.cpp)
 target_link_libraries(tv_shmaterials_table PRIVATE tv_logic)
 target_compile_definitions(tv_shmaterials_table PRIVATE TUMORVIS_CH2_PATH="${TUMORVIS_CH2_PATH}")

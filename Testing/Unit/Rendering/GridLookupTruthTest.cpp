@@ -17,7 +17,6 @@
 
 #include <cmath>
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <vector>
 
@@ -133,44 +132,4 @@ TEST(GridLookupTruth, The_Colin27_face_in_spherical_harmonics_is_not_washed_out)
 
 TEST(GridLookupTruth, The_Colin27_face_in_ambient_occlusion_has_the_references_brightness) {
   expectColin27Face(IlluminationModel::AmbientOcclusion, 0.05, 0.4);
-}
-
-// Not a check: the README's table of every occlusion model at its defaults against the truth
-// (docs/notes/truth.md). Run by hand:
-//   build/Testing/tv_rendering_tests --gtest_also_run_disabled_tests --gtest_filter='*DISABLED_Truth_table*'
-TEST(GridLookupTruth, DISABLED_Truth_table_of_the_models_at_their_defaults) {
-  const ImageF volume = readNiftiFloat(TUMORVIS_CH2_PATH);
-  ReferenceSettings s;
-  s.directions = 16;
-  s.viewStepMm = s.visibilityStepMm = 0.5;
-  s.targetNoise = 4e-3;
-  for (IlluminationModel model : {IlluminationModel::DirectionalOcclusion, IlluminationModel::MultidirectionalOcclusion,
-                                  IlluminationModel::HalfAngle, IlluminationModel::ShadowVolume,
-                                  IlluminationModel::SphericalHarmonics, IlluminationModel::AmbientOcclusion}) {
-    RenderRequest r; // the accuracy bench's scene (AccuracyBench.cpp), 48x48
-    r.volume = &volume;
-    r.transferFunction = TransferFunction::load("t1-skin");
-    r.model = model;
-    r.camera = framingCamera(volume.geometry, 30, 15);
-    r.lights = lightsFor(model, {RenderLight{25, 20, glm::dvec3(1.0), 1.0}}, r.camera);
-    r.width = r.height = 48;
-    const ConvergenceEstimate truth = convergedReference(r, s);
-    EffectGraph graph;
-    RenderResult image = renderVolume(r, graph);
-    std::vector<double> ms;
-    for (int i = 0; i < 5; ++i) {
-      const auto start = std::chrono::steady_clock::now();
-      image = renderVolume(r, graph);
-      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    }
-    std::sort(ms.begin(), ms.end());
-    RenderRequest c = r;
-    modelInfo(model).converge(c);
-    c.rayCast.stepMm = 0.05;
-    c.rayCast.earlyTerminationOpacity = 1.0;
-    EffectGraph convergedGraph;
-    const RenderResult converged = renderVolume(c, convergedGraph);
-    std::printf("| `%s` | %.3f | %.3f | %.3f | %.1f | noise %.4f (%d directions)\n", modelInfo(model).name, rmse(image, truth.image),
-                rmse(image, converged), rmse(converged, truth.image), ms[ms.size() / 2], truth.noiseRmse, truth.directions);
-  }
 }
