@@ -1,6 +1,7 @@
 // tumorvis compare's change closeup on the sample study (issue 15): PREFIXchange.png and the
 // "change" object of its JSON, checked against the sample's ground truth (truth.json's
 // designed changes and the true tumor index), with no display.
+#include "Fixtures/SampleStudyCache.h"
 #include "Fixtures/TestFixtures.h"
 
 #include "IO/NiftiIO.h"
@@ -22,7 +23,7 @@ const std::string kTumorvis = TUMORVIS_EXECUTABLE;
 TEST(CliCompareChange, Compare_writes_the_change_closeup_of_the_mask_that_changed_most_and_its_change_json) {
   test::TempFolder folder;
   const std::string study = folder / "study";
-  ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + study).status, 0);
+  if (!test::copyCachedSampleStudy(study)) ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + study).status, 0);
   // The truth: which mask's voxels differ most between the time points in the true index,
   // and the designed growth and shrinkage balls of that mask.
   const ImageU8 index = readNiftiMask(study + "/truth/index_reference.nii.gz");

@@ -1,5 +1,6 @@
 // tumorvis compare on the sample study with no X server and no DISPLAY: every view is
 // written, the ellipsoid diagram (CPU-rendered) among them, with content and the lens ring.
+#include "Fixtures/SampleStudyCache.h"
 #include "Fixtures/TestFixtures.h"
 
 #include "IO/PngIO.h"
@@ -18,7 +19,7 @@ const std::string kTumorvis = TUMORVIS_EXECUTABLE;
 TEST(CliCompare, Writes_the_ellipsoid_diagram_with_its_lens_ring_without_any_display) {
   test::TempFolder folder;
   const std::string study = folder / "study";
-  ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + study).status, 0);
+  if (!test::copyCachedSampleStudy(study)) ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + study).status, 0);
   const auto run = test::runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + kTumorvis + " compare --study " + study + " --transforms " +
                                     study + "/truth --size 128 -o " + folder / "c-" + " --json");
   ASSERT_EQ(run.status, 0) << run.err;

@@ -1,4 +1,5 @@
 // The tumorvis command as a user runs it: exit codes, one-line errors, JSON on stdout.
+#include "Fixtures/SampleStudyCache.h"
 #include "Fixtures/TestFixtures.h"
 
 #include "IO/NiftiIO.h"
@@ -22,6 +23,7 @@ class Cli : public ::testing::Test {
 protected:
   static void SetUpTestSuite() {
     folder_ = new test::TempFolder();
+    if (test::copyCachedSampleStudy(*folder_ / "study")) return;
     const auto r = test::runCommand(kTumorvis + " sample-data " + *folder_ / "study");
     ASSERT_EQ(r.status, 0) << r.err;
   }

@@ -1,7 +1,8 @@
 #pragma once
-/// A GoogleTest fixture whose suite generates the sample study once into a temporary
+/// A GoogleTest fixture whose suite writes the sample study once into a temporary
 /// folder (CTest runs every test in its own process, so once per test there). Only for
 /// test executables that link tv_sampledata.
+#include "Fixtures/SampleStudyCache.h"
 #include "Fixtures/TestFixtures.h"
 #include "SampleStudyGenerator.h"
 
@@ -11,11 +12,17 @@
 
 namespace tv::test {
 
+/// The sample study (seed 0) in `folder`: a copy of the run's cached one when there is one
+/// (copyCachedSampleStudy), else generated here.
+inline void writeSampleStudy(const std::string& folder) {
+  if (!copyCachedSampleStudy(folder)) sample::generateSampleStudy(folder, {TUMORVIS_CH2_PATH});
+}
+
 class SampleStudyFixture : public ::testing::Test {
 protected:
   static void SetUpTestSuite() {
     folder_ = new TempFolder();
-    sample::generateSampleStudy(*folder_ / "study", {TUMORVIS_CH2_PATH});
+    writeSampleStudy(*folder_ / "study");
   }
   static void TearDownTestSuite() {
     delete folder_;

@@ -6,7 +6,7 @@
 #include "Fixtures/TestFixtures.h"
 
 #include "IO/PngIO.h"
-#include "SampleStudyGenerator.h"
+#include "Fixtures/SampleStudyFixture.h"
 #include "IlluminationLabPanel.h"
 #include "TumorComparisonPanel.h"
 
@@ -200,7 +200,7 @@ TEST(Widgets, The_illumination_lab_renders_its_four_models_under_one_camera_and_
 TEST(Workstation, Main_window_screenshot_matches_its_baseline) {
   test::TempFolder folder;
   const std::string study = folder / "sample-study";
-  sample::generateSampleStudy(study, {TUMORVIS_CH2_PATH});
+  test::writeSampleStudy(study);
   const std::string shot = folder / "workstation.png";
   // No display: every view, the ellipsoid diagram too, is CPU-rendered.
   const auto run = test::runCommand(std::string("env -u DISPLAY QT_QPA_PLATFORM=offscreen XDG_CONFIG_HOME=") + (folder / "config") + " " +

@@ -6,7 +6,7 @@
 #include "IO/StudyManifest.h"
 #include "Lab/IlluminationLab.h"
 #include "Tumor/StudyTumorIndex.h"
-#include "SampleStudyGenerator.h"
+#include "Fixtures/SampleStudyFixture.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -179,7 +179,7 @@ TEST(TumorIntersectionCloseup, Selected_regions_in_the_lens_are_opaque_and_disca
 TEST(TumorComparisonModule, Scripted_session_on_the_sample_study) {
   test::TempFolder folder;
   const std::string study = (folder / "study");
-  sample::generateSampleStudy(study, {TUMORVIS_CH2_PATH});
+  test::writeSampleStudy(study);
   TumorComparison module;
   module.loadStudy(study, study + "/truth");
   ASSERT_TRUE(module.loaded());
@@ -236,7 +236,7 @@ TEST(TumorComparisonModule, Scripted_session_on_the_sample_study) {
 TEST(IlluminationLabModule, Reads_a_study_s_reference_T1_and_renders_every_model_under_one_camera) {
   test::TempFolder folder;
   const std::string study = (folder / "study");
-  sample::generateSampleStudy(study, {TUMORVIS_CH2_PATH});
+  test::writeSampleStudy(study);
   IlluminationLab lab;
   lab.load(IlluminationLab::readVolume(study));
   EXPECT_EQ(lab.volume().geometry.size[2], 181u); // the Colin27 T1

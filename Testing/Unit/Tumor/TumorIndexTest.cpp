@@ -5,7 +5,7 @@
 #include "Core/Error.h"
 #include "IO/NiftiIO.h"
 #include "IO/StudyManifest.h"
-#include "SampleStudyGenerator.h"
+#include "Fixtures/SampleStudyFixture.h"
 #include "Tumor/OverlapStatistics.h"
 #include "Tumor/StudyTumorIndex.h"
 #include "Tumor/TumorIndex.h"
@@ -95,7 +95,7 @@ class SampleStudyIndex : public ::testing::Test {
 protected:
   static void SetUpTestSuite() {
     folder_ = new test::TempFolder();
-    sample::generateSampleStudy(*folder_ / "study", {TUMORVIS_CH2_PATH});
+    test::writeSampleStudy(*folder_ / "study");
     std::ifstream in(*folder_ / "study/truth.json");
     truth_ = new nlohmann::json(nlohmann::json::parse(in));
   }
