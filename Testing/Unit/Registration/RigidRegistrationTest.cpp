@@ -7,7 +7,7 @@
 #include "IO/StudyManifest.h"
 #include "IO/VolumeSource.h"
 #include "Registration/RigidRegistration.h"
-#include "SampleStudyGenerator.h"
+#include "Fixtures/SampleStudyFixture.h"
 
 #include <gtest/gtest.h>
 
@@ -15,20 +15,28 @@ using namespace tv;
 
 TEST(RigidRegistration, Every_sample_series_is_recovered_to_a_fraction_of_its_voxel) {
   test::TempFolder folder;
-  sample::generateSampleStudy(folder / "study", {TUMORVIS_CH2_PATH});
+  test::writeSampleStudy(folder / "study");
   const StudyManifest study = readStudyManifest(folder / "study");
   const ImageF reference = loadVolume(describeVolumes(study.timePoints[0].series[SeriesT1].folder), "");
   const auto brain = bench::brainPoints(TUMORVIS_CH2BET_PATH, 3);
   ASSERT_GT(brain.size(), 10000u);
+  int registered = 0;
   for (const bench::RegistrationCase& c : bench::registrationCases(folder / "study")) {
+#if defined(__SANITIZE_ADDRESS__)
+    // Under the sanitizers (ITK's metric loops are several times slower) one MR and the PET
+    // case, with the same settings and bounds; the other three are the same code on other data.
+    if (c.timePoint + " " + c.series != "tp2 T1" && c.timePoint + " " + c.series != "tp1 PET") continue;
+#endif
     RigidRegistrationSettings settings;
     if (c.series == "PET") settings.fixedResolutionMatchingMm = 4.0;
     const bench::RegistrationRow row = bench::runTumorvisCase(c, reference, brain, settings);
+    ++registered;
     std::cout << c.timePoint << " " << c.series << ": TRE mean " << row.treMeanMm << " mm, max " << row.treMaxMm
               << " mm, " << row.seconds << " s\n";
     // A tenth of a voxel for MR (1 mm in plane); half a voxel for 2 mm PET.
     EXPECT_LT(row.treMeanMm, c.series == "PET" ? 1.0 : 0.1) << c.timePoint << " " << c.series;
   }
+  EXPECT_GE(registered, 2);
 }
 
 TEST(RigidRegistration, Images_that_do_not_overlap_in_space_are_refused) {
