@@ -1,28 +1,26 @@
 #!/usr/bin/env bash
-# Command 2 of the README: install, build and run the whole test suite, then the Logic unit tests
-# and the bad-input CLI tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# Command 2 of the README: install, build and run the whole test suite, then the whole suite
+# again under AddressSanitizer + UndefinedBehaviorSanitizer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 (cd build && ctest --output-on-failure --timeout 900 -j "$(nproc)")
 if [ "${TUMORVIS_SKIP_SANITIZERS:-0}" != "1" ]; then
-  # The suite again under AddressSanitizer + UndefinedBehaviorSanitizer (+ LeakSanitizer), picked
-  # by value within the CI budget (docs/notes/rel.md): every unit-test binary of Logic whose code
-  # indexes memory by hand - loaders, segmentation readers, tumor index, skeleton, ellipsoids and
-  # qhull, the ray caster and the illumination volumes, the patient slicer - and the bad-input,
-  # cancel and message CLI tests through the sanitized tumorvis. Left out: the registration tests
-  # (ITK's optimizer, minutes under ASan), the GUI tests (the Qt tree: about 50 more sanitized
-  # objects, and Mesa's own leaks), every test that generates the sample study first (the
-  # sample-data tests, SampleStudyIndex, the two module sessions, the Cli/CliSeg/CliSlice/
-  # CliStudyImport/CliCompare suites), AccuracyBench (a benchmark: minutes without sanitizers), and
-  # the tests whose executables this build does not make (PACS, Python, the installed tree).
-  # -O1 -g1: building is most of this step's time, and -O1 keeps ASan's reports exact.
+  # The whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer (+ LeakSanitizer),
+  # gcc, every test binary of the build (docs/notes/sanitizers.md): Logic's unit tests, the
+  # sample-data, registration, GUI (offscreen Qt) and PACS tests, and the CLI suites through the
+  # sanitized tumorvis and tumorvis-workstation. The sample study is generated once, by the
+  # sanitized tumorvis (CTest fixture SampleStudy_generated_once), and copied by every suite that
+  # starts from it. Left out: AccuracyBench (a benchmark run as a test). The Python tests are not
+  # in this build (a sanitized extension cannot load into an uninstrumented interpreter).
+  # Leaks of Qt, fontconfig and the other system libraries at exit are suppressed by library
+  # (cmake/lsan-suppressions.txt); none of ours. -O1 -g1: building is most of this step's time.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTUMORVIS_SANITIZE=ON \
         -DTUMORVIS_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" >/dev/null
-  cmake --build build-asan --parallel "$(nproc)" --target tv_io_tests tv_core_tests tv_cli_tests tv_tumor_tests \
-        tv_rendering_tests tv_comparison_tests
-  (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-     ctest --output-on-failure --timeout 900 -j "$(nproc)" \
-       -E '_NOT_BUILT$|_under_Xvfb$|^Logic_includes|^Installed_tree|^Pacs|^Python_|^(CliCompare|CliCompareChange|Cli|CliStudyImport|CliSeg|CliSlice|SampleStudyIndex|TumorComparisonModule|IlluminationLabModule|AccuracyBench)\.|^CliOutputs\.Sample_data_regenerates')
+  # For the build too: test discovery runs each sanitized test binary (--gtest_list_tests).
+  export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+         LSAN_OPTIONS="suppressions=$PWD/cmake/lsan-suppressions.txt:print_suppressions=0"
+  cmake --build build-asan --parallel "$(nproc)"
+  (cd build-asan && ctest --output-on-failure --timeout 900 -j "$(nproc)" -E '^AccuracyBench\.')
 fi
