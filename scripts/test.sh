@@ -12,7 +12,10 @@ if [ "${TUMORVIS_SKIP_SANITIZERS:-0}" != "1" ]; then
   # sample-data, registration, GUI (offscreen Qt) and PACS tests, and the CLI suites through the
   # sanitized tumorvis and tumorvis-workstation. The sample study is generated once, by the
   # sanitized tumorvis (CTest fixture SampleStudy_generated_once), and copied by every suite that
-  # starts from it. Left out: AccuracyBench (a benchmark run as a test). The Python tests are not
+  # starts from it. Left out: AccuracyBench (a benchmark run as a test) and SampleStudyIndex's
+  # five registrations (past its 600 s limit under ASan on a loaded 2-core machine; the same
+  # registerRigid runs sanitized in RigidRegistration, the same index build with the true
+  # transforms in SampleStudyIndex.With_the_true_transforms...). The Python tests are not
   # in this build (a sanitized extension cannot load into an uninstrumented interpreter).
   # Leaks of Qt, fontconfig and the other system libraries at exit are suppressed by library
   # (cmake/lsan-suppressions.txt); none of ours. -O1 -g1: building is most of this step's time.
@@ -22,5 +25,6 @@ if [ "${TUMORVIS_SKIP_SANITIZERS:-0}" != "1" ]; then
   export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
          LSAN_OPTIONS="suppressions=$PWD/cmake/lsan-suppressions.txt:print_suppressions=0"
   cmake --build build-asan --parallel "$(nproc)"
-  (cd build-asan && ctest --output-on-failure --timeout 900 -j "$(nproc)" -E '^AccuracyBench\.')
+  (cd build-asan && ctest --output-on-failure --timeout 900 -j "$(nproc)" \
+       -E '^AccuracyBench\.|^SampleStudyIndex\.With_registered_transforms')
 fi
