@@ -1,14 +1,24 @@
 # The command line is declared with CLI11 (Debian's libcli11-dev, header-only).
 find_package(CLI11 2.1 REQUIRED CONFIG)
 
-add_executable(tumorvis
-  main.cpp
+# Two executables, one command: `tumorvis` (FrontEnd.cpp) runs info and convert itself and
+# execs tumorvis-full (main.cpp, every command) for the rest. The front end is linked with
+# --as-needed so it loads only the loaders' shared libraries (no VTK, no HDF5 and its curl/TLS
+# chain): `ldd build/Modules/Cli/tumorvis`.
+add_library(tv_cli_base OBJECT
   Arguments.cpp
+  CommandLine.cpp
   CommandTable.cpp
   OptionDeclarations.cpp
   TerminalProgress.cpp
   CommandInfo.cpp
   CommandConvert.cpp
+)
+target_link_libraries(tv_cli_base PUBLIC tv_logic CLI11::CLI11)
+target_compile_definitions(tv_cli_base PRIVATE TUMORVIS_VERSION="${PROJECT_VERSION}")
+
+add_executable(tumorvis-full
+  main.cpp
   CommandSampleData.cpp
   CommandRegister.cpp
   CommandBench.cpp
@@ -24,6 +34,13 @@ add_executable(tumorvis
   CommandPacs.cpp
   PacsOptions.cpp
 )
-target_link_libraries(tumorvis PRIVATE tv_comparison tv_logic tv_sampledata CLI11::CLI11)
-target_compile_definitions(tumorvis PRIVATE TUMORVIS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(tumorvis-full PRIVATE tv_cli_base tv_comparison tv_logic tv_sampledata CLI11::CLI11)
+
+add_executable(tumorvis FrontEnd.cpp)
+target_link_libraries(tumorvis PRIVATE tv_cli_base tv_logic CLI11::CLI11)
+target_link_options(tumorvis PRIVATE -Wl,--as-needed)
+# Building (or testing) `tumorvis` builds the commands it execs.
+add_dependencies(tumorvis tumorvis-full)
+
 install(TARGETS tumorvis RUNTIME DESTINATION bin)
+install(TARGETS tumorvis-full RUNTIME DESTINATION libexec)
