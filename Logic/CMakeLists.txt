@@ -32,6 +32,7 @@ add_library(tv_logic STATIC
   IO/StudyManifest.cpp
   IO/TumorIndexSeg.cpp
   IO/VolumeSource.cpp
+  IO/VoxelBuffer.cpp
   Pacs/PacsAssociation.cpp
   Pacs/PacsConnection.cpp
   Pacs/PacsMoveListener.cpp

@@ -10,8 +10,11 @@
 #include <dcmtk/dcmdata/dcxfer.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <type_traits>
@@ -30,6 +33,26 @@ bool convertFrame(const Raw* raw, std::size_t count, const DicomSeries& s, const
   const Wide mask = bits >= 64 ? ~Wide(0) : ((Wide(1) << bits) - 1);
   const Wide signBit = Wide(1) << (bits - 1);
   const bool isSigned = s.pixelRepresentation == 1;
+  if constexpr (std::is_same_v<Out, std::int16_t> && sizeof(Raw) <= 2) {
+    // Slope 1 and a whole intercept (most MR and CT): the value is the stored integer plus the
+    // intercept, exact in double and float (|value| < 2^24), so integer arithmetic gives the
+    // same voxels and the same range test as the loop below, without per-voxel floating point
+    // (perf record of `convert`: that loop was half of the pixel reading).
+    if (slice.rescaleSlope == 1.0 && slice.rescaleIntercept == std::floor(slice.rescaleIntercept) &&
+        std::abs(slice.rescaleIntercept) <= 65536.0) {
+      const std::int32_t intercept = std::int32_t(slice.rescaleIntercept);
+      const std::uint32_t m = std::uint32_t(mask), sign = std::uint32_t(signBit);
+      std::int32_t low = 0, high = 0; // of the values before the intercept
+      for (std::size_t i = 0; i < count; ++i) {
+        const std::uint32_t b = std::uint32_t(raw[i]) & m;
+        const std::int32_t v = isSigned && (b & sign) ? std::int32_t(b) - std::int32_t(m) - 1 : std::int32_t(b);
+        low = std::min(low, v);
+        high = std::max(high, v);
+        out[i] = Out(v + intercept); // wraps only when out of range: then refused below
+      }
+      return low + intercept >= -32768 && high + intercept <= 32767;
+    }
+  }
   for (std::size_t i = 0; i < count; ++i) {
     const Wide bitsValue = Wide(raw[i]) & mask;
     double value;
@@ -50,7 +73,7 @@ bool convertFrame(const Raw* raw, std::size_t count, const DicomSeries& s, const
 /// value does not fit T (see convertFrame).
 template <typename T>
 bool readFile(const std::string& path, const std::vector<std::pair<std::size_t, const DicomSlice*>>& planes,
-              const DicomSeries& s, Image<T>& volume) {
+              const DicomSeries& s, T* voxels) {
   DcmFileFormat file;
   OFCondition status = file.loadFile(path.c_str());
   if (status.bad()) throw InputError(path, std::string("truncated or corrupt DICOM file (") + status.text() + ")");
@@ -75,7 +98,7 @@ bool readFile(const std::string& path, const std::vector<std::pair<std::size_t, 
     throw InputError(path, "pixel data truncated: " + std::to_string(available) + " bytes, " +
                                std::to_string(needed) + " expected");
   for (const auto& [planeIndex, slice] : planes) {
-    T* out = volume.voxels.data() + planeIndex * framePixels;
+    T* out = voxels + planeIndex * framePixels;
     const std::size_t offset = std::size_t(slice->frame) * framePixels;
     bool ok = false, fits = true;
     if (s.bitsAllocated == 8) {
@@ -102,18 +125,20 @@ bool readFile(const std::string& path, const std::vector<std::pair<std::size_t, 
   return true;
 }
 
-/// Both readers: false when a value does not fit T.
-template <typename T>
-bool readVolume(const DicomSeries& series, ProgressReporter& progress, Image<T>& volume) {
+/// Before allocating: an empty series or one beyond the caps and the memory is an InputError.
+void checkReadable(const DicomSeries& series, std::size_t bytesPerVoxel) {
   // The series' folder; a bare file name ("IM0001.dcm", read in the current folder) names itself.
   const std::string folder = series.slices.empty() ? "" : std::filesystem::path(series.slices.front().path).parent_path().string();
   const std::string subject = series.slices.empty() ? series.uid : folder.empty() ? series.slices.front().path : folder;
   if (series.slices.empty()) throw InputError(subject, "series has no slices");
-  checkAllocation(subject, series.geometry.size, sizeof(T));
-  registerDicomCodecs();
+  checkAllocation(subject, series.geometry.size, bytesPerVoxel);
+}
 
-  volume.geometry = series.geometry;
-  volume.voxels.resize(series.geometry.voxelCount());
+/// All readers, into series.geometry.voxelCount() values at `voxels` (checkReadable first):
+/// false when a value does not fit T.
+template <typename T>
+bool readVolume(const DicomSeries& series, ProgressReporter& progress, T* voxels) {
+  registerDicomCodecs();
 
   // One task per file, so a multi-frame file is decoded once.
   std::map<std::string, std::vector<std::pair<std::size_t, const DicomSlice*>>> byFile;
@@ -124,7 +149,7 @@ bool readVolume(const DicomSeries& series, ProgressReporter& progress, Image<T>&
   std::atomic<bool> fits{true};
   tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t t) {
     if (progress.cancelRequested() || !fits) return;
-    if (!readFile(tasks[t]->first, tasks[t]->second, series, volume)) fits = false;
+    if (!readFile(tasks[t]->first, tasks[t]->second, series, voxels)) fits = false;
   });
   progress.step(1.0, "reading DICOM pixels");
   return fits;
@@ -133,16 +158,26 @@ bool readVolume(const DicomSeries& series, ProgressReporter& progress, Image<T>&
 } // namespace
 
 ImageF readDicomVolume(const DicomSeries& series, ProgressReporter& progress) {
-  ImageF volume;
-  readVolume(series, progress, volume);
+  checkReadable(series, sizeof(float));
+  ImageF volume(series.geometry);
+  readVolume(series, progress, volume.voxels.data());
   return volume;
 }
 
 std::optional<ImageS16> readDicomVolumeInt16(const DicomSeries& series, ProgressReporter& progress) {
   // 32-bit stored values rarely fit: read those as float at once instead of twice.
   if (series.bitsAllocated > 16) return std::nullopt;
-  ImageS16 volume;
-  if (!readVolume(series, progress, volume)) return std::nullopt;
+  checkReadable(series, sizeof(std::int16_t));
+  ImageS16 volume(series.geometry);
+  if (!readVolume(series, progress, volume.voxels.data())) return std::nullopt;
+  return volume;
+}
+
+std::optional<VoxelBuffer<std::int16_t>> readDicomVoxelsInt16(const DicomSeries& series, ProgressReporter& progress) {
+  if (series.bitsAllocated > 16) return std::nullopt;
+  checkReadable(series, sizeof(std::int16_t));
+  VoxelBuffer<std::int16_t> volume(series.geometry);
+  if (!readVolume(series, progress, volume.data())) return std::nullopt;
   return volume;
 }
 

@@ -7,6 +7,10 @@
 #include "Core/Image.h"
 #include "Core/Progress.h"
 #include "IO/DicomSeries.h"
+#include "IO/VoxelBuffer.h"
+
+#include <cstdint>
+#include <optional>
 
 namespace tv {
 
@@ -15,5 +19,8 @@ ImageF readDicomVolume(const DicomSeries& series, ProgressReporter& progress = s
 /// int16's range (the stored type of most MR and CT series): no float volume, half the memory.
 /// nullopt when a value is not (then read the float volume); the same errors otherwise.
 std::optional<ImageS16> readDicomVolumeInt16(const DicomSeries& series, ProgressReporter& progress = silentProgress());
+/// readDicomVolumeInt16's voxels in a VoxelBuffer (no zero fill before the parallel reading):
+/// what `convert` writes.
+std::optional<VoxelBuffer<std::int16_t>> readDicomVoxelsInt16(const DicomSeries& series, ProgressReporter& progress = silentProgress());
 
 } // namespace tv

@@ -177,5 +177,8 @@ void writeNifti(const ImageU8& image, const std::string& path, ProgressReporter&
 void writeNifti(const ImageS16& image, const std::string& path, ProgressReporter& progress) {
   writeAs(image.geometry, image.voxels.data(), path, progress);
 }
+void writeNifti(const VoxelBuffer<std::int16_t>& voxels, const std::string& path, ProgressReporter& progress) {
+  writeAs(voxels.geometry, voxels.data(), path, progress);
+}
 
 } // namespace tv

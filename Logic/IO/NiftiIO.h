@@ -3,6 +3,7 @@
 /// write, so every image in Tumorvis is LPS; this file is the only RAS boundary.
 #include "Core/Image.h"
 #include "Core/Progress.h"
+#include "IO/VoxelBuffer.h"
 
 #include <string>
 
@@ -32,5 +33,7 @@ void writeNifti(const ImageF& image, const std::string& path, const NiftiWriteOp
 void writeNifti(const ImageU8& image, const std::string& path, ProgressReporter& progress = silentProgress());
 /// int16 as stored: the same file writeNifti(ImageF, compactIntegers) writes for these values.
 void writeNifti(const ImageS16& image, const std::string& path, ProgressReporter& progress = silentProgress());
+/// The same file for the same voxels in a VoxelBuffer (`convert`).
+void writeNifti(const VoxelBuffer<std::int16_t>& voxels, const std::string& path, ProgressReporter& progress = silentProgress());
 
 } // namespace tv

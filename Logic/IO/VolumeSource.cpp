@@ -79,6 +79,12 @@ std::optional<ImageS16> loadVolumeInt16(const VolumeListing& listing, const std:
   return readDicomVolumeInt16(*chosen.dicom, progress);
 }
 
+std::optional<VoxelBuffer<std::int16_t>> loadVoxelsInt16(const VolumeListing& listing, const std::string& uid, ProgressReporter& progress) {
+  const VolumeDescription& chosen = chooseVolume(listing, uid);
+  if (!chosen.dicom) return std::nullopt;
+  return readDicomVoxelsInt16(*chosen.dicom, progress);
+}
+
 ValueRange valueRange(const ImageF& image) {
   if (image.voxels.empty()) return {};
   const auto [lo, hi] = std::minmax_element(image.voxels.begin(), image.voxels.end());

@@ -6,6 +6,7 @@
 #include "IO/DicomSeries.h"
 #include "IO/PetSuv.h"
 #include "IO/Segmentation.h"
+#include "IO/VoxelBuffer.h"
 
 #include <optional>
 #include <string>
@@ -39,6 +40,9 @@ ImageF loadVolume(const VolumeListing& listing, const std::string& uid, Progress
 /// whole numbers in int16's range (readDicomVolumeInt16); nullopt otherwise (NIfTI, other
 /// values): then loadVolume. The same errors as loadVolume.
 std::optional<ImageS16> loadVolumeInt16(const VolumeListing& listing, const std::string& uid, ProgressReporter& progress = silentProgress());
+/// The same voxels in a VoxelBuffer (readDicomVoxelsInt16): what `convert` writes.
+std::optional<VoxelBuffer<std::int16_t>> loadVoxelsInt16(const VolumeListing& listing, const std::string& uid,
+                                                         ProgressReporter& progress = silentProgress());
 
 struct ValueRange {
   float min = 0, max = 0;

@@ -39,8 +39,8 @@ int run(const ConvertOptions& o) {
   const VolumeListing listing = describeVolumes(o.path, progress);
   const std::string uid = o.series;
   // Most series are int16 through and through: no float volume, no second copy to write.
-  std::optional<ImageS16> compact;
-  if (!o.suv) compact = loadVolumeInt16(listing, uid, progress);
+  std::optional<VoxelBuffer<std::int16_t>> compact;
+  if (!o.suv) compact = loadVoxelsInt16(listing, uid, progress);
   if (compact) {
     writeNifti(*compact, o.output, progress);
     return warnAbout(listing);

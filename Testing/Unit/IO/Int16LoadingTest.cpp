@@ -14,9 +14,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <utility>
 
 using namespace tv;
 using tv::test::TempFolder;
@@ -93,4 +95,73 @@ TEST(Int16Loading, Of_several_bad_files_the_scan_reports_the_first_in_name_order
     EXPECT_NE(std::string(e.what()).find(files[40]), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("ImageOrientationPatient"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+
+/// Sets RescaleSlope 1 and RescaleIntercept `intercept` in every file of `folder`.
+void setRescale(const std::string& folder, const char* intercept) {
+  for (const auto& e : std::filesystem::directory_iterator(folder)) {
+    DcmFileFormat file;
+    ASSERT_TRUE(file.loadFile(e.path().c_str()).good());
+    file.getDataset()->putAndInsertString(DCM_RescaleSlope, "1");
+    file.getDataset()->putAndInsertString(DCM_RescaleIntercept, intercept);
+    ASSERT_TRUE(file.saveFile(e.path().c_str()).good());
+  }
+}
+
+} // namespace
+
+TEST(Int16Loading, A_voxel_buffer_of_a_series_with_a_whole_intercept_holds_the_stored_values_plus_the_intercept_and_writes_the_same_file) {
+  const Geometry g = test::makeGeometry(12, 10, 6, {0.8, 0.8, 2.5}, {-40, 12, 7});
+  const ImageF image = test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) {
+    return float(int(i * 900 + j * 37 + k * 5) - 6000); // -6000 .. 4288
+  });
+  TempFolder folder;
+  writeDicomSeries(image, folder.path(), DicomWriteOptions{});
+  setRescale(folder.path(), "-1024");
+  const VolumeListing listing = describeVolumes(folder.path());
+  const std::optional<VoxelBuffer<std::int16_t>> buffer = loadVoxelsInt16(listing, "");
+  ASSERT_TRUE(buffer.has_value());
+  ASSERT_EQ(buffer->size(), image.voxels.size());
+  for (std::size_t n = 0; n < image.voxels.size(); ++n) ASSERT_EQ(float(buffer->data()[n]), image.voxels[n] - 1024.0f) << n;
+  // The float reader (the general rescale) and its compact storage write the same file.
+  writeNifti(loadVolume(listing, ""), folder / "float.nii", NiftiWriteOptions{true});
+  writeNifti(*buffer, folder / "buffer.nii");
+  EXPECT_TRUE(bytesOf(folder / "float.nii") == bytesOf(folder / "buffer.nii")) << "header or voxels differ";
+}
+
+TEST(Int16Loading, A_voxel_buffer_is_declined_when_the_intercept_or_unsigned_values_leave_int16s_range) {
+  const Geometry g = test::makeGeometry(8, 8, 3);
+  {
+    const ImageF image = test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) { return float(i * 500 + j + k); }); // up to 3509
+    TempFolder folder;
+    writeDicomSeries(image, folder.path(), DicomWriteOptions{});
+    setRescale(folder.path(), "30000"); // 30000 .. 33509: beyond 32767
+    const DicomSeries s = scanDicom(folder.path()).series.at(0);
+    EXPECT_FALSE(readDicomVoxelsInt16(s).has_value()) << "intercept beyond int16";
+    const ImageF asFloat = readDicomVolume(s);
+    for (std::size_t n = 0; n < image.voxels.size(); ++n) ASSERT_EQ(asFloat.voxels[n], image.voxels[n] + 30000.0f) << n;
+  }
+  {
+    const ImageF image = test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) { return float(i * 8000 + j + k); }); // up to 56009
+    TempFolder folder;
+    DicomWriteOptions o;
+    o.signedPixels = false;
+    writeDicomSeries(image, folder.path(), o);
+    EXPECT_FALSE(readDicomVoxelsInt16(scanDicom(folder.path()).series.at(0)).has_value()) << "uint16 beyond 32767";
+  }
+}
+
+TEST(Int16Loading, A_voxel_buffer_starts_zeroed_on_a_huge_page_boundary_and_moves_without_copying) {
+  const Geometry g = test::makeGeometry(256, 256, 40); // 5 MiB of int16
+  VoxelBuffer<std::int16_t> buffer(g);
+  ASSERT_EQ(buffer.size(), std::size_t(256 * 256 * 40));
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(buffer.data()) % (std::uintptr_t(2) << 20), 0u);
+  EXPECT_TRUE(std::all_of(buffer.data(), buffer.data() + buffer.size(), [](std::int16_t v) { return v == 0; }));
+  buffer.data()[buffer.size() - 1] = 7;
+  const std::int16_t* where = buffer.data();
+  VoxelBuffer<std::int16_t> moved(std::move(buffer));
+  EXPECT_EQ(moved.data(), where);
+  EXPECT_EQ(moved.data()[moved.size() - 1], 7);
 }
