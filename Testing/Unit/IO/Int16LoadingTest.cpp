@@ -30,13 +30,16 @@ std::string bytesOf(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+/// -6000 .. 4288 over 12 x 10 x 6 voxels of 0.8 x 0.8 x 2.5 mm.
+ImageF signedRamp() {
+  const Geometry g = test::makeGeometry(12, 10, 6, {0.8, 0.8, 2.5}, {-40, 12, 7});
+  return test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) { return float(int(i * 900 + j * 37 + k * 5) - 6000); });
+}
+
 } // namespace
 
 TEST(Int16Loading, Signed_series_read_as_int16_hold_the_written_values_and_write_the_same_NIfTI_file) {
-  const Geometry g = test::makeGeometry(12, 10, 6, {0.8, 0.8, 2.5}, {-40, 12, 7});
-  const ImageF image = test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) {
-    return float(int(i * 900 + j * 37 + k * 5) - 6000); // -6000 .. 4288
-  });
+  const ImageF image = signedRamp();
   TempFolder folder;
   writeDicomSeries(image, folder.path(), DicomWriteOptions{});
   const VolumeListing listing = describeVolumes(folder.path());
@@ -113,10 +116,7 @@ void setRescale(const std::string& folder, const char* intercept) {
 } // namespace
 
 TEST(Int16Loading, A_voxel_buffer_of_a_series_with_a_whole_intercept_holds_the_stored_values_plus_the_intercept_and_writes_the_same_file) {
-  const Geometry g = test::makeGeometry(12, 10, 6, {0.8, 0.8, 2.5}, {-40, 12, 7});
-  const ImageF image = test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) {
-    return float(int(i * 900 + j * 37 + k * 5) - 6000); // -6000 .. 4288
-  });
+  const ImageF image = signedRamp();
   TempFolder folder;
   writeDicomSeries(image, folder.path(), DicomWriteOptions{});
   setRescale(folder.path(), "-1024");
