@@ -1,6 +1,6 @@
 // tumorvis-full: the whole command line of Tumorvis, one file per command (Command*.cpp),
-// declared on one CLI11 table (CommandTable.h). Users run `tumorvis` (FrontEnd.cpp), which runs
-// the light commands itself and execs this executable for the others.
+// declared on one CLI11 table (CommandTable.h). Users run `tumorvis` (FrontEnd.cpp), which
+// execs this executable for every command line but info's, convert's and --version's.
 #include "CommandLine.h"
 #include "Commands.h"
 

@@ -15,9 +15,11 @@ test -f "$prefix/share/tumorvis/Resources/TransferFunctions/t1-skin.json" || { e
 mkdir -p "$prefix/mine/TransferFunctions"
 [ "$(TUMORVIS_RESOURCES_DIR="$prefix/mine" "$prefix/bin/tumorvis" --version | tail -1)" = "resources: $prefix/mine" ] ||
   { echo "FAIL: TUMORVIS_RESOURCES_DIR ignored"; exit 1; }
-# The front end runs info and convert itself and execs PREFIX/libexec/tumorvis-full for the
-# other commands (Modules/Cli/FrontEnd.cpp): a command of the full executable works installed.
-test -x "$prefix/libexec/tumorvis-full" || { echo "FAIL: libexec/tumorvis-full not installed"; exit 1; }
+# bin/tumorvis execs PREFIX/libexec/tumorvis-light (info, convert, --version: above) or
+# PREFIX/libexec/tumorvis-full (Modules/Cli/FrontEnd.cpp): a full command works installed.
+for exe in tumorvis-light tumorvis-full; do
+  test -x "$prefix/libexec/$exe" || { echo "FAIL: libexec/$exe not installed"; exit 1; }
+done
 env -u DISPLAY "$prefix/bin/tumorvis" render --help | grep -q -- "--model" || { echo "FAIL: render (tumorvis-full) not reached"; exit 1; }
 env -u DISPLAY "$prefix/bin/tumorvis" --help | grep -q "sample-data" || { echo "FAIL: the full command list not shown"; exit 1; }
 echo "installed tree OK"
