@@ -22,6 +22,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy   # the tumorvis Python module
   python3-pytest                           # scripted module tests (Testing/Python)
   python3-dask python3-distributed         # cohorts on Dask (python3 -m tumorvis.cohort)
+  clang libclang-rt-14-dev                 # the fuzz targets' short run (libFuzzer + clang's sanitizers)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -20,11 +20,20 @@ if [ "${TUMORVIS_SKIP_SANITIZERS:-0}" != "1" ]; then
   # Leaks of Qt, fontconfig and the other system libraries at exit are suppressed by library
   # (cmake/lsan-suppressions.txt); none of ours. -O1 -g1: building is most of this step's time.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTUMORVIS_SANITIZE=ON \
-        -DTUMORVIS_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" >/dev/null
+        -DTUMORVIS_BUILD_BENCHMARKS=OFF -DTUMORVIS_BUILD_PYTHON=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" >/dev/null
   # For the build too: test discovery runs each sanitized test binary (--gtest_list_tests).
   export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
          LSAN_OPTIONS="suppressions=$PWD/cmake/lsan-suppressions.txt:print_suppressions=0"
   cmake --build build-asan --parallel "$(nproc)"
   (cd build-asan && ctest --output-on-failure --timeout 900 -j "$(nproc)" \
        -E '^AccuracyBench\.|^SampleStudyIndex\.With_registered_transforms')
+fi
+if [ "${TUMORVIS_SKIP_FUZZ:-0}" != "1" ]; then
+  # The fuzz targets' short run (Testing/Fuzz, libFuzzer + ASan + UBSan, clang): 3000 executions
+  # per target on the synthetic seeds (and Debian's pydicom files), then every input that once
+  # crashed or hung. Only the readers are built (TUMORVIS_FUZZ_SAMPLE_SEEDS=OFF): about a minute.
+  cmake -S . -B build-fuzz -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DTUMORVIS_FUZZ=ON \
+        -DTUMORVIS_FUZZ_SAMPLE_SEEDS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" >/dev/null
+  cmake --build build-fuzz --parallel "$(nproc)" --target tv_fuzz_corpus tv_fuzz_dicom tv_fuzz_nifti tv_fuzz_json tv_fuzz_seg tv_fuzz_rtstruct
+  (cd build-fuzz && ctest --output-on-failure --timeout 900 -j "$(nproc)")
 fi
