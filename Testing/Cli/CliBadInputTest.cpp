@@ -214,9 +214,15 @@ TEST(CliCancel, Ctrl_C_while_the_PNG_is_written_leaves_the_old_file_after_saying
 }
 
 TEST(CliCancel, Bench_accuracy_stops_on_SIGTERM_with_exit_130) {
-  // Runs about 3.5 min to the end; the signal arrives while it loads or renders.
-  const test::CommandResult r = test::runCommand("sh -c 'timeout -s KILL 60 " + kTumorvis +
-                                                 " bench accuracy --models phong & pid=$!; sleep 1; kill -TERM $pid; wait $pid; echo status=$?'");
+  // The signal is sent as soon as the process catches SIGTERM (SigCgt in /proc, bit 15), so it
+  // arrives while the bench loads or renders (a few seconds of work), not before the handler
+  // exists however slow the start (the dispatcher execs the full executable).
+  const std::string wait = R"(i=0; while [ $i -lt 600 ]; do m=$(awk '/^SigCgt/ {print $2}' /proc/$pid/status 2>/dev/null); )"
+                           R"([ -n "$m" ] && [ $(( 0x$m & 0x4000 )) -ne 0 ] && break; sleep 0.05; i=$((i+1)); done; )";
+  // No `timeout` in front: it would catch the signal itself; a watchdog kills a hung bench.
+  const test::CommandResult r = test::runCommand("{ " + kTumorvis + " bench accuracy --models phong,shadow-volume & pid=$!; "
+                                                 "(sleep 60; kill -KILL $pid) >/dev/null 2>&1 & dog=$!; " + wait +
+                                                 "kill -TERM $pid; wait $pid; echo status=$?; kill $dog; }");
   EXPECT_NE(r.out.find("status=130"), std::string::npos) << r.out << r.err;
 }
 
