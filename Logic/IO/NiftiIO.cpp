@@ -19,6 +19,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
 
 namespace tv {
 
@@ -38,6 +41,29 @@ void quietNiftilib() {
   (void)once;
 }
 
+/// VNL's SVD, which ITK 5.2's NIfTI reader runs on the sform, prints five lines per call on
+/// std::cerr, with its source path, when it does not converge - e.g. on a subnormal entry
+/// (3e-42) of a matrix our own check (NiftiHeaderCheck) found orthonormal - and ITK then uses the
+/// matrix as given. ITK reports real failures as exceptions, which we turn into one line; what
+/// it prints meanwhile is kept off the user's stderr. std::cerr is process-wide, so one reader
+/// at a time swaps it.
+class QuietItkOutput {
+ public:
+  QuietItkOutput() : lock_(mutex()), old_(std::cerr.rdbuf(buffer_.rdbuf())) {}
+  ~QuietItkOutput() { std::cerr.rdbuf(old_); }
+  QuietItkOutput(const QuietItkOutput&) = delete;
+  QuietItkOutput& operator=(const QuietItkOutput&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  std::ostringstream buffer_;
+  std::streambuf* old_;
+};
+
 itk::NiftiImageIO::Pointer openHeader(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path, "no such file");
@@ -48,6 +74,7 @@ itk::NiftiImageIO::Pointer openHeader(const std::string& path) {
   io->SetFileName(path);
   if (!io->CanReadFile(path.c_str())) throw InputError(path, "not a readable NIfTI file");
   try {
+    const QuietItkOutput quiet;
     io->ReadImageInformation();
   } catch (const itk::ExceptionObject& e) {
     const std::string description = e.GetDescription();
@@ -83,6 +110,7 @@ Image<T> readAs(const std::string& path) {
   reader->SetImageIO(io);
   reader->SetFileName(path);
   try {
+    const QuietItkOutput quiet;
     reader->UpdateOutputInformation();
   } catch (const itk::ExceptionObject& e) {
     throw InputError(path, std::string("corrupt NIfTI header: ") + e.GetDescription());
@@ -130,6 +158,7 @@ Geometry readNiftiGeometry(const std::string& path, std::string* pixelType) {
   reader->SetImageIO(io);
   reader->SetFileName(path);
   try {
+    const QuietItkOutput quiet;
     reader->UpdateOutputInformation();
   } catch (const itk::ExceptionObject& e) {
     throw InputError(path, std::string("corrupt NIfTI header: ") + e.GetDescription());

@@ -149,6 +149,31 @@ TEST(CorruptNifti, Non_finite_or_absurd_sform_and_qform_are_refused_before_ITK_a
   expectRefused(readError(path), path, "qoffset");
 }
 
+TEST(CorruptNifti, A_subnormal_sform_entry_reads_with_no_ITK_or_VNL_lines_on_stderr) {
+  // Found by the nifti campaign: srow_y[0] = 3.2e-42 makes VNL's SVD in ITK's reader fail to
+  // converge and print five lines with its source path per call; the matrix is valid (its axes
+  // are orthonormal within our check) and is read as given.
+  TempFolder folder;
+  const std::string path = writeSmallNifti(folder);
+  const float x[4] = {-0.9f, 0.f, 0.f, 3.f}, y[4] = {3.2e-42f, -1.1f, 0.f, -4.f}, z[4] = {0.f, 0.f, 2.f, 10.f};
+  const float pixdim[4] = {1.f, 0.9f, 1.1f, 2.f};
+  patch(path, FIELD(qform_code), std::int16_t(0));
+  patch(path, FIELD(sform_code), std::int16_t(1));
+  patch(path, FIELD(srow_x), x);
+  patch(path, FIELD(srow_y), y);
+  patch(path, FIELD(srow_z), z);
+  patch(path, FIELD(pixdim), pixdim);
+  testing::internal::CaptureStderr();
+  const ImageU8 mask = readNiftiMask(path);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(err, "");
+  EXPECT_NEAR(mask.geometry.spacing.x, 0.9, 1e-6);
+  EXPECT_NEAR(mask.geometry.spacing.y, 1.1, 1e-6);
+  EXPECT_NEAR(mask.geometry.spacing.z, 2.0, 1e-6);
+  EXPECT_NEAR(mask.geometry.origin.x, -3.0, 1e-5); // RAS (3, -4, 10) is LPS (-3, 4, 10)
+  EXPECT_NEAR(mask.geometry.origin.y, 4.0, 1e-5);
+}
+
 TEST(CorruptNifti, Labels_beyond_the_six_index_bits_are_refused_naming_the_voxel) {
   TempFolder folder;
   ImageF image(test::makeGeometry(4, 4, 4), 0.f);
