@@ -177,7 +177,8 @@ TEST(RtStruct, Contours_off_every_slice_plane_or_across_slices_are_refused) {
 
 TEST(RtStruct, A_contour_vertex_far_off_the_grid_fills_to_the_grid_edge_and_a_non_finite_one_is_refused) {
   // Found by the rtstruct fuzz campaign: a vertex at 1e115 mm gave a row crossing no integer
-  // holds (undefined behaviour in the conversion); it is clamped to the row first.
+  // holds (undefined behaviour in the conversion, which the sanitized build reports); it is
+  // clamped to the row first.
   TempFolder folder;
   const DicomSeries series = writeSeries(folder / "series", latticeGeometry());
   Roi far{1, "far"}, nan{2, "nan"};
@@ -193,6 +194,7 @@ TEST(RtStruct, A_contour_vertex_far_off_the_grid_fills_to_the_grid_edge_and_a_no
   EXPECT_EQ(mask.at(20, 20 + 5, 1), 0); // beyond the contour's y extent
   const std::string message = test::inputErrorOf([&] { readSegmentationMask(*object, 2, series); });
   EXPECT_EQ(message.rfind(folder / "rt.dcm: ", 0), 0u) << message;
+  EXPECT_NE(message.find("not a finite number"), std::string::npos) << message;
 }
 
 TEST(RtStruct, A_structure_set_of_another_series_is_refused) {
