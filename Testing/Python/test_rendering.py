@@ -111,14 +111,39 @@ def test_a_probe_file_lights_sh_materials_and_a_bad_one_raises_naming_it(small_t
 
 
 def test_ctrl_c_stops_a_render_and_the_next_one_works(t1):
+    """SIGINT while the C++ render runs (no progress callback) raises KeyboardInterrupt out of
+    render(). The render is long on any machine (1536², multidirectional occlusion, one thread:
+    1.25 s here at load 2.5; 0.6 s at 1024², while 512² directional occlusion, the old case, took 0.25 s) and SIGINT is sent every 20 ms from 50 ms on until the interrupt came,
+    so it lands inside the render whatever the machine's speed (a single signal after a fixed
+    delay missed a render that had already finished on a faster machine). The handler raises
+    once and ignores the stragglers, so no second KeyboardInterrupt escapes the test."""
     import signal
     import threading
-    renderer = tumorvis.Renderer(t1, model="directional-occlusion", size=(512, 512), threads=1)
-    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
-    timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        renderer.render()
-    timer.join()
+    raised = threading.Event()
+
+    def one_shot(signum, frame):
+        if not raised.is_set():
+            raised.set()
+            raise KeyboardInterrupt
+
+    def send():
+        if not raised.wait(0.05):
+            while not raised.is_set():
+                os.kill(os.getpid(), signal.SIGINT)
+                raised.wait(0.02)
+
+    renderer = tumorvis.Renderer(t1, model="multidirectional-occlusion", size=(1536, 1536), threads=1)
+    previous = signal.signal(signal.SIGINT, one_shot)
+    sender = threading.Thread(target=send)
+    try:
+        sender.start()
+        with pytest.raises(KeyboardInterrupt):
+            renderer.render()
+        sender.join()
+    finally:
+        raised.set()
+        sender.join()
+        signal.signal(signal.SIGINT, previous)
     renderer.configure(size=(32, 32))
     assert renderer.render().image.shape == (32, 32, 4)
 
