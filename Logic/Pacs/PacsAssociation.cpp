@@ -9,6 +9,7 @@
 
 #include <cctype>
 #include <cstdio>
+#include <memory>
 
 namespace tv {
 
@@ -162,6 +163,10 @@ void PacsAssociation::fail(const std::string& what, const OFCondition& condition
 OFCondition PacsAssociation::handleSTORERequest(const T_ASC_PresentationContextID, DcmDataset* incomingObject,
                                                 OFBool& continueCGETSession, Uint16& cStoreReturnStatus) {
   if (incomingObject == nullptr) return DIMSE_NULLKEY;
+  // DcmSCU hands over the dataset ("takes ownership, i.e. deletes it after processing",
+  // scu.h): without this every received instance stayed in memory (58 MB in one test get,
+  // a whole study's pixels on a real PACS), found by LeakSanitizer in the sanitized suite.
+  const std::unique_ptr<DcmDataset> owned(incomingObject);
   if (!onInstance) {
     cStoreReturnStatus = STATUS_STORE_Refused_OutOfResources;
     return EC_Normal;

@@ -19,15 +19,12 @@ protected:
   OFCondition handleIncomingCommand(T_DIMSE_Message* message, const DcmPresentationContextInfo& context) override {
     if (message->CommandField != DIMSE_C_STORE_RQ) return DcmSCP::handleIncomingCommand(message, context);
     T_DIMSE_C_StoreRQ& request = message->msg.CStoreRQ;
-    DcmDataset* dataset = nullptr;
-    OFCondition cond = receiveSTORERequest(request, context.presentationContextID, dataset);
-    if (cond.bad()) {
-      delete dataset;
-      return cond;
-    }
+    DcmDataset* received = nullptr;
+    OFCondition cond = receiveSTORERequest(request, context.presentationContextID, received);
+    const std::unique_ptr<DcmDataset> dataset(received); // ours on every path, a throwing handler too
+    if (cond.bad()) return cond;
     bool keepGoing = true;
     const Uint16 status = dataset ? onInstance_(*dataset, keepGoing) : Uint16(STATUS_STORE_Error_CannotUnderstand);
-    delete dataset;
     if (!keepGoing) stop = true;
     return sendSTOREResponse(context.presentationContextID, request, status);
   }
