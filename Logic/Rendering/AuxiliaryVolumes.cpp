@@ -3,10 +3,18 @@
 #include "Rendering/VolumeSampler.h"
 #include "Rendering/VolumeRef.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <new>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace tv {
 
@@ -29,24 +37,131 @@ struct VisibleRange {
   }
 };
 
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+
 } // namespace
 
+void* allocateZeroPages(std::size_t bytes) {
+#ifdef __linux__
+  if (bytes >= 2 * kHugePage) {
+    // Mapped directly, aligned to huge pages and advised to use them (the profile of the
+    // gradient volume's build had a third of its time in 4 KB page faults).
+    const std::size_t length = bytes + kHugePage;
+    void* raw = mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (raw == MAP_FAILED) throw std::bad_alloc();
+    const std::uintptr_t start = std::uintptr_t(raw), aligned = (start + kHugePage - 1) & ~(kHugePage - 1);
+    if (aligned > start) munmap(raw, aligned - start);
+    const std::size_t tail = length - (aligned - start) - bytes;
+    if (tail > 0) munmap(reinterpret_cast<void*>(aligned + bytes), tail);
+    madvise(reinterpret_cast<void*>(aligned), bytes, MADV_HUGEPAGE);
+    return reinterpret_cast<void*>(aligned);
+  }
+#endif
+  if (void* p = std::calloc(bytes ? bytes : 1, 1)) return p;
+  throw std::bad_alloc();
+}
+
+void freeZeroPages(void* p, std::size_t bytes) noexcept {
+  if (!p) return;
+#ifdef __linux__
+  if (bytes >= 2 * kHugePage) {
+    munmap(p, bytes);
+    return;
+  }
+#endif
+  std::free(p);
+}
+
 template <typename T>
-GradientVolume GradientVolume::build(const Image<T>& volume, const TransferFunctionTable& table) {
+GradientVolume GradientVolume::build(const Image<T>& volume, const TransferFunctionTable& table, const BrickLookup* bricks) {
   GradientVolume g;
   g.size = volume.geometry.size;
   const int nx = int(g.size[0]), ny = int(g.size[1]), nz = int(g.size[2]);
-  g.gradients.resize(volume.voxels.size());
+  g.gradients.resize(volume.voxels.size()); // zero pages: untouched until written
   const VolumeSampler<T> sampler(volume);
-  auto alpha = [&](int i, int j, int k) {
-    return table.lookup(sampler.at(std::clamp(i, 0, nx - 1), std::clamp(j, 0, ny - 1), std::clamp(k, 0, nz - 1))).a;
+  const TransferFunctionTable::View view(table);
+  const std::uint8_t* classes = bricks ? bricks->classData : nullptr;
+  const int brickSize = bricks ? bricks->size : 1;
+  auto emptyBrick = [&](int bi, int bj, int bk) {
+    return classes[std::size_t(bi) + bricks->strideY * std::size_t(bj) + bricks->strideZ * std::size_t(bk)] != 0;
   };
-  tbb::parallel_for(0, nz, [&](int k) {
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-        g.gradients[std::size_t(i) + std::size_t(nx) * (std::size_t(j) + std::size_t(ny) * std::size_t(k))] =
-            0.5f * glm::vec3(alpha(i + 1, j, k) - alpha(i - 1, j, k), alpha(i, j + 1, k) - alpha(i, j - 1, k),
-                             alpha(i, j, k + 1) - alpha(i, j, k - 1));
+  // Profile (perf, tv_slice_model_benchmark Build/spherical_harmonics, issue 20): the gradient
+  // volume was ~1/3 of the SH volume's time - six TF lookups per voxel, and 85 MB zeroed and
+  // then written. Now each voxel is classified once (alpha of a voxel in an empty brick is 0
+  // without a lookup: every entry its brick's values can read has alpha 0), into three
+  // rolling slices per task, and only the voxels a visible cell reads are written.
+  const std::size_t sliceSize = std::size_t(nx) * std::size_t(ny);
+  // Per axis and voxel index v: its brick, and the bricks of the cells having it as a corner
+  // (cells v - 1 and v, clamped to the last cell, n - 2). Tabulated: no division per voxel.
+  struct AxisBricks {
+    std::vector<int> own, cellLo, cellHi;
+  };
+  auto axisBricks = [&](int n, int last) {
+    AxisBricks a;
+    for (int v = 0; v < n; ++v) {
+      const int lastCell = std::max(n - 2, 0);
+      a.own.push_back(std::min(v / brickSize, last));
+      a.cellLo.push_back(std::min(std::min(std::max(v - 1, 0), lastCell) / brickSize, last));
+      a.cellHi.push_back(std::min(std::min(v, lastCell) / brickSize, last));
+    }
+    return a;
+  };
+  const AxisBricks bx = classes ? axisBricks(nx, bricks->lastX) : AxisBricks{}, by = classes ? axisBricks(ny, bricks->lastY) : AxisBricks{},
+                   bz = classes ? axisBricks(nz, bricks->lastZ) : AxisBricks{};
+  tbb::parallel_for(tbb::blocked_range<int>(0, nz, 16), [&](const tbb::blocked_range<int>& range) {
+    // alpha of slices k - 1, k, k + 1 (clamped), rolling.
+    std::vector<float> slices(3 * sliceSize);
+    std::vector<char> brickColumn(bricks ? std::size_t(bricks->lastX + 1) : 0);
+    auto classify = [&](int k, float* out) {
+      for (int j = 0; j < ny; ++j) {
+        float* row = out + std::size_t(j) * std::size_t(nx);
+        const int bj = classes ? by.own[std::size_t(j)] : 0, bk = classes ? bz.own[std::size_t(k)] : 0;
+        for (int i = 0; i < nx; ++i) {
+          if (classes && emptyBrick(bx.own[std::size_t(i)], bj, bk)) {
+            row[i] = 0.f;
+            continue;
+          }
+          row[i] = view.lookup(sampler.at(i, j, k)).a;
+        }
+      }
+    };
+    int loaded[3] = {-1, -1, -1}; // slice held by each third
+    auto alphaSlice = [&](int k) -> const float* {
+      k = std::clamp(k, 0, nz - 1);
+      const int slot = k % 3;
+      if (loaded[slot] != k) {
+        classify(k, slices.data() + std::size_t(slot) * sliceSize);
+        loaded[slot] = k;
+      }
+      return slices.data() + std::size_t(slot) * sliceSize;
+    };
+    for (int k = range.begin(); k != range.end(); ++k) {
+      const int bk0 = classes ? bz.cellLo[std::size_t(k)] : 0, bk1 = classes ? bz.cellHi[std::size_t(k)] : 0;
+      const float* below = alphaSlice(k - 1);
+      const float* here = alphaSlice(k);
+      const float* above = alphaSlice(k + 1);
+      for (int j = 0; j < ny; ++j) {
+        if (classes) {
+          const int bj0 = by.cellLo[std::size_t(j)], bj1 = by.cellHi[std::size_t(j)];
+          bool any = false;
+          for (int bi = 0; bi <= bricks->lastX; ++bi) {
+            brickColumn[std::size_t(bi)] = !emptyBrick(bi, bj0, bk0) || !emptyBrick(bi, bj1, bk0) || !emptyBrick(bi, bj0, bk1) ||
+                                           !emptyBrick(bi, bj1, bk1);
+            any = any || brickColumn[std::size_t(bi)];
+          }
+          if (!any) continue; // the row stays zero (its pages untouched)
+        }
+        const std::size_t row = std::size_t(j) * std::size_t(nx);
+        const std::size_t rowDown = std::size_t(std::max(j - 1, 0)) * std::size_t(nx), rowUp = std::size_t(std::min(j + 1, ny - 1)) * std::size_t(nx);
+        glm::vec3* out = g.gradients.data() + std::size_t(k) * sliceSize + row;
+        for (int i = 0; i < nx; ++i) {
+          if (classes && !brickColumn[std::size_t(bx.cellLo[std::size_t(i)])] && !brickColumn[std::size_t(bx.cellHi[std::size_t(i)])]) continue;
+          const int il = std::max(i - 1, 0), ih = std::min(i + 1, nx - 1);
+          out[i] = 0.5f * glm::vec3(here[row + std::size_t(ih)] - here[row + std::size_t(il)], here[rowUp + std::size_t(i)] - here[rowDown + std::size_t(i)],
+                                    above[row + std::size_t(i)] - below[row + std::size_t(i)]);
+        }
+      }
+    }
   });
   return g;
 }
@@ -129,7 +244,7 @@ CellOccupancy CellOccupancy::build(const Image<T>& volume, const TransferFunctio
 
 #define TV_INSTANTIATE(T)                                                                      \
   template CellOccupancy CellOccupancy::build<T>(const Image<T>&, const TransferFunctionTable&, const BrickLookup*); \
-  template GradientVolume GradientVolume::build<T>(const Image<T>&, const TransferFunctionTable&); \
+  template GradientVolume GradientVolume::build<T>(const Image<T>&, const TransferFunctionTable&, const BrickLookup*); \
   template BrickMinMax BrickMinMax::build<T>(const Image<T>&, int);
 TV_FOR_EACH_VOXEL_TYPE(TV_INSTANTIATE)
 #undef TV_INSTANTIATE

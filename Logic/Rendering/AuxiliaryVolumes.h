@@ -8,16 +8,51 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace tv {
 
+struct BrickLookup;
+
+/// Zeroed memory from the system: large blocks are fresh pages (huge pages where the system
+/// allows: one page fault per 2 MB instead of per 4 KB), which cost nothing until touched.
+void* allocateZeroPages(std::size_t bytes);
+void freeZeroPages(void* p, std::size_t bytes) noexcept;
+
+/// Elements value-initialised by doing nothing on memory from allocateZeroPages: a large
+/// table that is only partly written costs only the pages written.
+template <typename T>
+struct ZeroPageAllocator {
+  using value_type = T;
+  ZeroPageAllocator() = default;
+  template <typename U>
+  ZeroPageAllocator(const ZeroPageAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) { return static_cast<T*>(allocateZeroPages(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t n) noexcept { freeZeroPages(p, n * sizeof(T)); }
+  template <typename U>
+  void construct(U*) noexcept {
+    static_assert(std::is_trivially_copyable_v<U>); // plain numbers: zero bytes are zeros
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) { ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...); }
+  template <typename U>
+  bool operator==(const ZeroPageAllocator<U>&) const noexcept { return true; }
+  template <typename U>
+  bool operator!=(const ZeroPageAllocator<U>&) const noexcept { return false; }
+};
+
 /// Central-difference gradient of the classified opacity, per voxel, in index space.
+/// With `bricks` (classified under the same table), only the voxels a sample of non-zero
+/// opacity can read - the corners of cells in bricks that may be visible - are computed;
+/// the rest stay zero (every reader shades only samples of non-zero opacity).
 struct GradientVolume {
   std::array<std::size_t, 3> size{};
-  std::vector<glm::vec3> gradients;
+  std::vector<glm::vec3, ZeroPageAllocator<glm::vec3>> gradients;
   template <typename T>
-  static GradientVolume build(const Image<T>& volume, const TransferFunctionTable& table);
+  static GradientVolume build(const Image<T>& volume, const TransferFunctionTable& table, const BrickLookup* bricks = nullptr);
   glm::vec3 trilinear(const glm::vec3& p) const;
   /// At a cell of the scalar volume's sampler (same grid).
   TV_INLINE glm::vec3 trilinearAt(const GridCell& c) const { return interpolateCell(gradients.data(), c); }
@@ -37,8 +72,6 @@ struct BrickMinMax {
 /// the brick is empty and the value is its chessboard distance (in bricks, at most 255) to
 /// the nearest brick that is not, so every brick closer than that is empty too.
 std::vector<std::uint8_t> classifyBricks(const BrickMinMax& bricks, const TransferFunctionTable& table);
-
-struct BrickLookup;
 
 /// Per voxel cell (the 8 voxels a trilinear or nearest sample in it reads, named by its
 /// lowest corner): can a sample there have non-zero opacity under the table? One bit per

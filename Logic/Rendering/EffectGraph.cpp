@@ -34,7 +34,10 @@ const GradientVolume& EffectGraph::gradients(const RenderRequest& r, std::vector
       "gradient-volume", keyOf(r, true), built,
       [&] {
         const TransferFunctionTable& t = table(r, built);
-        return std::visit([&](auto* image) { return GradientVolume::build(*image, t); }, r.volume);
+        // Only where a visible brick can read it (the bricks are wanted by every model that
+        // skips empty space, under the same keys).
+        const BrickLookup lookup(&bricks(r, built), &brickClasses(r, built));
+        return std::visit([&](auto* image) { return GradientVolume::build(*image, t, &lookup); }, r.volume);
       },
       [](const GradientVolume& g) { return g.gradients.size() * sizeof(glm::vec3); });
 }
