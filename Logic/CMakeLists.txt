@@ -84,6 +84,7 @@ add_library(tv_logic STATIC
   Rendering/Illumination/ShadowVolume/LightVolume.cpp
   Rendering/Illumination/Slicing/SliceRenderer.cpp
   Rendering/Illumination/SphericalHarmonicLighting/ShVolume.cpp
+  Rendering/Illumination/SphericalHarmonicLighting/VisibilityRays.cpp
   Rendering/Reference/ReferenceLighting.cpp
   Rendering/Reference/ReferenceRenderer.cpp
   Rendering/Reference/AnalyticScenes.cpp

@@ -6,6 +6,7 @@
 
 #include "Rendering/Compositing.h"
 #include "Rendering/Illumination/Slicing/OpticalDepthTable.h"
+#include "Rendering/Illumination/SphericalHarmonicLighting/ShVolume.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include <gtest/gtest.h>
@@ -84,6 +85,30 @@ TEST(SkippingEquivalence, SH_lighting_projected_only_near_material_draws_the_sam
   for (const glm::vec4& c : reference.color) lit = std::max(lit, double(c.r));
   EXPECT_GT(lit, 0.1);
   EXPECT_LT(largestDifference(fast, reference), 1e-4);
+}
+
+TEST(SkippingEquivalence, SH_visibility_marched_past_empty_cells_eight_rays_at_a_time_equals_the_scalar_march) {
+  // With cell bits the build skips zero-opacity cells and, where the CPU has AVX2, marches
+  // eight directions at once; without them it is the scalar march over bricks. Same steps and
+  // blends: the coefficients may differ only by the rounding of fused multiply-adds.
+  const ImageF v = ballAndSlabInAir();
+  const RenderRequest r = request(v, IlluminationModel::SphericalHarmonics, 40);
+  const TransferFunctionTable table = TransferFunctionTable::build(r.transferFunction, 0, 100);
+  const BrickMinMax bricks = BrickMinMax::build(v, 8);
+  const std::vector<std::uint8_t> classes = classifyBricks(bricks, table);
+  const BrickLookup lookup(&bricks, &classes);
+  const CellOccupancy cells = CellOccupancy::build(v, table, &lookup);
+  SphericalHarmonicsSettings s;
+  s.samples = 60; // not a multiple of eight: a part-filled batch of lanes
+  const ShVolume fast = ShVolume::build(v, table, lookup, s, silentProgress(), &cells);
+  const ShVolume scalar = ShVolume::build(v, table, lookup, s);
+  ASSERT_EQ(fast.values.size(), scalar.values.size());
+  double largest = 0, shadowed = 0;
+  for (std::size_t n = 0; n < fast.values.size(); ++n) largest = std::max(largest, double(std::abs(fast.values[n] - scalar.values[n])));
+  for (std::size_t n = 0; n < scalar.values.size(); n += std::size_t(scalar.coefficients))
+    shadowed = std::max(shadowed, double(scalar.values[0] - scalar.values[n])); // some points see material
+  EXPECT_GT(shadowed, 0.5);
+  EXPECT_LT(largest, 1e-4);
 }
 
 TEST(SkippingEquivalence, Optical_depth_table_gives_the_corrected_opacity_of_a_segment) {

@@ -35,6 +35,10 @@ public:
     return glm::vec4(v[0], v[1], v[2], sigma > 0.f ? -std::expm1(-sigma * lengthMm) : 0.f);
   }
 
+  /// The entries and the blend's numbers, for kernels that look up many samples at once.
+  const std::vector<float>& entries() const { return sigma_; }
+  const TransferFunctionTable::View& view() const { return view_; }
+
 private:
   static constexpr float kOpaque = 1e4f; ///< alpha 1: no light passes 0.01 mm (finite, so blends stay finite)
   int entry(float x, float& fraction) const {

@@ -20,7 +20,8 @@ const ShVolume& shVolumeOf(const RenderRequest& r, EffectGraph& graph, std::vect
       [&] {
         const TransferFunctionTable& t = graph.table(r, built);
         const BrickLookup lookup(&graph.bricks(r, built), &graph.brickClasses(r, built));
-        return std::visit([&](auto* image) { return ShVolume::build(*image, t, lookup, s, graph.progress()); }, r.volume);
+        const CellOccupancy& cells = graph.cellOccupancy(r, built); // the frame's empty-space skipping builds it too
+        return std::visit([&](auto* image) { return ShVolume::build(*image, t, lookup, s, graph.progress(), &cells); }, r.volume);
       },
       [](const ShVolume& v) { return v.bytes(); });
 }

@@ -1,5 +1,7 @@
 #include "Rendering/Illumination/SphericalHarmonicLighting/ShVolume.h"
 
+#include "Rendering/Illumination/SphericalHarmonicLighting/VisibilityRays.h"
+
 #include "Core/Error.h"
 #include "Rendering/Compositing.h"
 #include "Rendering/GridInterpolation.h"
@@ -13,12 +15,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace tv {
 
 template <typename T>
 ShVolume ShVolume::build(const Image<T>& volume, const TransferFunctionTable& table, const BrickLookup& bricks,
-                         const SphericalHarmonicsSettings& s, ProgressReporter& progress) {
+                         const SphericalHarmonicsSettings& s, ProgressReporter& progress, const CellOccupancy* cells) {
   const Geometry& g = volume.geometry;
   ShVolume out;
   const int bands = std::clamp(s.bands, 1, sh::kBands);
@@ -54,6 +57,10 @@ ShVolume ShVolume::build(const Image<T>& volume, const TransferFunctionTable& ta
   }
   const VolumeSampler<T> sampler(volume);
   const glm::vec3 boxHi(space.boxHi);
+  // Profile (perf and counters, tv_slice_model_benchmark Build/spherical_harmonics, issue 20):
+  // 63.6 M steps, 20.8 M of them in empty bricks and 5.8 M more interpolated to zero opacity;
+  // the cell bits (one load) skip both without the brick lookup's conversions.
+  const std::uint64_t* cellBits = cells && !cells->bits.empty() ? cells->bits.data() : nullptr;
 
   // Profile (perf, tv_slice_model_benchmark Build/spherical_harmonics): 33 % of the build was
   // libm's expm1 + log1p of the per-step opacity correction. Transmittance is a product of
@@ -89,7 +96,31 @@ ShVolume ShVolume::build(const Image<T>& volume, const TransferFunctionTable& ta
           if (!bricks.emptyBrick({bi, bj, bk})) return true;
     return false;
   };
+  // Profile (perf annotate, the same benchmark): the scalar march's time is spread over the
+  // ~40 instructions of each step (no single stall); eight directions at a time in AVX2
+  // lanes, with gathers for the cell bits, the corners and the optical-depth entries.
+  VisibilityRays wide;
+  bool useWide = false;
+  if constexpr (std::is_same_v<T, float>) {
+    useWide = cellBits && VisibilityRays::available() && volume.voxels.size() < (std::size_t(1) << 31);
+    static_assert(sizeof(glm::vec3) == 3 * sizeof(float)); // the directions as x, y, z floats
+    if (useWide) {
+      wide.voxels = volume.voxels.data();
+      wide.nx = sampler.nx, wide.ny = sampler.ny, wide.nz = sampler.nz;
+      wide.cellBits = cellBits;
+      wide.directions = &indexDirections[0].x;
+      wide.directionCount = int(indexDirections.size());
+      wide.stepMiddles = stepMiddles.data();
+      wide.stepLengths = stepLengthsF.data();
+      wide.stepCount = int(stepMiddles.size());
+      wide.stopDepth = stopDepth;
+      wide.sigma = opticalDepth.entries().data();
+      const TransferFunctionTable::View& v = opticalDepth.view();
+      wide.lo = v.lo, wide.scale = v.scale, wide.last = v.last, wide.lastLow = v.lastLow, wide.next = v.next;
+    }
+  }
   tbb::parallel_for(0, out.size[2], [&](int k) {
+    std::vector<float> depths(directions.size());
     if (progress.cancelRequested()) return;
     for (int j = 0; j < out.size[1]; ++j) {
       if (progress.cancelRequested()) return; // a row of grid points: milliseconds, a slice: seconds
@@ -100,11 +131,27 @@ ShVolume ShVolume::build(const Image<T>& volume, const TransferFunctionTable& ta
           std::copy(openSky.begin(), openSky.end(), c);
           continue;
         }
+        if (useWide) {
+          wide.march(p.x, p.y, p.z, depths.data());
+          for (std::size_t d = 0; d < directions.size(); ++d) {
+            const float v = std::exp(-depths[d]) * weight;
+            for (int b = 0; b < out.coefficients; ++b) c[b] += v * basis[d * std::size_t(out.coefficients) + std::size_t(b)];
+          }
+          continue;
+        }
         for (std::size_t d = 0; d < directions.size(); ++d) {
           float depth = 0.f;
+          const glm::vec3 direction = indexDirections[d];
           for (std::size_t n = 0; n < stepMiddles.size() && depth < stopDepth; ++n) {
-            const glm::vec3 q = p + indexDirections[d] * stepMiddles[n];
+            const glm::vec3 q = p + direction * stepMiddles[n];
             if (q.x < 0.f || q.y < 0.f || q.z < 0.f || q.x > boxHi.x || q.y > boxHi.y || q.z > boxHi.z) break; // left the volume
+            if (cellBits) {
+              // Inside the box the cell index needs no clamping and is the same as trilinear's.
+              const auto cell = sampler.cellIndexInside(q);
+              if (!CellOccupancy::visible(cellBits, cell.base)) continue; // zero opacity: adds 0
+              depth += opticalDepth.perMm(sampler.trilinearAt(sampler.cellAt(cell, q))) * stepLengthsF[n];
+              continue;
+            }
             if (bricks.empty(q)) continue;
             depth += opticalDepth.perMm(sampler.trilinear(q)) * stepLengthsF[n];
           }
@@ -141,7 +188,7 @@ std::array<float, sh::kCoefficients> shLightCoefficients(const glm::dvec3& toLig
 
 #define TV_INSTANTIATE(T)                                                                                               \
   template ShVolume ShVolume::build<T>(const Image<T>&, const TransferFunctionTable&, const BrickLookup&,                 \
-                                       const SphericalHarmonicsSettings&, ProgressReporter&);
+                                       const SphericalHarmonicsSettings&, ProgressReporter&, const CellOccupancy*);
 TV_FOR_EACH_VOXEL_TYPE(TV_INSTANTIATE)
 #undef TV_INSTANTIATE
 

@@ -24,8 +24,11 @@ struct ShVolume {
   std::vector<float> values; ///< per grid point, `coefficients` floats
 
   template <typename T>
+  /// `cells` (classified under the same table and bricks), when given, spares interpolating
+  /// samples in cells of zero opacity (the same values).
   static ShVolume build(const Image<T>& volume, const TransferFunctionTable& table, const BrickLookup& bricks,
-                        const SphericalHarmonicsSettings& settings, ProgressReporter& progress = silentProgress());
+                        const SphericalHarmonicsSettings& settings, ProgressReporter& progress = silentProgress(),
+                        const CellOccupancy* cells = nullptr);
   /// The lit fraction at a volume-index point: trilinear visibility coefficients dotted with
   /// `light` (at least `coefficients` values).
   float dot(const glm::vec3& volumeIndex, const float* light) const;
