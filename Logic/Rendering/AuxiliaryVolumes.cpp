@@ -14,6 +14,7 @@
 
 #ifdef __linux__
 #include <sys/mman.h>
+#include <unistd.h>
 #endif
 
 namespace tv {
@@ -50,9 +51,12 @@ void* allocateZeroPages(std::size_t bytes) {
     void* raw = mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (raw == MAP_FAILED) throw std::bad_alloc();
     const std::uintptr_t start = std::uintptr_t(raw), aligned = (start + kHugePage - 1) & ~(kHugePage - 1);
+    // Trim the head and the tail beyond the last page of the block (munmap takes whole pages;
+    // freeZeroPages unmaps the block's pages).
+    const std::size_t pageBytes = std::size_t(sysconf(_SC_PAGESIZE)), used = (bytes + pageBytes - 1) & ~(pageBytes - 1);
     if (aligned > start) munmap(raw, aligned - start);
-    const std::size_t tail = length - (aligned - start) - bytes;
-    if (tail > 0) munmap(reinterpret_cast<void*>(aligned + bytes), tail);
+    const std::size_t tail = length - (aligned - start) - used;
+    if (tail > 0) munmap(reinterpret_cast<void*>(aligned + used), tail);
     madvise(reinterpret_cast<void*>(aligned), bytes, MADV_HUGEPAGE);
     return reinterpret_cast<void*>(aligned);
   }
