@@ -24,7 +24,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <type_traits>
 
 namespace tv {
 
@@ -37,26 +36,11 @@ struct MarchRay {
   bool empty() const { return !(exit > enter); }
 };
 
-/// The number of whole-step samples `marchSamples` hands to a batch at once (SIMD lanes).
-constexpr int kMarchLanes = 4;
-
-/// A batch callback that takes none: every sample goes to `sample` one at a time.
-struct NoBatch {
-  static constexpr bool enabled = false;
-  bool operator()(const glm::vec3&, const glm::vec3&, const std::int64_t*, int) const { return false; }
-};
-
 /// Calls `sample(q, t, length, wholeStep)` for every sample of the ray in order, skipping
 /// samples in bricks `bricks` classifies empty (no classes: none skipped), until it returns
 /// true. Returns whether it did (the ray ended early).
-/// With a batch callback (`Batch::enabled`), the whole-step samples of the visible regions go
-/// to `batch(firstSample, stride, ks, count)` kMarchLanes at a time instead (count < kMarchLanes
-/// only for the last batch of the ray), in order: sample k is at firstSample + stride float(k)
-/// and stands for [enter + k step, + step); it returns true when the ray is done. Batches run
-/// ahead of the compositing by at most kMarchLanes - 1 samples (region queries only), so the
-/// samples and their order are those of the one-at-a-time loop.
-template <typename Sample, typename Batch = NoBatch>
-TV_INLINE bool marchSamples(const MarchRay& m, const BrickLookup& bricks, Sample&& sample, Batch&& batch = Batch{}) {
+template <typename Sample>
+TV_INLINE bool marchSamples(const MarchRay& m, const BrickLookup& bricks, Sample&& sample) {
   if (m.empty()) return false;
   const double step = m.step, inverseStep = 1.0 / step;
   SampleLeaper leap(bricks, m.origin, m.inverse, m.enter, m.exit, step);
@@ -68,8 +52,6 @@ TV_INLINE bool marchSamples(const MarchRay& m, const BrickLookup& bricks, Sample
   const glm::vec3 firstSample(m.origin + m.direction * (m.enter + 0.5 * step)), stride(m.direction * step);
   // A region at a time: empty ones are leaped over, visible ones sampled in a tight loop.
   std::int64_t k = 0, visibleUntil = 0;
-  std::int64_t pending[kMarchLanes]; // the batch being filled (Batch::enabled)
-  int count = 0;
   while (k < whole) {
     const SampleLeaper::Span region = leap.span(k, firstSample + stride * float(k));
     if (region.empty) {
@@ -78,21 +60,9 @@ TV_INLINE bool marchSamples(const MarchRay& m, const BrickLookup& bricks, Sample
     }
     visibleUntil = region.next;
     const std::int64_t end = std::min(region.next, whole);
-    if constexpr (std::decay_t<Batch>::enabled) {
-      for (; k < end; ++k) {
-        pending[count++] = k;
-        if (count == kMarchLanes) {
-          if (batch(firstSample, stride, pending, count)) return true;
-          count = 0;
-        }
-      }
-    } else {
-      for (; k < end; ++k)
-        if (sample(firstSample + stride * float(k), m.enter + double(k) * step, step, true)) return true;
-    }
+    for (; k < end; ++k)
+      if (sample(firstSample + stride * float(k), m.enter + double(k) * step, step, true)) return true;
   }
-  if constexpr (std::decay_t<Batch>::enabled)
-    if (count > 0 && batch(firstSample, stride, pending, count)) return true;
   if (shortened && k == whole) {
     const double t = m.enter + double(k) * step, length = m.exit - t;
     const glm::vec3 q(m.origin + m.direction * (t + 0.5 * length));
@@ -101,47 +71,16 @@ TV_INLINE bool marchSamples(const MarchRay& m, const BrickLookup& bricks, Sample
   return false;
 }
 
-/// Whether a classification policy classifies kMarchLanes samples at once (`lanes`).
-template <typename C, typename = void>
-struct HasLanes : std::false_type {};
-template <typename C>
-struct HasLanes<C, std::void_t<decltype(C::lanes)>> : std::bool_constant<C::lanes> {};
-
-/// A batch of marchRay: the classification's lanes, then shading and compositing in order.
-template <typename Classify, typename Shade, typename Composite>
-struct LaneBatch {
-  static constexpr bool enabled = true;
-  const MarchRay& m;
-  Classify& classify;
-  Shade& shade;
-  Composite& composite;
-  TV_INLINE bool operator()(const glm::vec3& first, const glm::vec3& stride, const std::int64_t* ks, int count) {
-    return classify.classifyLanes(first, stride, ks, count,
-                                  [&](const typename Classify::Sample& s, const glm::vec3& q, std::int64_t k) TV_INLINE_LAMBDA {
-                                    return composite(shade(s, q), s, m.enter + double(k) * m.step, m.step);
-                                  });
-  }
-};
-
 /// The core: classify, shade and composite every sample of the ray (see the file comment).
 /// The policies are taken by reference and keep their per-ray state (the accumulated colour,
 /// counters) themselves.
-/// A classification with `Classify::lanes` (TfClassification on the common voxel types)
-/// classifies kMarchLanes whole steps at once in SIMD lanes and hands each sample it keeps to
-/// shading and compositing in order, the same numbers as one at a time (the image is the same).
 template <typename Classify, typename Shade, typename Composite>
 TV_INLINE bool marchRay(const MarchRay& m, const BrickLookup& bricks, Classify& classify, Shade& shade, Composite& composite) {
-  auto one = [&](const glm::vec3& q, double t, double length, bool wholeStep) TV_INLINE_LAMBDA {
+  return marchSamples(m, bricks, [&](const glm::vec3& q, double t, double length, bool wholeStep) TV_INLINE_LAMBDA {
     typename Classify::Sample s;
     if (!classify(q, t, length, wholeStep, s)) return false;
     return composite(shade(s, q), s, t, length);
-  };
-  if constexpr (HasLanes<Classify>::value) {
-    if (classify.lanesApply()) {
-      return marchSamples(m, bricks, one, LaneBatch<Classify, Shade, Composite>{m, classify, shade, composite});
-    }
-  }
-  return marchSamples(m, bricks, one);
+  });
 }
 
 /// No bricks: every sample of the span is taken (volumes without empty-space structures).

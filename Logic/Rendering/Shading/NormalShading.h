@@ -93,11 +93,7 @@ struct ShadingTable {
       const Row* table = greyRows.data();
       for (int n = 0; n < 4; ++n) sum += (wxy[n] * gz) * table[corner(offsets[n])] + (wxy[n] * c.fz) * table[corner(offsets[n] + c.dz)];
       const float scale = sum[2] > 0.f ? 1.f / sum[2] : 0.f;
-      // albedo ambient + (albedo diffuse + specular) lightReaching scale, 4-wide (the same
-      // operations per channel as on glm's vec3, so the same numbers).
-      const Row a{albedo.r, albedo.g, albedo.b, 0.f}, light{lightReaching.r, lightReaching.g, lightReaching.b, 0.f};
-      const Row shaded = a * ambient + (a * sum[0] + sum[1]) * (light * scale);
-      return glm::vec3(shaded[0], shaded[1], shaded[2]);
+      return albedo * ambient + (albedo * sum[0] + glm::vec3(sum[1])) * (lightReaching * scale);
     }
     Row diffuse{0.f, 0.f, 0.f, 0.f}, specular{0.f, 0.f, 0.f, 0.f};
     const Entry* table = entries.data();
