@@ -81,56 +81,62 @@ TEST(EmptySpace, Every_sample_with_opacity_lies_in_a_cell_marked_visible) {
   EXPECT_LT(marked, int(v.voxels.size())); // some cells are air
 }
 
-TEST(EmptySpace, Cell_bits_built_past_empty_bricks_equal_those_built_from_every_cell) {
-  // Sparse random voxels on a grid not a multiple of any brick size: the build that skips
-  // cells in empty bricks must mark exactly the cells the full build marks.
-  const Geometry g = test::makeGeometry(37, 23, 17);
-  std::mt19937 random(11);
+namespace {
+
+/// Sparse random voxels (1 % set) on a grid not a multiple of any brick size.
+ImageF sparseVolume(unsigned seed) {
+  std::mt19937 random(seed);
   std::uniform_real_distribution<float> u(0.f, 1.f);
-  ImageF v(g, 0.f);
+  ImageF v(test::makeGeometry(37, 23, 17), 0.f);
   for (float& x : v.voxels) x = u(random) < 0.01f ? 100.f * u(random) : 0.f;
+  return v;
+}
+
+/// Calls `check(lookup, size)` with the brick lookup of each brick size, after checking that
+/// each skips something.
+template <typename Check>
+void forEachBrickLookup(const ImageF& v, const TransferFunctionTable& table, Check check) {
+  for (int size : {2, 3, 4, 8}) {
+    const BrickMinMax bricks = BrickMinMax::build(v, size);
+    const std::vector<std::uint8_t> classes = classifyBricks(bricks, table);
+    int empty = 0;
+    for (std::uint8_t c : classes) empty += c != 0;
+    EXPECT_GT(empty, 0) << size; // something is skipped
+    check(BrickLookup(&bricks, &classes), size);
+  }
+}
+
+} // namespace
+
+TEST(EmptySpace, Cell_bits_built_past_empty_bricks_equal_those_built_from_every_cell) {
+  // The build that skips cells in empty bricks must mark exactly the cells the full build marks.
+  const ImageF v = sparseVolume(11);
   const TransferFunctionTable table = thresholdTable(20);
   const CellOccupancy all = CellOccupancy::build(v, table);
   int marked = 0;
   for (std::size_t n = 0; n < v.voxels.size(); ++n) marked += all.visible(n);
   EXPECT_GT(marked, 100);
-  for (int size : {2, 3, 4, 8}) {
-    const BrickMinMax bricks = BrickMinMax::build(v, size);
-    const std::vector<std::uint8_t> classes = classifyBricks(bricks, table);
-    int empty = 0;
-    for (std::uint8_t c : classes) empty += c != 0;
-    EXPECT_GT(empty, 0) << size; // something is skipped
-    const BrickLookup lookup(&bricks, &classes);
+  forEachBrickLookup(v, table, [&](const BrickLookup& lookup, int size) {
     EXPECT_EQ(CellOccupancy::build(v, table, &lookup).bits, all.bits) << "bricks of " << size;
-  }
+  });
 }
 
 TEST(EmptySpace, Gradients_built_only_near_visible_bricks_equal_the_full_build_bitwise) {
-  // Sparse random voxels on a grid not a multiple of any brick size. The build past empty
-  // bricks computes the corners of cells in bricks that may be visible; every other voxel has
-  // no neighbour of non-zero opacity, so its full gradient is 0 too: the two builds must be
-  // equal everywhere, and the corners of visible cells (what samples read) must not be 0.
-  const Geometry g = test::makeGeometry(37, 23, 17);
-  std::mt19937 random(13);
-  std::uniform_real_distribution<float> u(0.f, 1.f);
-  ImageF v(g, 0.f);
-  for (float& x : v.voxels) x = u(random) < 0.01f ? 100.f * u(random) : 0.f;
+  // The build past empty bricks computes the corners of cells in bricks that may be visible;
+  // every other voxel has no neighbour of non-zero opacity, so its full gradient is 0 too: the
+  // two builds must be equal everywhere.
+  const ImageF v = sparseVolume(13);
   const TransferFunctionTable table = thresholdTable(20);
   const GradientVolume all = GradientVolume::build(v, table);
   int nonZero = 0;
   for (const glm::vec3& d : all.gradients) nonZero += d != glm::vec3(0.f);
   EXPECT_GT(nonZero, 500);
-  for (int size : {2, 3, 4, 8}) {
-    const BrickMinMax bricks = BrickMinMax::build(v, size);
-    const std::vector<std::uint8_t> classes = classifyBricks(bricks, table);
-    int empty = 0;
-    for (std::uint8_t c : classes) empty += c != 0;
-    EXPECT_GT(empty, 0) << size; // something is skipped
-    const BrickLookup lookup(&bricks, &classes);
+  forEachBrickLookup(v, table, [&](const BrickLookup& lookup, int size) {
     const GradientVolume sparse = GradientVolume::build(v, table, &lookup);
     ASSERT_EQ(sparse.gradients.size(), all.gradients.size());
-    for (std::size_t n = 0; n < v.voxels.size(); ++n) ASSERT_EQ(sparse.gradients[n], all.gradients[n]) << "voxel " << n << ", bricks of " << size;
-  }
+    for (std::size_t n = 0; n < v.voxels.size(); ++n)
+      ASSERT_EQ(sparse.gradients[n], all.gradients[n]) << "voxel " << n << ", bricks of " << size;
+  });
 }
 
 TEST(EmptySpace, Leaping_is_exact_for_rays_along_brick_faces_grazing_edges_and_from_inside) {
