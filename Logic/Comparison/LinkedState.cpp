@@ -83,7 +83,7 @@ StateParts LinkedState::toggleSegment(int code) {
 StateParts LinkedState::setRowVisible(int code, bool visible) {
   const std::array<bool, 8> before = state_.selected;
   tv::setRowVisible(state_, code, visible);
-  return before == state_.selected ? 0 : StatePart::Selection;
+  return before == state_.selected ? 0u : StateParts(StatePart::Selection);
 }
 
 StateParts LinkedState::setOpacity(int code, double opacity, OutOfRange outside) {
@@ -136,12 +136,12 @@ StateParts LinkedState::dependencies(ComparisonView view) const {
   const ComparisonState& s = state_;
   switch (view) {
   case ComparisonView::Context:
-    return Study | TimePoint | Camera | ContextDisplay | (s.clipMode == ContextClipMode::InFrontOfLens ? Lens : 0);
+    return Study | TimePoint | Camera | ContextDisplay | (s.clipMode == ContextClipMode::InFrontOfLens ? StateParts(Lens) : 0u);
   case ComparisonView::Closeup:
-    return Study | TimePoint | Selection | Mode | Lens | Camera | AxialPlane | (s.showAxialPlane ? Cursor | SliceDisplay : 0);
+    return Study | TimePoint | Selection | Mode | Lens | Camera | AxialPlane | (s.showAxialPlane ? StateParts(Cursor | SliceDisplay) : 0u);
   case ComparisonView::Ellipsoids: return Study | TimePoint | Selection | Lens | Camera;
   case ComparisonView::Change: return Study | Lens | Camera | ChangeSelection;
-  case ComparisonView::Slices: return Study | TimePoint | Cursor | Lens | SliceDisplay | (s.changeOutlines ? ChangeSelection : 0);
+  case ComparisonView::Slices: return Study | TimePoint | Cursor | Lens | SliceDisplay | (s.changeOutlines ? StateParts(ChangeSelection) : 0u);
   case ComparisonView::Ring: return Study | TimePoint | Selection | Mode | Lens;
   case ComparisonView::Table: return Study | TimePoint | Selection | Mode;
   }

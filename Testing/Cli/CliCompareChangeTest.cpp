@@ -23,7 +23,9 @@ const std::string kTumorvis = TUMORVIS_EXECUTABLE;
 TEST(CliCompareChange, Compare_writes_the_change_closeup_of_the_mask_that_changed_most_and_its_change_json) {
   test::TempFolder folder;
   const std::string study = folder / "study";
-  if (!test::copyCachedSampleStudy(study)) ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + study).status, 0);
+  if (!test::copyCachedSampleStudy(study)) {
+    ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + study).status, 0);
+  }
   // The truth: which mask's voxels differ most between the time points in the true index,
   // and the designed growth and shrinkage balls of that mask.
   const ImageU8 index = readNiftiMask(study + "/truth/index_reference.nii.gz");

@@ -19,7 +19,9 @@ const std::string kTumorvis = TUMORVIS_EXECUTABLE;
 TEST(CliCompare, Writes_the_ellipsoid_diagram_with_its_lens_ring_without_any_display) {
   test::TempFolder folder;
   const std::string study = folder / "study";
-  if (!test::copyCachedSampleStudy(study)) ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + study).status, 0);
+  if (!test::copyCachedSampleStudy(study)) {
+    ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + study).status, 0);
+  }
   const auto run = test::runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + kTumorvis + " compare --study " + study + " --transforms " +
                                     study + "/truth --size 128 -o " + folder / "c-" + " --json");
   ASSERT_EQ(run.status, 0) << run.err;

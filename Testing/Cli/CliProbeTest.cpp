@@ -80,7 +80,7 @@ TEST_F(CliProbe, A_uniform_probe_scales_the_image_by_its_radiance_from_hdr_and_p
   writeProbe(folder / "one.png", 16, 8, 255);
   double sum[2] = {0, 0};
   int n = 0;
-  for (const std::string probe : {folder / "quarter.hdr", folder / "one.png"}) {
+  for (const std::string& probe : {folder / "quarter.hdr", folder / "one.png"}) {
     const test::CommandResult r = render(probe);
     ASSERT_EQ(r.status, 0) << r.err;
     for (std::uint8_t v : readPng(out).rgb) {

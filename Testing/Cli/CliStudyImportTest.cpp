@@ -65,7 +65,9 @@ void writeSegmentations(const StudyManifest& sample, const std::string& archive,
 
 TEST(CliStudyImport, A_flat_shuffled_export_with_SEG_objects_imports_back_to_the_same_study) {
   test::TempFolder folder;
-  if (!test::copyCachedSampleStudy(folder / "sample")) ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + folder / "sample").status, 0);
+  if (!test::copyCachedSampleStudy(folder / "sample")) {
+    ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + folder / "sample").status, 0);
+  }
   const StudyManifest sample = readStudyManifest(folder / "sample");
   flattenSeries(sample, folder / "archive");
   writeSegmentations(sample, folder / "archive");
@@ -96,7 +98,9 @@ TEST(CliStudyImport, A_flat_shuffled_export_with_SEG_objects_imports_back_to_the
 
 TEST(CliStudyImport, An_ambiguous_role_exits_2_listing_the_candidates_and_role_settles_it) {
   test::TempFolder folder;
-  if (!test::copyCachedSampleStudy(folder / "sample")) ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + folder / "sample").status, 0);
+  if (!test::copyCachedSampleStudy(folder / "sample")) {
+    ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + folder / "sample").status, 0);
+  }
   const StudyManifest sample = readStudyManifest(folder / "sample");
   // Declare the baseline T2 a T1 as well: two T1 candidates on the first date.
   const std::string t2 = sample.timePoints[0].series[SeriesT2].uid;
@@ -128,7 +132,9 @@ void redate(const std::string& folder, const std::string& date) {
 
 TEST(CliStudyImport, A_patient_without_follow_up_PET_and_a_PET_two_days_after_the_MR_imports_and_indexes) {
   test::TempFolder folder;
-  if (!test::copyCachedSampleStudy(folder / "sample")) ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + folder / "sample").status, 0);
+  if (!test::copyCachedSampleStudy(folder / "sample")) {
+    ASSERT_EQ(test::runCommand(kTumorvis + " sample-data " + folder / "sample").status, 0);
+  }
   const StudyManifest sample = readStudyManifest(folder / "sample");
   // The baseline PET two days after the baseline MR (20260105): the same visit.
   redate(sample.timePoints[0].series[SeriesPet].folder, "20260107");

@@ -37,7 +37,6 @@ LightProbe LightProbe::fromLatLong(int width, int height, const std::function<gl
   // over the pixel. 3 x 3 sub-points, even in cos(theta) and phi (so equal solid angle),
   // take that integral; the pixel centre alone leaves errors of ~1e-3 in band 2.
   constexpr int kSub = 3;
-  std::vector<sh::Coefficients> rowBasis(std::size_t(width));
   LightProbe p;
   for (int y = 0; y < height; ++y) {
     const double z0 = std::cos(kPi * y / height), z1 = std::cos(kPi * (y + 1) / height);
