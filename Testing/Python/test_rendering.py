@@ -112,13 +112,19 @@ def test_a_probe_file_lights_sh_materials_and_a_bad_one_raises_naming_it(small_t
 
 def test_ctrl_c_stops_a_render_and_the_next_one_works(t1):
     """SIGINT while the C++ render runs (no progress callback) raises KeyboardInterrupt out of
-    render(). The render is long on any machine (1536², multidirectional occlusion, one thread:
-    1.25 s here at load 2.5; 0.6 s at 1024², while 512² directional occlusion, the old case, took 0.25 s) and SIGINT is sent every 20 ms from 50 ms on until the interrupt came,
-    so it lands inside the render whatever the machine's speed (a single signal after a fixed
-    delay missed a render that had already finished on a faster machine). The handler raises
-    once and ignores the stragglers, so no second KeyboardInterrupt escapes the test."""
+    render(), early. The render is long on any machine (768², multidirectional occlusion with
+    4096 slices, one thread: 1.3 s here; the old case, 512² directional occlusion, took 0.25 s
+    and had finished on CI before its one signal after 0.3 s), and SIGINT is sent every 20 ms
+    from 50 ms on until the interrupt came. The handler raises once and ignores the stragglers,
+    so no second KeyboardInterrupt escapes the test. A render that ignored the signal would
+    still raise, right after it returned, so the interrupted call must also take less than half
+    of the same render uninterrupted (0.21 s against 1.3 s here; run next, it shows that the
+    next render works). A small image with many thin slices keeps the work before the slice
+    loop's first cancel check short: at 1536² with the default slices, a SIGINT sent at any time
+    up to 0.6 s stopped the render only at 0.67-0.77 s of a 1.2 s frame."""
     import signal
     import threading
+    import time
     raised = threading.Event()
 
     def one_shot(signum, frame):
@@ -132,18 +138,24 @@ def test_ctrl_c_stops_a_render_and_the_next_one_works(t1):
                 os.kill(os.getpid(), signal.SIGINT)
                 raised.wait(0.02)
 
-    renderer = tumorvis.Renderer(t1, model="multidirectional-occlusion", size=(1536, 1536), threads=1)
+    renderer = tumorvis.Renderer(t1, model="multidirectional-occlusion", size=(768, 768), threads=1,
+                                 knobs={"slices": 4096})
     previous = signal.signal(signal.SIGINT, one_shot)
     sender = threading.Thread(target=send)
     try:
+        start = time.monotonic()
         sender.start()
         with pytest.raises(KeyboardInterrupt):
             renderer.render()
+        interrupted = time.monotonic() - start
         sender.join()
     finally:
         raised.set()
         sender.join()
         signal.signal(signal.SIGINT, previous)
+    start = time.monotonic()
+    assert renderer.render().image.shape == (768, 768, 4)
+    assert interrupted < 0.5 * (time.monotonic() - start)
     renderer.configure(size=(32, 32))
     assert renderer.render().image.shape == (32, 32, 4)
 
