@@ -138,3 +138,64 @@ TEST(AmbientOcclusion, A_cancelled_histogram_build_stops_within_the_points_in_fl
     }
   }
 }
+
+TEST(AmbientOcclusion, Histograms_from_row_prefix_runs_equal_a_count_over_every_neighbour) {
+  // Issue 20: the histograms come from differences of per-row prefix histograms over runs of
+  // the neighbourhood, on rows padded past the grid. Second method: for each point, every
+  // offset within the radius counted one by one, its value split between the two nearest
+  // nodes; outside the grid counts as empty. The stored bytes' cumulative sums must match the
+  // counted ones within the byte rounding (1/510) - at the borders, in uniform regions (the
+  // shortcut) and with anisotropic spacing (different reach per axis).
+  const ImageF v = test::makeVolume(test::makeGeometry(23, 19, 17, {1.0, 1.25, 1.5}), [](std::size_t i, std::size_t j, std::size_t k) {
+    if (k < 4) return 30.f;                                                   // a uniform slab
+    return float((i * 7 + j * 13 + k * 29) % 41) + (i > 11 ? 40.f : 0.f);      // structure
+  });
+  for (int bins : {16, 5, 40}) { // the 16-count kernel, an 8-count one, the kernel of any width
+    SCOPED_TRACE(bins);
+    AmbientOcclusionSettings s;
+    s.radiusMm = 4.5;
+    s.layers = 3;
+    s.bins = bins;
+    s.clusters = 0;
+    s.resolutionScale = 1.0; // grid = voxels: each point's value is its voxel's
+    const LocalHistograms h = LocalHistograms::build(v, s);
+    ASSERT_EQ(h.size, (std::array<int, 3>{23, 19, 17}));
+    const double lo = h.binValue.front(), hi = h.binValue.back();
+    const glm::dvec3 spacing(1.0, 1.25, 1.5);
+    std::vector<glm::ivec4> offsets; // di, dj, dk, layer
+    std::vector<double> perLayer(3, 0.0);
+    for (int k = -3; k <= 3; ++k)
+      for (int j = -4; j <= 4; ++j)
+        for (int i = -5; i <= 5; ++i) {
+          const double d = glm::length(glm::dvec3(i, j, k) * spacing);
+          if (d == 0.0 || d > s.radiusMm) continue;
+          const int layer = std::min(2, int(d / (s.radiusMm / 3)));
+          offsets.push_back({i, j, k, layer});
+          perLayer[std::size_t(layer)] += 1;
+        }
+    double worst = 0;
+    for (int k = 0; k < 17; ++k)
+      for (int j = 0; j < 19; ++j)
+        for (int i = 0; i < 23; ++i) {
+          std::vector<double> expected(std::size_t(3 * bins), 0.0);
+          for (const glm::ivec4& o : offsets) {
+            const int a = i + o.x, b = j + o.y, c = k + o.z;
+            if (a < 0 || b < 0 || c < 0 || a >= 23 || b >= 19 || c >= 17) continue;
+            const double x = std::clamp((double(v.voxels[std::size_t(a + 23 * (b + 19 * c))]) - lo) / (hi - lo) * (bins - 1), 0.0, double(bins - 1));
+            const int node = std::min(int(x), bins - 2);
+            expected[std::size_t(o.w * bins + node)] += (1 - (x - node)) / perLayer[std::size_t(o.w)];
+            expected[std::size_t(o.w * bins + node + 1)] += (x - node) / perLayer[std::size_t(o.w)];
+          }
+          const std::uint8_t* stored = &h.histograms[std::size_t(i + 23 * (j + 19 * k)) * std::size_t(3 * bins)];
+          for (int l = 0; l < 3; ++l) {
+            double want = 0, got = 0;
+            for (int b = 0; b < bins; ++b) {
+              want += expected[std::size_t(l * bins + b)];
+              got += stored[l * bins + b] / 255.0;
+              worst = std::max(worst, std::abs(want - got));
+            }
+          }
+        }
+    EXPECT_LE(worst, 1.0 / 510 + 1e-4);
+  }
+}

@@ -1,9 +1,9 @@
 #include "Rendering/Illumination/AmbientOcclusion/LocalHistograms.h"
 
 #include "Core/Error.h"
+#include "Rendering/AuxiliaryVolumes.h"
 #include "Rendering/Compositing.h"
 #include "Rendering/GridInterpolation.h"
-#include "Rendering/VolumeSampler.h"
 #include "Rendering/VolumeRef.h"
 
 #include <tbb/blocked_range.h>
@@ -13,24 +13,25 @@
 #include <atomic>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
+#include <memory>
 #include <random>
+#include <tuple>
+#include <utility>
 
 namespace tv {
 
 namespace {
 
 struct Offset {
-  std::ptrdiff_t linear; ///< grid-index offset (valid for points whose whole box is inside)
   int di, dj, dk, layer;
 };
 
-/// Every grid offset within the radius (the centre excluded), each with its layer; a fixed
-/// pseudo-random subset of `limit` when there are more (radii of many grid spacings: the
-/// same subset at every point, so neighbouring histograms stay consistent). Why by hand:
-/// ITK's neighbourhood iterators visit a box, not shells.
+/// Every grid offset within the radius (the centre excluded), each with its layer. Why by
+/// hand: ITK's neighbourhood iterators visit a box, not shells.
 std::vector<Offset> neighbourhood(const std::array<int, 3>& size, const glm::dvec3& spacingMm, double radiusMm, int layers,
-                                  std::size_t limit, glm::ivec3& reach) {
+                                  glm::ivec3& reach) {
   std::vector<Offset> all;
   reach = glm::ivec3(0);
   if (!(radiusMm > 0) || layers < 1) return all;
@@ -40,16 +41,213 @@ std::vector<Offset> neighbourhood(const std::array<int, 3>& size, const glm::dve
       for (int i = -reach.x; i <= reach.x; ++i) {
         const double d = glm::length(glm::dvec3(i, j, k) * spacingMm);
         if (d == 0.0 || d > radiusMm) continue;
-        const std::ptrdiff_t linear = std::ptrdiff_t(i) + std::ptrdiff_t(size[0]) * (std::ptrdiff_t(j) + std::ptrdiff_t(size[1]) * k);
-        all.push_back({linear, i, j, k, std::min(layers - 1, int(d / (radiusMm / layers)))});
+        all.push_back({i, j, k, std::min(layers - 1, int(d / (radiusMm / layers)))});
       }
-  if (all.size() > limit) {
-    std::mt19937_64 engine(7);
-    std::shuffle(all.begin(), all.end(), engine);
-    all.resize(limit);
-  }
   return all;
 }
+
+/// Offsets [lo, hi] along x in the row (dj, dk), all in one layer.
+struct NeighbourRun {
+  int dj, dk, lo, hi, layer;
+};
+
+/// The neighbourhood as runs, sorted by layer (then row): consecutive offsets along x of one
+/// row and layer merged.
+std::vector<NeighbourRun> neighbourRuns(std::vector<Offset> offsets) {
+  std::sort(offsets.begin(), offsets.end(), [](const Offset& a, const Offset& b) {
+    return std::tie(a.layer, a.dk, a.dj, a.di) < std::tie(b.layer, b.dk, b.dj, b.di);
+  });
+  std::vector<NeighbourRun> runs;
+  for (const Offset& o : offsets) {
+    if (!runs.empty()) {
+      NeighbourRun& r = runs.back();
+      if (r.layer == o.layer && r.dk == o.dk && r.dj == o.dj && r.hi + 1 == o.di) {
+        r.hi = o.di;
+        continue;
+      }
+    }
+    runs.push_back({o.dj, o.dk, o.di, o.di, o.layer});
+  }
+  return runs;
+}
+
+/// Cancel for parallel loops: the first "yes" of the reporter is remembered, so each worker
+/// asks once per item until then and never again after it.
+class CancelLatch {
+public:
+  explicit CancelLatch(ProgressReporter& progress) : progress_(progress) {}
+  bool stop() {
+    if (stopped_.load(std::memory_order_relaxed)) return true;
+    if (!progress_.cancelRequested()) return false;
+    stopped_.store(true);
+    return true;
+  }
+  void throwIfStopped() {
+    if (stop()) throw Cancelled();
+  }
+
+private:
+  ProgressReporter& progress_;
+  std::atomic<bool> stopped_{false};
+};
+
+/// A value's position among the nodes as the node below and the weight of the next, in 1/unit;
+/// the last node's value counts as all of the next from the one below it (no bin past the last).
+std::pair<int, std::uint32_t> splitBetweenNodes(float position, int bins, std::uint32_t unit) {
+  const int b = std::clamp(int(position), 0, bins - 2);
+  return {b, std::uint32_t(std::lround(double(position - float(b)) * double(unit)))};
+}
+
+/// counts[0..slots) = the sum over runs of (high - low) entries (modulo 2^32: exact while
+/// the true sums are below it, whatever a row's running totals wrapped to), each run two
+/// entries at fixed offsets (`deltas`: low, high per run, in counts) from `entry`. Slots in
+/// 8-lane vectors (GCC vector extensions: AVX2 registers in the copies below, pairs of SSE2
+/// registers in the baseline ones); always inlined into both.
+using Counts8 = std::uint32_t __attribute__((vector_size(32)));
+template <int Vectors>
+inline __attribute__((always_inline)) void sumRunsBody(const std::uint32_t* entry, const std::ptrdiff_t* deltas, int count, std::uint32_t* counts) {
+  Counts8 sum[Vectors] = {};
+  for (int r = 0; r < count; ++r) {
+    const std::uint32_t *low = entry + deltas[2 * r], *high = entry + deltas[2 * r + 1];
+    for (int v = 0; v < Vectors; ++v) {
+      Counts8 a, b;
+      std::memcpy(&a, high + 8 * v, sizeof a);
+      std::memcpy(&b, low + 8 * v, sizeof b);
+      sum[v] += a - b;
+    }
+  }
+  std::memcpy(counts, sum, sizeof sum);
+}
+
+// Profile (the same benchmark): with 16 bins a run is two rows of 16 counts; AVX2 takes two
+// instructions for each where the baseline x86-64 target (SSE2) takes four. Chosen at run time.
+using SumRuns = void (*)(const std::uint32_t*, const std::ptrdiff_t*, int, std::uint32_t*);
+template <int Vectors>
+void sumRunsBaseline(const std::uint32_t* entry, const std::ptrdiff_t* deltas, int count, std::uint32_t* counts) {
+  sumRunsBody<Vectors>(entry, deltas, count, counts);
+}
+#if defined(__x86_64__) && defined(__GNUC__)
+template <int Vectors>
+__attribute__((target("avx2"))) void sumRunsAvx2(const std::uint32_t* entry, const std::ptrdiff_t* deltas, int count, std::uint32_t* counts) {
+  sumRunsBody<Vectors>(entry, deltas, count, counts);
+}
+#endif
+
+/// The kernel for `slots` counts (a multiple of 8): unrolled up to 32 (the bins knob's sweep
+/// reaches 32), a loop over vectors beyond.
+SumRuns sumRunsFor(int slots) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (__builtin_cpu_supports("avx2")) {
+    switch (slots) {
+    case 8: return &sumRunsAvx2<1>;
+    case 16: return &sumRunsAvx2<2>;
+    case 24: return &sumRunsAvx2<3>;
+    case 32: return &sumRunsAvx2<4>;
+    default: break;
+    }
+  }
+#endif
+  switch (slots) {
+  case 8: return &sumRunsBaseline<1>;
+  case 16: return &sumRunsBaseline<2>;
+  case 24: return &sumRunsBaseline<3>;
+  case 32: return &sumRunsBaseline<4>;
+  default: return nullptr;
+  }
+}
+
+void sumRunsAnyWidth(int slots, const std::uint32_t* entry, const std::ptrdiff_t* deltas, int count, std::uint32_t* counts) {
+  std::fill(counts, counts + slots, 0u);
+  for (int r = 0; r < count; ++r) {
+    const std::uint32_t *low = entry + deltas[2 * r], *high = entry + deltas[2 * r + 1];
+    for (int s = 0; s < slots; ++s) counts[s] += high[s] - low[s];
+  }
+}
+
+/// The neighbourhood histograms of grid points from prefix histograms of the grid's rows (see
+/// step 3 of the build), for a slab of planes at a time. A histogram is cumulative over the
+/// nodes (slot b: the weight at nodes 0..b), which the run differences keep, being linear; a
+/// neighbour weighs `unit`, split between its two nodes. The rows are padded by the reach on
+/// every side (zero rows outside the grid, the row's first or last prefix past its ends), so
+/// every point, at the border too, reads its runs at the same offsets from its own entry.
+class RunHistograms {
+public:
+  RunHistograms(const std::array<int, 3>& size, const glm::ivec3& reach, const std::vector<Offset>& offsets, int bins,
+                const std::vector<float, ZeroPageAllocator<float>>& position, int slabPlanes, std::uint32_t unit)
+      : size_(size), reach_(reach), bins_(bins), unit_(unit), slots_((bins + 7) / 8 * 8), rowLength_(size[0] + 1 + 2 * reach.x),
+        rowsPerPlane_(size[1] + 2 * reach.y), sum_(sumRunsFor(slots_)), position_(position) {
+    runs_ = neighbourRuns(offsets);
+    for (const NeighbourRun& r : runs_) {
+      const std::ptrdiff_t row = (std::ptrdiff_t(r.dk) * rowsPerPlane_ + r.dj) * rowLength_;
+      deltas_.push_back((row + r.lo) * slots_);
+      deltas_.push_back((row + r.hi + 1) * slots_);
+      if (layerEnd_.size() <= std::size_t(r.layer)) layerEnd_.resize(std::size_t(r.layer) + 1, 0);
+      layerEnd_[std::size_t(r.layer)] = int(&r - runs_.data()) + 1;
+    }
+    for (std::size_t l = 1; l < layerEnd_.size(); ++l) layerEnd_[l] = std::max(layerEnd_[l], layerEnd_[l - 1]);
+    capacity_ = std::size_t(slabPlanes + 2 * reach.z) * std::size_t(rowsPerPlane_) * std::size_t(rowLength_) * std::size_t(slots_);
+    prefix_.resize(capacity_); // huge pages: no cost until prepare writes them
+  }
+  int slots() const { return slots_; }
+  /// Cumulative counts of the nodes in each layer (layer l's first slot at out[l * slots()]), in 1/unit.
+  void counts(int i, int j, int k, int layers, std::uint32_t* out) const {
+    const std::uint32_t* own = entry(i, j, k);
+    int begin = 0;
+    for (int l = 0; l < layers; ++l) {
+      const int end = std::size_t(l) < layerEnd_.size() ? layerEnd_[std::size_t(l)] : begin;
+      std::uint32_t* layer = out + std::size_t(l) * std::size_t(slots_);
+      if (sum_)
+        sum_(own, deltas_.data() + 2 * begin, end - begin, layer);
+      else
+        sumRunsAnyWidth(slots_, own, deltas_.data() + 2 * begin, end - begin, layer);
+      begin = end;
+    }
+  }
+  /// The prefix rows that points of planes [k0, k1) read (k1 - k0 <= the slab's planes).
+  void prepare(int k0, int k1, CancelLatch& cancel) {
+    firstPlane_ = k0 - reach_.z;
+    const int planes = k1 - k0 + 2 * reach_.z;
+    tbb::parallel_for(0, planes, [&](int p) {
+      if (cancel.stop()) return;
+      const int k = firstPlane_ + p;
+      for (int j = -reach_.y; j < size_[1] + reach_.y; ++j) {
+        std::uint32_t* out = const_cast<std::uint32_t*>(entry(-reach_.x, j, k));
+        if (k < 0 || j < 0 || k >= size_[2] || j >= size_[1]) {
+          std::fill(out, out + std::size_t(rowLength_) * std::size_t(slots_), 0);
+          continue;
+        }
+        std::uint32_t running[256] = {};
+        for (int e = -reach_.x; e < size_[0] + 1 + reach_.x; ++e, out += slots_) {
+          std::copy(running, running + slots_, out);
+          if (e < 0 || e >= size_[0]) continue;
+          const auto [b, upper] = splitBetweenNodes(position_[gridIndex(size_, e, j, k)], bins_, unit_);
+          running[b] += unit_ - upper;
+          for (int c = b + 1; c < slots_; ++c) running[c] += unit_;
+        }
+      }
+    });
+  }
+
+private:
+  const std::uint32_t* entry(int e, int j, int k) const {
+    const std::size_t at = ((std::size_t(k - firstPlane_) * std::size_t(rowsPerPlane_) + std::size_t(j + reach_.y)) * std::size_t(rowLength_) +
+                            std::size_t(e + reach_.x)) * std::size_t(slots_);
+    return prefix_.data() + at;
+  }
+  std::array<int, 3> size_;
+  glm::ivec3 reach_;
+  int bins_;
+  std::uint32_t unit_;
+  int slots_, rowLength_, rowsPerPlane_;
+  SumRuns sum_;
+  const std::vector<float, ZeroPageAllocator<float>>& position_;
+  std::vector<NeighbourRun> runs_;
+  std::vector<int> layerEnd_;      ///< runs are sorted by layer: where each layer's runs end
+  std::vector<std::ptrdiff_t> deltas_; ///< per run, its low and high entries from a point's own
+  int firstPlane_ = 0;             ///< the grid plane of the buffer's first plane
+  std::size_t capacity_ = 0;
+  std::vector<std::uint32_t, ZeroPageAllocator<std::uint32_t>> prefix_;
+};
 
 /// k-means (Lloyd) with k-means++ seeding from a fixed seed; deterministic.
 /// `checkCancel` runs before each seeding step and iteration (it throws to stop).
@@ -102,26 +300,6 @@ std::vector<float> kMeans(const std::vector<float>& points, std::size_t dimensio
   return centres;
 }
 
-/// Cancel for parallel loops: the first "yes" of the reporter is remembered, so each worker
-/// asks once per item until then and never again after it.
-class CancelLatch {
-public:
-  explicit CancelLatch(ProgressReporter& progress) : progress_(progress) {}
-  bool stop() {
-    if (stopped_.load(std::memory_order_relaxed)) return true;
-    if (!progress_.cancelRequested()) return false;
-    stopped_.store(true);
-    return true;
-  }
-  void throwIfStopped() {
-    if (stop()) throw Cancelled();
-  }
-
-private:
-  ProgressReporter& progress_;
-  std::atomic<bool> stopped_{false};
-};
-
 } // namespace
 
 template <typename T>
@@ -147,27 +325,47 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
 
   // 1. The volume box-filtered onto the grid (each point averages the voxels within half a
   //    grid spacing), and its position among the nodes (integer part: the node below,
-  //    fraction: the weight of the next node).
-  std::vector<float> value(points), position(points);
-  const VolumeSampler<T> sampler(volume);
-  const int nx = int(g.size[0]), ny = int(g.size[1]), nz = int(g.size[2]);
+  //    fraction: the weight of the next node). Separable: per axis and grid coordinate the
+  //    window of voxels, summed along x, then over the window's planes, then along y.
+  //    Profile (issue 20, the AO build at one thread): the 3-D loop per point was ~100 ms of
+  //    ~700, and page faults of the temporaries (10 us each on this VM) as much again: every
+  //    large buffer here comes from huge pages (allocateZeroPages).
+  using Buffer = std::vector<float, ZeroPageAllocator<float>>;
+  const int nx = int(g.size[0]), ny = int(g.size[1]);
+  std::array<std::vector<std::pair<int, int>>, 3> window; // per axis, per grid coordinate: first and last voxel
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < gs[std::size_t(a)]; ++c) {
+      const double centre = double(c) / double(h.volumeToGrid[a]), half = 0.5 / double(h.volumeToGrid[a]);
+      window[std::size_t(a)].push_back({std::max(0, int(std::ceil(centre - half))),
+                                        std::min(int(g.size[std::size_t(a)]) - 1, int(std::floor(centre + half)))});
+    }
+  Buffer value(points), position(points);
   tbb::parallel_for(0, gs[2], [&](int gk) {
     if (cancel.stop()) return;
-    for (int gj = 0; gj < gs[1]; ++gj)
+    thread_local std::vector<double> rows; // per (grid x, voxel y): the sum over the x and z windows
+    rows.assign(std::size_t(gs[0]) * std::size_t(ny), 0.0);
+    const auto [k0, k1] = window[2][std::size_t(gk)];
+    for (int k = k0; k <= k1; ++k)
+      for (int j = 0; j < ny; ++j) {
+        const T* row = &volume.voxels[(std::size_t(k) * std::size_t(ny) + std::size_t(j)) * std::size_t(nx)];
+        for (int gi = 0; gi < gs[0]; ++gi) {
+          double sum = 0;
+          for (int i = window[0][std::size_t(gi)].first; i <= window[0][std::size_t(gi)].second; ++i) sum += double(row[i]);
+          rows[std::size_t(j) * std::size_t(gs[0]) + std::size_t(gi)] += sum;
+        }
+      }
+    for (int gj = 0; gj < gs[1]; ++gj) {
+      const auto [j0, j1] = window[1][std::size_t(gj)];
       for (int gi = 0; gi < gs[0]; ++gi) {
-        const glm::dvec3 c = glm::dvec3(gi, gj, gk) / glm::dvec3(h.volumeToGrid), half = 0.5 / glm::dvec3(h.volumeToGrid);
-        const int i0 = std::max(0, int(std::ceil(c.x - half.x))), i1 = std::min(nx - 1, int(std::floor(c.x + half.x)));
-        const int j0 = std::max(0, int(std::ceil(c.y - half.y))), j1 = std::min(ny - 1, int(std::floor(c.y + half.y)));
-        const int k0 = std::max(0, int(std::ceil(c.z - half.z))), k1 = std::min(nz - 1, int(std::floor(c.z + half.z)));
         double sum = 0;
-        int count = 0;
-        for (int k = k0; k <= k1; ++k)
-          for (int j = j0; j <= j1; ++j)
-            for (int i = i0; i <= i1; ++i) sum += double(sampler.at(i, j, k)), ++count;
+        for (int j = j0; j <= j1; ++j) sum += rows[std::size_t(j) * std::size_t(gs[0]) + std::size_t(gi)];
+        const int count = std::max(0, window[0][std::size_t(gi)].second - window[0][std::size_t(gi)].first + 1) * std::max(0, j1 - j0 + 1) *
+                          std::max(0, k1 - k0 + 1);
         const std::size_t n = gridIndex(gs, gi, gj, gk);
         value[n] = float(count ? sum / count : lo);
         position[n] = float(std::clamp((double(value[n]) - lo) / range * (h.bins - 1), 0.0, double(h.bins - 1)));
       }
+    }
   });
   cancel.throwIfStopped();
 
@@ -176,14 +374,14 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   //    a node spacing (scanner noise in the air): the layers' opacities then err by at most
   //    1 % of the TF's opacity change between two nodes.
   glm::ivec3 reach;
-  const std::vector<Offset> offsets = neighbourhood(gs, gridSpacing, s.radiusMm, h.layers, 1024, reach);
+  const std::vector<Offset> offsets = neighbourhood(gs, gridSpacing, s.radiusMm, h.layers, reach);
   std::vector<float> weight(std::size_t(h.layers), 0.f);
   for (const Offset& o : offsets) weight[std::size_t(o.layer)] += 1.f;
   for (float& w : weight) w = w > 0 ? 1.f / w : 0.f;
   // Profile (perf, tv_slice_model_benchmark Build/ambient_occlusion, issue 20): these passes
-  // were ~6 % of the build, most of it a division and a modulo per point to find its row;
-  // they now run row by row (and swap buffers instead of copying them).
-  std::vector<float> lowBox = value, highBox = value, lowIn(points), highIn(points);
+  // ran a division and a modulo per point to find its row (now row by row), then the window
+  // per point (now per offset over a whole row: contiguous, vectorised).
+  Buffer lowBox = value, highBox = value, lowIn(points), highIn(points);
   for (int a = 0; a < 3; ++a) {
     if (reach[a] == 0) continue;
     const std::ptrdiff_t stride = a == 0 ? 1 : a == 1 ? gs[0] : std::ptrdiff_t(gs[0]) * gs[1];
@@ -191,15 +389,23 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
     tbb::parallel_for(0, gs[2], [&](int gk) {
       for (int gj = 0; gj < gs[1]; ++gj) {
         const std::size_t row = gridIndex(gs, 0, gj, gk);
-        for (int gi = 0; gi < gs[0]; ++gi) {
-          const std::size_t n = row + std::size_t(gi);
-          const int at = a == 0 ? gi : a == 1 ? gj : gk;
-          float l = lowIn[n], u = highIn[n];
-          for (int d = std::max(-reach[a], -at); d <= std::min(reach[a], gs[std::size_t(a)] - 1 - at); ++d) {
-            l = std::min(l, lowIn[std::size_t(std::ptrdiff_t(n) + d * stride)]);
-            u = std::max(u, highIn[std::size_t(std::ptrdiff_t(n) + d * stride)]);
+        float* l = &lowBox[row];
+        float* u = &highBox[row];
+        const float* li = &lowIn[row];
+        const float* ui = &highIn[row];
+        std::copy(li, li + gs[0], l);
+        std::copy(ui, ui + gs[0], u);
+        const int at = a == 1 ? gj : gk;
+        for (int d = -reach[a]; d <= reach[a]; ++d) {
+          if (d == 0) continue;
+          // Along x the points whose neighbour at d is in the row; along y or z the whole row
+          // or none.
+          const int first = a == 0 ? std::max(0, -d) : (at + d >= 0 && at + d < gs[std::size_t(a)] ? 0 : gs[0]);
+          const int last = a == 0 ? std::min(gs[0], gs[0] - d) : gs[0];
+          for (int gi = first; gi < last; ++gi) {
+            l[gi] = std::min(l[gi], li[gi + d * stride]);
+            u[gi] = std::max(u[gi], ui[gi + d * stride]);
           }
-          lowBox[n] = l, highBox[n] = u;
         }
       }
     });
@@ -207,106 +413,85 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
 
   // 3. The histogram of grid point n, as fractions of each layer (outside the grid counts
   //    as empty space).
+  //
+  // Profile (perf, tv_slice_model_benchmark Build/ambient_occlusion, issue 20): ~257
+  // neighbours x 2 scattered bin updates per point were most of the build, bound by the
+  // chain of read-modify-writes through the partial histograms. The neighbourhood is a union
+  // of runs of consecutive offsets along x in one row and one layer (at a radius of 4 grid
+  // spacings: 257 offsets in ~110 runs), and the histogram of a run is the difference of two
+  // prefix histograms of its row: a point then costs two contiguous reads of `bins` counts per
+  // run, independent rows of adds that vectorise, instead of a dependent scatter per
+  // neighbour. The counts are integers (a neighbour's weight split between its two nodes in
+  // 1/65536), so the sums are exact whatever the order. Why by hand: ITK's neighbourhood
+  // operators filter a box or a ball of one kernel, not per-bin histograms over shells.
   const std::size_t dimension = std::size_t(h.layers * h.bins);
   const int bins = h.bins;
   const float uniformTolerance = float(0.01 * range / (h.bins - 1));
-  // Offsets by layer (each layer's weight applied once at the end) and by address.
-  std::vector<Offset> sorted = offsets;
-  std::sort(sorted.begin(), sorted.end(), [](const Offset& a, const Offset& b) { return a.layer != b.layer ? a.layer < b.layer : a.linear < b.linear; });
-  // `out` holds dimension + 1 floats: a value at the last node adds its zero weight to the
-  // next one, which may be the pad.
-  // The node below each point's value and the next node's weight, split once per point
-  // instead of once per neighbour that reads it (two conversions per read in the hot loop).
-  std::vector<std::int32_t> lowerBin(points);
-  std::vector<float> upperWeight(points);
-  for (std::size_t n = 0; n < points; ++n) {
-    lowerBin[n] = int(position[n]);
-    upperWeight[n] = position[n] - float(lowerBin[n]);
-  }
-  auto histogram = [&](std::size_t n, float* out) {
-    thread_local std::vector<float> scratch;
-    scratch.resize(std::size_t(4 * (bins + 1)));
-    std::fill(out, out + dimension + 1, 0.f);
+  // A neighbour's weight in the integer counts: 1/65536, or coarser where a layer holds so many
+  // neighbours that its sum would pass 2^32.
+  std::uint32_t layerMost = 1;
+  for (float w : weight) layerMost = std::max(layerMost, w > 0 ? std::uint32_t(std::lround(1.0 / double(w))) : 1u);
+  const std::uint32_t unit = std::uint32_t(std::min<std::uint64_t>(1u << 16, 0xffffffffu / (std::uint64_t(layerMost) + 1)));
+  // Cumulative counts of point n (slot b of layer l: the weight of the layer's neighbours at
+  // nodes 0..b, in 1/unit).
+  auto cumulative = [&](const RunHistograms& runs, std::size_t n, std::uint32_t* counts) {
     const int gi = int(n % std::size_t(gs[0])), gj = int((n / std::size_t(gs[0])) % std::size_t(gs[1])),
               gk = int(n / (std::size_t(gs[0]) * std::size_t(gs[1])));
     const bool interior = gi >= reach.x && gj >= reach.y && gk >= reach.z && gi < gs[0] - reach.x && gj < gs[1] - reach.y &&
                           gk < gs[2] - reach.z;
     if (interior && highBox[n] - lowBox[n] <= uniformTolerance) {
-      const int b = int(position[n]);
-      const float f = position[n] - float(b);
-      for (int l = 0; l < h.layers; ++l)
-        if (weight[std::size_t(l)] > 0) {
-          out[std::size_t(l * bins + b)] += 1.f - f;
-          out[std::size_t(l * bins + b + 1)] += f;
-        }
+      const auto [b, upper] = splitBetweenNodes(position[n], bins, unit);
+      for (int l = 0; l < h.layers; ++l) {
+        const std::uint32_t count = weight[std::size_t(l)] > 0 ? std::uint32_t(std::lround(1.0 / double(weight[std::size_t(l)]))) : 0;
+        std::uint32_t* c = counts + std::size_t(l * runs.slots());
+        for (int i = 0; i < runs.slots(); ++i) c[i] = i < b ? 0 : i == b ? count * (unit - upper) : count * unit;
+      }
       return;
     }
-    const std::int32_t* binAt = lowerBin.data() + n;
-    const float* weightAt = upperWeight.data() + n;
-    for (std::size_t o = 0; o < sorted.size();) {
-      const int layer = sorted[o].layer;
-      float* histogramOfLayer = out + std::size_t(layer * bins);
-      std::size_t end = o;
-      while (end < sorted.size() && sorted[end].layer == layer) ++end;
-      if (interior) {
-        // The hot loop: no bounds to check, and four partial histograms in turn - neighbours
-        // mostly fall in the same bin, and one histogram would chain every add on the last.
-        float* partial = scratch.data();
-        std::fill(partial, partial + 4 * (bins + 1), 0.f);
-        for (; o + 4 <= end; o += 4)
-          for (int lane = 0; lane < 4; ++lane) {
-            const std::ptrdiff_t linear = sorted[o + std::size_t(lane)].linear;
-            const int b = binAt[linear];
-            const float f = weightAt[linear];
-            float* copy = partial + lane * (bins + 1);
-            copy[b] += 1.f - f;
-            copy[b + 1] += f;
-          }
-        for (; o < end; ++o) {
-          const int b = binAt[sorted[o].linear];
-          const float f = weightAt[sorted[o].linear];
-          partial[b] += 1.f - f;
-          partial[b + 1] += f;
-        }
-        for (int b = 0; b <= bins; ++b)
-          histogramOfLayer[b] += partial[b] + partial[bins + 1 + b] + partial[2 * (bins + 1) + b] + partial[3 * (bins + 1) + b];
-      } else {
-        for (; o < end; ++o) {
-          const int i = gi + sorted[o].di, j = gj + sorted[o].dj, k = gk + sorted[o].dk;
-          if (i < 0 || j < 0 || k < 0 || i >= gs[0] || j >= gs[1] || k >= gs[2]) continue;
-          const float x = position[gridIndex(gs, i, j, k)];
-          const int b = int(x);
-          const float f = x - float(b);
-          histogramOfLayer[b] += 1.f - f;
-          histogramOfLayer[b + 1] += f;
-        }
-      }
-      for (int b = 0; b < bins; ++b) histogramOfLayer[b] *= weight[std::size_t(layer)];
+    runs.counts(gi, gj, gk, h.layers, counts);
+  };
+  // The histogram of point n as fractions of each layer (clustering).
+  auto histogram = [&](const RunHistograms& runs, std::size_t n, float* out) {
+    thread_local std::vector<std::uint32_t> counts;
+    counts.resize(std::size_t(h.layers * runs.slots()));
+    cumulative(runs, n, counts.data());
+    out[dimension] = 0.f;
+    for (int l = 0; l < h.layers; ++l) {
+      const float scale = weight[std::size_t(l)] / float(unit);
+      const std::uint32_t* c = &counts[std::size_t(l * runs.slots())];
+      for (int b = 0; b < bins; ++b) out[std::size_t(l * bins + b)] = float(c[b] - (b > 0 ? c[b - 1] : 0u)) * scale;
     }
   };
 
-  if (s.clusters <= 0) { // one table row per point
+  if (s.clusters <= 0) { // one table row per point, a slab of planes at a time (bounded memory)
     h.histograms.resize(points * dimension);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points, 256), [&](const tbb::blocked_range<std::size_t>& block) {
-      std::vector<float> own(dimension + 1);
-      for (std::size_t n = block.begin(); n != block.end(); ++n) {
-        if (cancel.stop()) return;
-        histogram(n, own.data());
-        std::uint8_t* stored = &h.histograms[n * dimension];
-        // Rounding carried along the bins: cumulative sums stay exact. The carry is a chain
-        // of dependent operations per layer (~9 % of the build in perf, latency-bound): the
-        // layers' chains run side by side, the same operations in the same order per layer.
-        float carry[16] = {};
-        for (int b = 0; b < bins; ++b)
+    const int slab = std::min(gs[2], std::max(8, 4 * reach.z));
+    RunHistograms runs(gs, reach, offsets, bins, position, slab, unit);
+    const std::size_t plane = std::size_t(gs[0]) * std::size_t(gs[1]);
+    for (int k0 = 0; k0 < gs[2]; k0 += slab) {
+      const int k1 = std::min(gs[2], k0 + slab);
+      runs.prepare(k0, k1, cancel);
+      cancel.throwIfStopped();
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(std::size_t(k0) * plane, std::size_t(k1) * plane, 256), [&](const tbb::blocked_range<std::size_t>& block) {
+        std::vector<std::uint32_t> counts(std::size_t(h.layers * runs.slots()));
+        std::vector<std::int32_t> rounded(std::size_t(bins) + 1, 0);
+        for (std::size_t n = block.begin(); n != block.end(); ++n) {
+          if (cancel.stop()) return;
+          cumulative(runs, n, counts.data());
+          std::uint8_t* stored = &h.histograms[n * dimension];
+          // In 1/255 of the layer, each node's byte the difference of the rounded cumulative
+          // sums: the cumulative sums stay exact to 1/510 (what carrying the rounding from bin
+          // to bin did, in a chain of dependent steps per bin that was ~9 % of the build).
           for (int l = 0; l < h.layers; ++l) {
-            const float x = own[std::size_t(l * bins + b)] * 255.f + carry[l];
-            const float q = float(int(std::clamp(x, 0.f, 255.f) + 0.5f)); // round half up (std::round is a libm call)
-            carry[l] = x - q;
-            stored[l * bins + b] = std::uint8_t(q);
+            const float scale = 255.f * weight[std::size_t(l)] / float(unit);
+            const std::uint32_t* c = &counts[std::size_t(l * runs.slots())];
+            for (int b = 0; b < bins; ++b) rounded[std::size_t(b) + 1] = std::int32_t(float(c[b]) * scale + 0.5f); // round half up
+            for (int b = 0; b < bins; ++b) stored[l * bins + b] = std::uint8_t(rounded[std::size_t(b) + 1] - rounded[std::size_t(b)]);
           }
-      }
-    });
-    cancel.throwIfStopped();
+        }
+      });
+      cancel.throwIfStopped();
+    }
     return h;
   }
   // Clustered: train on a fixed pseudo-random subset (a regular stride would alias with the
@@ -320,13 +505,16 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   std::mt19937_64 engine(5);
   std::shuffle(order.begin(), order.end(), engine);
   const std::size_t wanted = std::min<std::size_t>(points, 20000), uniformLimit = std::max<std::size_t>(1, wanted / 20);
+  RunHistograms runs(gs, reach, offsets, bins, position, gs[2], unit); // every plane: training reads points anywhere
+  runs.prepare(0, gs[2], cancel);
+  cancel.throwIfStopped();
   std::vector<float> training, candidate(dimension + 1);
   std::size_t uniformKept = 0;
   for (std::size_t t = 0; t < order.size() && training.size() < wanted * dimension; ++t) {
     if (t % 256 == 0) cancel.throwIfStopped();
     const bool uniform = highBox[order[t]] - lowBox[order[t]] <= uniformTolerance;
     if (uniform && uniformKept >= uniformLimit) continue;
-    histogram(order[t], candidate.data());
+    histogram(runs, order[t], candidate.data());
     uniformKept += uniform;
     training.insert(training.end(), candidate.begin(), candidate.begin() + std::ptrdiff_t(dimension));
   }
@@ -336,7 +524,7 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
     std::vector<float> own(dimension + 1);
     for (std::size_t n = block.begin(); n != block.end(); ++n) {
       if (cancel.stop()) return;
-      histogram(n, own.data());
+      histogram(runs, n, own.data());
       float best = std::numeric_limits<float>::infinity();
       for (std::size_t c = 0; c < clusters; ++c) {
         // Partial distance: stop summing once this centroid cannot win.

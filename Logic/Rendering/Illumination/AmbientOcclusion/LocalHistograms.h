@@ -24,6 +24,7 @@
 /// flat surface by its layer count, as a product over layers would. A uniform fog is
 /// under-occluded (one layer's worth).
 #include "Core/Progress.h"
+#include "Rendering/AuxiliaryVolumes.h"
 #include "Rendering/RenderRequest.h"
 #include "Rendering/TransferFunction.h"
 
@@ -39,7 +40,8 @@ struct LocalHistograms {
   int layers = 0, bins = 0;
   double layerThicknessMm = 0;
   std::vector<float> binValue;             ///< the value of each node
-  std::vector<std::uint8_t> histograms;    ///< unclustered: per point, layers x bins in 1/255 of the layer
+  /// unclustered: per point, layers x bins in 1/255 of the layer (huge pages: every byte is written once)
+  std::vector<std::uint8_t, ZeroPageAllocator<std::uint8_t>> histograms;
   std::vector<std::uint32_t> cluster;      ///< clustered: per point
   std::vector<float> centroids;            ///< clustered: per cluster, layers x bins fractions of the layer
 
