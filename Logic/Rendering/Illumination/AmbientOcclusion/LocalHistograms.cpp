@@ -95,7 +95,7 @@ private:
 /// the last node's value counts as all of the next from the one below it (no bin past the last).
 std::pair<int, std::uint32_t> splitBetweenNodes(float position, int bins, std::uint32_t unit) {
   const int b = std::clamp(int(position), 0, bins - 2);
-  return {b, std::uint32_t(std::lround(double(position - float(b)) * double(unit)))};
+  return {b, std::uint32_t(double(position - float(b)) * double(unit) + 0.5)}; // round half up (lround is a libm call)
 }
 
 /// counts[0..slots) = the sum over runs of (high - low) entries (modulo 2^32: exact while
@@ -165,9 +165,8 @@ void sumRunsAnyWidth(int slots, const std::uint32_t* entry, const std::ptrdiff_t
 }
 
 /// The neighbourhood histograms of grid points from prefix histograms of the grid's rows (see
-/// step 3 of the build), for a slab of planes at a time. A histogram is cumulative over the
-/// nodes (slot b: the weight at nodes 0..b), which the run differences keep, being linear; a
-/// neighbour weighs `unit`, split between its two nodes. The rows are padded by the reach on
+/// step 3 of the build), for a slab of planes at a time. A neighbour weighs `unit`, split
+/// between its two nodes. The rows are padded by the reach on
 /// every side (zero rows outside the grid, the row's first or last prefix past its ends), so
 /// every point, at the border too, reads its runs at the same offsets from its own entry.
 class RunHistograms {
@@ -189,7 +188,7 @@ public:
     prefix_.resize(capacity_); // huge pages: no cost until prepare writes them
   }
   int slots() const { return slots_; }
-  /// Cumulative counts of the nodes in each layer (layer l's first slot at out[l * slots()]), in 1/unit.
+  /// Counts of the nodes in each layer (layer l's first slot at out[l * slots()]), in 1/unit.
   void counts(int i, int j, int k, int layers, std::uint32_t* out) const {
     const std::uint32_t* own = entry(i, j, k);
     int begin = 0;
@@ -216,19 +215,37 @@ public:
           std::fill(out, out + std::size_t(rowLength_) * std::size_t(slots_), 0);
           continue;
         }
+        if (slots_ == 16) {
+          prefixRow16(out, j, k);
+          continue;
+        }
         std::uint32_t running[256] = {};
         for (int e = -reach_.x; e < size_[0] + 1 + reach_.x; ++e, out += slots_) {
           std::copy(running, running + slots_, out);
           if (e < 0 || e >= size_[0]) continue;
           const auto [b, upper] = splitBetweenNodes(position_[gridIndex(size_, e, j, k)], bins_, unit_);
           running[b] += unit_ - upper;
-          for (int c = b + 1; c < slots_; ++c) running[c] += unit_;
+          running[b + 1] += upper;
         }
       }
     });
   }
 
 private:
+  /// One padded row of 16-count entries: a fixed-size copy per entry (profile: the loop of
+  /// any width, with its libc copy per entry, was 17 % of the build's instructions; callgrind,
+  /// the AO build at one thread).
+  void prefixRow16(std::uint32_t* out, int j, int k) const {
+    alignas(64) std::uint32_t running[16] = {};
+    const int end = size_[0] + 1 + reach_.x;
+    for (int e = -reach_.x; e < end; ++e, out += 16) {
+      std::memcpy(out, running, sizeof running);
+      if (e < 0 || e >= size_[0]) continue;
+      const auto [b, upper] = splitBetweenNodes(position_[gridIndex(size_, e, j, k)], bins_, unit_);
+      running[b] += unit_ - upper;
+      running[b + 1] += upper;
+    }
+  }
   const std::uint32_t* entry(int e, int j, int k) const {
     const std::size_t at = ((std::size_t(k - firstPlane_) * std::size_t(rowsPerPlane_) + std::size_t(j + reach_.y)) * std::size_t(rowLength_) +
                             std::size_t(e + reach_.x)) * std::size_t(slots_);
@@ -342,27 +359,37 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   Buffer value(points), position(points);
   tbb::parallel_for(0, gs[2], [&](int gk) {
     if (cancel.stop()) return;
-    thread_local std::vector<double> rows; // per (grid x, voxel y): the sum over the x and z windows
-    rows.assign(std::size_t(gs[0]) * std::size_t(ny), 0.0);
+    // Per grid plane: the z window's sum of each voxel row (contiguous, vectorised), its x
+    // windows, then the y windows of those.
+    std::vector<double> column(std::size_t(nx), 0.0), rows(std::size_t(gs[0]) * std::size_t(ny), 0.0), sums(std::size_t(gs[0]), 0.0);
     const auto [k0, k1] = window[2][std::size_t(gk)];
-    for (int k = k0; k <= k1; ++k)
-      for (int j = 0; j < ny; ++j) {
-        const T* row = &volume.voxels[(std::size_t(k) * std::size_t(ny) + std::size_t(j)) * std::size_t(nx)];
-        for (int gi = 0; gi < gs[0]; ++gi) {
-          double sum = 0;
-          for (int i = window[0][std::size_t(gi)].first; i <= window[0][std::size_t(gi)].second; ++i) sum += double(row[i]);
-          rows[std::size_t(j) * std::size_t(gs[0]) + std::size_t(gi)] += sum;
-        }
+    for (int j = 0; j < ny; ++j) {
+      std::fill(column.begin(), column.end(), 0.0);
+      for (int k = k0; k <= k1; ++k) {
+        const T* __restrict row = &volume.voxels[(std::size_t(k) * std::size_t(ny) + std::size_t(j)) * std::size_t(nx)];
+        double* __restrict c = column.data();
+        for (int i = 0; i < nx; ++i) c[i] += double(row[i]);
       }
-    for (int gj = 0; gj < gs[1]; ++gj) {
-      const auto [j0, j1] = window[1][std::size_t(gj)];
+      double* out = &rows[std::size_t(j) * std::size_t(gs[0])];
       for (int gi = 0; gi < gs[0]; ++gi) {
         double sum = 0;
-        for (int j = j0; j <= j1; ++j) sum += rows[std::size_t(j) * std::size_t(gs[0]) + std::size_t(gi)];
+        for (int i = window[0][std::size_t(gi)].first; i <= window[0][std::size_t(gi)].second; ++i) sum += column[std::size_t(i)];
+        out[gi] = sum;
+      }
+    }
+    for (int gj = 0; gj < gs[1]; ++gj) {
+      const auto [j0, j1] = window[1][std::size_t(gj)];
+      std::fill(sums.begin(), sums.end(), 0.0);
+      for (int j = j0; j <= j1; ++j) {
+        const double* __restrict in = &rows[std::size_t(j) * std::size_t(gs[0])];
+        double* __restrict acc = sums.data();
+        for (int gi = 0; gi < gs[0]; ++gi) acc[gi] += in[gi];
+      }
+      for (int gi = 0; gi < gs[0]; ++gi) {
         const int count = std::max(0, window[0][std::size_t(gi)].second - window[0][std::size_t(gi)].first + 1) * std::max(0, j1 - j0 + 1) *
                           std::max(0, k1 - k0 + 1);
         const std::size_t n = gridIndex(gs, gi, gj, gk);
-        value[n] = float(count ? sum / count : lo);
+        value[n] = float(count ? sums[std::size_t(gi)] / count : lo);
         position[n] = float(std::clamp((double(value[n]) - lo) / range * (h.bins - 1), 0.0, double(h.bins - 1)));
       }
     }
@@ -389,10 +416,10 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
     tbb::parallel_for(0, gs[2], [&](int gk) {
       for (int gj = 0; gj < gs[1]; ++gj) {
         const std::size_t row = gridIndex(gs, 0, gj, gk);
-        float* l = &lowBox[row];
-        float* u = &highBox[row];
-        const float* li = &lowIn[row];
-        const float* ui = &highIn[row];
+        float* __restrict l = &lowBox[row];
+        float* __restrict u = &highBox[row];
+        const float* __restrict li = &lowIn[row];
+        const float* __restrict ui = &highIn[row];
         std::copy(li, li + gs[0], l);
         std::copy(ui, ui + gs[0], u);
         const int at = a == 1 ? gj : gk;
@@ -432,9 +459,9 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   std::uint32_t layerMost = 1;
   for (float w : weight) layerMost = std::max(layerMost, w > 0 ? std::uint32_t(std::lround(1.0 / double(w))) : 1u);
   const std::uint32_t unit = std::uint32_t(std::min<std::uint64_t>(1u << 16, 0xffffffffu / (std::uint64_t(layerMost) + 1)));
-  // Cumulative counts of point n (slot b of layer l: the weight of the layer's neighbours at
-  // nodes 0..b, in 1/unit).
-  auto cumulative = [&](const RunHistograms& runs, std::size_t n, std::uint32_t* counts) {
+  // Counts of point n (slot b of layer l: the weight of the layer's neighbours at node b, in
+  // 1/unit).
+  auto countsOf = [&](const RunHistograms& runs, std::size_t n, std::uint32_t* counts) {
     const int gi = int(n % std::size_t(gs[0])), gj = int((n / std::size_t(gs[0])) % std::size_t(gs[1])),
               gk = int(n / (std::size_t(gs[0]) * std::size_t(gs[1])));
     const bool interior = gi >= reach.x && gj >= reach.y && gk >= reach.z && gi < gs[0] - reach.x && gj < gs[1] - reach.y &&
@@ -444,7 +471,9 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
       for (int l = 0; l < h.layers; ++l) {
         const std::uint32_t count = weight[std::size_t(l)] > 0 ? std::uint32_t(std::lround(1.0 / double(weight[std::size_t(l)]))) : 0;
         std::uint32_t* c = counts + std::size_t(l * runs.slots());
-        for (int i = 0; i < runs.slots(); ++i) c[i] = i < b ? 0 : i == b ? count * (unit - upper) : count * unit;
+        std::fill(c, c + runs.slots(), 0u);
+        c[b] = count * (unit - upper);
+        c[b + 1] = count * upper;
       }
       return;
     }
@@ -454,12 +483,12 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   auto histogram = [&](const RunHistograms& runs, std::size_t n, float* out) {
     thread_local std::vector<std::uint32_t> counts;
     counts.resize(std::size_t(h.layers * runs.slots()));
-    cumulative(runs, n, counts.data());
+    countsOf(runs, n, counts.data());
     out[dimension] = 0.f;
     for (int l = 0; l < h.layers; ++l) {
       const float scale = weight[std::size_t(l)] / float(unit);
       const std::uint32_t* c = &counts[std::size_t(l * runs.slots())];
-      for (int b = 0; b < bins; ++b) out[std::size_t(l * bins + b)] = float(c[b] - (b > 0 ? c[b - 1] : 0u)) * scale;
+      for (int b = 0; b < bins; ++b) out[std::size_t(l * bins + b)] = float(std::int32_t(c[b])) * scale;
     }
   };
 
@@ -477,15 +506,19 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
         std::vector<std::int32_t> rounded(std::size_t(bins) + 1, 0);
         for (std::size_t n = block.begin(); n != block.end(); ++n) {
           if (cancel.stop()) return;
-          cumulative(runs, n, counts.data());
+          countsOf(runs, n, counts.data());
           std::uint8_t* stored = &h.histograms[n * dimension];
           // In 1/255 of the layer, each node's byte the difference of the rounded cumulative
           // sums: the cumulative sums stay exact to 1/510 (what carrying the rounding from bin
-          // to bin did, in a chain of dependent steps per bin that was ~9 % of the build).
+          // to bin did, in a chain of dependent float steps that was ~9 % of the build).
           for (int l = 0; l < h.layers; ++l) {
             const float scale = 255.f * weight[std::size_t(l)] / float(unit);
             const std::uint32_t* c = &counts[std::size_t(l * runs.slots())];
-            for (int b = 0; b < bins; ++b) rounded[std::size_t(b) + 1] = std::int32_t(float(c[b]) * scale + 0.5f); // round half up
+            std::uint32_t cumulative = 0;
+            for (int b = 0; b < bins; ++b) {
+              cumulative += c[b];
+              rounded[std::size_t(b) + 1] = std::int32_t(float(std::int32_t(cumulative)) * scale + 0.5f); // round half up
+            }
             for (int b = 0; b < bins; ++b) stored[l * bins + b] = std::uint8_t(rounded[std::size_t(b) + 1] - rounded[std::size_t(b)]);
           }
         }
