@@ -33,6 +33,28 @@ public:
   void report(double, const std::string&) override {}
 };
 
+/// Cancel for parallel loops (TBB): the first "yes" of the reporter is remembered, so each
+/// worker asks once per item until then and never again after it; a worker that returns early
+/// on stop() leaves its item undone, and the caller throws after the loop (throwIfStopped).
+/// Reporters that poll only on their own thread (Python's) still see the item that thread runs.
+class CancelLatch {
+public:
+  explicit CancelLatch(ProgressReporter& progress) : progress_(progress) {}
+  bool stop() {
+    if (stopped_.load(std::memory_order_relaxed)) return true;
+    if (!progress_.cancelRequested()) return false;
+    stopped_.store(true);
+    return true;
+  }
+  void throwIfStopped() {
+    if (stop()) throw Cancelled();
+  }
+
+private:
+  ProgressReporter& progress_;
+  std::atomic<bool> stopped_{false};
+};
+
 /// Reports nowhere and is never cancelled; used where the caller passes no reporter.
 inline ProgressReporter& silentProgress() {
   static thread_local CancelToken silent;

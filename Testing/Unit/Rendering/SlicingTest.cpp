@@ -2,13 +2,17 @@
 // against closed forms: a homogeneous box seen through tilted slices integrates the same
 // opacity per mm as the ray through it, the occlusion buffer of a headlight attenuates as
 // the analytic integral says, and every light angle stays finite and gap-free.
+#include "Fixtures/CountingCancel.h"
 #include "Fixtures/TestFixtures.h"
 
 #include "Rendering/Illumination/MultidirectionalOcclusion/MultidirectionalOcclusion.h"
 #include "Rendering/RayBox.h"
 #include "Rendering/VolumeRenderer.h"
 
+#include "Core/Error.h"
+
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <cstring>
@@ -134,5 +138,27 @@ TEST(Slicing, Multidirectional_occlusion_clamps_a_light_behind_the_volume_and_sa
     const RenderResult image = renderVolume(r, graph);
     EXPECT_EQ(image.notes.size(), azimuth <= kMaxLightAngleDeg ? 0u : 1u);
     for (const glm::vec4& c : image.color) ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.a));
+  }
+}
+
+TEST(Slicing, The_pixel_setup_before_the_first_slice_polls_for_a_cancel_per_image_row) {
+  // Found by Python's Ctrl-C test: at 1536^2 the setup before the first slice (each pixel's
+  // slice range, then each row's pixels leaped past empty bricks and sorted) took 0.67 of a
+  // 1.2 s frame and polled nobody. With a TF that makes everything transparent no slice is
+  // drawn at all, so only the setup can see this cancel: it must stop the frame, within the
+  // rows in flight.
+  const ImageF v = homogeneousBox();
+  const int workers = tbb::this_task_arena::max_concurrency();
+  for (IlluminationModel model : {IlluminationModel::HalfAngle, IlluminationModel::DirectionalOcclusion,
+                                  IlluminationModel::MultidirectionalOcclusion}) {
+    RenderRequest r = boxRequest(v, model, 0.0);
+    r.camera = Camera::orbit(glm::dvec3(19.5, 14.5, 24.5), 150, 35, 20);
+    r.lights = {RenderLight{30, 20, glm::dvec3(1.0), 1.0}};
+    r.width = r.height = 48;
+    EffectGraph graph;
+    renderVolume(r, graph); // the structures first: only the frame's own polls count below
+    test::CountingCancel cancel(3);
+    EXPECT_THROW(renderVolume(r, graph, cancel), Cancelled) << int(model);
+    EXPECT_LE(cancel.asked(), 3 + 1 + workers) << int(model);
   }
 }

@@ -71,26 +71,6 @@ std::vector<NeighbourRun> neighbourRuns(std::vector<Offset> offsets) {
   return runs;
 }
 
-/// Cancel for parallel loops: the first "yes" of the reporter is remembered, so each worker
-/// asks once per item until then and never again after it.
-class CancelLatch {
-public:
-  explicit CancelLatch(ProgressReporter& progress) : progress_(progress) {}
-  bool stop() {
-    if (stopped_.load(std::memory_order_relaxed)) return true;
-    if (!progress_.cancelRequested()) return false;
-    stopped_.store(true);
-    return true;
-  }
-  void throwIfStopped() {
-    if (stop()) throw Cancelled();
-  }
-
-private:
-  ProgressReporter& progress_;
-  std::atomic<bool> stopped_{false};
-};
-
 /// A value's position among the nodes as the node below and the weight of the next, in 1/unit;
 /// the last node's value counts as all of the next from the one below it (no bin past the last).
 std::pair<int, std::uint32_t> splitBetweenNodes(float position, int bins, std::uint32_t unit) {

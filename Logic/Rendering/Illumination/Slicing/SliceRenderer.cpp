@@ -116,7 +116,11 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
   std::vector<PixelSlices> pixels(pixelCount);
   const glm::dvec3 qEye = space.point(rays.eye);
   const double eyeD = glm::dot(rays.eye, n);
+  // The setup before the first slice takes a large frame's first half second (1536^2: 0.67
+  // of 1.2 s, measured from Python's Ctrl-C): its loops poll per image row.
+  CancelLatch cancel(progress);
   tbb::parallel_for(0, r.height, [&](int y) {
+    if (cancel.stop()) return;
     for (int x = 0; x < r.width; ++x) {
       const Ray ray = rays(x, y);
       PixelSlices& p = pixels[result.index(x, y)];
@@ -138,6 +142,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
       p.segmentMm = float(std::abs(tPerSlice));
     }
   });
+  cancel.throwIfStopped();
   result.workingBytes = pixels.size() * sizeof(PixelSlices) + (arriving.data.size() + transmitted.data.size()) * sizeof(float);
 
   const VolumeSampler<T> sampler(volume);
@@ -202,6 +207,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
   };
   std::vector<RowState> rowStates(std::size_t(r.height));
   tbb::parallel_for(0, r.height, [&](int y) {
+    if (cancel.stop()) return;
     RowState& row = rowStates[std::size_t(y)];
     for (int x = 0; x < r.width; ++x) {
       PixelSlices& p = pixels[result.index(x, y)];
@@ -229,6 +235,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
                      [&](int a, int b) { return pixels[result.index(a, y)].first < pixels[result.index(b, y)].first; });
     row.remaining = int(row.order.size());
   });
+  cancel.throwIfStopped();
   int remaining = 0;
   for (const RowState& row : rowStates) remaining += row.remaining;
 
