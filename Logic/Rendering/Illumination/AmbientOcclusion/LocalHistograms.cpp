@@ -144,6 +144,22 @@ void sumRunsAnyWidth(int slots, const std::uint32_t* entry, const std::ptrdiff_t
   }
 }
 
+/// A layer's counts (in 1/unit; `scale` turns them into 1/255 of the layer) as bytes, each
+/// node's byte the difference of the rounded cumulative sums: the cumulative sums stay exact
+/// to 1/510 (what carrying the rounding from bin to bin did). A function of its own on locals:
+/// inside the build's lambdas every byte store (char aliases anything) made gcc reload the
+/// captured sizes, and the loop took ~1,300 instructions a point (callgrind).
+void storeLayer(const std::uint32_t* __restrict counts, int bins, float scale, std::uint8_t* __restrict out) {
+  std::uint32_t cumulative = 0;
+  std::int32_t previous = 0;
+  for (int b = 0; b < bins; ++b) {
+    cumulative += counts[b];
+    const std::int32_t rounded = std::int32_t(float(std::int32_t(cumulative)) * scale + 0.5f); // round half up
+    out[b] = std::uint8_t(rounded - previous);
+    previous = rounded;
+  }
+}
+
 /// The neighbourhood histograms of grid points from prefix histograms of the grid's rows (see
 /// step 3 of the build), for a slab of planes at a time. A neighbour weighs `unit`, split
 /// between its two nodes. The rows are padded by the reach on
@@ -441,19 +457,18 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   const std::uint32_t unit = std::uint32_t(std::min<std::uint64_t>(1u << 16, 0xffffffffu / (std::uint64_t(layerMost) + 1)));
   // Counts of point n (slot b of layer l: the weight of the layer's neighbours at node b, in
   // 1/unit).
-  auto countsOf = [&](const RunHistograms& runs, std::size_t n, std::uint32_t* counts) {
-    const int gi = int(n % std::size_t(gs[0])), gj = int((n / std::size_t(gs[0])) % std::size_t(gs[1])),
-              gk = int(n / (std::size_t(gs[0]) * std::size_t(gs[1])));
+  std::vector<std::uint32_t> layerCount; // neighbours per layer
+  for (float w : weight) layerCount.push_back(w > 0 ? std::uint32_t(std::lround(1.0 / double(w))) : 0u);
+  auto countsOf = [&](const RunHistograms& runs, std::size_t n, int gi, int gj, int gk, std::uint32_t* counts) {
     const bool interior = gi >= reach.x && gj >= reach.y && gk >= reach.z && gi < gs[0] - reach.x && gj < gs[1] - reach.y &&
                           gk < gs[2] - reach.z;
     if (interior && highBox[n] - lowBox[n] <= uniformTolerance) {
       const auto [b, upper] = splitBetweenNodes(position[n], bins, unit);
       for (int l = 0; l < h.layers; ++l) {
-        const std::uint32_t count = weight[std::size_t(l)] > 0 ? std::uint32_t(std::lround(1.0 / double(weight[std::size_t(l)]))) : 0;
         std::uint32_t* c = counts + std::size_t(l * runs.slots());
         std::fill(c, c + runs.slots(), 0u);
-        c[b] = count * (unit - upper);
-        c[b + 1] = count * upper;
+        c[b] = layerCount[std::size_t(l)] * (unit - upper);
+        c[b + 1] = layerCount[std::size_t(l)] * upper;
       }
       return;
     }
@@ -463,7 +478,9 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   auto histogram = [&](const RunHistograms& runs, std::size_t n, float* out) {
     thread_local std::vector<std::uint32_t> counts;
     counts.resize(std::size_t(h.layers * runs.slots()));
-    countsOf(runs, n, counts.data());
+    const int gi = int(n % std::size_t(gs[0])), gj = int((n / std::size_t(gs[0])) % std::size_t(gs[1])),
+              gk = int(n / (std::size_t(gs[0]) * std::size_t(gs[1])));
+    countsOf(runs, n, gi, gj, gk, counts.data());
     out[dimension] = 0.f;
     for (int l = 0; l < h.layers; ++l) {
       const float scale = weight[std::size_t(l)] / float(unit);
@@ -477,30 +494,30 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
     const int slab = std::min(gs[2], std::max(8, 4 * reach.z));
     RunHistograms runs(gs, reach, offsets, bins, position, slab, unit);
     const std::size_t plane = std::size_t(gs[0]) * std::size_t(gs[1]);
+    std::vector<float> byteScale; // a count in 1/unit as 1/255 of its layer
+    for (float w : weight) byteScale.push_back(255.f * w / float(unit));
     for (int k0 = 0; k0 < gs[2]; k0 += slab) {
       const int k1 = std::min(gs[2], k0 + slab);
       runs.prepare(k0, k1, cancel);
       cancel.throwIfStopped();
       tbb::parallel_for(tbb::blocked_range<std::size_t>(std::size_t(k0) * plane, std::size_t(k1) * plane, 256), [&](const tbb::blocked_range<std::size_t>& block) {
+        // Profile (callgrind of the whole AO frame, issue 20): this loop was 1.16 G
+        // instructions, ~1450 a point: a virtual cancel poll, two 64-bit divisions for the
+        // point's coordinates, and a libm lround per layer of the uniform points. Now one poll
+        // per block, coordinates stepped along the block, the layers' scales and counts once.
+        if (cancel.stop()) return;
         std::vector<std::uint32_t> counts(std::size_t(h.layers * runs.slots()));
-        std::vector<std::int32_t> rounded(std::size_t(bins) + 1, 0);
+        int gi = int(block.begin() % std::size_t(gs[0])), gj = int((block.begin() / std::size_t(gs[0])) % std::size_t(gs[1])),
+            gk = int(block.begin() / plane);
         for (std::size_t n = block.begin(); n != block.end(); ++n) {
-          if (cancel.stop()) return;
-          countsOf(runs, n, counts.data());
-          std::uint8_t* stored = &h.histograms[n * dimension];
-          // In 1/255 of the layer, each node's byte the difference of the rounded cumulative
-          // sums: the cumulative sums stay exact to 1/510 (what carrying the rounding from bin
-          // to bin did, in a chain of dependent float steps that was ~9 % of the build).
-          for (int l = 0; l < h.layers; ++l) {
-            const float scale = 255.f * weight[std::size_t(l)] / float(unit);
-            const std::uint32_t* c = &counts[std::size_t(l * runs.slots())];
-            std::uint32_t cumulative = 0;
-            for (int b = 0; b < bins; ++b) {
-              cumulative += c[b];
-              rounded[std::size_t(b) + 1] = std::int32_t(float(std::int32_t(cumulative)) * scale + 0.5f); // round half up
-            }
-            for (int b = 0; b < bins; ++b) stored[l * bins + b] = std::uint8_t(rounded[std::size_t(b) + 1] - rounded[std::size_t(b)]);
+          countsOf(runs, n, gi, gj, gk, counts.data());
+          if (++gi == gs[0]) {
+            gi = 0;
+            if (++gj == gs[1]) gj = 0, ++gk;
           }
+          std::uint8_t* stored = &h.histograms[n * dimension];
+          for (int l = 0; l < h.layers; ++l)
+            storeLayer(&counts[std::size_t(l * runs.slots())], bins, byteScale[std::size_t(l)], stored + l * bins);
         }
       });
       cancel.throwIfStopped();
@@ -572,6 +589,15 @@ std::vector<float> LocalHistograms::visibilityTable(const TransferFunctionTable&
         if (clustered()) {
           const float* f = &centroids[std::size_t(c) * dimension + std::size_t(l * bins)];
           for (int b = 0; b < bins; ++b) opacity += f[b] * binOpacity[std::size_t(b)];
+        } else if (bins % 8 == 0) {
+          // Eight partial sums side by side (one per lane: the compiler may vectorise them
+          // without reordering a sum), added at the end. Profile (callgrind of the AO frame):
+          // the single running sum was 420 M instructions, ten a bin, scalar.
+          const std::uint8_t* f = &histograms[std::size_t(c) * dimension + std::size_t(l * bins)];
+          float lanes[8] = {};
+          for (int b0 = 0; b0 < bins; b0 += 8)
+            for (int q = 0; q < 8; ++q) lanes[q] += float(f[b0 + q]) * binOpacity[std::size_t(b0 + q)];
+          opacity = (((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]))) * (1.f / 255.f);
         } else {
           const std::uint8_t* f = &histograms[std::size_t(c) * dimension + std::size_t(l * bins)];
           for (int b = 0; b < bins; ++b) opacity += float(f[b]) * binOpacity[std::size_t(b)];

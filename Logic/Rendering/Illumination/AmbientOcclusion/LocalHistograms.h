@@ -45,7 +45,7 @@ struct LocalHistograms {
   std::vector<std::uint32_t> cluster;      ///< clustered: per point
   std::vector<float> centroids;            ///< clustered: per cluster, layers x bins fractions of the layer
 
-  /// Polls `progress` once per grid point (the work item: one neighbourhood histogram), per
+  /// Polls `progress` once per 256 grid points (the work item: their neighbourhood histograms), per
   /// 256 training candidates and per k-means iteration, and throws tv::Cancelled: a cancel
   /// costs at most the points in flight (one per thread) or one k-means pass.
   template <typename T>
