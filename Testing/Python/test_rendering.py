@@ -119,9 +119,10 @@ def test_ctrl_c_stops_a_render_and_the_next_one_works(t1):
     so no second KeyboardInterrupt escapes the test. A render that ignored the signal would
     still raise, right after it returned, so the interrupted call must also take less than half
     of the same render uninterrupted (0.21 s against 1.3 s here; run next, it shows that the
-    next render works). A small image with many thin slices keeps the work before the slice
-    loop's first cancel check short: at 1536² with the default slices, a SIGINT sent at any time
-    up to 0.6 s stopped the render only at 0.67-0.77 s of a 1.2 s frame."""
+    next render works). A small image with many thin slices keeps the work before the first
+    cancel check short: at 1536² with the default slices a SIGINT at 0.05 s stops a 1.56 s frame
+    at 0.54 s (its pixel setup now polls per row; before, 0.67-0.77 s of 1.2 s: the rest is
+    allocating the frame's buffers)."""
     import signal
     import threading
     import time
