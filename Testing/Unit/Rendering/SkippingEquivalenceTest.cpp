@@ -7,6 +7,7 @@
 #include "Rendering/Compositing.h"
 #include "Rendering/Illumination/Slicing/OpticalDepthTable.h"
 #include "Rendering/Illumination/SphericalHarmonicLighting/ShVolume.h"
+#include "Rendering/Illumination/SphericalHarmonicLighting/VisibilityRays.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include <gtest/gtest.h>
@@ -23,6 +24,16 @@ ImageF ballAndSlabInAir() {
   return test::makeVolume(test::makeGeometry(72, 64, 56, {1, 1, 1.25}), [](std::size_t i, std::size_t j, std::size_t k) {
     if (k >= 8 && k < 12 && i > 10 && i < 60) return 80.f;                                          // slab
     if (std::hypot(double(i) - 40, double(j) - 30, double(k) - 30) < 10) return 60.f + float(i % 5); // ball
+    return 0.f;
+  });
+}
+
+/// The same scene on 73 x 65 x 57 voxels: at sh_scale 0.25 every SH grid point lies on a
+/// voxel, four voxels apart (the rows of RowRays).
+ImageF ballAndSlabOnTheGrid() {
+  return test::makeVolume(test::makeGeometry(73, 65, 57, {1, 1, 1.25}), [](std::size_t i, std::size_t j, std::size_t k) {
+    if (k >= 8 && k < 12 && i > 10 && i < 60) return 80.f;
+    if (std::hypot(double(i) - 40, double(j) - 30, double(k) - 30) < 10) return 60.f + float(i % 5);
     return 0.f;
   });
 }
@@ -109,6 +120,124 @@ TEST(SkippingEquivalence, SH_visibility_marched_past_empty_cells_eight_rays_at_a
     shadowed = std::max(shadowed, double(scalar.values[0] - scalar.values[n])); // some points see material
   EXPECT_GT(shadowed, 0.5);
   EXPECT_LT(largest, 1e-4);
+}
+
+TEST(SkippingEquivalence, SH_visibility_with_corner_pairs_per_gather_equals_the_eight_gathers_bit_for_bit) {
+  // The AVX-512 march reads each x-neighbour pair of corners (and of optical-depth entries)
+  // as one 64-bit gather element; the values and the arithmetic are the AVX2 march's.
+  if (!VisibilityRays::available() || !VisibilityRays::wideAvailable()) GTEST_SKIP() << "no AVX-512 here";
+  const ImageF v = ballAndSlabInAir();
+  const RenderRequest r = request(v, IlluminationModel::SphericalHarmonics, 40);
+  const TransferFunctionTable table = TransferFunctionTable::build(r.transferFunction, 0, 100);
+  const BrickMinMax bricks = BrickMinMax::build(v, 8);
+  const std::vector<std::uint8_t> classes = classifyBricks(bricks, table);
+  const BrickLookup lookup(&bricks, &classes);
+  const CellOccupancy cells = CellOccupancy::build(v, table, &lookup);
+  const OpticalDepthTable depth(table);
+  std::vector<float> directions, middles, lengths;
+  for (const glm::dvec3& w : sh::sphereDirections(21)) // a part-filled batch of lanes
+    for (int a = 0; a < 3; ++a) directions.push_back(float(w[a]) / float(v.geometry.spacing[std::size_t(a)]));
+  for (double t = 1, h = 0.5; t < 40; t += h, h *= 1.15) {
+    middles.push_back(float(t + 0.5 * h));
+    lengths.push_back(float(h));
+  }
+  VisibilityRays rays;
+  rays.voxels = v.voxels.data();
+  rays.nx = int(v.geometry.size[0]), rays.ny = int(v.geometry.size[1]), rays.nz = int(v.geometry.size[2]);
+  rays.cellBits = cells.bits.data();
+  rays.directions = directions.data();
+  rays.directionCount = int(directions.size() / 3);
+  rays.stepMiddles = middles.data(), rays.stepLengths = lengths.data(), rays.stepCount = int(middles.size());
+  rays.stopDepth = float(-std::log(1e-3));
+  rays.sigma = depth.entries().data();
+  const TransferFunctionTable::View& view = depth.view();
+  rays.lo = view.lo, rays.scale = view.scale, rays.last = view.last, rays.lastLow = view.lastLow, rays.next = view.next;
+  VisibilityRays eight = rays;
+  eight.pairGathers = false;
+  std::vector<float> a(std::size_t(rays.directionCount)), b(a.size());
+  int compared = 0, shadowed = 0;
+  for (float z = 0; z <= float(rays.nz - 1); z += 3.7f)
+    for (float y = 0; y <= float(rays.ny - 1); y += 2.9f)
+      for (float x = 0; x <= float(rays.nx - 1); x += 3.3f) {
+        rays.march(x, y, z, a.data());
+        eight.march(x, y, z, b.data());
+        for (std::size_t d = 0; d < a.size(); ++d) {
+          ASSERT_EQ(a[d], b[d]) << x << " " << y << " " << z << " direction " << d;
+          shadowed += a[d] > 0.f;
+          ++compared;
+        }
+      }
+  EXPECT_GT(shadowed, compared / 20); // rays that cross material
+}
+
+TEST(SkippingEquivalence, SH_visibility_of_rows_of_grid_points_on_voxels_equals_the_scalar_march) {
+  // Grid points on voxels march eight at once from tabulated cell offsets and weights
+  // (RowRays); the build with them equals the scalar march over bricks, and each row's depths
+  // equal the per-point march's, for every lane pattern of a row.
+  const ImageF v = ballAndSlabOnTheGrid();
+  const RenderRequest r = request(v, IlluminationModel::SphericalHarmonics, 40);
+  const TransferFunctionTable table = TransferFunctionTable::build(r.transferFunction, 0, 100);
+  const BrickMinMax bricks = BrickMinMax::build(v, 8);
+  const std::vector<std::uint8_t> classes = classifyBricks(bricks, table);
+  const BrickLookup lookup(&bricks, &classes);
+  const CellOccupancy cells = CellOccupancy::build(v, table, &lookup);
+  SphericalHarmonicsSettings s;
+  s.samples = 60;
+  const ShVolume fast = ShVolume::build(v, table, lookup, s, silentProgress(), &cells);
+  const ShVolume scalar = ShVolume::build(v, table, lookup, s);
+  ASSERT_EQ(fast.values.size(), scalar.values.size());
+  EXPECT_EQ(fast.volumeToSh, glm::vec3(0.25f));
+  double largest = 0, shadowed = 0;
+  for (std::size_t n = 0; n < fast.values.size(); ++n) largest = std::max(largest, double(std::abs(fast.values[n] - scalar.values[n])));
+  for (std::size_t n = 0; n < scalar.values.size(); n += std::size_t(scalar.coefficients))
+    shadowed = std::max(shadowed, double(scalar.values[0] - scalar.values[n]));
+  EXPECT_GT(shadowed, 0.5);
+  EXPECT_LT(largest, 1e-4);
+
+  for (int spacing = 1; spacing <= 4; ++spacing) {
+    if (!RowRays::available(spacing)) GTEST_SKIP() << "no AVX-512 and BMI2 here";
+    const OpticalDepthTable depth(table);
+    std::vector<float> directions, middles, lengths;
+    for (const glm::dvec3& w : sh::sphereDirections(21))
+      for (int a = 0; a < 3; ++a) directions.push_back(float(w[a]) / float(v.geometry.spacing[std::size_t(a)]));
+    for (double t = 1, h = 0.5; t < 40; t += h, h *= 1.15) {
+      middles.push_back(float(t + 0.5 * h));
+      lengths.push_back(float(h));
+    }
+    VisibilityRays rays;
+    rays.voxels = v.voxels.data();
+    rays.nx = int(v.geometry.size[0]), rays.ny = int(v.geometry.size[1]), rays.nz = int(v.geometry.size[2]);
+    rays.cellBits = cells.bits.data();
+    rays.directions = directions.data();
+    rays.directionCount = int(directions.size() / 3);
+    rays.stepMiddles = middles.data(), rays.stepLengths = lengths.data(), rays.stepCount = int(middles.size());
+    rays.stopDepth = float(-std::log(1e-3));
+    rays.sigma = depth.entries().data();
+    const TransferFunctionTable::View& view = depth.view();
+    rays.lo = view.lo, rays.scale = view.scale, rays.last = view.last, rays.lastLow = view.lastLow, rays.next = view.next;
+    const RowRays row(rays, spacing);
+    const std::size_t count = std::size_t(rays.directionCount);
+    std::vector<float> eight(8 * count, -1.f), one(count);
+    double worst = 0;
+    int compared = 0, crossing = 0;
+    for (int k = 0; k <= rays.nz - 2; k += 5)
+      for (int j = 0; j <= rays.ny - 2; j += 3)
+        for (int i = 0; i + 7 * spacing <= rays.nx - 2; i += 7) {
+          const unsigned lanes = (i + j + k) % 3 == 0 ? 0xffu : 0xa5u ^ unsigned(i + j + k); // full rows and patterns
+          row.march(i, j, k, lanes, eight.data());
+          for (int l = 0; l < 8; ++l) {
+            if (!((lanes >> l) & 1u)) continue;
+            rays.march(float(i + spacing * l), float(j), float(k), one.data());
+            for (std::size_t d = 0; d < count; ++d) {
+              worst = std::max(worst, double(std::abs(eight[std::size_t(l) * count + d] - one[d])) / (1.0 + double(one[d])));
+              crossing += one[d] > 0.f;
+              ++compared;
+            }
+          }
+        }
+    EXPECT_LT(worst, 1e-4) << "spacing " << spacing;
+    EXPECT_GT(crossing, compared / 20) << "spacing " << spacing;
+  }
 }
 
 TEST(SkippingEquivalence, Optical_depth_table_gives_the_corrected_opacity_of_a_segment) {

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <type_traits>
 
 namespace tv {
@@ -119,45 +120,69 @@ ShVolume ShVolume::build(const Image<T>& volume, const TransferFunctionTable& ta
       wide.lo = v.lo, wide.scale = v.scale, wide.last = v.last, wide.lastLow = v.lastLow, wide.next = v.next;
     }
   }
+  // Rows of eight grid points that lie on voxels (the grid spacing along x a whole number
+  // of voxels, 1..4; 4 at the default sh_scale 0.25) march together without gathers.
+  const int spacing = int(std::lround(1.0 / double(out.volumeToSh.x)));
+  std::optional<RowRays> rows;
+  if (useWide && wide.next == 1 && wide.nx > 1 && RowRays::available(spacing)) rows.emplace(wide, spacing);
+  const std::size_t directionCount = directions.size();
+  auto project = [&](float* c, const float* depth) {
+    for (std::size_t d = 0; d < directionCount; ++d) {
+      const float v = std::exp(-depth[d]) * weight;
+      for (int b = 0; b < out.coefficients; ++b) c[b] += v * basis[d * std::size_t(out.coefficients) + std::size_t(b)];
+    }
+  };
   tbb::parallel_for(0, out.size[2], [&](int k) {
-    std::vector<float> depths(directions.size());
+    std::vector<float> depths(8 * directionCount);
     if (progress.cancelRequested()) return;
     for (int j = 0; j < out.size[1]; ++j) {
       if (progress.cancelRequested()) return; // a row of grid points: milliseconds, a slice: seconds
-      for (int i = 0; i < out.size[0]; ++i) {
-        const glm::vec3 p = glm::vec3(float(i), float(j), float(k)) / out.volumeToSh;
-        float* c = &out.values[gridIndex(out.size, i, j, k) * std::size_t(out.coefficients)];
-        if (!mayBeRead(p)) {
-          std::copy(openSky.begin(), openSky.end(), c);
-          continue;
-        }
-        if (useWide) {
-          wide.march(p.x, p.y, p.z, depths.data());
-          for (std::size_t d = 0; d < directions.size(); ++d) {
-            const float v = std::exp(-depths[d]) * weight;
+      for (int i0 = 0; i0 < out.size[0]; i0 += 8) {
+        unsigned rowLanes = 0;
+        glm::vec3 p0(0.f);
+        for (int i = i0; i < std::min(i0 + 8, out.size[0]); ++i) {
+          const glm::vec3 p = glm::vec3(float(i), float(j), float(k)) / out.volumeToSh;
+          float* c = &out.values[gridIndex(out.size, i, j, k) * std::size_t(out.coefficients)];
+          if (!mayBeRead(p)) {
+            std::copy(openSky.begin(), openSky.end(), c);
+            continue;
+          }
+          if (rows && p.x == float(spacing * i) && p.y == std::floor(p.y) && p.z == std::floor(p.z) && p.x <= boxHi.x - 1.f &&
+              p.y <= boxHi.y - 1.f && p.z <= boxHi.z - 1.f) {
+            rowLanes |= 1u << (i - i0);
+            p0 = glm::vec3(float(spacing * i0), p.y, p.z);
+            continue;
+          }
+          if (useWide) {
+            wide.march(p.x, p.y, p.z, depths.data());
+            project(c, depths.data());
+            continue;
+          }
+          for (std::size_t d = 0; d < directionCount; ++d) {
+            float depth = 0.f;
+            const glm::vec3 direction = indexDirections[d];
+            for (std::size_t n = 0; n < stepMiddles.size() && depth < stopDepth; ++n) {
+              const glm::vec3 q = p + direction * stepMiddles[n];
+              if (q.x < 0.f || q.y < 0.f || q.z < 0.f || q.x > boxHi.x || q.y > boxHi.y || q.z > boxHi.z) break; // left the volume
+              if (cellBits) {
+                // Inside the box the cell index needs no clamping and is the same as trilinear's.
+                const auto cell = sampler.cellIndexInside(q);
+                if (!CellOccupancy::visible(cellBits, cell.base)) continue; // zero opacity: adds 0
+                depth += opticalDepth.perMm(sampler.trilinearAt(sampler.cellAt(cell, q))) * stepLengthsF[n];
+                continue;
+              }
+              if (bricks.empty(q)) continue;
+              depth += opticalDepth.perMm(sampler.trilinear(q)) * stepLengthsF[n];
+            }
+            const float v = std::exp(-depth) * weight;
             for (int b = 0; b < out.coefficients; ++b) c[b] += v * basis[d * std::size_t(out.coefficients) + std::size_t(b)];
           }
-          continue;
         }
-        for (std::size_t d = 0; d < directions.size(); ++d) {
-          float depth = 0.f;
-          const glm::vec3 direction = indexDirections[d];
-          for (std::size_t n = 0; n < stepMiddles.size() && depth < stopDepth; ++n) {
-            const glm::vec3 q = p + direction * stepMiddles[n];
-            if (q.x < 0.f || q.y < 0.f || q.z < 0.f || q.x > boxHi.x || q.y > boxHi.y || q.z > boxHi.z) break; // left the volume
-            if (cellBits) {
-              // Inside the box the cell index needs no clamping and is the same as trilinear's.
-              const auto cell = sampler.cellIndexInside(q);
-              if (!CellOccupancy::visible(cellBits, cell.base)) continue; // zero opacity: adds 0
-              depth += opticalDepth.perMm(sampler.trilinearAt(sampler.cellAt(cell, q))) * stepLengthsF[n];
-              continue;
-            }
-            if (bricks.empty(q)) continue;
-            depth += opticalDepth.perMm(sampler.trilinear(q)) * stepLengthsF[n];
-          }
-          const float v = std::exp(-depth) * weight;
-          for (int b = 0; b < out.coefficients; ++b) c[b] += v * basis[d * std::size_t(out.coefficients) + std::size_t(b)];
-        }
+        if (!rowLanes) continue;
+        rows->march(int(p0.x), int(p0.y), int(p0.z), rowLanes, depths.data());
+        for (int l = 0; l < 8; ++l)
+          if ((rowLanes >> l) & 1u)
+            project(&out.values[gridIndex(out.size, i0 + l, j, k) * std::size_t(out.coefficients)], &depths[std::size_t(l) * directionCount]);
       }
     }
   });

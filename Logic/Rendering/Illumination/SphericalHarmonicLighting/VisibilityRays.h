@@ -5,6 +5,7 @@
 /// (the sums differ from it only by fused multiply-adds). Float volumes only.
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace tv {
 
@@ -23,10 +24,46 @@ struct VisibilityRays {
   float lo = 0, scale = 1, last = 0;
   int lastLow = 0, next = 1;
 
+  bool pairGathers = true; ///< the AVX-512 form where it runs (false: the AVX2 gathers; a test compares them)
+
   /// Whether this machine runs the eight-wide march.
   static bool available();
+  /// Whether it runs the AVX-512 form (pairs of neighbours per gather element), which
+  /// `march` takes when nx > 1 and next == 1 (sigma[e + 1] is then read for every e <= lastLow).
+  static bool wideAvailable();
   /// Optical depth of every direction's ray from index point p into depth[directionCount].
   void march(float px, float py, float pz, float* depth) const;
+};
+
+/// The same rays from eight grid points at once, the points on voxels `spacing` voxels apart
+/// along x (spacing 1..4: the grid's default 0.25 is 4), one direction and step for all
+/// eight: their cells differ only by `spacing` in x and share the trilinear weights, so a
+/// step's corners are two 16-float loads per corner row and one permute (no gather), and its
+/// cell bits one 64-bit word. The weights and cell offsets are tabulated per (direction,
+/// step), the steps inside the volume per direction, axis and start coordinate. AVX-512
+/// (F, VL, DQ) and BMI2, chosen at run time.
+/// Profile that led here (perf, tv_slice_model_benchmark Build/spherical_harmonics): the
+/// march's time was its gathers, ~14 cycles each here even with an empty mask (a scalar
+/// march from tabulated steps took as long: ~40 instructions a sample).
+struct RowRays {
+  RowRays(const VisibilityRays& rays, int spacing);
+  /// Whether this machine runs it, for this spacing (and volume: nx > 1).
+  static bool available(int spacing);
+  /// Optical depth of every direction's ray from voxel (i + spacing l, j, k) into
+  /// depth[l * directionCount + d], for each lane l < 8 whose bit is set in `lanes`. Each
+  /// such point must lie below every upper face (i + spacing l <= nx - 2, j <= ny - 2,
+  /// k <= nz - 2); the sums are VisibilityRays::march's within the rounding of the weights.
+  void march(int i, int j, int k, unsigned lanes, float* depth) const;
+
+private:
+  struct Step {
+    std::int32_t offset; ///< from the point's voxel to the step's cell (lowest corner)
+    float fx, fy, fz, length;
+  };
+  VisibilityRays r_;
+  int spacing_ = 1;
+  std::vector<Step> steps_;           ///< [direction * stepCount + step]
+  std::vector<std::uint16_t> inside_; ///< steps inside the volume: per direction, x, then y, then z start coordinate
 };
 
 } // namespace tv
