@@ -219,17 +219,23 @@ CellOccupancy CellOccupancy::build(const Image<T>& volume, const TransferFunctio
   c.bits.assign((count + 63) / 64, 0);
   const T* v = volume.voxels.data();
   // Words of 64 cells in x order: each task writes whole words, so no two share one.
+  // Per x its brick column and per row its row of brick classes, so a cell's brick costs no
+  // division (three per cell were most of this build: 26 ms of the SH build's ~300, perf).
+  std::vector<std::uint32_t> brickX(nx);
+  for (std::size_t i = 0; i < nx; ++i) brickX[i] = std::uint32_t(i / brickSize);
   tbb::parallel_for(std::size_t(0), c.bits.size(), [&](std::size_t word) {
     std::uint64_t bits = 0;
     // (i, j, k) of the word's first cell, then stepped along with n (no division per cell).
     std::size_t i = (word * 64) % nx, j = (word * 64 / nx) % ny, k = word * 64 / (nx * ny);
+    auto rowOfClasses = [&] {
+      return classes && k < nz ? classes + bricks->strideY * (j / brickSize) + bricks->strideZ * (k / brickSize) : nullptr;
+    };
+    const std::uint8_t* row = rowOfClasses();
     for (std::size_t n = word * 64; n < std::min(count, word * 64 + 64); ++n) {
-      const bool emptyBrick =
-          classes && classes[i / brickSize + bricks->strideY * (j / brickSize) + bricks->strideZ * (k / brickSize)] != 0;
-      const std::size_t dx = i + 1 < nx ? 1 : 0, dy = j + 1 < ny ? nx : 0, dz = k + 1 < nz ? nx * ny : 0;
-      const T* p = v + n;
-      const T corners[8] = {p[0], p[dx], p[dy], p[dy + dx], p[dz], p[dz + dx], p[dz + dy], p[dz + dy + dx]};
-      if (!emptyBrick) {
+      if (!row || row[brickX[i]] == 0) {
+        const std::size_t dx = i + 1 < nx ? 1 : 0, dy = j + 1 < ny ? nx : 0, dz = k + 1 < nz ? nx * ny : 0;
+        const T* p = v + n;
+        const T corners[8] = {p[0], p[dx], p[dy], p[dy + dx], p[dz], p[dz + dx], p[dz + dy], p[dz + dy + dx]};
         const T lo = *std::min_element(corners, corners + 8), hi = *std::max_element(corners, corners + 8);
         if (visible(float(lo), float(hi))) bits |= std::uint64_t(1) << (n - word * 64);
       }
@@ -239,6 +245,7 @@ CellOccupancy CellOccupancy::build(const Image<T>& volume, const TransferFunctio
           j = 0;
           ++k;
         }
+        row = rowOfClasses();
       }
     }
     c.bits[word] = bits;
