@@ -240,6 +240,34 @@ TEST(SkippingEquivalence, SH_visibility_of_rows_of_grid_points_on_voxels_equals_
   }
 }
 
+TEST(SkippingEquivalence, SH_projection_of_the_visibility_equals_the_sum_in_double_precision) {
+  // projectVisibility (AVX-512 with a polynomial exp where it runs): c += sum_d exp(-depth_d) w Y_d,
+  // for depths from 0 to beyond the rays' stop, 1 to 16 coefficients and a part-filled last batch.
+  const std::vector<glm::dvec3> directions = sh::sphereDirections(61);
+  std::vector<float> depth, basis;
+  for (std::size_t d = 0; d < directions.size(); ++d) {
+    depth.push_back(d % 7 == 0 ? 0.f : float(d) * 0.137f + (d % 3 == 0 ? 20.f : 0.f));
+    const sh::Coefficients y = sh::evaluate(directions[d]);
+    for (int b = 0; b < 16; ++b) basis.push_back(float(y[std::size_t(b)]));
+  }
+  for (int coefficients : {1, 4, 9, 16}) {
+    std::vector<float> rows; // the basis with `coefficients` values per direction
+    for (std::size_t d = 0; d < directions.size(); ++d)
+      for (int b = 0; b < coefficients; ++b) rows.push_back(basis[d * 16 + std::size_t(b)]);
+    std::vector<float> c(std::size_t(coefficients), 0.25f);
+    projectVisibility(depth.data(), int(directions.size()), rows.data(), coefficients, 0.2f, c.data());
+    for (int b = 0; b < coefficients; ++b) {
+      double expected = 0.25, magnitude = 0.25;
+      for (std::size_t d = 0; d < directions.size(); ++d) {
+        const double term = std::exp(-double(depth[d])) * 0.2 * double(rows[d * std::size_t(coefficients) + std::size_t(b)]);
+        expected += term;
+        magnitude += std::abs(term);
+      }
+      EXPECT_NEAR(c[std::size_t(b)], expected, 1e-6 * magnitude) << coefficients << " coefficients, " << b;
+    }
+  }
+}
+
 TEST(SkippingEquivalence, Optical_depth_table_gives_the_corrected_opacity_of_a_segment) {
   TransferFunction tf;
   tf.color = {{0, glm::dvec3(1.0)}, {1, glm::dvec3(1.0)}};

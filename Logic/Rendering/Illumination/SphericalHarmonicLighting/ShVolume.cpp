@@ -127,10 +127,7 @@ ShVolume ShVolume::build(const Image<T>& volume, const TransferFunctionTable& ta
   if (useWide && wide.next == 1 && wide.nx > 1 && RowRays::available(spacing)) rows.emplace(wide, spacing);
   const std::size_t directionCount = directions.size();
   auto project = [&](float* c, const float* depth) {
-    for (std::size_t d = 0; d < directionCount; ++d) {
-      const float v = std::exp(-depth[d]) * weight;
-      for (int b = 0; b < out.coefficients; ++b) c[b] += v * basis[d * std::size_t(out.coefficients) + std::size_t(b)];
-    }
+    projectVisibility(depth, int(directionCount), basis.data(), out.coefficients, weight, c);
   };
   tbb::parallel_for(0, out.size[2], [&](int k) {
     std::vector<float> depths(8 * directionCount);

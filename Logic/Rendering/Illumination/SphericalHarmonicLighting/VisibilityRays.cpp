@@ -335,4 +335,52 @@ bool RowRays::available(int) { return false; }
 void RowRays::march(int, int, int, unsigned, float*) const {}
 #endif
 
+static void projectScalar(const float* depth, int directionCount, const float* basis, int coefficients, float weight, float* c) {
+  for (int d = 0; d < directionCount; ++d) {
+    const float v = std::exp(-depth[d]) * weight;
+    for (int b = 0; b < coefficients; ++b) c[b] += v * basis[d * coefficients + b];
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized" // GCC 12: _mm512_undefined inside the AVX-512 intrinsics
+__attribute__((target("avx2,fma,avx512f,avx512vl,avx512dq"))) static void projectAvx512(const float* depth, int directionCount,
+                                                                                          const float* basis, int coefficients,
+                                                                                          float weight, float* c) {
+  const __mmask16 rowMask = __mmask16((1u << coefficients) - 1u);
+  __m512 sum = _mm512_maskz_loadu_ps(rowMask, c);
+  alignas(64) float visible[16];
+  for (int d0 = 0; d0 < directionCount; d0 += 16) {
+    const int count = std::min(16, directionCount - d0);
+    // exp(x), x = -depth clamped to [-87, 0]: x = n ln 2 + r, |r| <= ln 2 / 2, Cephes' expf polynomial, times 2^n.
+    const __m512 x = _mm512_max_ps(_mm512_set1_ps(-87.f),
+                                   _mm512_min_ps(_mm512_setzero_ps(), _mm512_sub_ps(_mm512_setzero_ps(),
+                                                                                  _mm512_maskz_loadu_ps(__mmask16((1u << count) - 1u), depth + d0))));
+    const __m512 n = _mm512_roundscale_ps(_mm512_mul_ps(x, _mm512_set1_ps(1.44269504088896341f)), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+    __m512 r = _mm512_fnmadd_ps(n, _mm512_set1_ps(0.693359375f), x);
+    r = _mm512_fnmadd_ps(n, _mm512_set1_ps(-2.12194440e-4f), r);
+    __m512 p = _mm512_set1_ps(1.9875691500E-4f);
+    p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.3981999507E-3f));
+    p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(8.3334519073E-3f));
+    p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(4.1665795894E-2f));
+    p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.6666665459E-1f));
+    p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(5.0000001201E-1f));
+    p = _mm512_fmadd_ps(p, _mm512_mul_ps(r, r), _mm512_add_ps(r, _mm512_set1_ps(1.f)));
+    _mm512_store_ps(visible, _mm512_mul_ps(_mm512_scalef_ps(p, n), _mm512_set1_ps(weight)));
+    for (int l = 0; l < count; ++l)
+      sum = _mm512_fmadd_ps(_mm512_set1_ps(visible[l]), _mm512_maskz_loadu_ps(rowMask, basis + (d0 + l) * coefficients), sum);
+  }
+  _mm512_mask_storeu_ps(c, rowMask, sum);
+}
+#pragma GCC diagnostic pop
+#endif
+
+void projectVisibility(const float* depth, int directionCount, const float* basis, int coefficients, float weight, float* c) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (coefficients <= 16 && VisibilityRays::wideAvailable()) return projectAvx512(depth, directionCount, basis, coefficients, weight, c);
+#endif
+  projectScalar(depth, directionCount, basis, coefficients, weight, c);
+}
+
 } // namespace tv

@@ -66,4 +66,10 @@ private:
   std::vector<std::uint16_t> inside_; ///< steps inside the volume: per direction, x, then y, then z start coordinate
 };
 
+/// A grid point's SH coefficients: c[b] += sum over directions d of exp(-depth[d]) weight
+/// basis[d coefficients + b] (coefficients <= 16). AVX-512 where it runs (a polynomial exp
+/// within 2 float ulps of std::exp, one 16-float row per direction), else scalar.
+/// Profile: the scalar projection with std::exp was ~35 ms CPU of the SH build (perf).
+void projectVisibility(const float* depth, int directionCount, const float* basis, int coefficients, float weight, float* c);
+
 } // namespace tv
