@@ -2,11 +2,46 @@
 
 #include "Core/MemoryLimits.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include <algorithm>
 #include <utility>
 #include <variant>
 
 namespace tv {
+
+namespace {
+
+/// The smallest and largest voxel: blocks in parallel, each with eight independent running
+/// extremes (std::minmax_element's chain of compares was 10 ms of a 190 ms SH build, perf).
+template <typename T>
+std::pair<double, double> valueRange(const std::vector<T>& v) {
+  if (v.empty()) return {0.0, 0.0};
+  using Range = std::pair<T, T>;
+  const Range all = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, v.size(), std::size_t(1) << 16), Range(v[0], v[0]),
+      [&](const tbb::blocked_range<std::size_t>& block, Range range) {
+        T lo[8], hi[8];
+        std::fill(lo, lo + 8, range.first);
+        std::fill(hi, hi + 8, range.second);
+        std::size_t n = block.begin();
+        for (; n + 8 <= block.end(); n += 8)
+          for (int l = 0; l < 8; ++l) {
+            lo[l] = v[n + std::size_t(l)] < lo[l] ? v[n + std::size_t(l)] : lo[l];
+            hi[l] = hi[l] < v[n + std::size_t(l)] ? v[n + std::size_t(l)] : hi[l];
+          }
+        for (; n < block.end(); ++n) {
+          lo[0] = v[n] < lo[0] ? v[n] : lo[0];
+          hi[0] = hi[0] < v[n] ? v[n] : hi[0];
+        }
+        return Range(*std::min_element(lo, lo + 8), *std::max_element(hi, hi + 8));
+      },
+      [](const Range& a, const Range& b) { return Range(std::min(a.first, b.first), std::max(a.second, b.second)); });
+  return {double(all.first), double(all.second)};
+}
+
+} // namespace
 
 EffectGraph::Key EffectGraph::keyOf(const RenderRequest& r, bool withTransferFunction, std::vector<double> parameters) {
   return {{volumeVoxels(r.volume), volumeVoxelCount(r.volume), r.volumeVersion},
@@ -18,12 +53,7 @@ const TransferFunctionTable& EffectGraph::table(const RenderRequest& r, std::vec
   return cached<TransferFunctionTable>(
       "transfer-function-table", keyOf(r, true), built,
       [&] {
-        const auto [lo, hi] = std::visit(
-            [](auto* image) {
-              const auto [a, b] = std::minmax_element(image->voxels.begin(), image->voxels.end());
-              return std::pair<double, double>(double(*a), double(*b));
-            },
-            r.volume);
+        const auto [lo, hi] = std::visit([](auto* image) { return valueRange(image->voxels); }, r.volume);
         return TransferFunctionTable::build(r.transferFunction, lo, hi);
       },
       [](const TransferFunctionTable& t) { return t.entries.size() * sizeof(glm::vec4); });
