@@ -10,7 +10,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <new>
+#include <type_traits>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 #ifdef __linux__
 #include <sys/mman.h>
@@ -37,6 +43,48 @@ struct VisibleRange {
     return next[std::size_t(a)] <= b;
   }
 };
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized" // GCC 12: _mm512_undefined inside the AVX-512 intrinsics
+/// One row of cells (j, k) of a float volume, 16 cells at a time: the min and max of each
+/// cell's 8 corners (the corner rows y, y + dy, z, z + dz; x + 1 is x itself in the last
+/// column) and VisibleRange's test with a gather of `next`. Bit i of `row` (zeroed, nx bits)
+/// is cell i. The same values and comparisons as the scalar loop.
+__attribute__((target("avx2,fma,avx512f,avx512vl,avx512dq,avx512bw"))) void visibleCellRowAvx512(
+    const float* v, std::size_t nx, std::size_t dy, std::size_t dz, const VisibleRange& visible, std::uint16_t* row) {
+  const float* r[4] = {v, v + dy, v + dz, v + dy + dz};
+  const __m512 lo = _mm512_set1_ps(visible.table.lo), scale = _mm512_set1_ps(visible.table.scale);
+  const __m512 last = _mm512_set1_ps(float(visible.table.entries.size() - 1));
+  for (std::size_t i = 0; i < nx; i += 16) {
+    const std::size_t left = nx - i;
+    const __mmask16 here = left >= 16 ? __mmask16(0xffff) : __mmask16((1u << left) - 1u);
+    const __mmask16 right = left >= 17 ? __mmask16(0xffff) : __mmask16((1u << (left - 1)) - 1u); // x + 1 inside
+    __m512 small = _mm512_set1_ps(INFINITY), large = _mm512_set1_ps(-INFINITY);
+    for (const float* corners : r) {
+      const __m512 a = _mm512_maskz_loadu_ps(here, corners + i);
+      const __m512 b = _mm512_mask_loadu_ps(a, right, corners + i + 1);
+      small = _mm512_min_ps(small, _mm512_min_ps(a, b));
+      large = _mm512_max_ps(large, _mm512_max_ps(a, b));
+    }
+    // clamp(floor(position), 0, last) and clamp(ceil(position), 0, last): equal for the finite positions
+    const __m512 from = _mm512_min_ps(last, _mm512_max_ps(_mm512_setzero_ps(), _mm512_floor_ps(_mm512_mul_ps(_mm512_sub_ps(small, lo), scale))));
+    const __m512 to = _mm512_min_ps(last, _mm512_max_ps(_mm512_setzero_ps(), _mm512_ceil_ps(_mm512_mul_ps(_mm512_sub_ps(large, lo), scale))));
+    const __m512i first = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), here, _mm512_cvttps_epi32(from), visible.next.data(), 4);
+    row[i / 16] = std::uint16_t(_mm512_mask_cmple_epi32_mask(here, first, _mm512_cvttps_epi32(to)));
+  }
+}
+#pragma GCC diagnostic pop
+
+bool cellRowsAvx512() {
+  static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                          __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
+  return yes;
+}
+#else
+bool cellRowsAvx512() { return false; }
+void visibleCellRowAvx512(const float*, std::size_t, std::size_t, std::size_t, const VisibleRange&, std::uint16_t*) {}
+#endif
 
 constexpr std::size_t kHugePage = std::size_t(2) << 20;
 
@@ -218,6 +266,32 @@ CellOccupancy CellOccupancy::build(const Image<T>& volume, const TransferFunctio
   CellOccupancy c;
   c.bits.assign((count + 63) / 64, 0);
   const T* v = volume.voxels.data();
+  if constexpr (std::is_same_v<T, float>) {
+    if (cellRowsAvx512() && nx >= 1) {
+      // Rows of cells in parallel, 16 cells a vector (perf: the per-cell loop was 20-30 ms of
+      // the SH build). Every cell is tested: one in an empty brick is invisible anyway (its
+      // corners lie in the brick's range, and a sub-range of an invisible range is invisible).
+      // A row's bits go into the words it overlaps; words shared by two rows take an atomic or.
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ny * nz, 16), [&](const tbb::blocked_range<std::size_t>& rows) {
+        std::vector<std::uint16_t> row((nx + 63) / 64 * 4 + 4, 0);
+        for (std::size_t r = rows.begin(); r < rows.end(); ++r) {
+          const std::size_t j = r % ny, k = r / ny, start = r * nx;
+          std::fill(row.begin(), row.end(), std::uint16_t(0));
+          visibleCellRowAvx512(v + start, nx, j + 1 < ny ? nx : 0, k + 1 < nz ? nx * ny : 0, visible, row.data());
+          const unsigned shift = unsigned(start & 63);
+          for (std::size_t w = 0; w * 64 < nx; ++w) {
+            std::uint64_t bits;
+            std::memcpy(&bits, row.data() + 4 * w, sizeof bits);
+            if (!bits) continue;
+            std::uint64_t* target = &c.bits[(start >> 6) + w];
+            __atomic_fetch_or(target, bits << shift, __ATOMIC_RELAXED);
+            if (shift && (bits >> (64 - shift))) __atomic_fetch_or(target + 1, bits >> (64 - shift), __ATOMIC_RELAXED);
+          }
+        }
+      });
+      return c;
+    }
+  }
   // Words of 64 cells in x order: each task writes whole words, so no two share one.
   // Per x its brick column and per row its row of brick classes, so a cell's brick costs no
   // division (three per cell were most of this build: 26 ms of the SH build's ~300, perf).

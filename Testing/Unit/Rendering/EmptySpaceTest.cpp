@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cstdlib>
 #include <random>
 
@@ -107,6 +109,32 @@ void forEachBrickLookup(const ImageF& v, const TransferFunctionTable& table, Che
 }
 
 } // namespace
+
+TEST(EmptySpace, Cell_bits_of_a_float_volume_row_by_row_equal_the_per_cell_build) {
+  // A float volume's bits are built 16 cells a vector per row (AVX-512 where it runs), rows
+  // meeting in shared words; an int16 volume of the same values takes the per-cell loop.
+  // Odd sizes: rows of 37 cells start anywhere in a word; the last column and row reuse x, y.
+  for (const std::array<int, 3>& size : {std::array<int, 3>{37, 11, 9}, std::array<int, 3>{16, 13, 7}, std::array<int, 3>{32, 9, 6},
+                                         std::array<int, 3>{17, 6, 4}, std::array<int, 3>{1, 7, 2}}) {
+    const Geometry g = test::makeGeometry(std::size_t(size[0]), std::size_t(size[1]), std::size_t(size[2]));
+    std::mt19937 random(11);
+    std::uniform_int_distribution<int> value(0, 60);
+    ImageF v(g, 0.f);
+    Image<std::int16_t> w(g, 0);
+    for (std::size_t n = 0; n < v.voxels.size(); ++n) {
+      const int x = value(random) < 45 ? 0 : value(random);
+      v.voxels[n] = float(x);
+      w.voxels[n] = std::int16_t(x);
+    }
+    const TransferFunctionTable table = thresholdTable(20);
+    const CellOccupancy rows = CellOccupancy::build(v, table), cells = CellOccupancy::build(w, table);
+    int marked = 0;
+    for (std::size_t n = 0; n < v.voxels.size(); ++n) marked += cells.visible(n);
+    EXPECT_GT(marked, int(v.voxels.size()) / 20) << size[0];
+    EXPECT_LT(marked, int(v.voxels.size())) << size[0];
+    EXPECT_EQ(rows.bits, cells.bits) << size[0] << " x " << size[1] << " x " << size[2];
+  }
+}
 
 TEST(EmptySpace, Cell_bits_built_past_empty_bricks_equal_those_built_from_every_cell) {
   // The build that skips cells in empty bricks must mark exactly the cells the full build marks.
