@@ -268,11 +268,13 @@ __attribute__((target("avx2,fma,avx512f,avx512vl,avx512dq,bmi2"))) void RowRays:
     }
     const __m256i exit = _mm256_load_si256(reinterpret_cast<const __m256i*>(exits));
     const Step* step = &steps_[std::size_t(d) * std::size_t(r_.stepCount)];
+    // `live` (inside the volume) picks what is read and never waits on a sum; `running`
+    // (below the stop) masks the sums only, so the loads of a step overlap earlier steps.
     __mmask8 running = __mmask8(lanes);
     __m256 depth = zero;
     for (int s = 0; s < count; ++s) {
-      const __mmask8 live = _mm256_mask_cmpgt_epi32_mask(running, exit, _mm256_set1_epi32(s));
-      if (live == 0) break;
+      const __mmask8 live = _mm256_mask_cmpgt_epi32_mask(__mmask8(lanes), exit, _mm256_set1_epi32(s));
+      if ((live & running) == 0) break;
       const std::int64_t c = base + step[s].offset; // lane 0's cell (lane 0 itself may be outside)
       // The eight lanes' cell bits: bits c, c + m, ... of the bit array, from two words.
       std::uint64_t word;
@@ -292,6 +294,7 @@ __attribute__((target("avx2,fma,avx512f,avx512vl,avx512dq,bmi2"))) void RowRays:
       const __m256 fx = _mm256_set1_ps(step[s].fx), fy = _mm256_set1_ps(step[s].fy), fz = _mm256_set1_ps(step[s].fz);
       const __m256 gx = _mm256_sub_ps(one, fx), gy = _mm256_sub_ps(one, fy), gz = _mm256_sub_ps(one, fz);
       __m256 corner[4];
+#pragma GCC unroll 4
       for (int q = 0; q < 4; ++q) {
         const std::int64_t a = c + rows[q];
         __m512 first, second;
@@ -320,7 +323,7 @@ __attribute__((target("avx2,fma,avx512f,avx512vl,avx512dq,bmi2"))) void RowRays:
       const __m512i sp = _mm512_castpd_si512(sigmaPairs);
       const __m256 s0 = _mm256_castsi256_ps(_mm512_cvtepi64_epi32(sp)), s1 = _mm256_castsi256_ps(_mm512_cvtepi64_epi32(_mm512_srli_epi64(sp, 32)));
       const __m256 sigma = _mm256_fmadd_ps(s1, f, _mm256_mul_ps(s0, _mm256_sub_ps(one, f)));
-      depth = _mm256_mask_add_ps(depth, occupied, depth, _mm256_mul_ps(sigma, _mm256_set1_ps(step[s].length)));
+      depth = _mm256_mask_add_ps(depth, occupied & running, depth, _mm256_mul_ps(sigma, _mm256_set1_ps(step[s].length)));
       running = _mm256_mask_cmp_ps_mask(running, depth, stop, _CMP_LT_OQ);
     }
     alignas(32) float out[8];
