@@ -343,20 +343,44 @@ std::vector<std::uint8_t> classifyBricks(const BrickMinMax& bricks, const Transf
   // each over the 13 already visited of the 26 neighbours (exact for this metric). Written
   // here because ITK's distance maps are Euclidean, and the brick grid has only thousands of cells.
   const int nx = bricks.bricks[0], ny = bricks.bricks[1], nz = bricks.bricks[2];
+  // The 13 neighbours as linear offsets, for bricks off the grid's faces (no bounds tests);
+  // (i, j, k) stepped along with the raster, no division per brick (perf: this was ~5 ms of
+  // the SH build on Colin27's 116 k bricks of 4 voxels).
+  int offsets[13], count = 0;
+  for (int dk = -1; dk <= 0; ++dk)
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di)
+        if (!(dk == 0 && (dj > 0 || (dj == 0 && di >= 0)))) offsets[count++] = di + nx * (dj + ny * dk);
   auto pass = [&](int sign) {
-    for (int c = 0; c < nx * ny * nz; ++c) {
-      const int n = sign > 0 ? c : nx * ny * nz - 1 - c;
-      const int i = n % nx, j = (n / nx) % ny, k = n / (nx * ny);
+    const int total = nx * ny * nz;
+    int i = sign > 0 ? 0 : nx - 1, j = sign > 0 ? 0 : ny - 1, k = sign > 0 ? 0 : nz - 1;
+    for (int c = 0; c < total; ++c) {
+      const int n = sign > 0 ? c : total - 1 - c;
       int best = distance[std::size_t(n)];
-      for (int dk = -1; dk <= 0; ++dk)
-        for (int dj = -1; dj <= 1; ++dj)
-          for (int di = -1; di <= 1; ++di) {
-            if (dk == 0 && (dj > 0 || (dj == 0 && di >= 0))) continue; // not visited yet in this pass
-            const int ii = i + sign * di, jj = j + sign * dj, kk = k + sign * dk;
-            if (ii < 0 || jj < 0 || kk < 0 || ii >= nx || jj >= ny || kk >= nz) continue;
-            best = std::min(best, distance[bricks.index(ii, jj, kk)] + 1);
-          }
+      if (best == 0) {
+        // visible: stays 0
+      } else if (i > 0 && i < nx - 1 && j > 0 && j < ny - 1 && (sign > 0 ? k > 0 : k < nz - 1)) {
+        for (int o = 0; o < count; ++o) best = std::min(best, distance[std::size_t(n + sign * offsets[o])] + 1);
+      } else {
+        for (int dk = -1; dk <= 0; ++dk)
+          for (int dj = -1; dj <= 1; ++dj)
+            for (int di = -1; di <= 1; ++di) {
+              if (dk == 0 && (dj > 0 || (dj == 0 && di >= 0))) continue; // not visited yet in this pass
+              const int ii = i + sign * di, jj = j + sign * dj, kk = k + sign * dk;
+              if (ii < 0 || jj < 0 || kk < 0 || ii >= nx || jj >= ny || kk >= nz) continue;
+              best = std::min(best, distance[bricks.index(ii, jj, kk)] + 1);
+            }
+      }
       distance[std::size_t(n)] = std::uint8_t(std::min(best, kFar));
+      i += sign;
+      if (i == nx || i < 0) {
+        i = sign > 0 ? 0 : nx - 1;
+        j += sign;
+        if (j == ny || j < 0) {
+          j = sign > 0 ? 0 : ny - 1;
+          k += sign;
+        }
+      }
     }
   };
   pass(+1);
