@@ -220,9 +220,15 @@ TEST(SkippingEquivalence, SH_visibility_of_rows_of_grid_points_on_voxels_equals_
     std::vector<float> eight(8 * count, -1.f), one(count);
     double worst = 0;
     int compared = 0, crossing = 0;
-    for (int k = 0; k <= rays.nz - 2; k += 5)
-      for (int j = 0; j <= rays.ny - 2; j += 3)
-        for (int i = 0; i + 7 * spacing <= rays.nx - 2; i += 7) {
+    // No direction of these 21 is parallel to x = const: the upper x face marches in rows too;
+    // some are parallel to y = const and z = const (a zero component): those faces are left to
+    // the point march.
+    EXPECT_EQ(row.lastStart(0), rays.nx - 1);
+    EXPECT_EQ(row.lastStart(1), rays.ny - 2);
+    EXPECT_EQ(row.lastStart(2), rays.nz - 2);
+    for (int k = 0; k <= row.lastStart(2); k += 4)
+      for (int j = 0; j <= row.lastStart(1); j += 3)
+        for (int i = 0; i + 7 * spacing <= row.lastStart(0); i += 7) {
           const unsigned lanes = (i + j + k) % 3 == 0 ? 0xffu : 0xa5u ^ unsigned(i + j + k); // full rows and patterns
           row.march(i, j, k, lanes, eight.data());
           for (int l = 0; l < 8; ++l) {

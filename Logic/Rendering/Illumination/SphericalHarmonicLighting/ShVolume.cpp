@@ -144,8 +144,8 @@ ShVolume ShVolume::build(const Image<T>& volume, const TransferFunctionTable& ta
             std::copy(openSky.begin(), openSky.end(), c);
             continue;
           }
-          if (rows && p.x == float(spacing * i) && p.y == std::floor(p.y) && p.z == std::floor(p.z) && p.x <= boxHi.x - 1.f &&
-              p.y <= boxHi.y - 1.f && p.z <= boxHi.z - 1.f) {
+          if (rows && p.x == float(spacing * i) && p.y == std::floor(p.y) && p.z == std::floor(p.z) && p.x <= float(rows->lastStart(0)) &&
+              p.y <= float(rows->lastStart(1)) && p.z <= float(rows->lastStart(2))) {
             rowLanes |= 1u << (i - i0);
             p0 = glm::vec3(float(spacing * i0), p.y, p.z);
             continue;

@@ -198,6 +198,11 @@ void VisibilityRays::march(float px, float py, float pz, float* depth) const {
 
 RowRays::RowRays(const VisibilityRays& rays, int spacing) : r_(rays), spacing_(spacing) {
   const int n[3] = {r_.nx, r_.ny, r_.nz};
+  for (int a = 0; a < 3; ++a) {
+    bool parallel = false;
+    for (int d = 0; d < r_.directionCount; ++d) parallel = parallel || r_.directions[3 * d + a] == 0.f;
+    lastStart_[a] = parallel ? n[a] - 2 : n[a] - 1;
+  }
   const std::int64_t stride[3] = {1, r_.nx, std::int64_t(r_.nx) * r_.ny};
   steps_.resize(std::size_t(r_.directionCount) * std::size_t(r_.stepCount));
   inside_.resize(std::size_t(r_.directionCount) * std::size_t(n[0] + n[1] + n[2]));

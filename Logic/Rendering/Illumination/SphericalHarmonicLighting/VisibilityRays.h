@@ -49,10 +49,14 @@ struct RowRays {
   RowRays(const VisibilityRays& rays, int spacing);
   /// Whether this machine runs it, for this spacing (and volume: nx > 1).
   static bool available(int spacing);
+  /// The largest start coordinate on axis a (0 x, 1 y, 2 z): n - 1 (the upper face) when no
+  /// direction is parallel to that face, else n - 2 (along the face the march clamps the
+  /// cell, which a fixed offset cannot).
+  int lastStart(int axis) const { return lastStart_[axis]; }
   /// Optical depth of every direction's ray from voxel (i + spacing l, j, k) into
   /// depth[l * directionCount + d], for each lane l < 8 whose bit is set in `lanes`. Each
-  /// such point must lie below every upper face (i + spacing l <= nx - 2, j <= ny - 2,
-  /// k <= nz - 2); the sums are VisibilityRays::march's within the rounding of the weights.
+  /// such point must have i + spacing l <= lastStart(0), j <= lastStart(1), k <= lastStart(2);
+  /// the sums are VisibilityRays::march's within the rounding of the weights.
   void march(int i, int j, int k, unsigned lanes, float* depth) const;
 
 private:
@@ -62,13 +66,14 @@ private:
   };
   VisibilityRays r_;
   int spacing_ = 1;
+  int lastStart_[3] = {0, 0, 0};
   std::vector<Step> steps_;           ///< [direction * stepCount + step]
   std::vector<std::uint16_t> inside_; ///< steps inside the volume: per direction, x, then y, then z start coordinate
 };
 
 /// A grid point's SH coefficients: c[b] += sum over directions d of exp(-depth[d]) weight
 /// basis[d coefficients + b] (coefficients <= 16). AVX-512 where it runs (a polynomial exp
-/// within 2 float ulps of std::exp, one 16-float row per direction), else scalar.
+/// of ~2e-7 relative error, Cephes' expf; one 16-float row per direction), else scalar.
 /// Profile: the scalar projection with std::exp was ~35 ms CPU of the SH build (perf).
 void projectVisibility(const float* depth, int directionCount, const float* basis, int coefficients, float weight, float* c);
 
