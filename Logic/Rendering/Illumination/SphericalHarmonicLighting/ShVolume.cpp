@@ -33,7 +33,7 @@ ShVolume ShVolume::build(const Image<T>& volume, const TransferFunctionTable& ta
     out.volumeToSh[a] = n > 1 ? float(out.size[std::size_t(a)] - 1) / float(n - 1) : 1.f;
   }
   const std::size_t points = std::size_t(out.size[0]) * std::size_t(out.size[1]) * std::size_t(out.size[2]);
-  out.values.assign(points * std::size_t(out.coefficients), 0.f);
+  out.values.resize(points * std::size_t(out.coefficients)); // zeros from untouched pages, written in the parallel loop
 
   // The same directions at every point, with their basis values: a fixed set keeps
   // neighbouring points consistent (no noise between them).

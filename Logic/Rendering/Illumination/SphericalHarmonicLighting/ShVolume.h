@@ -21,7 +21,7 @@ struct ShVolume {
   std::array<int, 3> size{};
   glm::vec3 volumeToSh{1.f}; ///< SH-grid index = volume index * this
   int coefficients = 16;     ///< bands^2
-  std::vector<float> values; ///< per grid point, `coefficients` floats
+  std::vector<float, ZeroPageAllocator<float>> values; ///< per grid point, `coefficients` floats (zero pages: no fill before the build writes them)
 
   template <typename T>
   /// `cells` (classified under the same table and bricks), when given, spares interpolating
