@@ -5,8 +5,8 @@
 // termination helps less). Reports the median frame time of each, the median ratio of frames
 // rendered back to back (one of ours, one of VTK's), and each renderer's RMSE against its
 // own converged reference (sample distance 0.05 mm).
-// Run under a display: xvfb-run -a build/Testing/Benchmarks/tv_vtk_peer_benchmark [--case=NAME] [DUMP_DIR]
-// (NAME: unshaded, shaded or semi; all three without). With DUMP_DIR, each view's images and their error against the reference (|difference|
+// Run under a display: xvfb-run -a build/Testing/Benchmarks/tv_vtk_peer_benchmark [--case=NAME] [--threads=N] [DUMP_DIR]
+// (NAME: unshaded, shaded or semi; all three without. N: threads of both renderers, 2 by default). With DUMP_DIR, each view's images and their error against the reference (|difference|
 // times 16) are written there as PNG, to see where each renderer's error lies.
 #include "IO/NiftiIO.h"
 #include "IO/PngIO.h"
@@ -32,6 +32,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 using namespace tv;
@@ -90,7 +91,7 @@ struct VtkScene {
   vtkNew<vtkVolumeProperty> property;
   vtkNew<vtkLight> light;
 
-  VtkScene(vtkImageData* data, const TransferFunction& tf, bool shaded, const BlinnPhongSettings& phong) {
+  VtkScene(vtkImageData* data, const TransferFunction& tf, bool shaded, const BlinnPhongSettings& phong, int threads) {
     vtkNew<vtkColorTransferFunction> color;
     for (const auto& p : tf.color) color->AddRGBPoint(p.x, p.rgb.r, p.rgb.g, p.rgb.b);
     vtkNew<vtkPiecewiseFunction> opacity;
@@ -105,7 +106,7 @@ struct VtkScene {
     property->SetSpecular(phong.specular);
     property->SetSpecularPower(phong.shininess);
     mapper->SetInputData(data);
-    mapper->SetNumberOfThreads(2);
+    mapper->SetNumberOfThreads(threads);
     mapper->SetAutoAdjustSampleDistances(0);
     mapper->SetLockSampleDistanceToInputSpacing(0);
     volume->SetMapper(mapper);
@@ -179,9 +180,11 @@ void dump(const std::string& path, const std::vector<glm::vec3>& image, const st
 
 int main(int argc, char** argv) {
   std::string dumpDir, only;
+  int threads = 2;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg.rfind("--case=", 0) == 0) only = arg.substr(7);
+    else if (arg.rfind("--threads=", 0) == 0) threads = std::max(1, std::atoi(arg.c_str() + 10));
     else dumpDir = arg;
   }
   const ImageF t1 = readNiftiFloat(TUMORVIS_CH2_PATH);
@@ -209,9 +212,9 @@ int main(int argc, char** argv) {
     request.transferFunction = tf;
     request.model = shaded ? IlluminationModel::Phong : IlluminationModel::None;
     request.width = request.height = kSize;
-    request.threads = 2;
+    request.threads = threads;
     request.rayCast.earlyTerminationOpacity = 0.99;
-    VtkScene vtk(data, tf, shaded, request.phong);
+    VtkScene vtk(data, tf, shaded, request.phong, threads);
     EffectGraph graph;
     std::vector<double> ourTimes, vtkTimes, ratios;
     for (std::size_t v = 0; v < views.size(); ++v) {
