@@ -18,6 +18,7 @@
 #include <limits>
 #include <memory>
 #include <cmath>
+#include <cstdlib>
 
 namespace tv {
 
@@ -61,7 +62,7 @@ struct RaySetup {
 
 /// Set up apart from the march, a tile's rays at a time: their divisions and square roots
 /// then overlap instead of stalling each march.
-RaySetup setupRay(const FrameSetup& f, const Ray& ray, const glm::dvec3& qOrigin) {
+TV_INLINE RaySetup setupRay(const FrameSetup& f, const Ray& ray, const glm::dvec3& qOrigin) {
   RaySetup s;
   s.ray = ray;
   s.qDirection = f.space.vector(ray.direction);
@@ -88,7 +89,7 @@ struct PolicyShading {
 /// What a frame's samples do is the Policy, fixed per frame: the march core is instantiated per
 /// policy so the per-sample code carries no tests of frame constants.
 template <typename T, typename Policy>
-PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const FrameSetup& f, const typename Policy::Frame& shading,
+TV_INLINE PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const FrameSetup& f, const typename Policy::Frame& shading,
                     const VolumeSampler<T>& volumeSampler, const BrickLookup& bricks, const glm::dvec3& qOrigin, const RaySetup& setup) {
   PixelOutput out;
   if (setup.span.empty()) return out;
@@ -111,6 +112,70 @@ PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, const Frame
   return out;
 }
 
+/// What every tile of a frame reads.
+template <typename Policy, typename T>
+struct FrameTiles {
+  const RenderRequest& r;
+  const RayCastInputs& in;
+  RenderResult& result;
+  const FrameSetup& frame;
+  const Camera::PixelRays& rays;
+  const VolumeSampler<T>& sampler;
+  const BrickLookup& bricks;
+  const glm::dvec3& qEye;
+  const Camera::PixelRays::Rect& boxPixels;
+  const typename Policy::Frame& shading;
+};
+
+/// One tile's rays; returns the samples taken. Inlined into each instruction-set variant below.
+template <typename Policy, typename T>
+TV_INLINE std::uint64_t castTile(const FrameTiles<Policy, T>& f, int tile) {
+  const TileRect t = tileRect(tile, f.r.width, f.r.height);
+  const int x0 = t.x0, y0 = t.y0, x1 = t.x1, y1 = t.y1;
+  const Camera::PixelRays::Rect& box = f.boxPixels;
+  if (x1 <= box.x0 || x0 >= box.x1 || y1 <= box.y0 || y0 >= box.y1) return 0; // the tile stays empty
+  std::array<RaySetup, kTile * kTile> setups;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x)
+      setups[std::size_t((y - y0) * kTile + (x - x0))] = box.contains(x, y) ? setupRay(f.frame, f.rays(x, y), f.qEye) : RaySetup{};
+  std::uint64_t samples = 0;
+  // forEachTilePixel's order, written out: a call would be compiled once, for the baseline.
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const RaySetup& setup = setups[std::size_t((y - y0) * kTile + (x - x0))];
+      const PixelOutput p = castOne<T, Policy>(f.r, f.in, f.frame, f.shading, f.sampler, f.bricks, f.qEye, setup);
+      const std::size_t pixel = f.result.index(x, y);
+      f.result.color[pixel] = p.color;
+      f.result.depth[pixel] = p.depth;
+      f.result.firstHit[pixel] = p.hit;
+      samples += p.samples;
+    }
+  return samples;
+}
+
+template <typename Policy, typename T>
+std::uint64_t castTileBaseline(const FrameTiles<Policy, T>& f, int tile) {
+  return castTile(f, tile);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+/// The same tile compiled for AVX2 and FMA, chosen at run time. The per-sample chain (cell,
+/// trilinear, TF blend, 8-corner shading blend, compositing) is latency-bound, not
+/// instruction-bound: VEX alone took 14 % of the instructions and no time, fused
+/// multiply-adds shorten every lerp and blend of the chain (callgrind and frame times in
+/// docs/notes/ray.md). A fused multiply-add rounds once where the baseline rounds twice: pixels
+/// may differ from the baseline build's in the last bits (at most 1 of 255 in 8 bits).
+template <typename Policy, typename T>
+__attribute__((target("avx2,fma"))) std::uint64_t castTileAvx2(const FrameTiles<Policy, T>& f, int tile) {
+  return castTile(f, tile);
+}
+/// TV_RAYCAST_BASELINE=1 in the environment keeps the baseline build (to compare or profile).
+bool haveAvx2() {
+  static const bool use = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && !std::getenv("TV_RAYCAST_BASELINE");
+  return use;
+}
+#endif
+
 template <typename Policy, typename T>
 void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs& in, RenderResult& result,
              ProgressReporter& progress) {
@@ -123,28 +188,16 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
   // Rays outside the box's projection miss it: they need no setup (their pixels stay empty).
   const Camera::PixelRays::Rect boxPixels = rays.bounds(volume.geometry.cornerCentres());
   const typename Policy::Frame shading = Policy::frame(ShadingSetup{r, in, frame.space, frame.lights});
+  const FrameTiles<Policy, T> f{r, in, result, frame, rays, sampler, bricks, qEye, boxPixels, shading};
+  std::uint64_t (*cast)(const FrameTiles<Policy, T>&, int) = castTileBaseline<Policy, T>;
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (haveAvx2()) cast = castTileAvx2<Policy, T>;
+#endif
   const int tiles = tileCount(r.width, r.height);
   std::vector<std::uint64_t> tileSamples(std::size_t(tiles), 0);
   tbb::parallel_for(0, tiles, [&](int tile) {
     if (progress.cancelRequested()) return; // the remaining tiles are skipped
-    const TileRect t = tileRect(tile, r.width, r.height);
-    const int x0 = t.x0, y0 = t.y0, x1 = t.x1, y1 = t.y1;
-    if (x1 <= boxPixels.x0 || x0 >= boxPixels.x1 || y1 <= boxPixels.y0 || y0 >= boxPixels.y1) return; // the tile stays empty
-    std::array<RaySetup, kTile * kTile> setups;
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x)
-        setups[std::size_t((y - y0) * kTile + (x - x0))] = boxPixels.contains(x, y) ? setupRay(frame, rays(x, y), qEye) : RaySetup{};
-    std::uint64_t samples = 0;
-    forEachTilePixel(t, [&](int x, int y) {
-      const RaySetup& setup = setups[std::size_t((y - y0) * kTile + (x - x0))];
-      const PixelOutput p = castOne<T, Policy>(r, in, frame, shading, sampler, bricks, qEye, setup);
-      const std::size_t pixel = result.index(x, y);
-      result.color[pixel] = p.color;
-      result.depth[pixel] = p.depth;
-      result.firstHit[pixel] = p.hit;
-      samples += p.samples;
-    });
-    tileSamples[std::size_t(tile)] = samples;
+    tileSamples[std::size_t(tile)] = cast(f, tile);
   });
   if (progress.cancelRequested()) throw Cancelled();
   result.samples = 0;
