@@ -153,7 +153,7 @@ struct BrickRay {
     // An empty cube (the brick and d - 1 bricks around it) is shrunk by a hundredth of a
     // voxel, so rounding of sample positions can never carry a leap into a visible brick; a
     // visible brick's end may be off by rounding (a sample more or less is tested again).
-    const double grow = d > 0 ? double(d - 1) * double(lookup.size) - 0.01 : 0.0;
+    const double grow = double(std::max(d - 1, 0)) * double(lookup.size) - (d > 0 ? 0.01 : 0.0); // no branch: d is data
     double leave = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a) {
       const double t = (double(b[a] * lookup.size) + start[a]) * inverse[a] + grow * absInverse[a] + idle[a];

@@ -118,7 +118,8 @@ struct FrontToBack {
   TV_INLINE bool operator()(const glm::vec3& rgb, const Sample& s, double t, double length) {
     const float before = color.a;
     compositeFrontToBack(color, rgb, s.alpha);
-    if (before < surface && color.a >= surface) {
+    // One branch, taken once per ray (with && two, mispredicted at the samples around the surface).
+    if (int(before < surface) & int(color.a >= surface)) {
       depth = float(t + 0.5 * length);
       hit = glm::vec3(ray->origin + ray->direction * (t + 0.5 * length));
     }
