@@ -169,10 +169,11 @@ template <typename Policy, typename T>
 __attribute__((target("avx2,fma"))) std::uint64_t castTileAvx2(const FrameTiles<Policy, T>& f, int tile) {
   return castTile(f, tile);
 }
-/// TV_RAYCAST_BASELINE=1 in the environment keeps the baseline build (to compare or profile).
+/// TV_RAYCAST_BASELINE set in the environment keeps the baseline build (to compare or
+/// profile; read per frame, so a test can compare both).
 bool haveAvx2() {
-  static const bool use = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && !std::getenv("TV_RAYCAST_BASELINE");
-  return use;
+  static const bool cpu = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return cpu && !std::getenv("TV_RAYCAST_BASELINE");
 }
 #endif
 

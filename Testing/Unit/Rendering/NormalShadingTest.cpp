@@ -8,10 +8,12 @@
 #include "Rendering/IndexSpace.h"
 #include "Rendering/RayCaster.h"
 #include "Rendering/Shading/NormalShading.h"
+#include "Rendering/VolumeRenderer.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <random>
 
 using namespace tv;
@@ -170,4 +172,37 @@ TEST(NormalShading, Normals_computed_per_corner_give_the_cached_volumes_image_bi
   EXPECT_GT(lit, 100u); // the ball is in view
   EXPECT_EQ(shading.grey, colour.r == colour.b);
   }
+}
+
+TEST(NormalShading, The_AVX2_build_of_the_ray_loop_gives_the_baseline_image_within_rounding) {
+  // RayCaster.cpp compiles its tile loop twice and picks AVX2+FMA where the CPU has it;
+  // TV_RAYCAST_BASELINE forces the baseline. A fused multiply-add rounds once where the
+  // baseline rounds twice, so pixels may differ in the last bits, never by more.
+  const Geometry g = test::makeGeometry(30, 26, 22, {1.0, 1.2, 0.9});
+  const ImageF v = test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) {
+    const double r = std::hypot(double(i) - 15, double(j) - 12, double(k) - 11);
+    return float(r < 9 ? 80 + 10 * std::sin(0.9 * double(i + 2 * j)) : 0);
+  });
+  RenderRequest r;
+  r.volume = &v;
+  r.model = IlluminationModel::Phong;
+  r.transferFunction.color = {{0, glm::dvec3(0.9, 0.7, 0.5)}};
+  r.transferFunction.opacity = {{0, 0.0}, {40, 0.0}, {90, 0.3}}; // semi-transparent: long rays
+  r.camera = Camera::orbit(glm::dvec3(14, 15, 10), 90, 40, 20);
+  r.width = r.height = 40;
+  EffectGraph graph;
+  const RenderResult chosen = renderVolume(r, graph);
+  setenv("TV_RAYCAST_BASELINE", "1", 1);
+  const RenderResult baseline = renderVolume(r, graph);
+  unsetenv("TV_RAYCAST_BASELINE");
+  float worst = 0.f;
+  std::size_t seen = 0;
+  for (std::size_t n = 0; n < baseline.color.size(); ++n) {
+    const glm::vec4 d = glm::abs(chosen.color[n] - baseline.color[n]);
+    worst = std::max({worst, d.r, d.g, d.b, d.a});
+    seen += baseline.color[n].a > 0.2f;
+  }
+  EXPECT_LT(worst, 1e-5f); // rounding in float sums over a ray
+  EXPECT_GT(seen, 100u);   // the ball is in view
+  EXPECT_EQ(chosen.samples, baseline.samples); // the same samples taken
 }
