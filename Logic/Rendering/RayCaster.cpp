@@ -164,7 +164,8 @@ std::uint64_t castTileBaseline(const FrameTiles<Policy, T>& f, int tile) {
 /// instruction-bound: VEX alone took 14 % of the instructions and no time, fused
 /// multiply-adds shorten every lerp and blend of the chain (callgrind and frame times in
 /// docs/notes/ray.md). A fused multiply-add rounds once where the baseline rounds twice: pixels
-/// may differ from the baseline build's in the last bits (at most 1 of 255 in 8 bits).
+/// may differ from the baseline build's in the last bits (on the sample T1: 1 of 255 in 8 bits,
+/// in 3-4 of 786432 values).
 template <typename Policy, typename T>
 __attribute__((target("avx2,fma"))) std::uint64_t castTileAvx2(const FrameTiles<Policy, T>& f, int tile) {
   return castTile(f, tile);
