@@ -170,12 +170,6 @@ template <typename Policy, typename T>
 __attribute__((target("avx2,fma"))) std::uint64_t castTileAvx2(const FrameTiles<Policy, T>& f, int tile) {
   return castTile(f, tile);
 }
-/// TV_RAYCAST_BASELINE set in the environment keeps the baseline build (to compare or
-/// profile; read per frame, so a test can compare both).
-bool haveAvx2() {
-  static const bool cpu = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return cpu && !std::getenv("TV_RAYCAST_BASELINE");
-}
 #endif
 
 template <typename Policy, typename T>
@@ -193,7 +187,7 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
   const FrameTiles<Policy, T> f{r, in, result, frame, rays, sampler, bricks, qEye, boxPixels, shading};
   std::uint64_t (*cast)(const FrameTiles<Policy, T>&, int) = castTileBaseline<Policy, T>;
 #if defined(__x86_64__) && defined(__GNUC__)
-  if (haveAvx2()) cast = castTileAvx2<Policy, T>;
+  if (avx2FmaKernels()) cast = castTileAvx2<Policy, T>;
 #endif
   const int tiles = tileCount(r.width, r.height);
   std::vector<std::uint64_t> tileSamples(std::size_t(tiles), 0);
@@ -220,6 +214,15 @@ TV_SHADING_POLICIES(TV_INSTANTIATE_CAST)
 
 void castRays(const RenderRequest& r, const RayCastInputs& in, RenderResult& result, ProgressReporter& progress) {
   modelInfo(r.model).castRays(r, in, result, progress);
+}
+
+bool avx2FmaKernels() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  static const bool cpu = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return cpu && !std::getenv("TV_RAYCAST_BASELINE");
+#else
+  return false;
+#endif
 }
 
 } // namespace tv

@@ -48,4 +48,11 @@ void castRaysWith(const RenderRequest& request, const RayCastInputs& inputs, Ren
 void castRays(const RenderRequest& request, const RayCastInputs& inputs, RenderResult& result,
               ProgressReporter& progress = silentProgress());
 
+/// Whether the renderer's loops compiled a second time for AVX2 + FMA run (the ray caster's
+/// tiles, the slice models' light and view passes): the CPU has both, and TV_RAYCAST_BASELINE
+/// is not set in the environment (to compare with or profile the baseline build; read per
+/// frame, so a test can compare both). A fused multiply-add rounds once where the baseline
+/// rounds twice: images may differ from the baseline's in the last bits.
+bool avx2FmaKernels();
+
 } // namespace tv

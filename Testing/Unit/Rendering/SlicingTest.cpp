@@ -6,6 +6,7 @@
 #include "Fixtures/TestFixtures.h"
 
 #include "Rendering/Illumination/MultidirectionalOcclusion/MultidirectionalOcclusion.h"
+#include "Rendering/Illumination/Slicing/OpticalDepthTable.h"
 #include "Rendering/RayBox.h"
 #include "Rendering/VolumeRenderer.h"
 
@@ -161,4 +162,23 @@ TEST(Slicing, The_pixel_setup_before_the_first_slice_polls_for_a_cancel_per_imag
     EXPECT_THROW(renderVolume(r, graph, cancel), Cancelled) << int(model);
     EXPECT_LE(cancel.asked(), 3 + 1 + workers) << int(model);
   }
+}
+
+TEST(Slicing, The_inline_segment_opacity_equals_one_minus_exp_to_float_precision) {
+  // OpticalDepthTable::segmentOpacity replaces libm's expm1f per sample (a Taylor series below
+  // 0.5, Cephes' expf above): against the double-precision 1 - exp(-d) over the whole range a
+  // segment's optical depth takes, tiny (alpha ~ 1e-9: opacity must not vanish) to past the
+  // point where no light passes.
+  double worstRelative = 0, worstAbsolute = 0;
+  for (double d = 1e-9; d < 120; d *= 1.0007) {
+    const double want = -std::expm1(-d);
+    const double got = OpticalDepthTable::segmentOpacity(float(d));
+    const double wantOfFloat = -std::expm1(-double(float(d))); // the argument's own rounding is not the function's
+    worstRelative = std::max(worstRelative, std::abs(got - wantOfFloat) / wantOfFloat);
+    worstAbsolute = std::max(worstAbsolute, std::abs(got - want));
+  }
+  EXPECT_LT(worstRelative, 3e-7);
+  EXPECT_LT(worstAbsolute, 2e-7);
+  EXPECT_EQ(OpticalDepthTable::segmentOpacity(0.f), 0.f);
+  EXPECT_EQ(OpticalDepthTable::segmentOpacity(1e4f), 1.f);
 }

@@ -6,6 +6,7 @@
 #include "Rendering/Compositing.h"
 #include "Rendering/IndexSpace.h"
 #include "Rendering/RayBox.h"
+#include "Rendering/RayCaster.h"
 #include "Rendering/Shading/BlinnPhong.h"
 #include "Rendering/VolumeSampler.h"
 
@@ -157,7 +158,10 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
   // box (up to rounding: its fractions may leave [0, 1] by a rounding error) serves the
   // scalar and the cached gradients.
   const std::uint64_t* cellBits = in.cells ? in.cells->bits.data() : nullptr;
-  auto visibleCell = [&](const glm::vec3& q, GridCell& cell) {
+  // The light and view passes run compiled for AVX2 + FMA where the CPU has them (as the ray
+  // caster's tiles; Rendering/RayCaster.h): fused multiply-adds shorten the per-sample chains.
+  const bool avx2 = avx2FmaKernels();
+  auto visibleCell = [&](const glm::vec3& q, GridCell& cell) TV_INLINE_LAMBDA {
     if (bricks.empty(q)) return false;
     const auto index = sampler.cellIndexInside(q);
     if (cellBits && !CellOccupancy::visible(cellBits, index.base)) return false;
@@ -165,7 +169,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
     return true;
   };
   const bool nearest = r.rayCast.interpolation == Interpolation::Nearest;
-  auto valueAt = [&](const GridCell& cell) { return nearest ? sampler.nearestAt(cell) : sampler.trilinearAt(cell); };
+  auto valueAt = [&](const GridCell& cell) TV_INLINE_LAMBDA { return nearest ? sampler.nearestAt(cell) : sampler.trilinearAt(cell); };
   const float surface = float(r.rayCast.surfaceOpacity), termination = float(r.rayCast.earlyTerminationOpacity);
   std::vector<std::uint64_t> rowSamples(std::size_t(r.height), 0);
   const OpticalDepthTable opticalDepth(*in.table); // the view's segments differ per pixel
@@ -245,7 +249,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
   // gather the cone for the next slice; `dirty` grows by what it touched.
   auto propagateLight = [&](int s) {
     const double lambda0 = sliceD(s) / lightDotNormal - normalBase;
-    tbb::parallel_for(0, arriving.nv, [&](int b) {
+    auto lightRow = [&](int b) TV_INLINE_LAMBDA {
       // Along a row the texel's point moves on a line: only the part inside the box attenuates.
       const glm::dvec3 rowStart = texelBase + texelB * double(b) + qLight * (lambda0 - normalB * b);
       const glm::dvec3 rowStep = texelA - qLight * normalA;
@@ -274,7 +278,13 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
         if (light[a] < kDark) light[a] = 0.f;
         attenuated.add(a, a, b);
       }
-    });
+    };
+#if defined(__x86_64__) && defined(__GNUC__)
+    auto lightRowAvx2 = [&](int b) __attribute__((target("avx2,fma"))) { lightRow(b); };
+    tbb::parallel_for(0, arriving.nv, [&](int b) { avx2 ? lightRowAvx2(b) : lightRow(b); });
+#else
+    tbb::parallel_for(0, arriving.nv, lightRow);
+#endif
     for (const TexelRect& rect : attenuatedRows) dirty.add(rect);
     if (!blur.empty() && !dirty.empty()) {
       dirty = dirty.grown(blur.reach, arriving.nu, arriving.nv);
@@ -300,7 +310,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
       if (s < sLast) propagateLight(s);
     }
     // View: each pixel's samples on the batch's slices, each lit by the light arriving at its slice.
-    tbb::parallel_for(0, r.height, [&](int y) {
+    auto viewRow = [&](int y) TV_INLINE_LAMBDA {
       RowState& row = rowStates[std::size_t(y)];
       while (row.next < row.order.size() && pixels[result.index(row.order[row.next], y)].first <= s1)
         row.active.push_back(row.order[row.next++]);
@@ -349,7 +359,13 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
       }
       row.active.resize(kept);
       rowSamples[std::size_t(y)] += count;
-    });
+    };
+#if defined(__x86_64__) && defined(__GNUC__)
+    auto viewRowAvx2 = [&](int y) __attribute__((target("avx2,fma"))) { viewRow(y); };
+    tbb::parallel_for(0, r.height, [&](int y) { avx2 ? viewRowAvx2(y) : viewRow(y); });
+#else
+    tbb::parallel_for(0, r.height, viewRow);
+#endif
     remaining = 0;
     for (const RowState& row : rowStates) remaining += row.remaining;
   }
