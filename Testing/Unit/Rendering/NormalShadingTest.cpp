@@ -139,19 +139,34 @@ TEST(NormalShading, Voxel_normals_follow_the_analytic_gradient_on_an_anisotropic
   for (std::uint16_t c : NormalVolume::build(flat).codes) ASSERT_EQ(c, kNoNormal);
 }
 
-TEST(NormalShading, Normals_computed_per_corner_give_the_cached_volumes_image_bit_for_bit) {
+namespace {
+
+/// A ball of radius 9 with a wavy interior on anisotropic voxels, empty around it.
+ImageF wavyBall() {
   const Geometry g = test::makeGeometry(30, 26, 22, {1.0, 1.2, 0.9});
-  const ImageF v = test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) {
+  return test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) {
     const double r = std::hypot(double(i) - 15, double(j) - 12, double(k) - 11);
     return float(r < 9 ? 80 + 10 * std::sin(0.9 * double(i + 2 * j)) : 0);
   });
+}
+
+/// Blinn-Phong of the wavy ball at 40 x 40, its opacity ramping from 0 at 40 to `top` at 90.
+RenderRequest wavyBallRequest(const ImageF& v, double top) {
   RenderRequest r;
   r.volume = &v;
   r.model = IlluminationModel::Phong;
   r.transferFunction.color = {{0, glm::dvec3(0.9, 0.7, 0.5)}};
-  r.transferFunction.opacity = {{0, 0.0}, {40, 0.0}, {90, 0.9}};
+  r.transferFunction.opacity = {{0, 0.0}, {40, 0.0}, {90, top}};
   r.camera = Camera::orbit(glm::dvec3(14, 15, 10), 90, 40, 20);
   r.width = r.height = 40;
+  return r;
+}
+
+} // namespace
+
+TEST(NormalShading, Normals_computed_per_corner_give_the_cached_volumes_image_bit_for_bit) {
+  const ImageF v = wavyBall();
+  RenderRequest r = wavyBallRequest(v, 0.9);
   for (const glm::dvec3 colour : {glm::dvec3(0.5, 0.6, 1.0), glm::dvec3(0.6)}) {
   r.lights = {RenderLight{}, RenderLight{30, 20, colour, 0.7}};
   EffectGraph graph;
@@ -178,18 +193,8 @@ TEST(NormalShading, The_AVX2_build_of_the_ray_loop_gives_the_baseline_image_with
   // RayCaster.cpp compiles its tile loop twice and picks AVX2+FMA where the CPU has it;
   // TV_RAYCAST_BASELINE forces the baseline. A fused multiply-add rounds once where the
   // baseline rounds twice, so pixels may differ in the last bits, never by more.
-  const Geometry g = test::makeGeometry(30, 26, 22, {1.0, 1.2, 0.9});
-  const ImageF v = test::makeVolume(g, [](std::size_t i, std::size_t j, std::size_t k) {
-    const double r = std::hypot(double(i) - 15, double(j) - 12, double(k) - 11);
-    return float(r < 9 ? 80 + 10 * std::sin(0.9 * double(i + 2 * j)) : 0);
-  });
-  RenderRequest r;
-  r.volume = &v;
-  r.model = IlluminationModel::Phong;
-  r.transferFunction.color = {{0, glm::dvec3(0.9, 0.7, 0.5)}};
-  r.transferFunction.opacity = {{0, 0.0}, {40, 0.0}, {90, 0.3}}; // semi-transparent: long rays
-  r.camera = Camera::orbit(glm::dvec3(14, 15, 10), 90, 40, 20);
-  r.width = r.height = 40;
+  const ImageF v = wavyBall();
+  const RenderRequest r = wavyBallRequest(v, 0.3); // semi-transparent: long rays
   EffectGraph graph;
   const RenderResult chosen = renderVolume(r, graph);
   setenv("TV_RAYCAST_BASELINE", "1", 1);

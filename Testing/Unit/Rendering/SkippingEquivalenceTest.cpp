@@ -98,17 +98,57 @@ TEST(SkippingEquivalence, SH_lighting_projected_only_near_material_draws_the_sam
   EXPECT_LT(largestDifference(fast, reference), 1e-4);
 }
 
+namespace {
+
+/// The empty-space structures an SH build reads, under the request's TF on [0, 100].
+struct SkipStructures {
+  TransferFunctionTable table;
+  BrickMinMax bricks;
+  std::vector<std::uint8_t> classes;
+  BrickLookup lookup;
+  CellOccupancy cells;
+  SkipStructures(const ImageF& v, const RenderRequest& r)
+      : table(TransferFunctionTable::build(r.transferFunction, 0, 100)), bricks(BrickMinMax::build(v, 8)),
+        classes(classifyBricks(bricks, table)), lookup(&bricks, &classes), cells(CellOccupancy::build(v, table, &lookup)) {}
+  SkipStructures(const SkipStructures&) = delete; // `lookup` points into the members
+};
+
+/// The SH march's inputs for a volume: 21 directions (a part-filled batch of lanes), steps
+/// growing by 1.15 from 0.5 mm out to 40 mm, the build's stop depth.
+struct MarchSetup {
+  std::vector<float> directions, middles, lengths;
+  VisibilityRays rays;
+  MarchSetup(const ImageF& v, const CellOccupancy& cells, const OpticalDepthTable& depth) {
+    for (const glm::dvec3& w : sh::sphereDirections(21))
+      for (int a = 0; a < 3; ++a) directions.push_back(float(w[a]) / float(v.geometry.spacing[std::size_t(a)]));
+    for (double t = 1, h = 0.5; t < 40; t += h, h *= 1.15) {
+      middles.push_back(float(t + 0.5 * h));
+      lengths.push_back(float(h));
+    }
+    rays.voxels = v.voxels.data();
+    rays.nx = int(v.geometry.size[0]), rays.ny = int(v.geometry.size[1]), rays.nz = int(v.geometry.size[2]);
+    rays.cellBits = cells.bits.data();
+    rays.directions = directions.data();
+    rays.directionCount = int(directions.size() / 3);
+    rays.stepMiddles = middles.data(), rays.stepLengths = lengths.data(), rays.stepCount = int(middles.size());
+    rays.stopDepth = float(-std::log(1e-3));
+    rays.sigma = depth.entries().data();
+    const TransferFunctionTable::View& view = depth.view();
+    rays.lo = view.lo, rays.scale = view.scale, rays.last = view.last, rays.lastLow = view.lastLow, rays.next = view.next;
+  }
+  MarchSetup(const MarchSetup&) = delete; // `rays` points into the vectors
+};
+
+} // namespace
+
 TEST(SkippingEquivalence, SH_visibility_marched_past_empty_cells_eight_rays_at_a_time_equals_the_scalar_march) {
   // With cell bits the build skips zero-opacity cells and, where the CPU has AVX2, marches
   // eight directions at once; without them it is the scalar march over bricks. Same steps and
   // blends: the coefficients may differ only by the rounding of fused multiply-adds.
   const ImageF v = ballAndSlabInAir();
   const RenderRequest r = request(v, IlluminationModel::SphericalHarmonics, 40);
-  const TransferFunctionTable table = TransferFunctionTable::build(r.transferFunction, 0, 100);
-  const BrickMinMax bricks = BrickMinMax::build(v, 8);
-  const std::vector<std::uint8_t> classes = classifyBricks(bricks, table);
-  const BrickLookup lookup(&bricks, &classes);
-  const CellOccupancy cells = CellOccupancy::build(v, table, &lookup);
+  const SkipStructures skip(v, r);
+  const auto& [table, bricks, classes, lookup, cells] = skip;
   SphericalHarmonicsSettings s;
   s.samples = 60; // not a multiple of eight: a part-filled batch of lanes
   const ShVolume fast = ShVolume::build(v, table, lookup, s, silentProgress(), &cells);
@@ -128,30 +168,11 @@ TEST(SkippingEquivalence, SH_visibility_with_corner_pairs_per_gather_equals_the_
   if (!VisibilityRays::available() || !VisibilityRays::wideAvailable()) GTEST_SKIP() << "no AVX-512 here";
   const ImageF v = ballAndSlabInAir();
   const RenderRequest r = request(v, IlluminationModel::SphericalHarmonics, 40);
-  const TransferFunctionTable table = TransferFunctionTable::build(r.transferFunction, 0, 100);
-  const BrickMinMax bricks = BrickMinMax::build(v, 8);
-  const std::vector<std::uint8_t> classes = classifyBricks(bricks, table);
-  const BrickLookup lookup(&bricks, &classes);
-  const CellOccupancy cells = CellOccupancy::build(v, table, &lookup);
+  const SkipStructures skip(v, r);
+  const auto& [table, bricks, classes, lookup, cells] = skip;
   const OpticalDepthTable depth(table);
-  std::vector<float> directions, middles, lengths;
-  for (const glm::dvec3& w : sh::sphereDirections(21)) // a part-filled batch of lanes
-    for (int a = 0; a < 3; ++a) directions.push_back(float(w[a]) / float(v.geometry.spacing[std::size_t(a)]));
-  for (double t = 1, h = 0.5; t < 40; t += h, h *= 1.15) {
-    middles.push_back(float(t + 0.5 * h));
-    lengths.push_back(float(h));
-  }
-  VisibilityRays rays;
-  rays.voxels = v.voxels.data();
-  rays.nx = int(v.geometry.size[0]), rays.ny = int(v.geometry.size[1]), rays.nz = int(v.geometry.size[2]);
-  rays.cellBits = cells.bits.data();
-  rays.directions = directions.data();
-  rays.directionCount = int(directions.size() / 3);
-  rays.stepMiddles = middles.data(), rays.stepLengths = lengths.data(), rays.stepCount = int(middles.size());
-  rays.stopDepth = float(-std::log(1e-3));
-  rays.sigma = depth.entries().data();
-  const TransferFunctionTable::View& view = depth.view();
-  rays.lo = view.lo, rays.scale = view.scale, rays.last = view.last, rays.lastLow = view.lastLow, rays.next = view.next;
+  MarchSetup setup(v, cells, depth);
+  VisibilityRays& rays = setup.rays;
   VisibilityRays eight = rays;
   eight.pairGathers = false;
   std::vector<float> a(std::size_t(rays.directionCount)), b(a.size());
@@ -176,11 +197,8 @@ TEST(SkippingEquivalence, SH_visibility_of_rows_of_grid_points_on_voxels_equals_
   // equal the per-point march's, for every lane pattern of a row.
   const ImageF v = ballAndSlabOnTheGrid();
   const RenderRequest r = request(v, IlluminationModel::SphericalHarmonics, 40);
-  const TransferFunctionTable table = TransferFunctionTable::build(r.transferFunction, 0, 100);
-  const BrickMinMax bricks = BrickMinMax::build(v, 8);
-  const std::vector<std::uint8_t> classes = classifyBricks(bricks, table);
-  const BrickLookup lookup(&bricks, &classes);
-  const CellOccupancy cells = CellOccupancy::build(v, table, &lookup);
+  const SkipStructures skip(v, r);
+  const auto& [table, bricks, classes, lookup, cells] = skip;
   SphericalHarmonicsSettings s;
   s.samples = 60;
   const ShVolume fast = ShVolume::build(v, table, lookup, s, silentProgress(), &cells);
@@ -197,24 +215,8 @@ TEST(SkippingEquivalence, SH_visibility_of_rows_of_grid_points_on_voxels_equals_
   for (int spacing = 1; spacing <= 4; ++spacing) {
     if (!RowRays::available(spacing)) GTEST_SKIP() << "no AVX-512 and BMI2 here";
     const OpticalDepthTable depth(table);
-    std::vector<float> directions, middles, lengths;
-    for (const glm::dvec3& w : sh::sphereDirections(21))
-      for (int a = 0; a < 3; ++a) directions.push_back(float(w[a]) / float(v.geometry.spacing[std::size_t(a)]));
-    for (double t = 1, h = 0.5; t < 40; t += h, h *= 1.15) {
-      middles.push_back(float(t + 0.5 * h));
-      lengths.push_back(float(h));
-    }
-    VisibilityRays rays;
-    rays.voxels = v.voxels.data();
-    rays.nx = int(v.geometry.size[0]), rays.ny = int(v.geometry.size[1]), rays.nz = int(v.geometry.size[2]);
-    rays.cellBits = cells.bits.data();
-    rays.directions = directions.data();
-    rays.directionCount = int(directions.size() / 3);
-    rays.stepMiddles = middles.data(), rays.stepLengths = lengths.data(), rays.stepCount = int(middles.size());
-    rays.stopDepth = float(-std::log(1e-3));
-    rays.sigma = depth.entries().data();
-    const TransferFunctionTable::View& view = depth.view();
-    rays.lo = view.lo, rays.scale = view.scale, rays.last = view.last, rays.lastLow = view.lastLow, rays.next = view.next;
+    MarchSetup setup(v, cells, depth);
+    const VisibilityRays& rays = setup.rays;
     const RowRays row(rays, spacing);
     const std::size_t count = std::size_t(rays.directionCount);
     std::vector<float> eight(8 * count, -1.f), one(count);
