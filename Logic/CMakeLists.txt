@@ -75,6 +75,7 @@ add_library(tv_logic STATIC
   Rendering/RayCaster.cpp
   Rendering/ScreenSpace/ScreenSpacePasses.cpp
   Rendering/Illumination/AmbientOcclusion/LocalHistograms.cpp
+  Rendering/Illumination/AmbientOcclusion/NeighbourhoodRuns.cpp
   Rendering/Illumination/Auto/AutoModel.cpp
   Rendering/Illumination/DirectionalOcclusion/DirectionalOcclusion.cpp
   Rendering/Illumination/HalfAngle/HalfAngle.cpp

@@ -1,5 +1,7 @@
 #include "Rendering/Illumination/AmbientOcclusion/LocalHistograms.h"
 
+#include "Rendering/Illumination/AmbientOcclusion/NeighbourhoodRuns.h"
+
 #include "Core/Error.h"
 #include "Rendering/AuxiliaryVolumes.h"
 #include "Rendering/Compositing.h"
@@ -10,139 +12,15 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstddef>
-#include <cstring>
 #include <limits>
-#include <memory>
 #include <random>
-#include <tuple>
 #include <utility>
 
 namespace tv {
 
 namespace {
-
-struct Offset {
-  int di, dj, dk, layer;
-};
-
-/// Every grid offset within the radius (the centre excluded), each with its layer. Why by
-/// hand: ITK's neighbourhood iterators visit a box, not shells.
-std::vector<Offset> neighbourhood(const std::array<int, 3>& size, const glm::dvec3& spacingMm, double radiusMm, int layers,
-                                  glm::ivec3& reach) {
-  std::vector<Offset> all;
-  reach = glm::ivec3(0);
-  if (!(radiusMm > 0) || layers < 1) return all;
-  for (int a = 0; a < 3; ++a) reach[a] = std::min(size[std::size_t(a)] - 1, int(std::floor(radiusMm / spacingMm[a])));
-  for (int k = -reach.z; k <= reach.z; ++k)
-    for (int j = -reach.y; j <= reach.y; ++j)
-      for (int i = -reach.x; i <= reach.x; ++i) {
-        const double d = glm::length(glm::dvec3(i, j, k) * spacingMm);
-        if (d == 0.0 || d > radiusMm) continue;
-        all.push_back({i, j, k, std::min(layers - 1, int(d / (radiusMm / layers)))});
-      }
-  return all;
-}
-
-/// Offsets [lo, hi] along x in the row (dj, dk), all in one layer.
-struct NeighbourRun {
-  int dj, dk, lo, hi, layer;
-};
-
-/// The neighbourhood as runs, sorted by layer (then row): consecutive offsets along x of one
-/// row and layer merged.
-std::vector<NeighbourRun> neighbourRuns(std::vector<Offset> offsets) {
-  std::sort(offsets.begin(), offsets.end(), [](const Offset& a, const Offset& b) {
-    return std::tie(a.layer, a.dk, a.dj, a.di) < std::tie(b.layer, b.dk, b.dj, b.di);
-  });
-  std::vector<NeighbourRun> runs;
-  for (const Offset& o : offsets) {
-    if (!runs.empty()) {
-      NeighbourRun& r = runs.back();
-      if (r.layer == o.layer && r.dk == o.dk && r.dj == o.dj && r.hi + 1 == o.di) {
-        r.hi = o.di;
-        continue;
-      }
-    }
-    runs.push_back({o.dj, o.dk, o.di, o.di, o.layer});
-  }
-  return runs;
-}
-
-/// A value's position among the nodes as the node below and the weight of the next, in 1/unit;
-/// the last node's value counts as all of the next from the one below it (no bin past the last).
-std::pair<int, std::uint32_t> splitBetweenNodes(float position, int bins, std::uint32_t unit) {
-  const int b = std::clamp(int(position), 0, bins - 2);
-  return {b, std::uint32_t(double(position - float(b)) * double(unit) + 0.5)}; // round half up (lround is a libm call)
-}
-
-/// counts[0..slots) = the sum over runs of (high - low) entries (modulo 2^32: exact while
-/// the true sums are below it, whatever a row's running totals wrapped to), each run two
-/// entries at fixed offsets (`deltas`: low, high per run, in counts) from `entry`. Slots in
-/// 8-lane vectors (GCC vector extensions: AVX2 registers in the copies below, pairs of SSE2
-/// registers in the baseline ones); always inlined into both.
-using Counts8 = std::uint32_t __attribute__((vector_size(32)));
-template <int Vectors>
-inline __attribute__((always_inline)) void sumRunsBody(const std::uint32_t* entry, const std::ptrdiff_t* deltas, int count, std::uint32_t* counts) {
-  Counts8 sum[Vectors] = {};
-  for (int r = 0; r < count; ++r) {
-    const std::uint32_t *low = entry + deltas[2 * r], *high = entry + deltas[2 * r + 1];
-    for (int v = 0; v < Vectors; ++v) {
-      Counts8 a, b;
-      std::memcpy(&a, high + 8 * v, sizeof a);
-      std::memcpy(&b, low + 8 * v, sizeof b);
-      sum[v] += a - b;
-    }
-  }
-  std::memcpy(counts, sum, sizeof sum);
-}
-
-// Profile (the same benchmark): with 16 bins a run is two rows of 16 counts; AVX2 takes two
-// instructions for each where the baseline x86-64 target (SSE2) takes four. Chosen at run time.
-using SumRuns = void (*)(const std::uint32_t*, const std::ptrdiff_t*, int, std::uint32_t*);
-template <int Vectors>
-void sumRunsBaseline(const std::uint32_t* entry, const std::ptrdiff_t* deltas, int count, std::uint32_t* counts) {
-  sumRunsBody<Vectors>(entry, deltas, count, counts);
-}
-#if defined(__x86_64__) && defined(__GNUC__)
-template <int Vectors>
-__attribute__((target("avx2"))) void sumRunsAvx2(const std::uint32_t* entry, const std::ptrdiff_t* deltas, int count, std::uint32_t* counts) {
-  sumRunsBody<Vectors>(entry, deltas, count, counts);
-}
-#endif
-
-/// The kernel for `slots` counts (a multiple of 8): unrolled up to 32 (the bins knob's sweep
-/// reaches 32), a loop over vectors beyond.
-SumRuns sumRunsFor(int slots) {
-#if defined(__x86_64__) && defined(__GNUC__)
-  if (__builtin_cpu_supports("avx2")) {
-    switch (slots) {
-    case 8: return &sumRunsAvx2<1>;
-    case 16: return &sumRunsAvx2<2>;
-    case 24: return &sumRunsAvx2<3>;
-    case 32: return &sumRunsAvx2<4>;
-    default: break;
-    }
-  }
-#endif
-  switch (slots) {
-  case 8: return &sumRunsBaseline<1>;
-  case 16: return &sumRunsBaseline<2>;
-  case 24: return &sumRunsBaseline<3>;
-  case 32: return &sumRunsBaseline<4>;
-  default: return nullptr;
-  }
-}
-
-void sumRunsAnyWidth(int slots, const std::uint32_t* entry, const std::ptrdiff_t* deltas, int count, std::uint32_t* counts) {
-  std::fill(counts, counts + slots, 0u);
-  for (int r = 0; r < count; ++r) {
-    const std::uint32_t *low = entry + deltas[2 * r], *high = entry + deltas[2 * r + 1];
-    for (int s = 0; s < slots; ++s) counts[s] += high[s] - low[s];
-  }
-}
 
 /// A layer's counts (in 1/unit; `scale` turns them into 1/255 of the layer) as bytes, each
 /// node's byte the difference of the rounded cumulative sums: the cumulative sums stay exact
@@ -159,108 +37,6 @@ void storeLayer(const std::uint32_t* __restrict counts, int bins, float scale, s
     previous = rounded;
   }
 }
-
-/// The neighbourhood histograms of grid points from prefix histograms of the grid's rows (see
-/// step 3 of the build), for a slab of planes at a time. A neighbour weighs `unit`, split
-/// between its two nodes. The rows are padded by the reach on
-/// every side (zero rows outside the grid, the row's first or last prefix past its ends), so
-/// every point, at the border too, reads its runs at the same offsets from its own entry.
-class RunHistograms {
-public:
-  RunHistograms(const std::array<int, 3>& size, const glm::ivec3& reach, const std::vector<Offset>& offsets, int bins,
-                const std::vector<float, ZeroPageAllocator<float>>& position, int slabPlanes, std::uint32_t unit)
-      : size_(size), reach_(reach), bins_(bins), unit_(unit), slots_((bins + 7) / 8 * 8), rowLength_(size[0] + 1 + 2 * reach.x),
-        rowsPerPlane_(size[1] + 2 * reach.y), sum_(sumRunsFor(slots_)), position_(position) {
-    runs_ = neighbourRuns(offsets);
-    for (const NeighbourRun& r : runs_) {
-      const std::ptrdiff_t row = (std::ptrdiff_t(r.dk) * rowsPerPlane_ + r.dj) * rowLength_;
-      deltas_.push_back((row + r.lo) * slots_);
-      deltas_.push_back((row + r.hi + 1) * slots_);
-      if (layerEnd_.size() <= std::size_t(r.layer)) layerEnd_.resize(std::size_t(r.layer) + 1, 0);
-      layerEnd_[std::size_t(r.layer)] = int(&r - runs_.data()) + 1;
-    }
-    for (std::size_t l = 1; l < layerEnd_.size(); ++l) layerEnd_[l] = std::max(layerEnd_[l], layerEnd_[l - 1]);
-    capacity_ = std::size_t(slabPlanes + 2 * reach.z) * std::size_t(rowsPerPlane_) * std::size_t(rowLength_) * std::size_t(slots_);
-    prefix_.resize(capacity_); // huge pages: no cost until prepare writes them
-  }
-  int slots() const { return slots_; }
-  /// Counts of the nodes in each layer (layer l's first slot at out[l * slots()]), in 1/unit.
-  void counts(int i, int j, int k, int layers, std::uint32_t* out) const {
-    const std::uint32_t* own = entry(i, j, k);
-    int begin = 0;
-    for (int l = 0; l < layers; ++l) {
-      const int end = std::size_t(l) < layerEnd_.size() ? layerEnd_[std::size_t(l)] : begin;
-      std::uint32_t* layer = out + std::size_t(l) * std::size_t(slots_);
-      if (sum_)
-        sum_(own, deltas_.data() + 2 * begin, end - begin, layer);
-      else
-        sumRunsAnyWidth(slots_, own, deltas_.data() + 2 * begin, end - begin, layer);
-      begin = end;
-    }
-  }
-  /// The prefix rows that points of planes [k0, k1) read (k1 - k0 <= the slab's planes).
-  void prepare(int k0, int k1, CancelLatch& cancel) {
-    firstPlane_ = k0 - reach_.z;
-    const int planes = k1 - k0 + 2 * reach_.z;
-    tbb::parallel_for(0, planes, [&](int p) {
-      if (cancel.stop()) return;
-      const int k = firstPlane_ + p;
-      for (int j = -reach_.y; j < size_[1] + reach_.y; ++j) {
-        std::uint32_t* out = const_cast<std::uint32_t*>(entry(-reach_.x, j, k));
-        if (k < 0 || j < 0 || k >= size_[2] || j >= size_[1]) {
-          std::fill(out, out + std::size_t(rowLength_) * std::size_t(slots_), 0);
-          continue;
-        }
-        if (slots_ == 16) {
-          prefixRow16(out, j, k);
-          continue;
-        }
-        std::uint32_t running[256] = {};
-        for (int e = -reach_.x; e < size_[0] + 1 + reach_.x; ++e, out += slots_) {
-          std::copy(running, running + slots_, out);
-          if (e < 0 || e >= size_[0]) continue;
-          const auto [b, upper] = splitBetweenNodes(position_[gridIndex(size_, e, j, k)], bins_, unit_);
-          running[b] += unit_ - upper;
-          running[b + 1] += upper;
-        }
-      }
-    });
-  }
-
-private:
-  /// One padded row of 16-count entries: a fixed-size copy per entry (profile: the loop of
-  /// any width, with its libc copy per entry, was 17 % of the build's instructions; callgrind,
-  /// the AO build at one thread).
-  void prefixRow16(std::uint32_t* out, int j, int k) const {
-    alignas(64) std::uint32_t running[16] = {};
-    const int end = size_[0] + 1 + reach_.x;
-    for (int e = -reach_.x; e < end; ++e, out += 16) {
-      std::memcpy(out, running, sizeof running);
-      if (e < 0 || e >= size_[0]) continue;
-      const auto [b, upper] = splitBetweenNodes(position_[gridIndex(size_, e, j, k)], bins_, unit_);
-      running[b] += unit_ - upper;
-      running[b + 1] += upper;
-    }
-  }
-  const std::uint32_t* entry(int e, int j, int k) const {
-    const std::size_t at = ((std::size_t(k - firstPlane_) * std::size_t(rowsPerPlane_) + std::size_t(j + reach_.y)) * std::size_t(rowLength_) +
-                            std::size_t(e + reach_.x)) * std::size_t(slots_);
-    return prefix_.data() + at;
-  }
-  std::array<int, 3> size_;
-  glm::ivec3 reach_;
-  int bins_;
-  std::uint32_t unit_;
-  int slots_, rowLength_, rowsPerPlane_;
-  SumRuns sum_;
-  const std::vector<float, ZeroPageAllocator<float>>& position_;
-  std::vector<NeighbourRun> runs_;
-  std::vector<int> layerEnd_;      ///< runs are sorted by layer: where each layer's runs end
-  std::vector<std::ptrdiff_t> deltas_; ///< per run, its low and high entries from a point's own
-  int firstPlane_ = 0;             ///< the grid plane of the buffer's first plane
-  std::size_t capacity_ = 0;
-  std::vector<std::uint32_t, ZeroPageAllocator<std::uint32_t>> prefix_;
-};
 
 /// k-means (Lloyd) with k-means++ seeding from a fixed seed; deterministic.
 /// `checkCancel` runs before each seeding step and iteration (it throws to stop).
@@ -397,10 +173,11 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   //    a node spacing (scanner noise in the air): the layers' opacities then err by at most
   //    1 % of the TF's opacity change between two nodes.
   glm::ivec3 reach;
-  const std::vector<Offset> offsets = neighbourhood(gs, gridSpacing, s.radiusMm, h.layers, reach);
-  std::vector<float> weight(std::size_t(h.layers), 0.f);
-  for (const Offset& o : offsets) weight[std::size_t(o.layer)] += 1.f;
-  for (float& w : weight) w = w > 0 ? 1.f / w : 0.f;
+  const std::vector<NeighbourOffset> offsets = neighbourhood(gs, gridSpacing, s.radiusMm, h.layers, reach);
+  std::vector<std::uint32_t> layerCount(std::size_t(h.layers), 0u); // neighbours per layer
+  for (const NeighbourOffset& o : offsets) ++layerCount[std::size_t(o.layer)];
+  std::vector<float> weight; // a neighbour's share of its layer
+  for (std::uint32_t c : layerCount) weight.push_back(c > 0 ? 1.f / float(c) : 0.f);
   // Profile (perf, tv_slice_model_benchmark Build/ambient_occlusion, issue 20): these passes
   // ran a division and a modulo per point to find its row (now row by row), then the window
   // per point (now per offset over a whole row: contiguous, vectorised).
@@ -452,13 +229,10 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   const float uniformTolerance = float(0.01 * range / (h.bins - 1));
   // A neighbour's weight in the integer counts: 1/65536, or coarser where a layer holds so many
   // neighbours that its sum would pass 2^32.
-  std::uint32_t layerMost = 1;
-  for (float w : weight) layerMost = std::max(layerMost, w > 0 ? std::uint32_t(std::lround(1.0 / double(w))) : 1u);
+  const std::uint32_t layerMost = std::max(1u, *std::max_element(layerCount.begin(), layerCount.end()));
   const std::uint32_t unit = std::uint32_t(std::min<std::uint64_t>(1u << 16, 0xffffffffu / (std::uint64_t(layerMost) + 1)));
   // Counts of point n (slot b of layer l: the weight of the layer's neighbours at node b, in
   // 1/unit).
-  std::vector<std::uint32_t> layerCount; // neighbours per layer
-  for (float w : weight) layerCount.push_back(w > 0 ? std::uint32_t(std::lround(1.0 / double(w))) : 0u);
   auto countsOf = [&](const RunHistograms& runs, std::size_t n, int gi, int gj, int gk, std::uint32_t* counts) {
     const bool interior = gi >= reach.x && gj >= reach.y && gk >= reach.z && gi < gs[0] - reach.x && gj < gs[1] - reach.y &&
                           gk < gs[2] - reach.z;
@@ -472,7 +246,7 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
       }
       return;
     }
-    runs.counts(gi, gj, gk, h.layers, counts);
+    runs.counts(gi, gj, gk, counts);
   };
   // The histogram of point n as fractions of each layer (clustering).
   auto histogram = [&](const RunHistograms& runs, std::size_t n, float* out) {
@@ -492,7 +266,7 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   if (s.clusters <= 0) { // one table row per point, a slab of planes at a time (bounded memory)
     h.histograms.resize(points * dimension);
     const int slab = std::min(gs[2], std::max(8, 4 * reach.z));
-    RunHistograms runs(gs, reach, offsets, bins, position, slab, unit);
+    RunHistograms runs(gs, reach, offsets, h.layers, bins, position, slab, unit);
     const std::size_t plane = std::size_t(gs[0]) * std::size_t(gs[1]);
     std::vector<float> byteScale; // a count in 1/unit as 1/255 of its layer
     for (float w : weight) byteScale.push_back(255.f * w / float(unit));
@@ -535,7 +309,7 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
   std::mt19937_64 engine(5);
   std::shuffle(order.begin(), order.end(), engine);
   const std::size_t wanted = std::min<std::size_t>(points, 20000), uniformLimit = std::max<std::size_t>(1, wanted / 20);
-  RunHistograms runs(gs, reach, offsets, bins, position, gs[2], unit); // every plane: training reads points anywhere
+  RunHistograms runs(gs, reach, offsets, h.layers, bins, position, gs[2], unit); // every plane: training reads points anywhere
   runs.prepare(0, gs[2], cancel);
   cancel.throwIfStopped();
   std::vector<float> training, candidate(dimension + 1);
