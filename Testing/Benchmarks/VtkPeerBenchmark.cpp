@@ -187,6 +187,13 @@ int main(int argc, char** argv) {
     else if (arg.rfind("--threads=", 0) == 0) threads = std::max(1, std::atoi(arg.c_str() + 10));
     else dumpDir = arg;
   }
+  // VTK 9.1's OpenGL here has only the X window (no EGL/OSMesa build): without a display it
+  // logs "bad X server connection" and aborts. Say so in one line and exit instead.
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) {
+    std::fprintf(stderr, "tv_vtk_peer_benchmark: VTK's renderer needs an X display (none in DISPLAY); run it under xvfb-run -a\n");
+    return 2;
+  }
   const ImageF t1 = readNiftiFloat(TUMORVIS_CH2_PATH);
   const TransferFunction skin = TransferFunction::load("t1-skin");
   TransferFunction semi = skin;
