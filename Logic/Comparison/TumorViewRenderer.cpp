@@ -111,6 +111,7 @@ RenderResult renderContextView(const ContextViewRequest& r, EffectGraph& graph, 
     }
     return from < to;
   };
+  const TransparentStart transparent({&table, &stepTable}); // once per frame: it scans the tables
   forEachPixelRay(r.camera, r.width, r.height, space, progress, [&](const PixelRay& p) {
     const Ray& ray = p.ray;
     const std::size_t n = p.n;
@@ -140,7 +141,7 @@ RenderResult renderContextView(const ContextViewRequest& r, EffectGraph& graph, 
       m.enter = box.exit; // the context in front of the box is skipped
     }
     if (clipped && !clipContext(ray, p.qo, p.qd, m.enter, m.exit)) return;
-    TfClassification<float, Filtering::Trilinear> classify(sampler, stepTable, table, &cells, Interpolation::Trilinear);
+    TfClassification<float, Filtering::Trilinear> classify(sampler, stepTable, table, &cells, Interpolation::Trilinear, transparent);
     FrontToBack composite(ray, float(r.surfaceOpacity), float(r.earlyTerminationOpacity));
     if (normals) {
       NormalTableShading shade{&shadingTable, normals->codes.data()};

@@ -334,11 +334,12 @@ CellOccupancy CellOccupancy::build(const Image<T>& volume, const TransferFunctio
 TV_FOR_EACH_VOXEL_TYPE(TV_INSTANTIATE)
 #undef TV_INSTANTIATE
 
-std::vector<std::uint8_t> classifyBricks(const BrickMinMax& bricks, const TransferFunctionTable& table) {
+namespace {
+
+/// In place: each non-zero entry becomes its chessboard distance (in bricks, at most 255) to
+/// the nearest zero entry of the brick grid.
+void chessboardDistance(std::vector<std::uint8_t>& distance, const BrickMinMax& bricks) {
   constexpr int kFar = 255;
-  std::vector<std::uint8_t> distance(bricks.minimum.size());
-  const VisibleRange visible(table);
-  for (std::size_t n = 0; n < distance.size(); ++n) distance[n] = visible(bricks.minimum[n], bricks.maximum[n]) ? 0 : kFar;
   // Chessboard distance to the nearest visible brick: a forward and a backward raster pass,
   // each over the 13 already visited of the 26 neighbours (exact for this metric). Written
   // here because ITK's distance maps are Euclidean, and the brick grid has only thousands of cells.
@@ -385,7 +386,23 @@ std::vector<std::uint8_t> classifyBricks(const BrickMinMax& bricks, const Transf
   };
   pass(+1);
   pass(-1);
+}
+
+} // namespace
+
+std::vector<std::uint8_t> classifyBricks(const BrickMinMax& bricks, const TransferFunctionTable& table) {
+  std::vector<std::uint8_t> distance(bricks.minimum.size());
+  const VisibleRange visible(table);
+  for (std::size_t n = 0; n < distance.size(); ++n) distance[n] = visible(bricks.minimum[n], bricks.maximum[n]) ? 0 : 255;
+  chessboardDistance(distance, bricks);
   return distance;
+}
+
+std::vector<std::uint8_t> visibleReach(const BrickMinMax& bricks, const std::vector<std::uint8_t>& classes) {
+  std::vector<std::uint8_t> reach(classes.size());
+  for (std::size_t n = 0; n < reach.size(); ++n) reach[n] = classes[n] == 0 ? 255 : 0;
+  chessboardDistance(reach, bricks);
+  return reach;
 }
 
 } // namespace tv

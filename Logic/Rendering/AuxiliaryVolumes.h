@@ -72,6 +72,10 @@ struct BrickMinMax {
 /// the brick is empty and the value is its chessboard distance (in bricks, at most 255) to
 /// the nearest brick that is not, so every brick closer than that is empty too.
 std::vector<std::uint8_t> classifyBricks(const BrickMinMax& bricks, const TransferFunctionTable& table);
+/// Per brick the classes call visible: its chessboard distance (in bricks, at most 255) to the
+/// nearest empty brick, so every brick closer than that is visible too (0 for empty bricks).
+/// A ray in a visible brick may sample on without a brick test until it leaves that cube.
+std::vector<std::uint8_t> visibleReach(const BrickMinMax& bricks, const std::vector<std::uint8_t>& classes);
 
 /// Per voxel cell (the 8 voxels a trilinear or nearest sample in it reads, named by its
 /// lowest corner): can a sample there have non-zero opacity under the table? One bit per
@@ -97,8 +101,10 @@ struct BrickLookup {
   int size = 1, lastX = 0, lastY = 0, lastZ = 0;
   std::size_t strideY = 0, strideZ = 0;
   const std::uint8_t* classData = nullptr;
+  const std::uint8_t* reachData = nullptr; ///< visibleReach of the classes; null: a visible region is one brick
 
-  BrickLookup(const BrickMinMax* b, const std::vector<std::uint8_t>* c) : bricks(b), classes(b ? c : nullptr) {
+  BrickLookup(const BrickMinMax* b, const std::vector<std::uint8_t>* c, const std::vector<std::uint8_t>* reach = nullptr)
+      : bricks(b), classes(b ? c : nullptr) {
     if (!b) return;
     for (int s = 0; s < 16; ++s)
       if (b->brickSize == (1 << s)) shift = s;
@@ -109,6 +115,7 @@ struct BrickLookup {
     strideY = std::size_t(b->bricks[0]);
     strideZ = std::size_t(b->bricks[0]) * std::size_t(b->bricks[1]);
     classData = classes ? classes->data() : nullptr;
+    reachData = classes && reach ? reach->data() : nullptr;
   }
   /// Brick indices of an index-space point inside the box.
   TV_INLINE glm::ivec3 brickOf(const glm::vec3& q) const {
@@ -118,6 +125,10 @@ struct BrickLookup {
   /// 0: may be visible; d > 0: empty, and so is every brick within chessboard distance d - 1.
   TV_INLINE int emptyDistance(const glm::ivec3& b) const {
     return classData ? classData[std::size_t(b.x) + strideY * std::size_t(b.y) + strideZ * std::size_t(b.z)] : 0;
+  }
+  /// Of a visible brick: its visibleReach (1 without one); 0 for an empty brick.
+  TV_INLINE int visibleReach(const glm::ivec3& b) const {
+    return reachData ? reachData[std::size_t(b.x) + strideY * std::size_t(b.y) + strideZ * std::size_t(b.z)] : 1;
   }
   bool emptyBrick(const glm::ivec3& b) const { return emptyDistance(b) != 0; }
   bool empty(const glm::vec3& q) const { return classData && emptyBrick(brickOf(q)); }
@@ -150,10 +161,11 @@ struct BrickRay {
   TV_INLINE Region region(const glm::vec3& q) const {
     const glm::ivec3 b = lookup.brickOf(q);
     const int d = lookup.emptyDistance(b);
+    const int reach = d > 0 ? d : lookup.visibleReach(b);
     // An empty cube (the brick and d - 1 bricks around it) is shrunk by a hundredth of a
     // voxel, so rounding of sample positions can never carry a leap into a visible brick; a
-    // visible brick's end may be off by rounding (a sample more or less is tested again).
-    const double grow = double(std::max(d - 1, 0)) * double(lookup.size) - (d > 0 ? 0.01 : 0.0); // no branch: d is data
+    // visible cube's end may be off by rounding (a sample more or less is tested again).
+    const double grow = double(std::max(reach - 1, 0)) * double(lookup.size) - (d > 0 ? 0.01 : 0.0); // no branch: d is data
     double leave = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a) {
       const double t = (double(b[a] * lookup.size) + start[a]) * inverse[a] + grow * absInverse[a] + idle[a];

@@ -98,6 +98,13 @@ const std::vector<std::uint8_t>& EffectGraph::brickClasses(const RenderRequest& 
       [](const std::vector<std::uint8_t>& c) { return c.size(); });
 }
 
+const std::vector<std::uint8_t>& EffectGraph::brickReach(const RenderRequest& r, std::vector<std::string>& built) {
+  return cached<std::vector<std::uint8_t>>(
+      "brick-reach", keyOf(r, true, {double(r.rayCast.brickSize)}), built,
+      [&] { return visibleReach(bricks(r, built), brickClasses(r, built)); },
+      [](const std::vector<std::uint8_t>& c) { return c.size(); });
+}
+
 const CellOccupancy& EffectGraph::cellOccupancy(const RenderRequest& r, std::vector<std::string>& built) {
   return cached<CellOccupancy>(
       "cell-occupancy", keyOf(r, true), built,

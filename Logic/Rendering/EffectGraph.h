@@ -59,6 +59,8 @@ public:
   const NormalVolume& normals(const RenderRequest& r, std::vector<std::string>& built);
   const BrickMinMax& bricks(const RenderRequest& r, std::vector<std::string>& built);
   const std::vector<std::uint8_t>& brickClasses(const RenderRequest& r, std::vector<std::string>& built);
+  /// visibleReach of the brick classes (the ray caster's leaps through visible bricks).
+  const std::vector<std::uint8_t>& brickReach(const RenderRequest& r, std::vector<std::string>& built);
   /// Depends on (volume, TF).
   const CellOccupancy& cellOccupancy(const RenderRequest& r, std::vector<std::string>& built);
 

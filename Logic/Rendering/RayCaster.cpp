@@ -32,6 +32,7 @@ struct FrameSetup {
   std::shared_ptr<TransferFunctionTable> stepTable; ///< alpha corrected for one full step
   double step = 0;
   float surface = 0, termination = 1;
+  TransparentStart transparent; ///< of the table and its step-corrected copy
 };
 
 FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table) {
@@ -40,6 +41,7 @@ FrameSetup setupFrame(const RenderRequest& r, const TransferFunctionTable& table
   f.lights = worldLights(r.lights, r.camera);
   f.stepTable = std::make_shared<TransferFunctionTable>(table);
   for (glm::vec4& e : f.stepTable->entries) e.a = correctedOpacity(e.a, float(r.rayCast.stepMm));
+  f.transparent = TransparentStart({&table, f.stepTable.get()});
   f.step = r.rayCast.stepMm;
   f.surface = float(r.rayCast.surfaceOpacity);
   f.termination = float(r.rayCast.earlyTerminationOpacity);
@@ -94,7 +96,7 @@ TV_INLINE PixelOutput castOne(const RenderRequest& r, const RayCastInputs& in, c
   PixelOutput out;
   if (setup.span.empty()) return out;
   constexpr Filtering filtering = Policy::alwaysTrilinear ? Filtering::Trilinear : Filtering::AsRequested;
-  TfClassification<T, filtering> classify(volumeSampler, *f.stepTable, *in.table, in.cells, r.rayCast.interpolation);
+  TfClassification<T, filtering> classify(volumeSampler, *f.stepTable, *in.table, in.cells, r.rayCast.interpolation, f.transparent);
   PolicyShading<T, Policy> shade{shading, classify.sampler};
   FrontToBack composite(setup.ray, f.surface, f.termination);
   MarchRay m;
@@ -179,7 +181,7 @@ void castAll(const Image<T>& volume, const RenderRequest& r, const RayCastInputs
   const FrameSetup frame = setupFrame(r, *in.table);
   const Camera::PixelRays rays = r.camera.pixelRays(r.width, r.height);
   const VolumeSampler<T> sampler(volume);
-  const BrickLookup bricks(in.bricks, in.brickClasses);
+  const BrickLookup bricks(in.bricks, in.brickClasses, in.brickReach);
   const glm::dvec3 qEye = frame.space.point(rays.eye); // every ray starts at the eye
   // Rays outside the box's projection miss it: they need no setup (their pixels stay empty).
   const Camera::PixelRays::Rect boxPixels = rays.bounds(volume.geometry.cornerCentres());

@@ -25,6 +25,7 @@ struct RayCastInputs {
   const ShadingTable* shading = nullptr;            ///< Blinn-Phong models: this frame's shading of every normal
   const BrickMinMax* bricks = nullptr;              ///< null: no empty-space skipping
   const std::vector<std::uint8_t>* brickClasses = nullptr;
+  const std::vector<std::uint8_t>* brickReach = nullptr; ///< null: a visible region is one brick
   const CellOccupancy* cells = nullptr;              ///< null: every cell is sampled
   const LightVolume* lightVolume = nullptr;          ///< shadow-volume model only
   const ShVolume* shVolume = nullptr;                ///< spherical-harmonics model only

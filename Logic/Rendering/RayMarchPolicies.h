@@ -39,10 +39,12 @@ struct TfClassification {
   bool trilinear = true;
   std::uint64_t samples = 0; ///< samples interpolated (the frame report's count)
 
+  TransparentStart transparent; ///< of both tables (default: none)
+
   TfClassification(const VolumeSampler<T>& s, const TransferFunctionTable& step, const TransferFunctionTable& exact,
-                   const CellOccupancy* cells, Interpolation interpolation)
+                   const CellOccupancy* cells, Interpolation interpolation, const TransparentStart& start = {})
       : sampler(s), stepTable(step), table(exact), cellBits(cells ? cells->bits.data() : nullptr),
-        trilinear(interpolation == Interpolation::Trilinear) {}
+        trilinear(interpolation == Interpolation::Trilinear), transparent(start) {}
 
   TV_INLINE bool operator()(const glm::vec3& q, double, double length, bool wholeStep, Sample& s) {
     const auto index = sampler.cellIndexInside(q);
@@ -50,6 +52,7 @@ struct TfClassification {
     s.cell = sampler.cellAt(index, q);
     const float value = F == Filtering::Trilinear || trilinear ? sampler.trilinearAt(s.cell) : sampler.nearestAt(s.cell);
     ++samples;
+    if (transparent(value)) return false; // zero opacity, known before the lookup's loads
     glm::vec4 classified;
     if (wholeStep) {
       classified = stepTable.lookup(value);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -243,6 +244,21 @@ TransferFunctionTable TransferFunctionTable::build(const TransferFunction& tf, d
     t.entries[std::size_t(i)] = glm::vec4(glm::vec3(tf.colorAt(x)), float(tf.opacityAt(x)));
   }
   return t;
+}
+
+TransparentStart::TransparentStart(std::initializer_list<const TransferFunctionTable*> tables) {
+  if (tables.size() == 0) return;
+  const TransferFunctionTable& first = **tables.begin();
+  lo = first.lo;
+  scale = first.scale;
+  std::size_t zeros = first.entries.size();
+  for (const TransferFunctionTable* t : tables) {
+    std::size_t n = 0;
+    while (n < std::min(zeros, t->entries.size()) && t->entries[n].a == 0.f) ++n;
+    zeros = n;
+  }
+  // Positions t < zeros - 1 blend entries i and i + 1 <= zeros - 1 (t below 0 reads entry 0).
+  if (zeros > 0) below = float(zeros) - 1.f;
 }
 
 } // namespace tv

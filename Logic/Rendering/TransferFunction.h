@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <initializer_list>
+#include <limits>
 #include <vector>
 
 namespace tv {
@@ -85,6 +87,19 @@ struct TransferFunctionTable {
       return glm::vec4(v[0], v[1], v[2], v[3]);
     }
   };
+};
+
+/// The transparent start of a TF's tables: values whose every lookup, in each of the tables
+/// (same range and size: a table and its step-corrected copies), blends two entries of zero
+/// opacity. A sample there needs no lookup, and the test, before the lookup's loads, settles
+/// its zero opacity early (ray casts of Colin27: a third of the interpolated samples have
+/// zero opacity, most in this range). Default: no value is in it.
+struct TransparentStart {
+  float lo = 0.f, scale = 0.f;
+  float below = -std::numeric_limits<float>::infinity(); ///< a table position, (x - lo) * scale
+  TransparentStart() = default;
+  explicit TransparentStart(std::initializer_list<const TransferFunctionTable*> tables);
+  TV_INLINE bool operator()(float value) const { return (value - lo) * scale < below; }
 };
 
 } // namespace tv

@@ -45,6 +45,7 @@ RenderResult renderResolved(const RenderRequest& r, EffectGraph& graph, Progress
     if (r.rayCast.emptySpaceSkipping) {
       inputs.bricks = &graph.bricks(r, result.built);
       inputs.brickClasses = &graph.brickClasses(r, result.built);
+      if (!info.slicing) inputs.brickReach = &graph.brickReach(r, result.built); // the ray caster's leaps
       inputs.cells = &graph.cellOccupancy(r, result.built);
     }
   }

@@ -1,7 +1,8 @@
 // The ray-casting pass alone on the sample T1 (Colin27), 512x512, t1-skin, 0.5 mm, the four
 // views of the peer benchmark in turn (one frame per iteration), 2 threads, cached structures
 // warm: frame time unshaded and Blinn-Phong, per brick size (empty-space leaping), Blinn-Phong
-// with a semi-transparent TF (the peer benchmark's second TF); and what a TF
+// with a semi-transparent TF (the peer benchmark's second TF), and unshaded with it (the march
+// and classification alone); and what a TF
 // change costs the empty-space structures; what a new volume and each frame cost Blinn-Phong's
 // normals. Run:
 //   build/Testing/Benchmarks/tv_raycast_benchmark --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -74,6 +75,8 @@ void BlinnPhong(benchmark::State& state) { frames(state, colin(), IlluminationMo
 void Transparent(benchmark::State& state) { frames(state, colin(), IlluminationModel::None, Opacity::Transparent); }
 /// The semi-transparent TF: rays run deep before they terminate.
 void BlinnPhongSemiTransparent(benchmark::State& state) { frames(state, colin(), IlluminationModel::Phong, Opacity::SemiTransparent); }
+/// The same unshaded: what the march and classification cost without the shading.
+void UnshadedSemiTransparent(benchmark::State& state) { frames(state, colin(), IlluminationModel::None, Opacity::SemiTransparent); }
 void Unshaded16(benchmark::State& state) { frames(state, colin16(), IlluminationModel::None); }
 void BlinnPhong16(benchmark::State& state) { frames(state, colin16(), IlluminationModel::Phong); }
 
@@ -112,6 +115,7 @@ BENCHMARK(CellBits)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Unshaded)->Arg(2)->Arg(3)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BlinnPhong)->Arg(2)->Arg(3)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BlinnPhongSemiTransparent)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(UnshadedSemiTransparent)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Transparent)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Unshaded16)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BlinnPhong16)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -5,13 +5,16 @@
 #include "Fixtures/TestFixtures.h"
 
 #include "Rendering/AuxiliaryVolumes.h"
+#include "Rendering/Compositing.h"
 #include "Rendering/IndexSpace.h"
 #include "Rendering/RayBox.h"
 #include "Rendering/VolumeRenderer.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include <cstdlib>
 #include <random>
@@ -48,6 +51,84 @@ TEST(EmptySpace, Brick_distances_are_the_chessboard_distance_to_the_nearest_visi
           expected = std::min(expected, std::max({std::abs(bi - b.x), std::abs(bj - b.y), std::abs(bk - b.z)}));
         ASSERT_EQ(expected, int(d[bricks.index(bi, bj, bk)])) << bi << "," << bj << "," << bk;
       }
+}
+
+TEST(EmptySpace, Visible_reach_is_the_chessboard_distance_to_the_nearest_empty_brick) {
+  // A 36 x 28 x 24 grid in bricks of 4 (9 x 7 x 6): the reach of each
+  // visible brick against the distance computed directly; empty bricks have reach 0, and a
+  // grid with no empty brick has reach 255 everywhere.
+  const Geometry g = test::makeGeometry(36, 28, 24);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> value(0.f, 1.f);
+  // Scattered voxels, and a solid block whose inner bricks have visible bricks all around.
+  const ImageF v = test::makeVolume(g, [&](std::size_t i, std::size_t j, std::size_t k) {
+    const bool block = i >= 8 && i < 28 && j >= 8 && j < 24 && k >= 4 && k < 20;
+    return block || value(random) < 0.004f ? 100.f : 0.f;
+  });
+  const BrickMinMax bricks = BrickMinMax::build(v, 4);
+  const std::vector<std::uint8_t> classes = classifyBricks(bricks, thresholdTable(10));
+  const std::vector<std::uint8_t> reach = visibleReach(bricks, classes);
+  int visible = 0, far = 0;
+  for (int bk = 0; bk < bricks.bricks[2]; ++bk)
+    for (int bj = 0; bj < bricks.bricks[1]; ++bj)
+      for (int bi = 0; bi < bricks.bricks[0]; ++bi) {
+        int expected = 0;
+        if (classes[bricks.index(bi, bj, bk)] == 0) {
+          ++visible;
+          expected = 255;
+          for (int ek = 0; ek < bricks.bricks[2]; ++ek)
+            for (int ej = 0; ej < bricks.bricks[1]; ++ej)
+              for (int ei = 0; ei < bricks.bricks[0]; ++ei)
+                if (classes[bricks.index(ei, ej, ek)] != 0)
+                  expected = std::min(expected, std::max({std::abs(bi - ei), std::abs(bj - ej), std::abs(bk - ek)}));
+          far += expected > 1;
+        }
+        ASSERT_EQ(expected, int(reach[bricks.index(bi, bj, bk)])) << bi << "," << bj << "," << bk;
+      }
+  EXPECT_GT(visible, 20); // the random voxels make some bricks visible,
+  EXPECT_GT(far, 0);      // some of them with visible neighbours all around
+  const ImageF full(g, 100.f);
+  const BrickMinMax fullBricks = BrickMinMax::build(full, 4);
+  for (std::uint8_t d : visibleReach(fullBricks, classifyBricks(fullBricks, thresholdTable(10)))) ASSERT_EQ(255, int(d));
+}
+
+TEST(EmptySpace, A_sample_in_the_transparent_start_classifies_as_the_lookup_does) {
+  // TransparentStart lets a classification skip the TF lookup: for values (dense, and at
+  // every entry boundary around the start) the skipped samples must be exactly those whose
+  // lookup gives zero opacity, in the exact table and its step-corrected copy alike. A TF
+  // opaque at its low end has no transparent start.
+  for (const float from : {0.f, 0.02f, 10.f, 37.3f, 99.99f}) {
+    const TransferFunctionTable table = thresholdTable(from);
+    TransferFunctionTable step = table;
+    for (glm::vec4& e : step.entries) e.a = correctedOpacity(e.a, 0.5f);
+    const TransparentStart start({&table, &step});
+    std::vector<float> values;
+    for (int n = -100; n <= 20100; ++n) values.push_back(float(n) * 0.005f);
+    const float atStart = table.lo + start.below / table.scale;
+    for (int n = -64; n <= 64; ++n) values.push_back(std::nextafter(atStart + float(n) / table.scale * 0.25f, 0.f));
+    int skipped = 0;
+    for (const float x : values) {
+      if (!start(x)) continue;
+      ++skipped;
+      ASSERT_EQ(0.f, table.lookup(x).a) << "value " << x << ", transparent below " << from;
+      ASSERT_EQ(0.f, step.lookup(x).a) << "value " << x << ", transparent below " << from;
+    }
+    // Tight: every value a whole entry below the TF's last transparent point is skipped.
+    for (const float x : values) {
+      if (x < from - 2.f / table.scale) {
+        ASSERT_TRUE(start(x)) << "value " << x << ", transparent below " << from;
+      }
+    }
+    if (from >= 10.f) {
+      EXPECT_GT(skipped, 1000);
+    }
+  }
+  TransferFunction opaque;
+  opaque.color = {{0, glm::dvec3(1.0)}, {100, glm::dvec3(1.0)}};
+  opaque.opacity = {{0, 0.3}, {100, 0.8}};
+  const TransferFunctionTable table = TransferFunctionTable::build(opaque, 0, 100);
+  const TransparentStart none({&table});
+  for (const float x : {-1e30f, -5.f, 0.f, 50.f}) EXPECT_FALSE(none(x));
 }
 
 TEST(EmptySpace, A_volume_with_nothing_visible_is_empty_everywhere) {

@@ -29,8 +29,11 @@ TEST(Material, Lambert_projects_to_the_analytic_clamped_cosine_coefficients_with
   const double expected[4] = {std::sqrt(kPi) / 2 / kPi, std::sqrt(kPi / 3) / kPi, std::sqrt(5 * kPi) / 8 / kPi, 0};
   for (int l = 0; l < 4; ++l) {
     EXPECT_NEAR(c[std::size_t(sh::index(l, 0))], expected[l], 2e-3) << l;
-    for (int m = -l; m <= l; ++m)
-      if (m != 0) EXPECT_NEAR(c[std::size_t(sh::index(l, m))], 0.0, 2e-3) << l << "," << m;
+    for (int m = -l; m <= l; ++m) {
+      if (m != 0) {
+        EXPECT_NEAR(c[std::size_t(sh::index(l, m))], 0.0, 2e-3) << l << "," << m;
+      }
+    }
   }
 }
 

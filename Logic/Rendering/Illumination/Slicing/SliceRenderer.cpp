@@ -173,6 +173,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
   const float surface = float(r.rayCast.surfaceOpacity), termination = float(r.rayCast.earlyTerminationOpacity);
   std::vector<std::uint64_t> rowSamples(std::size_t(r.height), 0);
   const OpticalDepthTable opticalDepth(*in.table); // the view's segments differ per pixel
+  const TransparentStart viewTransparent({in.table}), lightTransparent({in.table, &lightTable});
 
   // Slices only over the visible brick range: before it the light is unattenuated and no
   // pixel samples anything, after it nothing more is drawn.
@@ -270,7 +271,9 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
         }
         const auto index = sampler.cellIndexInside(q); // q is inside: the same cell as trilinear(q)
         if (cellBits && !CellOccupancy::visible(cellBits, index.base)) continue; // air
-        const float alpha = lightTable.lookup(sampler.trilinearAt(sampler.cellAt(index, q))).a;
+        const float value = sampler.trilinearAt(sampler.cellAt(index, q));
+        if (lightTransparent(value)) continue; // zero opacity without a lookup
+        const float alpha = lightTable.lookup(value).a;
         if (!(alpha > 0.f)) continue;
         light[a] *= 1.f - alpha;
         // Light below kDark is taken as none (an error below kDark in the light; the samples
@@ -328,6 +331,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
           if (!visibleCell(q, cell)) continue;
           const float value = valueAt(cell);
           ++count;
+          if (viewTransparent(value)) continue; // zero opacity without a lookup
           const glm::vec4 classified = opticalDepth.segment(value, p.segmentMm);
           const float alpha = classified.a;
           if (!(alpha > 0.f)) continue;
