@@ -339,50 +339,44 @@ namespace {
 /// In place: each non-zero entry becomes its chessboard distance (in bricks, at most 255) to
 /// the nearest zero entry of the brick grid.
 void chessboardDistance(std::vector<std::uint8_t>& distance, const BrickMinMax& bricks) {
-  constexpr int kFar = 255;
-  // Chessboard distance to the nearest visible brick: a forward and a backward raster pass,
-  // each over the 13 already visited of the 26 neighbours (exact for this metric). Written
-  // here because ITK's distance maps are Euclidean, and the brick grid has only thousands of cells.
+  // A forward and a backward raster pass, each over the 13 already visited of the 26
+  // neighbours (exact for this metric). Written here because ITK's distance maps are
+  // Euclidean, and the brick grid has only thousands of cells. A row at a time: the 12
+  // neighbours in the rows before it are final, so their minimum runs over the whole row in
+  // vector lanes; only the neighbour before it along the row is a sweep, one minimum per brick
+  // (brick by brick, the chain of 13 minima was ~1.3 ms per pass on Colin27's 116 k bricks of 4).
   const int nx = bricks.bricks[0], ny = bricks.bricks[1], nz = bricks.bricks[2];
-  // The 13 neighbours as linear offsets, for bricks off the grid's faces (no bounds tests);
-  // (i, j, k) stepped along with the raster, no division per brick (perf: this was ~5 ms of
-  // the SH build on Colin27's 116 k bricks of 4 voxels).
-  int offsets[13], count = 0;
-  for (int dk = -1; dk <= 0; ++dk)
-    for (int dj = -1; dj <= 1; ++dj)
-      for (int di = -1; di <= 1; ++di)
-        if (!(dk == 0 && (dj > 0 || (dj == 0 && di >= 0)))) offsets[count++] = di + nx * (dj + ny * dk);
+  if (nx <= 0 || ny <= 0 || nz <= 0) return;
+  std::vector<std::uint8_t> best(std::size_t(nx), 0);
+  auto next = [](std::uint8_t d) TV_INLINE_LAMBDA { return std::uint8_t(d == 255 ? 255 : d + 1); }; // saturating: 255 is "far"
   auto pass = [&](int sign) {
-    const int total = nx * ny * nz;
-    int i = sign > 0 ? 0 : nx - 1, j = sign > 0 ? 0 : ny - 1, k = sign > 0 ? 0 : nz - 1;
-    for (int c = 0; c < total; ++c) {
-      const int n = sign > 0 ? c : total - 1 - c;
-      int best = distance[std::size_t(n)];
-      if (best == 0) {
-        // visible: stays 0
-      } else if (i > 0 && i < nx - 1 && j > 0 && j < ny - 1 && (sign > 0 ? k > 0 : k < nz - 1)) {
-        for (int o = 0; o < count; ++o) best = std::min(best, distance[std::size_t(n + sign * offsets[o])] + 1);
-      } else {
-        for (int dk = -1; dk <= 0; ++dk)
-          for (int dj = -1; dj <= 1; ++dj)
+    for (int kc = 0; kc < nz; ++kc)
+      for (int jc = 0; jc < ny; ++jc) {
+        const int k = sign > 0 ? kc : nz - 1 - kc, j = sign > 0 ? jc : ny - 1 - jc;
+        std::uint8_t* row = distance.data() + bricks.index(0, j, k);
+        std::copy(row, row + nx, best.begin());
+        // The rows already visited: (j - sign, k) and the 9 of plane k - sign, each with its
+        // three bricks di = -1, 0, 1 along the row.
+        for (int dk = 0; dk <= 1; ++dk)
+          for (int dj = -1; dj <= 1; ++dj) {
+            if (dk == 0 && dj != 1) continue;
+            const int jj = j - sign * (dk == 0 ? 1 : dj), kk = k - sign * dk;
+            if (jj < 0 || jj >= ny || kk < 0 || kk >= nz) continue;
+            const std::uint8_t* other = distance.data() + bricks.index(0, jj, kk);
             for (int di = -1; di <= 1; ++di) {
-              if (dk == 0 && (dj > 0 || (dj == 0 && di >= 0))) continue; // not visited yet in this pass
-              const int ii = i + sign * di, jj = j + sign * dj, kk = k + sign * dk;
-              if (ii < 0 || jj < 0 || kk < 0 || ii >= nx || jj >= ny || kk >= nz) continue;
-              best = std::min(best, distance[bricks.index(ii, jj, kk)] + 1);
+              const int lo = std::max(0, -di), hi = std::min(nx, nx - di);
+              std::uint8_t* b = best.data();
+              for (int i = lo; i < hi; ++i) b[i] = std::min(b[i], next(other[i + di]));
             }
-      }
-      distance[std::size_t(n)] = std::uint8_t(std::min(best, kFar));
-      i += sign;
-      if (i == nx || i < 0) {
-        i = sign > 0 ? 0 : nx - 1;
-        j += sign;
-        if (j == ny || j < 0) {
-          j = sign > 0 ? 0 : ny - 1;
-          k += sign;
+          }
+        // Along the row, in the pass's direction (a visible brick's 0 stays: min(0, x) = 0).
+        if (sign > 0) {
+          for (int i = 1; i < nx; ++i) best[std::size_t(i)] = std::min(best[std::size_t(i)], next(best[std::size_t(i - 1)]));
+        } else {
+          for (int i = nx - 2; i >= 0; --i) best[std::size_t(i)] = std::min(best[std::size_t(i)], next(best[std::size_t(i + 1)]));
         }
+        std::copy(best.begin(), best.end(), row);
       }
-    }
   };
   pass(+1);
   pass(-1);

@@ -80,11 +80,18 @@ void UnshadedSemiTransparent(benchmark::State& state) { frames(state, colin(), I
 void Unshaded16(benchmark::State& state) { frames(state, colin16(), IlluminationModel::None); }
 void BlinnPhong16(benchmark::State& state) { frames(state, colin16(), IlluminationModel::Phong); }
 
-/// What a TF change costs the empty-space structures: brick distances (bricks of 4) and cell bits.
+/// What a TF change costs the empty-space structures: brick distances (bricks of 4), the reach and cell bits.
 void BrickClasses(benchmark::State& state) {
   const TransferFunctionTable table = TransferFunctionTable::build(TransferFunction::load("t1-skin"), 0, 255);
   const BrickMinMax bricks = BrickMinMax::build(colin(), 4);
   for (auto _ : state) benchmark::DoNotOptimize(classifyBricks(bricks, table));
+}
+/// The ray caster's reach through visible bricks (bricks of 4), from the classes.
+void BrickReach(benchmark::State& state) {
+  const TransferFunctionTable table = TransferFunctionTable::build(TransferFunction::load("t1-skin"), 0, 255);
+  const BrickMinMax bricks = BrickMinMax::build(colin(), 4);
+  const std::vector<std::uint8_t> classes = classifyBricks(bricks, table);
+  for (auto _ : state) benchmark::DoNotOptimize(visibleReach(bricks, classes));
 }
 void CellBits(benchmark::State& state) {
   const TransferFunctionTable table = TransferFunctionTable::build(TransferFunction::load("t1-skin"), 0, 255);
@@ -111,6 +118,7 @@ void ShadingTableBuild(benchmark::State& state) {
 BENCHMARK(NormalVolumeBuild)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(ShadingTableBuild)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BrickClasses)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BrickReach)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(CellBits)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Unshaded)->Arg(2)->Arg(3)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BlinnPhong)->Arg(2)->Arg(3)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
