@@ -130,8 +130,8 @@ struct BrickLookup {
   TV_INLINE int visibleReach(const glm::ivec3& b) const {
     return reachData ? reachData[std::size_t(b.x) + strideY * std::size_t(b.y) + strideZ * std::size_t(b.z)] : 1;
   }
-  bool emptyBrick(const glm::ivec3& b) const { return emptyDistance(b) != 0; }
-  bool empty(const glm::vec3& q) const { return classData && emptyBrick(brickOf(q)); }
+  TV_INLINE bool emptyBrick(const glm::ivec3& b) const { return emptyDistance(b) != 0; }
+  TV_INLINE bool empty(const glm::vec3& q) const { return classData && emptyBrick(brickOf(q)); }
 };
 
 /// Empty-space leaping along one ray q(t) = origin + t direction (index space, t in mm).

@@ -17,9 +17,4 @@ std::vector<ShadingLight> worldLights(const std::vector<RenderLight>& lights, co
   return out;
 }
 
-glm::vec3 shadeBlinnPhong(const glm::vec3& albedo, const glm::vec3& gradient, const glm::vec3& toEye,
-                          const std::vector<ShadingLight>& lights, const BlinnPhongSettings& s, const glm::vec3& lightReaching) {
-  return blinnPhong(albedo, gradient, toEye, lights.data(), lights.size(), s, lightReaching);
-}
-
 } // namespace tv

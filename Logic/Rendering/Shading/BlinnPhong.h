@@ -52,7 +52,12 @@ TV_INLINE glm::vec3 blinnPhong(const glm::vec3& albedo, const glm::vec3& gradien
 
 /// `lightReaching` scales the direct (diffuse and specular) light per channel: 1 unshadowed,
 /// from a light volume or light buffer otherwise.
-glm::vec3 shadeBlinnPhong(const glm::vec3& albedo, const glm::vec3& gradient, const glm::vec3& toEye,
-                          const std::vector<ShadingLight>& lights, const BlinnPhongSettings& s, const glm::vec3& lightReaching = glm::vec3(1.f));
+/// Inline: called per sample in the slice models' view pass, where an out-of-line call spilled
+/// the loop's state and ran without the pass's FMA (perf: 2.4 % of a half-angle frame).
+TV_INLINE glm::vec3 shadeBlinnPhong(const glm::vec3& albedo, const glm::vec3& gradient, const glm::vec3& toEye,
+                                    const std::vector<ShadingLight>& lights, const BlinnPhongSettings& s,
+                                    const glm::vec3& lightReaching = glm::vec3(1.f)) {
+  return blinnPhong(albedo, gradient, toEye, lights.data(), lights.size(), s, lightReaching);
+}
 
 } // namespace tv

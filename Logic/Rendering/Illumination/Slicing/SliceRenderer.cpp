@@ -49,7 +49,7 @@ constexpr int kBatch = 8; ///< slices per view pass (see the slice loop)
 
 /// The first whole number at or after a leap's `leave` parameter, in current + 1 .. limit
 /// (any leave, NaN included, moves at least one on and never past the limit).
-int leapTo(double leave, int current, int limit) {
+TV_INLINE int leapTo(double leave, int current, int limit) {
   if (!(leave > double(current) + 1.0)) return std::min(current + 1, limit);
   if (!(leave < double(limit))) return limit;
   return int(std::ceil(leave));
