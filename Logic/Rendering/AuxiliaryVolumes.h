@@ -123,13 +123,10 @@ struct BrickLookup {
     return {one(q.x, lastX), one(q.y, lastY), one(q.z, lastZ)};
   }
   /// 0: may be visible; d > 0: empty, and so is every brick within chessboard distance d - 1.
-  TV_INLINE int emptyDistance(const glm::ivec3& b) const {
-    return classData ? classData[std::size_t(b.x) + strideY * std::size_t(b.y) + strideZ * std::size_t(b.z)] : 0;
-  }
-  /// Of a visible brick: its visibleReach (1 without one); 0 for an empty brick.
-  TV_INLINE int visibleReach(const glm::ivec3& b) const {
-    return reachData ? reachData[std::size_t(b.x) + strideY * std::size_t(b.y) + strideZ * std::size_t(b.z)] : 1;
-  }
+  TV_INLINE std::size_t brickIndex(const glm::ivec3& b) const { return std::size_t(b.x) + strideY * std::size_t(b.y) + strideZ * std::size_t(b.z); }
+  TV_INLINE int emptyDistance(const glm::ivec3& b) const { return classData ? classData[brickIndex(b)] : 0; }
+  /// Of a visible brick (asked only for those): its visibleReach, 1 without one.
+  TV_INLINE int visibleReach(const glm::ivec3& b) const { return reachData ? reachData[brickIndex(b)] : 1; }
   TV_INLINE bool emptyBrick(const glm::ivec3& b) const { return emptyDistance(b) != 0; }
   TV_INLINE bool empty(const glm::vec3& q) const { return classData && emptyBrick(brickOf(q)); }
 };

@@ -85,8 +85,8 @@ TEST(EmptySpace, Visible_reach_is_the_chessboard_distance_to_the_nearest_empty_b
         }
         ASSERT_EQ(expected, int(reach[bricks.index(bi, bj, bk)])) << bi << "," << bj << "," << bk;
       }
-  EXPECT_GT(visible, 20); // the random voxels make some bricks visible,
-  EXPECT_GT(far, 0);      // some of them with visible neighbours all around
+  EXPECT_GT(visible, 20); // the block and the scattered voxels make bricks visible,
+  EXPECT_GT(far, 0);      // the block's inner ones with visible bricks all around
   const ImageF full(g, 100.f);
   const BrickMinMax fullBricks = BrickMinMax::build(full, 4);
   for (std::uint8_t d : visibleReach(fullBricks, classifyBricks(fullBricks, thresholdTable(10)))) ASSERT_EQ(255, int(d));
@@ -113,7 +113,7 @@ TEST(EmptySpace, A_sample_in_the_transparent_start_classifies_as_the_lookup_does
       ASSERT_EQ(0.f, table.lookup(x).a) << "value " << x << ", transparent below " << from;
       ASSERT_EQ(0.f, step.lookup(x).a) << "value " << x << ", transparent below " << from;
     }
-    // Tight: every value a whole entry below the TF's last transparent point is skipped.
+    // Tight: every value two entries below the TF's last transparent point is skipped.
     for (const float x : values) {
       if (x < from - 2.f / table.scale) {
         ASSERT_TRUE(start(x)) << "value " << x << ", transparent below " << from;
