@@ -18,6 +18,10 @@
 #include <random>
 #include <utility>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
+
 namespace tv {
 
 namespace {
@@ -36,6 +40,54 @@ void storeLayer(const std::uint32_t* __restrict counts, int bins, float scale, s
     out[b] = std::uint8_t(rounded - previous);
     previous = rounded;
   }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+/// storeLayer for 16 bins in AVX2: the cumulative sums as two in-lane prefix scans plus the
+/// carries, the same conversion, product and sum per lane as the scalar loop (no fused
+/// multiply-add: "avx2" only), the differences' low bytes packed: the scalar loop's bytes,
+/// bit for bit (AO renders of both identical; AmbientOcclusionTest checks the bytes against a
+/// neighbour-by-neighbour count, which a lane out of place fails). Profile (perf, the AO build
+/// of tv_slice_model_benchmark): the scalar loop, 48 dependent iterations a point, was a fifth
+/// of the point loop; the histograms went from 101-106 to 88-90 ms (medians of 11).
+__attribute__((target("avx2"))) inline __m256i prefixSums128(__m256i v) { // inclusive, each 128-bit half on its own
+  v = _mm256_add_epi32(v, _mm256_slli_si256(v, 4));
+  return _mm256_add_epi32(v, _mm256_slli_si256(v, 8));
+}
+__attribute__((target("avx2"))) inline __m256i roundedScaled(__m256i c, __m256 scale) {
+  return _mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(_mm256_cvtepi32_ps(c), scale), _mm256_set1_ps(0.5f)));
+}
+__attribute__((target("avx2"))) void storeLayer16Avx2(const std::uint32_t* __restrict counts, float scale, std::uint8_t* __restrict out) {
+  const __m256i zero = _mm256_setzero_si256();
+  __m256i low = prefixSums128(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(counts)));
+  __m256i high = prefixSums128(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(counts + 8)));
+  low = _mm256_add_epi32(low, _mm256_blend_epi32(zero, _mm256_permutevar8x32_epi32(low, _mm256_set1_epi32(3)), 0xF0));
+  high = _mm256_add_epi32(high, _mm256_blend_epi32(zero, _mm256_permutevar8x32_epi32(high, _mm256_set1_epi32(3)), 0xF0));
+  high = _mm256_add_epi32(high, _mm256_permutevar8x32_epi32(low, _mm256_set1_epi32(7)));
+  const __m256 s = _mm256_set1_ps(scale);
+  const __m256i rLow = roundedScaled(low, s), rHigh = roundedScaled(high, s);
+  const __m256i shift = _mm256_setr_epi32(7, 0, 1, 2, 3, 4, 5, 6); // lane i takes lane i - 1
+  const __m256i previousLow = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(rLow, shift), zero, 0x01);
+  const __m256i previousHigh = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(rHigh, shift), _mm256_permutevar8x32_epi32(rLow, shift), 0x01);
+  const __m256i pick = _mm256_setr_epi8(0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, //
+                                        0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1);
+  const __m256i bytesLow = _mm256_shuffle_epi8(_mm256_sub_epi32(rLow, previousLow), pick);    // 4 bytes at dwords 0 and 4
+  const __m256i bytesHigh = _mm256_shuffle_epi8(_mm256_sub_epi32(rHigh, previousHigh), pick);
+  const __m256i packed = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(bytesLow, _mm256_setr_epi32(0, 4, 0, 0, 0, 0, 0, 0)),
+                                            _mm256_permutevar8x32_epi32(bytesHigh, _mm256_setr_epi32(0, 0, 0, 4, 0, 0, 0, 0)), 0x0C);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm256_castsi256_si128(packed));
+}
+#endif
+
+using StoreLayer = void (*)(const std::uint32_t*, int, float, std::uint8_t*);
+/// storeLayer, or its AVX2 copy for 16 bins where the CPU has AVX2.
+StoreLayer storeLayerFor(int bins) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (bins == 16 && __builtin_cpu_supports("avx2"))
+    return [](const std::uint32_t* counts, int, float scale, std::uint8_t* out) { storeLayer16Avx2(counts, scale, out); };
+#endif
+  (void)bins;
+  return &storeLayer;
 }
 
 /// k-means (Lloyd) with k-means++ seeding from a fixed seed; deterministic.
@@ -270,6 +322,7 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
     const std::size_t plane = std::size_t(gs[0]) * std::size_t(gs[1]);
     std::vector<float> byteScale; // a count in 1/unit as 1/255 of its layer
     for (float w : weight) byteScale.push_back(255.f * w / float(unit));
+    const StoreLayer store = storeLayerFor(bins);
     for (int k0 = 0; k0 < gs[2]; k0 += slab) {
       const int k1 = std::min(gs[2], k0 + slab);
       runs.prepare(k0, k1, cancel);
@@ -291,7 +344,7 @@ LocalHistograms LocalHistograms::build(const Image<T>& volume, const AmbientOccl
           }
           std::uint8_t* stored = &h.histograms[n * dimension];
           for (int l = 0; l < h.layers; ++l)
-            storeLayer(&counts[std::size_t(l * runs.slots())], bins, byteScale[std::size_t(l)], stored + l * bins);
+            store(&counts[std::size_t(l * runs.slots())], bins, byteScale[std::size_t(l)], stored + l * bins);
         }
       });
       cancel.throwIfStopped();
