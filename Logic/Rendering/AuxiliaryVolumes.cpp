@@ -124,97 +124,234 @@ void freeZeroPages(void* p, std::size_t bytes) noexcept {
   std::free(p);
 }
 
+namespace {
+
+/// Per axis and voxel index v: its brick, and the bricks of the cells having it as a corner
+/// (cells v - 1 and v, clamped to the last cell, n - 2). Tabulated: no division per voxel.
+struct AxisBricks {
+  std::vector<int> own, cellLo, cellHi;
+  AxisBricks() = default;
+  AxisBricks(int n, int last, int brickSize) {
+    const int lastCell = std::max(n - 2, 0);
+    for (int v = 0; v < n; ++v) {
+      own.push_back(std::min(v / brickSize, last));
+      cellLo.push_back(std::min(std::min(std::max(v - 1, 0), lastCell) / brickSize, last));
+      cellHi.push_back(std::min(std::min(v, lastCell) / brickSize, last));
+    }
+  }
+};
+
+/// What every task of a gradient build reads.
+template <typename T>
+struct GradientBuild {
+  const VolumeSampler<T> sampler;
+  const TransferFunctionTable::View view;
+  const BrickLookup* bricks; ///< null: every voxel
+  int nx, ny, nz, brickSize;
+  AxisBricks bx, by, bz;
+  glm::vec3* gradients;
+  bool empty(int bi, int bj, int bk) const {
+    return bricks->classData[std::size_t(bi) + bricks->strideY * std::size_t(bj) + bricks->strideZ * std::size_t(bk)] != 0;
+  }
+};
+
+#if defined(__x86_64__) && defined(__GNUC__)
+/// View::lookup(x).a for 8 values: the same operations per lane (min/max with the same NaN
+/// handling, truncation, the blend as two products and a sum, no fused multiply-add), the
+/// entries' alphas gathered: the same bits as the scalar lookup.
+__attribute__((target("avx2"))) inline __m256 lookupAlpha8(const TransferFunctionTable::View& v, __m256 x) {
+  const float* alphas = reinterpret_cast<const float*>(v.entries) + 3; // entry e's alpha: alphas[4 e]
+  const __m256 t = _mm256_min_ps(_mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(x, _mm256_set1_ps(v.lo)), _mm256_set1_ps(v.scale)), _mm256_setzero_ps()),
+                                 _mm256_set1_ps(v.last));
+  const __m256i i = _mm256_min_epi32(_mm256_cvttps_epi32(t), _mm256_set1_epi32(v.lastLow));
+  const __m256 f = _mm256_sub_ps(t, _mm256_cvtepi32_ps(i));
+  const __m256 a0 = _mm256_i32gather_ps(alphas, _mm256_slli_epi32(i, 2), 4);
+  const __m256 a1 = _mm256_i32gather_ps(alphas, _mm256_slli_epi32(_mm256_add_epi32(i, _mm256_set1_epi32(v.next)), 2), 4);
+  return _mm256_add_ps(_mm256_mul_ps(a0, _mm256_sub_ps(_mm256_set1_ps(1.f), f)), _mm256_mul_ps(a1, f));
+}
+/// Stores 8 (x, y, z) as 24 consecutive floats (glm::vec3 x 8): three shuffles into pairs,
+/// three into quadruples, three 128-bit permutes.
+__attribute__((target("avx2"))) inline void storeVec3x8(float* out, __m256 x, __m256 y, __m256 z) {
+  const __m256 xy = _mm256_shuffle_ps(x, y, _MM_SHUFFLE(2, 0, 2, 0)); // x0 x2 y0 y2 | x4 x6 y4 y6
+  const __m256 yz = _mm256_shuffle_ps(y, z, _MM_SHUFFLE(3, 1, 3, 1)); // y1 y3 z1 z3 | ...
+  const __m256 zx = _mm256_shuffle_ps(z, x, _MM_SHUFFLE(3, 1, 2, 0)); // z0 z2 x1 x3 | ...
+  const __m256 a = _mm256_shuffle_ps(xy, zx, _MM_SHUFFLE(2, 0, 2, 0)); // x0 y0 z0 x1 | x4 y4 z4 x5
+  const __m256 b = _mm256_shuffle_ps(yz, xy, _MM_SHUFFLE(3, 1, 2, 0)); // y1 z1 x2 y2 | y5 z5 x6 y6
+  const __m256 c = _mm256_shuffle_ps(zx, yz, _MM_SHUFFLE(3, 1, 3, 1)); // z2 x3 y3 z3 | z6 x7 y7 z7
+  _mm256_storeu_ps(out, _mm256_permute2f128_ps(a, b, 0x20));
+  _mm256_storeu_ps(out + 8, _mm256_permute2f128_ps(c, a, 0x30));
+  _mm256_storeu_ps(out + 16, _mm256_permute2f128_ps(b, c, 0x31));
+}
+/// Alpha of x[i0, i1): 8 at a time; returns where the scalar tail starts.
+__attribute__((target("avx2"))) int lookupAlphaRunAvx2(const TransferFunctionTable::View& v, const float* x, float* out, int i0, int i1) {
+  int i = i0;
+  for (; i + 8 <= i1; i += 8) _mm256_storeu_ps(out + i, lookupAlpha8(v, _mm256_loadu_ps(x + i)));
+  return i;
+}
+/// The central differences of voxels [i0, i1) of a row, 1 <= i0, i1 <= n - 1 (no clamping),
+/// 8 at a time; returns where the scalar tail starts. h: the row's alphas; previous / next:
+/// the rows below and above; down / up: the row in the slices below and above.
+__attribute__((target("avx2"))) int differenceRunAvx2(const float* h, const float* previous, const float* next, const float* down, const float* up,
+                                                     glm::vec3* out, int i0, int i1) {
+  const __m256 half = _mm256_set1_ps(0.5f);
+  int i = i0;
+  for (; i + 8 <= i1; i += 8)
+    storeVec3x8(reinterpret_cast<float*>(out + i), _mm256_mul_ps(half, _mm256_sub_ps(_mm256_loadu_ps(h + i + 1), _mm256_loadu_ps(h + i - 1))),
+                _mm256_mul_ps(half, _mm256_sub_ps(_mm256_loadu_ps(next + i), _mm256_loadu_ps(previous + i))),
+                _mm256_mul_ps(half, _mm256_sub_ps(_mm256_loadu_ps(up + i), _mm256_loadu_ps(down + i))));
+  return i;
+}
+#endif
+
+/// Slices [k0, k1) of the gradient volume (GradientVolume::build). Inlined into each
+/// instruction-set copy below.
+template <bool Avx2, typename T>
+TV_INLINE void gradientSlices(const GradientBuild<T>& b, int k0, int k1) {
+  const int nx = b.nx, ny = b.ny, nz = b.nz;
+  const std::size_t sliceSize = std::size_t(nx) * std::size_t(ny);
+  // alpha of slices k - 1, k, k + 1 (clamped), rolling.
+  std::vector<float> slices(3 * sliceSize);
+  const bool sparse = b.bricks != nullptr;
+  const int lastX = sparse ? b.bricks->lastX : 0;
+  std::vector<char> brickColumn(std::size_t(lastX + 1));
+  std::vector<std::pair<int, int>> runs; // the row's voxels to compute, [first, end)
+  const T* voxels = b.sampler.voxels;
+  std::vector<float> values(Avx2 ? std::size_t(nx) : 0); // a run's voxels as floats
+  auto classifyRun = [&](const T* in, float* out, int i0, int i1) TV_INLINE_LAMBDA {
+    int i = i0;
+#if defined(__x86_64__) && defined(__GNUC__)
+    if constexpr (Avx2) {
+      const float* x = reinterpret_cast<const float*>(in);
+      if constexpr (!std::is_same_v<T, float>) {
+        for (int n = i0; n < i1; ++n) values[std::size_t(n)] = float(in[n]);
+        x = values.data();
+      }
+      i = lookupAlphaRunAvx2(b.view, x, out, i0, i1);
+    }
+#endif
+    for (; i < i1; ++i) out[i] = b.view.lookup(float(in[i])).a;
+  };
+  auto classify = [&](int k, float* out) {
+    for (int j = 0; j < ny; ++j) {
+      float* row = out + std::size_t(j) * std::size_t(nx);
+      const T* in = voxels + std::size_t(k) * sliceSize + std::size_t(j) * std::size_t(nx);
+      if (!sparse) {
+        classifyRun(in, row, 0, nx);
+        continue;
+      }
+      // A brick's voxels at a time: alpha of a voxel in an empty brick is 0 without a lookup.
+      const int bj = b.by.own[std::size_t(j)], bk = b.bz.own[std::size_t(k)];
+      for (int bi = 0; bi <= lastX; ++bi) {
+        const int i0 = bi * b.brickSize, i1 = bi == lastX ? nx : std::min(nx, i0 + b.brickSize);
+        if (b.empty(bi, bj, bk))
+          std::fill(row + i0, row + i1, 0.f);
+        else
+          classifyRun(in, row, i0, i1);
+      }
+    }
+  };
+  int loaded[3] = {-1, -1, -1}; // slice held by each third
+  auto alphaSlice = [&](int k) -> const float* {
+    k = std::clamp(k, 0, nz - 1);
+    const int slot = k % 3;
+    if (loaded[slot] != k) {
+      classify(k, slices.data() + std::size_t(slot) * sliceSize);
+      loaded[slot] = k;
+    }
+    return slices.data() + std::size_t(slot) * sliceSize;
+  };
+  for (int k = k0; k != k1; ++k) {
+    const int bk0 = sparse ? b.bz.cellLo[std::size_t(k)] : 0, bk1 = sparse ? b.bz.cellHi[std::size_t(k)] : 0;
+    const float* below = alphaSlice(k - 1);
+    const float* here = alphaSlice(k);
+    const float* above = alphaSlice(k + 1);
+    for (int j = 0; j < ny; ++j) {
+      runs.clear();
+      if (!sparse) {
+        runs.push_back({0, nx});
+      } else {
+        const int bj0 = b.by.cellLo[std::size_t(j)], bj1 = b.by.cellHi[std::size_t(j)];
+        bool any = false;
+        for (int bi = 0; bi <= lastX; ++bi) {
+          brickColumn[std::size_t(bi)] = !b.empty(bi, bj0, bk0) || !b.empty(bi, bj1, bk0) || !b.empty(bi, bj0, bk1) || !b.empty(bi, bj1, bk1);
+          any = any || brickColumn[std::size_t(bi)];
+        }
+        if (!any) continue; // the row stays zero (its pages untouched)
+        // Voxel i is a corner of cells i - 1 and i (clamped): it is needed when the brick column
+        // of either is visible. Inside a brick both cells lie in it; only a brick's first and
+        // last voxels need the per-voxel test.
+        auto add = [&](int i0, int i1) {
+          if (!runs.empty() && runs.back().second == i0) runs.back().second = i1;
+          else runs.push_back({i0, i1});
+        };
+        auto needed = [&](int i) {
+          return brickColumn[std::size_t(b.bx.cellLo[std::size_t(i)])] || brickColumn[std::size_t(b.bx.cellHi[std::size_t(i)])];
+        };
+        for (int bi = 0; bi <= lastX; ++bi) {
+          const int i0 = bi * b.brickSize, i1 = bi == lastX ? nx : std::min(nx, i0 + b.brickSize);
+          if (needed(i0)) add(i0, i0 + 1);
+          if (i1 - i0 > 2 && brickColumn[std::size_t(bi)]) add(i0 + 1, i1 - 1);
+          if (i1 - 1 > i0 && needed(i1 - 1)) add(i1 - 1, i1);
+        }
+      }
+      const std::size_t row = std::size_t(j) * std::size_t(nx);
+      const std::size_t rowDown = std::size_t(std::max(j - 1, 0)) * std::size_t(nx), rowUp = std::size_t(std::min(j + 1, ny - 1)) * std::size_t(nx);
+      glm::vec3* out = b.gradients + std::size_t(k) * sliceSize + row;
+      const float *h = here + row, *down = below + row, *up = above + row, *previous = here + rowDown, *next = here + rowUp;
+      auto one = [&](int i) TV_INLINE_LAMBDA {
+        const int il = std::max(i - 1, 0), ih = std::min(i + 1, nx - 1);
+        out[i] = 0.5f * glm::vec3(h[ih] - h[il], next[i] - previous[i], up[i] - down[i]);
+      };
+      for (const auto& [i0, i1] : runs) {
+        int i = i0;
+#if defined(__x86_64__) && defined(__GNUC__)
+        if constexpr (Avx2) { // 8 voxels at a time inside the row (no clamping), same operations
+          if (i == 0 && i < i1) one(i++);
+          if (i < i1) i = differenceRunAvx2(h, previous, next, down, up, out, i, std::min(i1, nx - 1));
+        }
+#endif
+        for (; i < i1; ++i) one(i);
+      }
+    }
+  }
+}
+
+template <typename T>
+void gradientSlicesBaseline(const GradientBuild<T>& b, int k0, int k1) {
+  gradientSlices<false>(b, k0, k1);
+}
+#if defined(__x86_64__) && defined(__GNUC__)
+/// AVX2 without FMA: the same operations, so the same bits as the baseline copy.
+template <typename T>
+__attribute__((target("avx2"))) void gradientSlicesAvx2(const GradientBuild<T>& b, int k0, int k1) {
+  gradientSlices<true>(b, k0, k1);
+}
+#endif
+
+} // namespace
+
 template <typename T>
 GradientVolume GradientVolume::build(const Image<T>& volume, const TransferFunctionTable& table, const BrickLookup* bricks) {
   GradientVolume g;
   g.size = volume.geometry.size;
   const int nx = int(g.size[0]), ny = int(g.size[1]), nz = int(g.size[2]);
   g.gradients.resize(volume.voxels.size()); // zero pages: untouched until written
-  const VolumeSampler<T> sampler(volume);
-  const TransferFunctionTable::View view(table);
-  const std::uint8_t* classes = bricks ? bricks->classData : nullptr;
-  const int brickSize = bricks ? bricks->size : 1;
-  auto emptyBrick = [&](int bi, int bj, int bk) {
-    return classes[std::size_t(bi) + bricks->strideY * std::size_t(bj) + bricks->strideZ * std::size_t(bk)] != 0;
-  };
   // Profile (perf, tv_slice_model_benchmark Build/spherical_harmonics, issue 20): the gradient
   // volume was ~1/3 of the SH volume's time - six TF lookups per voxel, and 85 MB zeroed and
   // then written. Now each voxel is classified once (alpha of a voxel in an empty brick is 0
   // without a lookup: every entry its brick's values can read has alpha 0), into three
-  // rolling slices per task, and only the voxels a visible cell reads are written.
-  const std::size_t sliceSize = std::size_t(nx) * std::size_t(ny);
-  // Per axis and voxel index v: its brick, and the bricks of the cells having it as a corner
-  // (cells v - 1 and v, clamped to the last cell, n - 2). Tabulated: no division per voxel.
-  struct AxisBricks {
-    std::vector<int> own, cellLo, cellHi;
-  };
-  auto axisBricks = [&](int n, int last) {
-    AxisBricks a;
-    for (int v = 0; v < n; ++v) {
-      const int lastCell = std::max(n - 2, 0);
-      a.own.push_back(std::min(v / brickSize, last));
-      a.cellLo.push_back(std::min(std::min(std::max(v - 1, 0), lastCell) / brickSize, last));
-      a.cellHi.push_back(std::min(std::min(v, lastCell) / brickSize, last));
-    }
-    return a;
-  };
-  const AxisBricks bx = classes ? axisBricks(nx, bricks->lastX) : AxisBricks{}, by = classes ? axisBricks(ny, bricks->lastY) : AxisBricks{},
-                   bz = classes ? axisBricks(nz, bricks->lastZ) : AxisBricks{};
-  tbb::parallel_for(tbb::blocked_range<int>(0, nz, 16), [&](const tbb::blocked_range<int>& range) {
-    // alpha of slices k - 1, k, k + 1 (clamped), rolling.
-    std::vector<float> slices(3 * sliceSize);
-    std::vector<char> brickColumn(bricks ? std::size_t(bricks->lastX + 1) : 0);
-    auto classify = [&](int k, float* out) {
-      for (int j = 0; j < ny; ++j) {
-        float* row = out + std::size_t(j) * std::size_t(nx);
-        const int bj = classes ? by.own[std::size_t(j)] : 0, bk = classes ? bz.own[std::size_t(k)] : 0;
-        for (int i = 0; i < nx; ++i) {
-          if (classes && emptyBrick(bx.own[std::size_t(i)], bj, bk)) {
-            row[i] = 0.f;
-            continue;
-          }
-          row[i] = view.lookup(sampler.at(i, j, k)).a;
-        }
-      }
-    };
-    int loaded[3] = {-1, -1, -1}; // slice held by each third
-    auto alphaSlice = [&](int k) -> const float* {
-      k = std::clamp(k, 0, nz - 1);
-      const int slot = k % 3;
-      if (loaded[slot] != k) {
-        classify(k, slices.data() + std::size_t(slot) * sliceSize);
-        loaded[slot] = k;
-      }
-      return slices.data() + std::size_t(slot) * sliceSize;
-    };
-    for (int k = range.begin(); k != range.end(); ++k) {
-      const int bk0 = classes ? bz.cellLo[std::size_t(k)] : 0, bk1 = classes ? bz.cellHi[std::size_t(k)] : 0;
-      const float* below = alphaSlice(k - 1);
-      const float* here = alphaSlice(k);
-      const float* above = alphaSlice(k + 1);
-      for (int j = 0; j < ny; ++j) {
-        if (classes) {
-          const int bj0 = by.cellLo[std::size_t(j)], bj1 = by.cellHi[std::size_t(j)];
-          bool any = false;
-          for (int bi = 0; bi <= bricks->lastX; ++bi) {
-            brickColumn[std::size_t(bi)] = !emptyBrick(bi, bj0, bk0) || !emptyBrick(bi, bj1, bk0) || !emptyBrick(bi, bj0, bk1) ||
-                                           !emptyBrick(bi, bj1, bk1);
-            any = any || brickColumn[std::size_t(bi)];
-          }
-          if (!any) continue; // the row stays zero (its pages untouched)
-        }
-        const std::size_t row = std::size_t(j) * std::size_t(nx);
-        const std::size_t rowDown = std::size_t(std::max(j - 1, 0)) * std::size_t(nx), rowUp = std::size_t(std::min(j + 1, ny - 1)) * std::size_t(nx);
-        glm::vec3* out = g.gradients.data() + std::size_t(k) * sliceSize + row;
-        for (int i = 0; i < nx; ++i) {
-          if (classes && !brickColumn[std::size_t(bx.cellLo[std::size_t(i)])] && !brickColumn[std::size_t(bx.cellHi[std::size_t(i)])]) continue;
-          const int il = std::max(i - 1, 0), ih = std::min(i + 1, nx - 1);
-          out[i] = 0.5f * glm::vec3(here[row + std::size_t(ih)] - here[row + std::size_t(il)], here[rowUp + std::size_t(i)] - here[rowDown + std::size_t(i)],
-                                    above[row + std::size_t(i)] - below[row + std::size_t(i)]);
-        }
-      }
-    }
-  });
+  // rolling slices per task, and only the voxels a visible cell reads are written; a brick's
+  // voxels at a time, without a test per voxel.
+  const bool sparse = bricks && bricks->classData;
+  const int brickSize = sparse ? bricks->size : 1;
+  GradientBuild<T> b{VolumeSampler<T>(volume), TransferFunctionTable::View(table), sparse ? bricks : nullptr, nx, ny, nz, brickSize,
+                     sparse ? AxisBricks(nx, bricks->lastX, brickSize) : AxisBricks{}, sparse ? AxisBricks(ny, bricks->lastY, brickSize) : AxisBricks{},
+                     sparse ? AxisBricks(nz, bricks->lastZ, brickSize) : AxisBricks{}, g.gradients.data()};
+  void (*slices)(const GradientBuild<T>&, int, int) = gradientSlicesBaseline<T>;
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (__builtin_cpu_supports("avx2")) slices = gradientSlicesAvx2<T>;
+#endif
+  tbb::parallel_for(tbb::blocked_range<int>(0, nz, 16), [&](const tbb::blocked_range<int>& range) { slices(b, range.begin(), range.end()); });
   return g;
 }
 

@@ -248,6 +248,41 @@ TEST(EmptySpace, Gradients_built_only_near_visible_bricks_equal_the_full_build_b
   });
 }
 
+TEST(EmptySpace, Gradients_are_central_differences_of_the_looked_up_opacity_for_every_voxel_type) {
+  // Second method: each voxel's 0.5 (alpha(+1) - alpha(-1)) per axis, clamped at the borders,
+  // from TransferFunctionTable::lookup one voxel at a time. The build classifies 8 voxels at a
+  // time and writes 8 gradients at a time inside rows (AVX2 where the CPU has it): rows of 29
+  // (not a multiple of 8), values across the whole table and past both ends, 16-bit voxels
+  // converted first. Must be equal bit for bit (the build past empty bricks equals this one:
+  // the test above).
+  const Geometry g = test::makeGeometry(29, 13, 11);
+  auto value = [](std::size_t i, std::size_t j, std::size_t k) { return float((i * 37 + j * 11 + k * 5) % 113) - 6.f; };
+  const ImageF f = test::makeVolume(g, value);
+  Image<std::int16_t> s16;
+  s16.geometry = g;
+  for (float x : f.voxels) s16.voxels.push_back(std::int16_t(x));
+  const TransferFunctionTable table = thresholdTable(20);
+  auto expectCentralDifferences = [&](const auto& image, const GradientVolume& built, const char* what) {
+    const int n[3] = {29, 13, 11};
+    auto alpha = [&](int i, int j, int k) {
+      i = std::clamp(i, 0, n[0] - 1), j = std::clamp(j, 0, n[1] - 1), k = std::clamp(k, 0, n[2] - 1);
+      return table.lookup(float(image.voxels[std::size_t(i + n[0] * (j + n[1] * k))])).a;
+    };
+    int nonZero = 0;
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) {
+          const glm::vec3 want = 0.5f * glm::vec3(alpha(i + 1, j, k) - alpha(i - 1, j, k), alpha(i, j + 1, k) - alpha(i, j - 1, k),
+                                                   alpha(i, j, k + 1) - alpha(i, j, k - 1));
+          nonZero += want != glm::vec3(0.f);
+          ASSERT_EQ(built.gradients[std::size_t(i + n[0] * (j + n[1] * k))], want) << what << " voxel " << i << "," << j << "," << k;
+        }
+    EXPECT_GT(nonZero, 2000) << what;
+  };
+  expectCentralDifferences(f, GradientVolume::build(f, table), "float");
+  expectCentralDifferences(s16, GradientVolume::build(s16, table), "int16");
+}
+
 TEST(EmptySpace, Leaping_is_exact_for_rays_along_brick_faces_grazing_edges_and_from_inside) {
   // Sparse blobs; views straight along the axes (direction components exactly 0, rays on
   // brick faces), a diagonal one through brick edges and corners, and a camera inside.
