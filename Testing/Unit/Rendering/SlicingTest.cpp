@@ -6,6 +6,7 @@
 #include "Fixtures/TestFixtures.h"
 
 #include "Rendering/Illumination/MultidirectionalOcclusion/MultidirectionalOcclusion.h"
+#include "Rendering/Illumination/Slicing/LightBuffer.h"
 #include "Rendering/Illumination/Slicing/OpticalDepthTable.h"
 #include "Rendering/RayBox.h"
 #include "Rendering/VolumeRenderer.h"
@@ -181,4 +182,42 @@ TEST(Slicing, The_inline_segment_opacity_equals_one_minus_exp_to_float_precision
   EXPECT_LT(worstAbsolute, 2e-7);
   EXPECT_EQ(OpticalDepthTable::segmentOpacity(0.f), 0.f);
   EXPECT_EQ(OpticalDepthTable::segmentOpacity(1e4f), 1.f);
+}
+
+TEST(Slicing, The_cone_blur_of_a_row_is_each_texels_weighted_sum_of_its_taps) {
+  // Second method: per texel, the taps' weight x light summed one texel at a time in kernel
+  // order. The blur keeps 16 texels' sums in registers over all taps (AVX where the CPU has
+  // it, no fused multiply-add): it must give the same bits, for segments of every length
+  // around the 16-texel blocks and at the rows' pads (which read 1).
+  const slicing::BlurKernel blur = slicing::BlurKernel::of({{0.0, 0.0}, {0.7, 0.1}, {-0.3, 0.8}, {-0.6, -0.5}, {0.2, -0.9}}, 2.3);
+  ASSERT_GT(blur.taps.size(), 8u);
+  ASSERT_GE(blur.reach, 2);
+  slicing::LightBuffer from, to, naive;
+  from.allocate(53, 9, blur.reach);
+  to.allocate(53, 9, blur.reach);
+  for (int b = 0; b < 9; ++b)
+    for (int a = 0; a < 53; ++a) from.row(b)[a] = float((a * 7 + b * 13) % 17) / 16.f;
+  for (const auto& [aLo, aHi] : std::vector<std::pair<int, int>>{{0, 52}, {3, 18}, {5, 20}, {0, 14}, {40, 52}, {7, 7}, {9, 8}}) {
+    for (int b = 0; b < 9; ++b) {
+      std::fill(to.data.begin(), to.data.end(), -1.f);
+      blur.applyRow(from, to, b, aLo, aHi);
+      for (int a = 0; a < 53; ++a) {
+        if (a < aLo || a > aHi) {
+          ASSERT_EQ(to.row(b)[a], -1.f) << "texel " << a << " outside the segment was written";
+          continue;
+        }
+        float sum = 0.f;
+        for (const slicing::BlurKernel::Tap& t : blur.taps) sum += t.weight * from.row(b + t.db)[a + t.da];
+        ASSERT_EQ(to.row(b)[a], sum) << "row " << b << " texel " << a << " of [" << aLo << ", " << aHi << "]";
+      }
+#if defined(__x86_64__) && defined(__GNUC__)
+      if (__builtin_cpu_supports("avx2")) {
+        std::vector<float> baseline(to.row(b), to.row(b) + 53);
+        std::fill(to.data.begin(), to.data.end(), -1.f);
+        blur.applyRowAvx2(from, to, b, aLo, aHi);
+        for (int a = 0; a < 53; ++a) ASSERT_EQ(to.row(b)[a], baseline[std::size_t(a)]) << "AVX copy, row " << b << " texel " << a;
+      }
+#endif
+    }
+  }
 }

@@ -1,15 +1,18 @@
 #pragma once
 /// The light (or visibility) buffer of the slice-based models and the cone blur that gathers
 /// it from slice to slice. The buffer carries a border of `pad` texels of 1 (unattenuated
-/// light) around its nu x nv texels, so the blur runs as one multiply-add per tap over whole
-/// row segments (contiguous, vectorised by the compiler) with no edge tests; and it keeps the
+/// light) around its nu x nv texels, so the blur runs over whole row segments (16 texels at a
+/// time in vector registers) with no edge tests; and it keeps the
 /// rectangle outside which every texel is exactly 1, so slices before the volume, and the air
 /// around it, cost nothing.
+#include "Core/Inline.h"
+
 #include <glm/glm.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <map>
 #include <vector>
 
@@ -97,18 +100,44 @@ struct BlurKernel {
     return k;
   }
   /// Texels [aLo, aHi] of row b of `to` from `from` (whose pad is at least `reach`): per
-  /// texel the taps summed in kernel order, as one pass per tap over the row segment.
-  void applyRow(const LightBuffer& from, LightBuffer& to, int b, int aLo, int aHi) const {
+  /// texel the taps summed in kernel order. 16 texels at a time, their sums kept in registers
+  /// over all taps (profile, perf of Frame/multidirectional_occlusion: one pass per tap loaded
+  /// and stored the row once per tap; the blur was a fifth of the frame). The same sums in the
+  /// same order as a texel at a time: the same bits.
+  TV_INLINE void applyRowBody(const LightBuffer& from, LightBuffer& to, int b, int aLo, int aHi) const {
     if (aHi < aLo) return;
+    typedef float Lanes __attribute__((vector_size(32))); // GCC vector extensions: AVX in the copy below
     float* out = to.row(b) + aLo;
     const int n = aHi - aLo + 1;
-    std::fill(out, out + n, 0.f);
-    for (const Tap& t : taps) {
-      const float* in = from.row(b + t.db) + aLo + t.da;
-      const float w = t.weight;
-      for (int a = 0; a < n; ++a) out[a] += w * in[a];
+    const Tap* first = taps.data();
+    const Tap* end = first + taps.size();
+    int a = 0;
+    for (; a + 16 <= n; a += 16) {
+      Lanes low{}, high{};
+      for (const Tap* t = first; t != end; ++t) {
+        const float* in = from.row(b + t->db) + aLo + t->da + a;
+        Lanes x, y;
+        std::memcpy(&x, in, sizeof x);
+        std::memcpy(&y, in + 8, sizeof y);
+        low += t->weight * x;
+        high += t->weight * y;
+      }
+      std::memcpy(out + a, &low, sizeof low);
+      std::memcpy(out + a + 8, &high, sizeof high);
+    }
+    for (; a < n; ++a) {
+      float sum = 0.f;
+      for (const Tap* t = first; t != end; ++t) sum += t->weight * from.row(b + t->db)[aLo + t->da + a];
+      out[a] = sum;
     }
   }
+  void applyRow(const LightBuffer& from, LightBuffer& to, int b, int aLo, int aHi) const { applyRowBody(from, to, b, aLo, aHi); }
+#if defined(__x86_64__) && defined(__GNUC__)
+  /// AVX without FMA: the baseline copy's operations, 8 lanes wide.
+  __attribute__((target("avx2"))) void applyRowAvx2(const LightBuffer& from, LightBuffer& to, int b, int aLo, int aHi) const {
+    applyRowBody(from, to, b, aLo, aHi);
+  }
+#endif
 };
 
 } // namespace tv::slicing

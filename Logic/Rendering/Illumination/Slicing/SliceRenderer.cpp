@@ -291,7 +291,12 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
     for (const TexelRect& rect : attenuatedRows) dirty.add(rect);
     if (!blur.empty() && !dirty.empty()) {
       dirty = dirty.grown(blur.reach, arriving.nu, arriving.nv);
-      tbb::parallel_for(dirty.bLo, dirty.bHi + 1, [&](int b) { blur.applyRow(arriving, transmitted, b, dirty.aLo, dirty.aHi); });
+#if defined(__x86_64__) && defined(__GNUC__)
+      if (avx2)
+        tbb::parallel_for(dirty.bLo, dirty.bHi + 1, [&](int b) { blur.applyRowAvx2(arriving, transmitted, b, dirty.aLo, dirty.aHi); });
+      else
+#endif
+        tbb::parallel_for(dirty.bLo, dirty.bHi + 1, [&](int b) { blur.applyRow(arriving, transmitted, b, dirty.aLo, dirty.aHi); });
       std::swap(arriving, transmitted);
     }
   };
