@@ -165,7 +165,7 @@ std::uint64_t castTileBaseline(const FrameTiles<Policy, T>& f, int tile) {
 /// trilinear, TF blend, 8-corner shading blend, compositing) is latency-bound, not
 /// instruction-bound: VEX alone took 14 % of the instructions and no time, fused
 /// multiply-adds shorten every lerp and blend of the chain (callgrind and frame times in
-/// docs/notes/ray.md). A fused multiply-add rounds once where the baseline rounds twice: pixels
+/// README "Speed goals"). A fused multiply-add rounds once where the baseline rounds twice: pixels
 /// may differ from the baseline build's in the last bits (on the sample T1: 1 of 255 in 8 bits,
 /// in 3-4 of 786432 values).
 template <typename Policy, typename T>

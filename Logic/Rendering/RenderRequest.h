@@ -54,7 +54,7 @@ struct ShadowVolumeSettings {
 /// buffer and a light buffer updated per slice.
 struct HalfAngleSettings {
   int slices = 512;            ///< across the volume's box along the slice normal
-  int lightBufferSize = 128;   ///< light-buffer texels along its longer side (docs/notes/slice.md: error and time at 128 and 256)
+  int lightBufferSize = 128;   ///< light-buffer texels along its longer side (`tumorvis bench accuracy` sweeps it: error and time)
   double scatteringConeDeg = 0; ///< forward-scattering blur of the light buffer (0 = hard shadows)
   int scatteringSamples = 7;
   double scatteringLengthMm = 16; ///< see OcclusionSettings::coneLengthMm
@@ -71,7 +71,7 @@ struct OcclusionSettings {
   /// gap tan(angle), as in Schott et al., shrinks the halo as slices are added.)
   double coneLengthMm = 16;
   int samples = 9;          ///< occlusion-buffer samples per texel and slice (on a disk)
-  int bufferSize = 128;     ///< occlusion-buffer texels along its longer side (docs/notes/slice.md: error and time at 128 and 256)
+  int bufferSize = 128;     ///< occlusion-buffer texels along its longer side (`tumorvis bench accuracy` sweeps it: error and time)
 };
 
 /// Spherical harmonic lighting (Ritschel 2007): per-voxel visibility by Monte Carlo rays,
@@ -102,7 +102,7 @@ struct RayCastSettings {
   double stepMm = 0.5;
   double earlyTerminationOpacity = 0.99; ///< stop a ray once this much is accumulated (1 = never)
   bool emptySpaceSkipping = true;
-  int brickSize = 4; // voxels per brick edge (measured best of 2..16 with leaping: tv_raycast_benchmark)
+  int brickSize = 8; // voxels per brick edge (best of 2..16 with leaping and the reach: tv_raycast_benchmark, README "Speed goals")
   Interpolation interpolation = Interpolation::Trilinear;
   /// Accumulated opacity at which a ray records its depth and first-hit position.
   double surfaceOpacity = 0.5;

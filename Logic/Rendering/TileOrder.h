@@ -3,7 +3,7 @@
 /// unit of parallel work), a tile's pixels row by row. A pixel's upper neighbour ran 16 rays
 /// before it, so what it read (voxels, normal codes, shading rows) is still in the core's L2;
 /// in image rows it ran a whole row (548 rays in the context view) before. (Z order inside
-/// the tile gave no fewer simulated misses: callgrind, Notes in docs/notes/raycast.md.)
+/// the tile gave no fewer simulated misses: callgrind, README "Speed goals".)
 /// Each pixel depends only on its own ray: the order changes no pixel.
 
 namespace tv {

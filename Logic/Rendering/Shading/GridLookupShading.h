@@ -22,7 +22,7 @@
 /// the skin (E2 weighted by the compositing weights averages 1 - ln 2 = 0.31), and a plain
 /// trilinear read at the sample bands with the grid (its value falls from the sky's to 0
 /// within one spacing). Cost: two short marches (SH) or one (AO) per shaded sample; frames
-/// about 1.6x (SH) and 1.4x (AO) the grid alone (docs/notes/truth.md).
+/// about 1.6x (SH) and 1.4x (AO) the grid alone (README, "Ground truth").
 /// Lookup gives the far factor and combines it with the near one:
 ///   struct Lookup { struct Frame; static Frame frame(const ShadingSetup&);
 ///                   static double gridScale(const RenderRequest&); // grid points per voxel
