@@ -142,16 +142,21 @@ struct BrickRay {
     double leave = 0; ///< ray parameter where the region ends
   };
   const BrickLookup& lookup;
-  /// Per axis, with the exit face at brick b: t = (b size + start) inverse + grow |inverse| + idle,
-  /// where grow widens an empty cube; idle is +inf on an axis the ray does not move along.
-  glm::dvec3 start, inverse, absInverse, idle;
+  /// Per axis, with the exit face at brick b: t = (b size + start) inverse + grow |inverse| + idle
+  /// = b perBrick + offset + grow |inverse|, where grow widens an empty cube; idle is +inf on
+  /// an axis the ray does not move along. Written as two multiply-adds, only the last waits
+  /// for the brick's class (profile: a region is a chain of ~60 cycles - brick, class, reach,
+  /// the exits, the next sample - and an opaque ray's regions are a third of its time).
+  glm::dvec3 perBrick, offset, absInverse;
 
   /// `inverse`: 1 / direction per axis, 0 where the direction is 0 (RayBox.h's `reciprocal`).
-  BrickRay(const BrickLookup& l, const glm::dvec3& origin, const glm::dvec3& inv) : lookup(l), inverse(inv) {
+  BrickRay(const BrickLookup& l, const glm::dvec3& origin, const glm::dvec3& inverse) : lookup(l) {
     for (int a = 0; a < 3; ++a) {
-      start[a] = (inverse[a] > 0.0 ? double(lookup.size) : 0.0) - origin[a]; // the upper face going up
+      const double start = (inverse[a] > 0.0 ? double(lookup.size) : 0.0) - origin[a]; // the upper face going up
+      const double idle = inverse[a] != 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+      perBrick[a] = double(lookup.size) * inverse[a];
+      offset[a] = start * inverse[a] + idle;
       absInverse[a] = std::abs(inverse[a]);
-      idle[a] = inverse[a] != 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
     }
   }
   /// q must lie inside the volume's box.
@@ -165,7 +170,7 @@ struct BrickRay {
     const double grow = double(std::max(reach - 1, 0)) * double(lookup.size) - (d > 0 ? 0.01 : 0.0); // no branch: d is data
     double leave = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a) {
-      const double t = (double(b[a] * lookup.size) + start[a]) * inverse[a] + grow * absInverse[a] + idle[a];
+      const double t = (double(b[a]) * perBrick[a] + offset[a]) + grow * absInverse[a];
       leave = t < leave ? t : leave;
     }
     return {d > 0, leave};
