@@ -147,11 +147,14 @@ struct GradientBuild {
   const VolumeSampler<T> sampler;
   const TransferFunctionTable::View view;
   const BrickLookup* bricks; ///< null: every voxel
-  int nx, ny, nz, brickSize;
+  int nx, ny, nz;
   AxisBricks bx, by, bz;
   glm::vec3* gradients;
-  bool empty(int bi, int bj, int bk) const {
-    return bricks->classData[std::size_t(bi) + bricks->strideY * std::size_t(bj) + bricks->strideZ * std::size_t(bk)] != 0;
+  bool empty(int bi, int bj, int bk) const { return bricks->emptyBrick({bi, bj, bk}); }
+  /// The voxels [first, end) of the row whose brick along x is bi (the last brick takes the rest).
+  std::pair<int, int> brickVoxels(int bi) const {
+    const int i0 = bi * bricks->size;
+    return {i0, bi == bricks->lastX ? nx : std::min(nx, i0 + bricks->size)};
   }
 };
 
@@ -216,7 +219,7 @@ TV_INLINE void gradientSlices(const GradientBuild<T>& b, int k0, int k1) {
   std::vector<char> brickColumn(std::size_t(lastX + 1));
   std::vector<std::pair<int, int>> runs; // the row's voxels to compute, [first, end)
   const T* voxels = b.sampler.voxels;
-  std::vector<float> values(Avx2 ? std::size_t(nx) : 0); // a run's voxels as floats
+  std::vector<float> values(Avx2 && !std::is_same_v<T, float> ? std::size_t(nx) : 0); // a run's voxels as floats
   auto classifyRun = [&](const T* in, float* out, int i0, int i1) TV_INLINE_LAMBDA {
     int i = i0;
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -242,7 +245,7 @@ TV_INLINE void gradientSlices(const GradientBuild<T>& b, int k0, int k1) {
       // A brick's voxels at a time: alpha of a voxel in an empty brick is 0 without a lookup.
       const int bj = b.by.own[std::size_t(j)], bk = b.bz.own[std::size_t(k)];
       for (int bi = 0; bi <= lastX; ++bi) {
-        const int i0 = bi * b.brickSize, i1 = bi == lastX ? nx : std::min(nx, i0 + b.brickSize);
+        const auto [i0, i1] = b.brickVoxels(bi);
         if (b.empty(bi, bj, bk))
           std::fill(row + i0, row + i1, 0.f);
         else
@@ -288,7 +291,7 @@ TV_INLINE void gradientSlices(const GradientBuild<T>& b, int k0, int k1) {
           return brickColumn[std::size_t(b.bx.cellLo[std::size_t(i)])] || brickColumn[std::size_t(b.bx.cellHi[std::size_t(i)])];
         };
         for (int bi = 0; bi <= lastX; ++bi) {
-          const int i0 = bi * b.brickSize, i1 = bi == lastX ? nx : std::min(nx, i0 + b.brickSize);
+          const auto [i0, i1] = b.brickVoxels(bi);
           if (needed(i0)) add(i0, i0 + 1);
           if (i1 - i0 > 2 && brickColumn[std::size_t(bi)]) add(i0 + 1, i1 - 1);
           if (i1 - 1 > i0 && needed(i1 - 1)) add(i1 - 1, i1);
@@ -343,10 +346,10 @@ GradientVolume GradientVolume::build(const Image<T>& volume, const TransferFunct
   // rolling slices per task, and only the voxels a visible cell reads are written; a brick's
   // voxels at a time, without a test per voxel.
   const bool sparse = bricks && bricks->classData;
-  const int brickSize = sparse ? bricks->size : 1;
-  GradientBuild<T> b{VolumeSampler<T>(volume), TransferFunctionTable::View(table), sparse ? bricks : nullptr, nx, ny, nz, brickSize,
-                     sparse ? AxisBricks(nx, bricks->lastX, brickSize) : AxisBricks{}, sparse ? AxisBricks(ny, bricks->lastY, brickSize) : AxisBricks{},
-                     sparse ? AxisBricks(nz, bricks->lastZ, brickSize) : AxisBricks{}, g.gradients.data()};
+  const int size = sparse ? bricks->size : 1;
+  GradientBuild<T> b{VolumeSampler<T>(volume), TransferFunctionTable::View(table), sparse ? bricks : nullptr, nx, ny, nz,
+                     sparse ? AxisBricks(nx, bricks->lastX, size) : AxisBricks{}, sparse ? AxisBricks(ny, bricks->lastY, size) : AxisBricks{},
+                     sparse ? AxisBricks(nz, bricks->lastZ, size) : AxisBricks{}, g.gradients.data()};
   void (*slices)(const GradientBuild<T>&, int, int) = gradientSlicesBaseline<T>;
 #if defined(__x86_64__) && defined(__GNUC__)
   if (__builtin_cpu_supports("avx2")) slices = gradientSlicesAvx2<T>;

@@ -57,7 +57,8 @@ __attribute__((target("avx2"))) inline __m256i prefixSums128(__m256i v) { // inc
 __attribute__((target("avx2"))) inline __m256i roundedScaled(__m256i c, __m256 scale) {
   return _mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(_mm256_cvtepi32_ps(c), scale), _mm256_set1_ps(0.5f)));
 }
-__attribute__((target("avx2"))) void storeLayer16Avx2(const std::uint32_t* __restrict counts, float scale, std::uint8_t* __restrict out) {
+__attribute__((target("avx2"))) void storeLayer16Avx2(const std::uint32_t* __restrict counts, int /* bins: 16 */, float scale,
+                                                     std::uint8_t* __restrict out) {
   const __m256i zero = _mm256_setzero_si256();
   __m256i low = prefixSums128(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(counts)));
   __m256i high = prefixSums128(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(counts + 8)));
@@ -83,8 +84,7 @@ using StoreLayer = void (*)(const std::uint32_t*, int, float, std::uint8_t*);
 /// storeLayer, or its AVX2 copy for 16 bins where the CPU has AVX2.
 StoreLayer storeLayerFor(int bins) {
 #if defined(__x86_64__) && defined(__GNUC__)
-  if (bins == 16 && __builtin_cpu_supports("avx2"))
-    return [](const std::uint32_t* counts, int, float scale, std::uint8_t* out) { storeLayer16Avx2(counts, scale, out); };
+  if (bins == 16 && __builtin_cpu_supports("avx2")) return &storeLayer16Avx2;
 #endif
   (void)bins;
   return &storeLayer;
