@@ -6,6 +6,7 @@
 #include "Rendering/VolumeSampler.h"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <new>
@@ -102,6 +103,13 @@ struct BrickLookup {
   std::size_t strideY = 0, strideZ = 0;
   const std::uint8_t* classData = nullptr;
   const std::uint8_t* reachData = nullptr; ///< visibleReach of the classes; null: a visible region is one brick
+  /// How far a region's cube extends beyond its brick (voxels), by empty distance d (0-255)
+  /// and, from 256 on, by the visible reach of a visible brick: (reach - 1) bricks. An empty
+  /// cube (the brick and d - 1 bricks around it) is shrunk by a hundredth of a voxel, so
+  /// rounding of sample positions can never carry a leap into a visible brick; a visible
+  /// cube's end may be off by rounding (a sample more or less is tested again). A table: the
+  /// conversion and arithmetic it replaces sat on every region's dependent chain.
+  std::array<double, 512> grow{};
 
   BrickLookup(const BrickMinMax* b, const std::vector<std::uint8_t>* c, const std::vector<std::uint8_t>* reach = nullptr)
       : bricks(b), classes(b ? c : nullptr) {
@@ -116,6 +124,10 @@ struct BrickLookup {
     strideZ = std::size_t(b->bricks[0]) * std::size_t(b->bricks[1]);
     classData = classes ? classes->data() : nullptr;
     reachData = classes && reach ? reach->data() : nullptr;
+    for (int r = 0; r < 256; ++r) {
+      grow[std::size_t(r)] = double(std::max(r - 1, 0)) * double(size) - (r > 0 ? 0.01 : 0.0);
+      grow[std::size_t(256 + r)] = double(std::max(r - 1, 0)) * double(size);
+    }
   }
   /// Brick indices of an index-space point inside the box.
   TV_INLINE glm::ivec3 brickOf(const glm::vec3& q) const {
@@ -163,11 +175,7 @@ struct BrickRay {
   TV_INLINE Region region(const glm::vec3& q) const {
     const glm::ivec3 b = lookup.brickOf(q);
     const int d = lookup.emptyDistance(b);
-    const int reach = d > 0 ? d : lookup.visibleReach(b);
-    // An empty cube (the brick and d - 1 bricks around it) is shrunk by a hundredth of a
-    // voxel, so rounding of sample positions can never carry a leap into a visible brick; a
-    // visible cube's end may be off by rounding (a sample more or less is tested again).
-    const double grow = double(std::max(reach - 1, 0)) * double(lookup.size) - (d > 0 ? 0.01 : 0.0); // no branch: d is data
+    const double grow = d > 0 ? lookup.grow[d] : lookup.grow[256 + lookup.visibleReach(b)];
     double leave = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a) {
       const double t = (double(b[a]) * perBrick[a] + offset[a]) + grow * absInverse[a];
@@ -192,8 +200,7 @@ struct SampleLeaper {
   std::int64_t firstSampleFrom(double t) const {
     const double x = (std::min(t, exit + step) - enter) * inverseStep - 0.5;
     if (!(x > 0.0)) return 0;
-    const std::int64_t k = std::int64_t(x);
-    return double(k) < x ? k + 1 : k;
+    return std::int64_t(std::ceil(x)); // one rounding instruction in the AVX2 build
   }
   /// Region-at-a-time marching: for sample k (at q) not inside a region already found
   /// visible, the first sample after k's region, and whether that region is empty (its
