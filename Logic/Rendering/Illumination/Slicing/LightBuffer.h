@@ -131,10 +131,14 @@ struct BlurKernel {
       out[a] = sum;
     }
   }
-  void applyRow(const LightBuffer& from, LightBuffer& to, int b, int aLo, int aHi) const { applyRowBody(from, to, b, aLo, aHi); }
+  /// Never inlined, nor is the AVX copy: a caller compiled for FMA (the slice renderer's
+  /// AVX2 row passes) would contract the weighted sums, and the two copies' bits would differ.
+  __attribute__((noinline)) void applyRow(const LightBuffer& from, LightBuffer& to, int b, int aLo, int aHi) const {
+    applyRowBody(from, to, b, aLo, aHi);
+  }
 #if defined(__x86_64__) && defined(__GNUC__)
   /// AVX without FMA: the baseline copy's operations, 8 lanes wide.
-  __attribute__((target("avx2"))) void applyRowAvx2(const LightBuffer& from, LightBuffer& to, int b, int aLo, int aHi) const {
+  __attribute__((target("avx2"), noinline)) void applyRowAvx2(const LightBuffer& from, LightBuffer& to, int b, int aLo, int aHi) const {
     applyRowBody(from, to, b, aLo, aHi);
   }
 #endif

@@ -55,6 +55,34 @@ TV_INLINE int leapTo(double leave, int current, int limit) {
   return int(std::ceil(leave));
 }
 
+/// How a row pass is compiled: for the baseline, for AVX2 (VEX and SSE4.1's rounding: the
+/// baseline's bits) or for AVX2 and FMA (fused multiply-adds: shorter per-sample chains, other
+/// last bits than the baseline's; as the ray caster's tiles, Rendering/RayCaster.h).
+enum class RowCode { Baseline, Avx2, Avx2Fma };
+
+#if defined(__x86_64__) && defined(__GNUC__)
+template <typename Row>
+__attribute__((target("avx2"))) void rowAvx2(const Row& row, int i) {
+  row(i);
+}
+template <typename Row>
+__attribute__((target("avx2,fma"))) void rowAvx2Fma(const Row& row, int i) {
+  row(i);
+}
+#endif
+
+/// `row(i)` for i in [lo, hi), in parallel, compiled as `code` says. `row` must be a
+/// TV_INLINE_LAMBDA, so that its body is compiled inside the chosen copy.
+template <typename Row>
+void parallelRows(int lo, int hi, RowCode code, const Row& row) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (code == RowCode::Avx2Fma) return tbb::parallel_for(lo, hi, [&](int i) { rowAvx2Fma(row, i); });
+  if (code == RowCode::Avx2) return tbb::parallel_for(lo, hi, [&](int i) { rowAvx2(row, i); });
+#endif
+  (void)code;
+  tbb::parallel_for(lo, hi, [&](int i) { row(i); });
+}
+
 struct PixelSlices {
   glm::vec3 start, perSlice, toEye;
   float tStart, tPerSlice; ///< mm along the ray of slice 0 and per slice
@@ -120,7 +148,13 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
   // The setup before the first slice takes a large frame's first half second (1536^2: 0.67
   // of 1.2 s, measured from Python's Ctrl-C): its loops poll per image row.
   CancelLatch cancel(progress);
-  tbb::parallel_for(0, r.height, [&](int y) {
+  // The light and view passes run compiled for AVX2 + FMA where the CPU has them. The two
+  // per-pixel setup passes (a seventh of a multidirectional-occlusion frame in perf) run
+  // compiled for AVX2 without FMA: the baseline's bits, but their ceil and floor become one
+  // rounding instruction each instead of calls into libm (2 % of a frame).
+  const bool avx2 = avx2FmaKernels();
+  const RowCode samplePasses = avx2 ? RowCode::Avx2Fma : RowCode::Baseline, setupPasses = avx2 ? RowCode::Avx2 : RowCode::Baseline;
+  parallelRows(0, r.height, setupPasses, [&](int y) TV_INLINE_LAMBDA {
     if (cancel.stop()) return;
     for (int x = 0; x < r.width; ++x) {
       const Ray ray = rays(x, y);
@@ -158,9 +192,6 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
   // box (up to rounding: its fractions may leave [0, 1] by a rounding error) serves the
   // scalar and the cached gradients.
   const std::uint64_t* cellBits = in.cells ? in.cells->bits.data() : nullptr;
-  // The light and view passes run compiled for AVX2 + FMA where the CPU has them (as the ray
-  // caster's tiles; Rendering/RayCaster.h): fused multiply-adds shorten the per-sample chains.
-  const bool avx2 = avx2FmaKernels();
   auto visibleCell = [&](const glm::vec3& q, GridCell& cell) TV_INLINE_LAMBDA {
     if (bricks.empty(q)) return false;
     const auto index = sampler.cellIndexInside(q);
@@ -211,7 +242,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
     int remaining = 0;
   };
   std::vector<RowState> rowStates(std::size_t(r.height));
-  tbb::parallel_for(0, r.height, [&](int y) {
+  parallelRows(0, r.height, setupPasses, [&](int y) TV_INLINE_LAMBDA {
     if (cancel.stop()) return;
     RowState& row = rowStates[std::size_t(y)];
     for (int x = 0; x < r.width; ++x) {
@@ -246,58 +277,70 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
 
   TexelRect dirty; // outside it every texel of `arriving` (and of `transmitted`, `lit`) is exactly 1
   std::vector<TexelRect> attenuatedRows(std::size_t(arriving.nv));
-  // The light pass of slice s: attenuate each texel's light by the slice (in place), then
-  // gather the cone for the next slice; `dirty` grows by what it touched.
-  auto propagateLight = [&](int s) {
+  std::vector<TexelRect> rowDirty(std::size_t(arriving.nv)); // without a blur: per row, as `dirty`
+  // The light pass of slice s: attenuate each texel's light by the slice (in place), a row
+  // at a time, then gather the cone for the next slice; `dirty` grows by what it touched.
+  const glm::dvec3 rowStep = texelA - qLight * normalA, rowInverse = reciprocal(rowStep); // the same for every row and slice
+  auto lightRow = [&](int s, int b, LightBuffer& buffer) TV_INLINE_LAMBDA {
     const double lambda0 = sliceD(s) / lightDotNormal - normalBase;
-    auto lightRow = [&](int b) TV_INLINE_LAMBDA {
-      // Along a row the texel's point moves on a line: only the part inside the box attenuates.
-      const glm::dvec3 rowStart = texelBase + texelB * double(b) + qLight * (lambda0 - normalB * b);
-      const glm::dvec3 rowStep = texelA - qLight * normalA;
-      const RaySpan inBox = intersectBox(rowStart, rowStep, glm::dvec3(0.0), space.boxHi);
-      TexelRect& attenuated = attenuatedRows[std::size_t(b)];
-      attenuated = TexelRect{};
-      if (inBox.empty()) return;
-      const int aLo = std::max(0, int(std::ceil(inBox.enter))), aHi = std::min(arriving.nu - 1, int(std::floor(inBox.exit)));
-      float* light = arriving.row(b);
-      const BrickRay leaper(bricks, rowStart, reciprocal(rowStep));
-      for (int a = aLo; a <= aHi; ++a) {
-        if (light[a] == 0.f) continue; // dark: nothing to attenuate
-        const glm::vec3 q(rowStart + rowStep * double(a));
-        if (!inside(q)) continue;
-        if (bricks.empty(q)) { // leap to the texel after the empty bricks around q
-          a = leapTo(leaper.region(q).leave, a, aHi + 1) - 1;
-          continue;
-        }
-        const auto index = sampler.cellIndexInside(q); // q is inside: the same cell as trilinear(q)
-        if (cellBits && !CellOccupancy::visible(cellBits, index.base)) continue; // air
-        const float value = sampler.trilinearAt(sampler.cellAt(index, q));
-        if (lightTransparent(value)) continue; // zero opacity without a lookup
-        const float alpha = lightTable.lookup(value).a;
-        if (!(alpha > 0.f)) continue;
-        light[a] *= 1.f - alpha;
-        // Light below kDark is taken as none (an error below kDark in the light; the samples
-        // behind the lit surface are not worth taking).
-        if (light[a] < kDark) light[a] = 0.f;
-        attenuated.add(a, a, b);
+    // Along a row the texel's point moves on a line: only the part inside the box attenuates.
+    const glm::dvec3 rowStart = texelBase + texelB * double(b) + qLight * (lambda0 - normalB * b);
+    const RaySpan inBox = intersectBox(rowStart, rowStep, rowInverse, glm::dvec3(0.0), space.boxHi);
+    TexelRect& attenuated = attenuatedRows[std::size_t(b)];
+    attenuated = TexelRect{};
+    if (inBox.empty()) return;
+    const int aLo = std::max(0, int(std::ceil(inBox.enter))), aHi = std::min(buffer.nu - 1, int(std::floor(inBox.exit)));
+    float* light = buffer.row(b);
+    const BrickRay leaper(bricks, rowStart, rowInverse);
+    for (int a = aLo; a <= aHi; ++a) {
+      if (light[a] == 0.f) continue; // dark: nothing to attenuate
+      const glm::vec3 q(rowStart + rowStep * double(a));
+      if (!inside(q)) continue;
+      if (bricks.empty(q)) { // leap to the texel after the empty bricks around q
+        a = leapTo(leaper.region(q).leave, a, aHi + 1) - 1;
+        continue;
       }
-    };
+      const auto index = sampler.cellIndexInside(q); // q is inside: the same cell as trilinear(q)
+      if (cellBits && !CellOccupancy::visible(cellBits, index.base)) continue; // air
+      const float value = sampler.trilinearAt(sampler.cellAt(index, q));
+      if (lightTransparent(value)) continue; // zero opacity without a lookup
+      const float alpha = lightTable.lookup(value).a;
+      if (!(alpha > 0.f)) continue;
+      light[a] *= 1.f - alpha;
+      // Light below kDark is taken as none (an error below kDark in the light; the samples
+      // behind the lit surface are not worth taking).
+      if (light[a] < kDark) light[a] = 0.f;
+      attenuated.add(a, a, b);
+    }
+  };
+  // With a cone blur, one pass over the rows per slice s: the blur of slice s - 1's light
+  // (`pending`: it reads the whole of `arriving`, written by the pass before, and writes
+  // `transmitted`), the copy of the light arriving at s, then s's attenuation of that row, in
+  // place. Each texel goes through the same operations as with a pass for the light and one
+  // for the blur, and the threads join once a slice instead of twice (see the batch below).
+  bool pending = false;
+  auto blurAndLight = [&](int s, LightBuffer& kept) {
+    const TexelRect rect = dirty; // grown by the blur's reach when `pending`
+    LightBuffer& target = pending ? transmitted : arriving;
+    parallelRows(0, arriving.nv, samplePasses, [&](int b) TV_INLINE_LAMBDA {
+      const bool inRect = !rect.empty() && b >= rect.bLo && b <= rect.bHi;
+      if (pending && inRect) {
 #if defined(__x86_64__) && defined(__GNUC__)
-    auto lightRowAvx2 = [&](int b) __attribute__((target("avx2,fma"))) { lightRow(b); };
-    tbb::parallel_for(0, arriving.nv, [&](int b) { avx2 ? lightRowAvx2(b) : lightRow(b); });
-#else
-    tbb::parallel_for(0, arriving.nv, lightRow);
+        if (avx2) blur.applyRowAvx2(arriving, transmitted, b, rect.aLo, rect.aHi);
+        else
 #endif
-    for (const TexelRect& rect : attenuatedRows) dirty.add(rect);
-    if (!blur.empty() && !dirty.empty()) {
+          blur.applyRow(arriving, transmitted, b, rect.aLo, rect.aHi);
+      }
+      if (inRect) std::copy(target.row(b) + rect.aLo, target.row(b) + rect.aHi + 1, kept.row(b) + rect.aLo);
+      if (s < sLast) lightRow(s, b, target);
+    });
+    if (pending) std::swap(arriving, transmitted);
+    pending = false;
+    if (s == sLast) return;
+    for (const TexelRect& attenuated : attenuatedRows) dirty.add(attenuated);
+    if (!dirty.empty()) {
       dirty = dirty.grown(blur.reach, arriving.nu, arriving.nv);
-#if defined(__x86_64__) && defined(__GNUC__)
-      if (avx2)
-        tbb::parallel_for(dirty.bLo, dirty.bHi + 1, [&](int b) { blur.applyRowAvx2(arriving, transmitted, b, dirty.aLo, dirty.aHi); });
-      else
-#endif
-        tbb::parallel_for(dirty.bLo, dirty.bHi + 1, [&](int b) { blur.applyRow(arriving, transmitted, b, dirty.aLo, dirty.aHi); });
-      std::swap(arriving, transmitted);
+      pending = true;
     }
   };
 
@@ -312,10 +355,27 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
   result.workingBytes += lit.size() * (lit.empty() ? 0 : lit[0].data.size()) * sizeof(float);
   for (int s0 = sFirst; s0 <= sLast && remaining > 0; s0 += kBatch) {
     const int s1 = std::min(sLast, s0 + kBatch - 1);
-    for (int s = s0; s <= s1; ++s) {
+    if (blur.empty()) {
+      // Without a cone blur a texel's light depends only on the same texel at the slice
+      // before: a task takes its row through every slice of the batch, one join of the
+      // threads a batch instead of one a slice (a light pass is ~14 k texels at 384^2, about
+      // the cost of a few joins: perf had the threads' fork and join at a tenth of a frame).
+      // Each row keeps its own dirty columns; outside them its light is exactly 1.
       if (progress.cancelRequested()) throw Cancelled();
-      lit[std::size_t(s - s0)].copy(arriving, dirty);
-      if (s < sLast) propagateLight(s);
+      parallelRows(0, arriving.nv, samplePasses, [&](int b) TV_INLINE_LAMBDA {
+        TexelRect& own = rowDirty[std::size_t(b)];
+        for (int s = s0; s <= s1; ++s) {
+          if (!own.empty()) std::copy(arriving.row(b) + own.aLo, arriving.row(b) + own.aHi + 1, lit[std::size_t(s - s0)].row(b) + own.aLo);
+          if (s == sLast) break;
+          lightRow(s, b, arriving);
+          own.add(attenuatedRows[std::size_t(b)]);
+        }
+      });
+    } else {
+      for (int s = s0; s <= s1; ++s) {
+        if (progress.cancelRequested()) throw Cancelled();
+        blurAndLight(s, lit[std::size_t(s - s0)]);
+      }
     }
     // View: each pixel's samples on the batch's slices, each lit by the light arriving at its slice.
     auto viewRow = [&](int y) TV_INLINE_LAMBDA {
@@ -369,12 +429,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
       row.active.resize(kept);
       rowSamples[std::size_t(y)] += count;
     };
-#if defined(__x86_64__) && defined(__GNUC__)
-    auto viewRowAvx2 = [&](int y) __attribute__((target("avx2,fma"))) { viewRow(y); };
-    tbb::parallel_for(0, r.height, [&](int y) { avx2 ? viewRowAvx2(y) : viewRow(y); });
-#else
-    tbb::parallel_for(0, r.height, viewRow);
-#endif
+    parallelRows(0, r.height, samplePasses, viewRow);
     remaining = 0;
     for (const RowState& row : rowStates) remaining += row.remaining;
   }
