@@ -275,9 +275,11 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
   int remaining = 0;
   for (const RowState& row : rowStates) remaining += row.remaining;
 
-  TexelRect dirty; // outside it every texel of `arriving` (and of `transmitted`, `lit`) is exactly 1
+  // With a cone blur: outside `dirty` every texel of `arriving` (and of `transmitted`, `lit`)
+  // is exactly 1. Without one, `rowDirty` says the same per row and `dirty` stays empty.
+  TexelRect dirty;
   std::vector<TexelRect> attenuatedRows(std::size_t(arriving.nv));
-  std::vector<TexelRect> rowDirty(std::size_t(arriving.nv)); // without a blur: per row, as `dirty`
+  std::vector<TexelRect> rowDirty(std::size_t(arriving.nv));
   // The light pass of slice s: attenuate each texel's light by the slice (in place), a row
   // at a time, then gather the cone for the next slice; `dirty` grows by what it touched.
   const glm::dvec3 rowStep = texelA - qLight * normalA, rowInverse = reciprocal(rowStep); // the same for every row and slice
