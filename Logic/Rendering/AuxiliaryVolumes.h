@@ -125,8 +125,9 @@ struct BrickLookup {
     classData = classes ? classes->data() : nullptr;
     reachData = classes && reach ? reach->data() : nullptr;
     for (int r = 0; r < 256; ++r) {
-      grow[std::size_t(r)] = double(std::max(r - 1, 0)) * double(size) - (r > 0 ? 0.01 : 0.0);
-      grow[std::size_t(256 + r)] = double(std::max(r - 1, 0)) * double(size);
+      const double cube = double(std::max(r - 1, 0)) * double(size);
+      grow[std::size_t(r)] = cube - (r > 0 ? 0.01 : 0.0);
+      grow[std::size_t(256 + r)] = cube;
     }
   }
   /// Brick indices of an index-space point inside the box.

@@ -53,11 +53,8 @@ struct LightBuffer {
   }
   float* row(int b) { return &data[std::size_t(b + pad) * stride + std::size_t(pad)]; }
   const float* row(int b) const { return &data[std::size_t(b + pad) * stride + std::size_t(pad)]; }
-  /// Texels of `rect` from `from` (same nu x nv; any pads).
-  void copy(const LightBuffer& from, const TexelRect& rect) {
-    if (rect.empty()) return;
-    for (int b = rect.bLo; b <= rect.bHi; ++b) std::copy(from.row(b) + rect.aLo, from.row(b) + rect.aHi + 1, row(b) + rect.aLo);
-  }
+  /// Texels aLo..aHi of row b from `from` (same nu x nv; any pads).
+  void copyRow(const LightBuffer& from, int b, int aLo, int aHi) { std::copy(from.row(b) + aLo, from.row(b) + aHi + 1, row(b) + aLo); }
   /// Bilinear; reads 1 outside the grid.
   float at(float a, float b) const {
     if (!(a >= 0.f) || !(b >= 0.f) || a > float(nu - 1) || b > float(nv - 1)) return 1.f;

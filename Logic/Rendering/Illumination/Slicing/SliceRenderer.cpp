@@ -251,14 +251,15 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
         // The pixel's slices from its first to its last sample in a brick that may be visible
         // (leaping over empty bricks from both ends): the samples outside draw nothing.
         const glm::dvec3 perSlice(p.perSlice);
-        const BrickRay forward(bricks, glm::dvec3(p.start), reciprocal(perSlice));
+        const glm::dvec3 inverse = reciprocal(perSlice);
+        const BrickRay forward(bricks, glm::dvec3(p.start), inverse);
         while (p.first <= p.last) {
           const glm::vec3 q = p.start + p.perSlice * float(p.first);
           if (!bricks.empty(q)) break;
           p.first = leapTo(forward.region(q).leave, p.first, p.last + 1);
         }
         const int last = p.last; // backward, the ray parameter is last - s
-        const BrickRay backward(bricks, glm::dvec3(p.start) + perSlice * double(last), reciprocal(-perSlice));
+        const BrickRay backward(bricks, glm::dvec3(p.start) + perSlice * double(last), -inverse); // 1 / -x is -(1 / x) exactly
         while (p.first <= p.last) {
           const glm::vec3 q = p.start + p.perSlice * float(p.last);
           if (!bricks.empty(q)) break;
@@ -333,7 +334,7 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
 #endif
           blur.applyRow(arriving, transmitted, b, rect.aLo, rect.aHi);
       }
-      if (inRect) std::copy(target.row(b) + rect.aLo, target.row(b) + rect.aHi + 1, kept.row(b) + rect.aLo);
+      if (inRect) kept.copyRow(target, b, rect.aLo, rect.aHi);
       if (s < sLast) lightRow(s, b, target);
     });
     if (pending) std::swap(arriving, transmitted);
@@ -361,13 +362,14 @@ void sliceAll(const Image<T>& volume, const RenderRequest& r, const RayCastInput
       // Without a cone blur a texel's light depends only on the same texel at the slice
       // before: a task takes its row through every slice of the batch, one join of the
       // threads a batch instead of one a slice (a light pass is ~14 k texels at 384^2, about
-      // the cost of a few joins: perf had the threads' fork and join at a tenth of a frame).
+      // the cost of a few joins: perf had libtbb and the kernel at 7.6 % of the frame benchmark's
+      // samples, about half of which are frames).
       // Each row keeps its own dirty columns; outside them its light is exactly 1.
       if (progress.cancelRequested()) throw Cancelled();
       parallelRows(0, arriving.nv, samplePasses, [&](int b) TV_INLINE_LAMBDA {
         TexelRect& own = rowDirty[std::size_t(b)];
         for (int s = s0; s <= s1; ++s) {
-          if (!own.empty()) std::copy(arriving.row(b) + own.aLo, arriving.row(b) + own.aHi + 1, lit[std::size_t(s - s0)].row(b) + own.aLo);
+          if (!own.empty()) lit[std::size_t(s - s0)].copyRow(arriving, b, own.aLo, own.aHi);
           if (s == sLast) break;
           lightRow(s, b, arriving);
           own.add(attenuatedRows[std::size_t(b)]);
